@@ -1,0 +1,74 @@
+#pragma once
+// A study folder per FORMATS.md: study.yaml, one folder per trial with trial.yaml and data files.
+// These are plain descriptions; readers live in study_io.hpp.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace graspkit::analysis {
+
+/// One force channel: a column of forces.csv, either in newtons or raw volts.
+/// N = (V − offset_V) · scale_N_per_V for a raw channel.
+struct ChannelSpec {
+  std::string column;
+  bool raw_volts = false;
+  double scale_N_per_V = 1.0;
+  double offset_V = 0.0;
+};
+
+struct ForcesSpec {
+  double rate_hz = 200.0;
+  std::string time_column = "t_s";
+  ChannelSpec index, thumb;
+  std::vector<ChannelSpec> table;  ///< load cells under the object (may be empty)
+  double lowpass_hz = 10.0;        ///< zero-phase Butterworth cut-off
+  int lowpass_order = 2;           ///< Butterworth order (applied forward and backward)
+};
+
+struct LedSpot {
+  double x_px = 0, y_px = 0, r_px = 0;
+};
+
+struct CameraSpec {
+  double fps = 30.0;
+  std::optional<double> mm_per_px;
+  std::optional<double> marker_spacing_mm;           ///< with spacing_between
+  std::pair<std::string, std::string> spacing_between;
+  std::map<std::string, LedSpot> leds;               ///< object_table, index_object, thumb_object
+  std::vector<std::string> object_markers, index_markers, thumb_markers;
+  std::string polarity = "auto";                     ///< bright | dark | auto
+};
+
+struct ObjectSpec {
+  double mass_g = 0, width_mm = 0, height_mm = 0;
+  std::vector<std::string> markers;
+  std::map<std::string, std::pair<double, double>> marker_layout_mm;  ///< optional template
+};
+
+struct StudySpec {
+  std::filesystem::path folder;
+  std::string name;
+  std::string experiment;  ///< displacement | contact_force | finger_motion
+  ObjectSpec object;
+  std::optional<ForcesSpec> forces;
+  std::optional<CameraSpec> camera;
+};
+
+struct TrialSpec {
+  std::string id;  ///< the folder name
+  std::filesystem::path folder;
+  std::string subject;
+  std::vector<std::pair<std::string, std::string>> condition;  ///< in file order
+  std::optional<std::filesystem::path> forces_csv, video, markers_csv, leds_csv;
+  double video_offset_s = 0.0;  ///< time of video frame 0 on the force clock
+};
+
+struct Study {
+  StudySpec spec;
+  std::vector<TrialSpec> trials;  ///< sorted by id
+};
+
+}  // namespace graspkit::analysis

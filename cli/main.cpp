@@ -1,0 +1,57 @@
+// grasp — parse, run, print. Errors are caught once here and printed as one line.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include "command.hpp"
+#include "graspkit/models/error.hpp"
+#include "graspkit/models/version.hpp"
+
+namespace graspkit::cli {
+
+std::vector<std::pair<std::string, SetupFn>>& Registry() {
+  static std::vector<std::pair<std::string, SetupFn>> r;
+  return r;
+}
+Registration::Registration(const char* name, SetupFn fn) { Registry().emplace_back(name, fn); }
+
+namespace {
+int g_exit = kExitOk;
+}
+void SetExitCode(int code) { g_exit = std::max(g_exit, code); }
+int ExitCode() { return g_exit; }
+
+}  // namespace graspkit::cli
+
+int main(int argc, char** argv) {
+  using namespace graspkit;
+  CLI::App app{"grasp — human precision-grasp analysis and two-finger gripper tuning (graspkit)"};
+  app.require_subcommand(0, 1);
+  bool show_version = false;
+  app.add_flag("--version", show_version, "Print version, git hash and library versions");
+  auto& reg = cli::Registry();
+  std::sort(reg.begin(), reg.end());
+  for (auto& [name, fn] : reg) fn(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : cli::kExitUsage;
+  } catch (const InputError& e) {
+    std::cerr << "grasp: " << e.what() << "\n";
+    return cli::kExitInput;
+  } catch (const std::exception& e) {
+    std::cerr << "grasp: error: " << e.what() << "\n";
+    return cli::kExitInput;
+  }
+  if (show_version) {
+    std::cout << "grasp " << Version() << " (git " << GitHash() << ")\n" << LibraryVersions();
+    return 0;
+  }
+  if (app.get_subcommands().empty()) {
+    std::cout << app.help();
+    return cli::kExitUsage;
+  }
+  return cli::ExitCode();
+}

@@ -1,0 +1,1 @@
+graspkit_library(control DEPS graspkit::models ${OpenCV_LIBS} TBB::tbb)

@@ -1,0 +1,57 @@
+#pragma once
+// Small, shared file utilities: atomic writes (temp file + rename, so nothing is ever
+// half-written), bounded reads, and a CSV writer with round-trip-exact numbers.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace graspkit {
+
+/// Largest input file any reader accepts unless told otherwise (refused with a message above it).
+inline constexpr std::size_t kDefaultMaxInputBytes = std::size_t{1} << 30;  // 1 GiB
+
+/// Reads a whole file; throws InputError (naming the file) if missing, unreadable or larger
+/// than max_bytes.
+std::string ReadFile(const std::filesystem::path& path, std::size_t max_bytes = kDefaultMaxInputBytes);
+
+/// Writes `content` to `path` atomically: into `path.tmp.<pid>` in the same folder, then rename.
+/// Creates parent folders. Throws std::runtime_error naming the path on failure.
+void WriteFileAtomic(const std::filesystem::path& path, std::string_view content);
+
+/// Shortest decimal text that parses back to exactly `v` (std::to_chars); "" for NaN.
+std::string FormatNumber(double v);
+
+/// Builds a CSV document in memory and writes it atomically. Cells are quoted only when needed.
+class CsvWriter {
+ public:
+  explicit CsvWriter(std::vector<std::string> header);
+  /// Starts a new row; then call Add() once per column.
+  CsvWriter& Row();
+  CsvWriter& Add(double v);
+  CsvWriter& Add(long long v);
+  CsvWriter& Add(int v) { return Add(static_cast<long long>(v)); }
+  CsvWriter& Add(std::size_t v) { return Add(static_cast<long long>(v)); }
+  CsvWriter& Add(std::string_view s);
+  CsvWriter& Add(const char* s) { return Add(std::string_view(s)); }
+  CsvWriter& Empty();
+  std::size_t columns() const { return ncols_; }
+  /// The document so far (header + complete rows). Asserts the last row is complete.
+  std::string str() const;
+  void WriteAtomic(const std::filesystem::path& path) const;
+
+ private:
+  void Cell(std::string_view text);
+  std::string out_;
+  std::size_t ncols_ = 0;
+  std::size_t col_ = 0;
+  bool in_row_ = false;
+};
+
+/// Resolves `name` (from a YAML file) inside `folder`: refuses absolute paths and any path that
+/// escapes the folder (`..`), throwing InputError(yaml_file, field, ...).
+std::filesystem::path ResolveInside(const std::filesystem::path& folder, const std::string& name,
+                                    const std::string& yaml_file, const std::string& field);
+
+}  // namespace graspkit

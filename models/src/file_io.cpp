@@ -1,0 +1,134 @@
+#include "graspkit/models/file_io.hpp"
+
+#include <unistd.h>
+
+#include <cassert>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "graspkit/models/error.hpp"
+
+namespace graspkit {
+namespace fs = std::filesystem;
+
+std::string ReadFile(const fs::path& path, std::size_t max_bytes) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw InputError(path.string(), "file not found or not a regular file");
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw InputError(path.string(), "cannot read the file size: " + ec.message());
+  if (size > max_bytes)
+    throw InputError(path.string(), "file is " + std::to_string(size) + " bytes, over the limit of " +
+                                        std::to_string(max_bytes) + " bytes");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "cannot open the file for reading");
+  std::string data(static_cast<std::size_t>(size), '\0');
+  in.read(data.data(), static_cast<std::streamsize>(size));
+  if (static_cast<std::size_t>(in.gcount()) != size) throw InputError(path.string(), "short read");
+  return data;
+}
+
+void WriteFileAtomic(const fs::path& path, std::string_view content) {
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  fs::path tmp = path;
+  tmp += ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(tmp.string() + ": cannot open for writing");
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      out.close();
+      std::remove(tmp.c_str());
+      throw std::runtime_error(tmp.string() + ": write failed");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path.string() + ": cannot rename the temporary file into place: " + ec.message());
+  }
+}
+
+std::string FormatNumber(double v) {
+  if (std::isnan(v)) return "";
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+CsvWriter::CsvWriter(std::vector<std::string> header) : ncols_(header.size()) {
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (i) out_ += ',';
+    out_ += header[i];
+  }
+  out_ += '\n';
+}
+
+CsvWriter& CsvWriter::Row() {
+  assert(!in_row_ || col_ == ncols_);
+  if (in_row_) out_ += '\n';
+  in_row_ = true;
+  col_ = 0;
+  return *this;
+}
+
+void CsvWriter::Cell(std::string_view text) {
+  assert(in_row_ && col_ < ncols_);
+  if (col_++) out_ += ',';
+  out_ += text;
+}
+
+CsvWriter& CsvWriter::Add(double v) {
+  Cell(FormatNumber(v));
+  return *this;
+}
+
+CsvWriter& CsvWriter::Add(long long v) {
+  Cell(std::to_string(v));
+  return *this;
+}
+
+CsvWriter& CsvWriter::Add(std::string_view s) {
+  if (s.find_first_of(",\"\n\r") == std::string_view::npos) {
+    Cell(s);
+  } else {
+    std::string q = "\"";
+    for (char c : s) {
+      if (c == '"') q += '"';
+      q += c;
+    }
+    q += '"';
+    Cell(q);
+  }
+  return *this;
+}
+
+CsvWriter& CsvWriter::Empty() {
+  Cell("");
+  return *this;
+}
+
+std::string CsvWriter::str() const {
+  assert(!in_row_ || col_ == ncols_);
+  return in_row_ ? out_ + '\n' : out_;
+}
+
+void CsvWriter::WriteAtomic(const fs::path& path) const { WriteFileAtomic(path, str()); }
+
+fs::path ResolveInside(const fs::path& folder, const std::string& name, const std::string& yaml_file,
+                       const std::string& field) {
+  fs::path p(name);
+  if (name.empty()) throw InputError(yaml_file, 0, field, "empty file name");
+  if (p.is_absolute()) throw InputError(yaml_file, 0, field, "absolute path '" + name + "' is not allowed; give a name inside the folder");
+  fs::path norm = p.lexically_normal();
+  for (const auto& part : norm) {
+    if (part == "..") throw InputError(yaml_file, 0, field, "path '" + name + "' escapes its folder ('..' is not allowed)");
+  }
+  return folder / norm;
+}
+
+}  // namespace graspkit

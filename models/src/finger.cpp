@@ -1,0 +1,52 @@
+#include "graspkit/models/finger.hpp"
+
+#include <stdexcept>
+
+namespace graspkit::models {
+
+PadParams PadByName(const std::string& material) {
+  // Stiffness falls and damping rises from bare acrylic to the gel sack (thesis Fig. 6.4: the
+  // gel sack gave the smallest impact peak, bare acrylic the largest).
+  if (material == "acrylic") return {"acrylic", 2.0e6, 1.5, 0.2};
+  if (material == "rubber") return {"rubber", 2.0e5, 1.5, 0.6};
+  if (material == "gel") return {"gel", 2.0e4, 1.5, 2.0};
+  throw std::invalid_argument("unknown pad material '" + material + "' (expected acrylic, rubber or gel)");
+}
+
+double FingerParams::FreeSpeed_m_per_s(double u_V) const {
+  // Steady state: i = (u − k ω)/R and (k/r) i = c v + F_c  ⇒  v = (k u / (R r) − F_c) / (c + k²/(R r²)).
+  const double r = screw_r_m_per_rad();
+  const double k = k_t_Nm_per_A;
+  const double drive = k * std::abs(u_V) / (R_ohm * r);
+  if (drive <= F_c_N) return 0.0;
+  const double v = (drive - F_c_N) / (c_N_s_per_m + k * k / (R_ohm * r * r));
+  return u_V >= 0 ? v : -v;
+}
+
+void FingerParams::Validate() const {
+  auto pos = [](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string(name) + " must be positive and finite");
+  };
+  auto nonneg = [](double v, const char* name) {
+    if (!(v >= 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string(name) + " must be >= 0 and finite");
+  };
+  pos(R_ohm, "R_ohm");
+  pos(L_H, "L_H");
+  pos(k_t_Nm_per_A, "k_t_Nm_per_A");
+  pos(J_kgm2, "J_kgm2");
+  pos(lead_m, "lead_m");
+  nonneg(m_carriage_kg, "m_carriage_kg");
+  nonneg(c_N_s_per_m, "c_N_s_per_m");
+  nonneg(F_c_N, "F_c_N");
+  nonneg(F_s_N, "F_s_N");
+  pos(v_s_m_per_s, "v_s_m_per_s");
+  pos(v_eps_m_per_s, "v_eps_m_per_s");
+  pos(k_f_N_per_m, "k_f_N_per_m");
+  nonneg(c_f_N_s_per_m, "c_f_N_s_per_m");
+  pos(m_tip_kg, "m_tip_kg");
+  pos(pad.k_N_per_m_n, "pad.k_N_per_m_n");
+  pos(pad.n, "pad.n");
+  nonneg(pad.alpha_s_per_m, "pad.alpha_s_per_m");
+}
+
+}  // namespace graspkit::models

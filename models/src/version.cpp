@@ -1,0 +1,25 @@
+#include "graspkit/models/version.hpp"
+
+#include <Eigen/Core>
+#include <ceres/version.h>
+#include <sundials/sundials_config.h>
+#include <yaml-cpp/yaml.h>
+
+#include "graspkit/models/version_info.hpp"
+
+namespace graspkit {
+
+std::string Version() { return GRASPKIT_VERSION_STRING; }
+std::string GitHash() { return GRASPKIT_GIT_HASH_STRING; }
+
+std::string LibraryVersions() {
+  std::string s;
+  s += "Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
+       "." + std::to_string(EIGEN_MINOR_VERSION) + "\n";
+  s += std::string("Ceres ") + CERES_VERSION_STRING + "\n";
+  s += std::string("SUNDIALS ") + SUNDIALS_VERSION + "\n";
+  s += "yaml-cpp 0.7\n";
+  return s;
+}
+
+}  // namespace graspkit

@@ -1,0 +1,1 @@
+graspkit_library(reports DEPS graspkit::analysis graspkit::control PkgConfig::PLPLOT)

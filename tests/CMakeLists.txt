@@ -1,0 +1,8 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+graspkit_test_suite(models   DEPS graspkit::models)
+graspkit_test_suite(analysis DEPS graspkit::analysis graspkit::datasets)
+graspkit_test_suite(control  DEPS graspkit::control)
+graspkit_test_suite(datasets DEPS graspkit::datasets graspkit::analysis)
+graspkit_test_suite(reports  DEPS graspkit::reports graspkit::datasets)
+graspkit_test_suite(cli      DEPS graspkit::models)
