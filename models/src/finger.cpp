@@ -1,5 +1,6 @@
 #include "graspkit/models/finger.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace graspkit::models {

@@ -1,0 +1,52 @@
+#pragma once
+// Readers for a study folder (FORMATS.md). Every reader throws graspkit::InputError naming the
+// file, line (and column) and field on the first problem; ValidateStudy collects all problems.
+// Implemented in analysis/src/study_io.cpp on top of the strict CSV reader (csv.hpp).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "graspkit/analysis/study.hpp"
+
+namespace graspkit::analysis {
+
+/// A force log calibrated to newtons (raw-volt channels converted with scale/offset).
+/// When index and thumb map to the same column (a single pinch channel) both vectors hold it and
+/// `shared_finger_channel` is true.
+struct ForceLog {
+  std::string file;
+  double rate_hz = 0.0;
+  std::vector<double> t_s, index_N, thumb_N;
+  std::vector<std::vector<double>> table_N;  ///< one vector per load cell
+  bool shared_finger_channel = false;
+};
+
+/// One row per marker per frame; a missing marker has no row.
+struct MarkerTable {
+  std::vector<int> frame;
+  std::vector<double> t_s;
+  std::vector<std::string> marker;
+  std::vector<double> x_px, y_px, quality;
+};
+
+struct LedTable {
+  std::vector<int> frame;
+  std::vector<double> t_s;
+  std::vector<std::string> led;
+  std::vector<int> on;
+};
+
+/// Reads study.yaml (and each trial.yaml). Trials are the sub-folders holding a trial.yaml.
+Study LoadStudy(const std::filesystem::path& folder);
+/// Every problem in the study, one line each: `file:line: field: what was expected`.
+/// Checks study.yaml, every trial.yaml and every data file each trial names or holds.
+std::vector<std::string> ValidateStudy(const std::filesystem::path& folder);
+
+/// Reads and calibrates a trial's forces.csv per the study's `forces` mapping.
+ForceLog ReadForceLog(const StudySpec& study, const TrialSpec& trial);
+MarkerTable ReadMarkers(const std::filesystem::path& csv);
+LedTable ReadLeds(const std::filesystem::path& csv);
+void WriteMarkers(const std::filesystem::path& csv, const MarkerTable& t);
+void WriteLeds(const std::filesystem::path& csv, const LedTable& t);
+
+}  // namespace graspkit::analysis

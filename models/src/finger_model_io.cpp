@@ -1,0 +1,118 @@
+#include "graspkit/models/finger_model_io.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+
+#include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
+#include "graspkit/models/yaml_io.hpp"
+
+namespace graspkit::models {
+
+const std::vector<std::string>& FingerParamNames() {
+  static const std::vector<std::string> names = {
+      "R_ohm", "L_H", "k_t_Nm_per_A", "J_kgm2", "lead_m", "m_carriage_kg", "c_N_s_per_m",
+      "F_c_N", "F_s_N", "v_s_m_per_s", "v_eps_m_per_s", "k_f_N_per_m", "c_f_N_s_per_m", "m_tip_kg"};
+  return names;
+}
+
+double* FingerParamByName(FingerParams& p, const std::string& n) {
+  if (n == "R_ohm") return &p.R_ohm;
+  if (n == "L_H") return &p.L_H;
+  if (n == "k_t_Nm_per_A") return &p.k_t_Nm_per_A;
+  if (n == "J_kgm2") return &p.J_kgm2;
+  if (n == "lead_m") return &p.lead_m;
+  if (n == "m_carriage_kg") return &p.m_carriage_kg;
+  if (n == "c_N_s_per_m") return &p.c_N_s_per_m;
+  if (n == "F_c_N") return &p.F_c_N;
+  if (n == "F_s_N") return &p.F_s_N;
+  if (n == "v_s_m_per_s") return &p.v_s_m_per_s;
+  if (n == "v_eps_m_per_s") return &p.v_eps_m_per_s;
+  if (n == "k_f_N_per_m") return &p.k_f_N_per_m;
+  if (n == "c_f_N_s_per_m") return &p.c_f_N_s_per_m;
+  if (n == "m_tip_kg") return &p.m_tip_kg;
+  return nullptr;
+}
+
+double FingerParamValue(const FingerParams& p, const std::string& n) {
+  FingerParams copy = p;
+  const double* v = FingerParamByName(copy, n);
+  return v ? *v : std::nan("");
+}
+
+FingerModelFile LoadFingerModel(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const YAML::Node doc = LoadYamlFile(path);
+  const std::string format = Get<std::string>(doc, "format", file);
+  if (format != "grasp-finger-model/1")
+    throw InputError(file, static_cast<std::size_t>(doc["format"].Mark().line + 1), "format",
+                     "expected 'grasp-finger-model/1', got '" + format + "'");
+  FingerModelFile m;
+  const YAML::Node params = doc["parameters"];
+  if (!params || !params.IsMap()) throw InputError(file, 0, "parameters", "missing or not a mapping");
+  for (const auto& kv : params) {
+    const std::string name = kv.first.as<std::string>();
+    double* dst = FingerParamByName(m.params, name);
+    const auto line = static_cast<std::size_t>(kv.first.Mark().line + 1);
+    if (!dst) throw InputError(file, line, "parameters." + name, "unknown parameter");
+    if (kv.second.IsScalar()) {
+      *dst = Get<double>(params, name, file);
+    } else {
+      *dst = Get<double>(kv.second, "value", file);
+      m.std[name] = GetOr<double>(kv.second, "std", file, 0.0);
+    }
+  }
+  if (const YAML::Node pad = doc["pad"]) {
+    m.params.pad.material = GetOr<std::string>(pad, "material", file, m.params.pad.material);
+    if (pad["material"] && !pad["k_N_per_m_n"]) {
+      try {
+        m.params.pad = PadByName(m.params.pad.material);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(file, static_cast<std::size_t>(pad.Mark().line + 1), "pad.material", e.what());
+      }
+    }
+    m.params.pad.k_N_per_m_n = GetOr<double>(pad, "k_N_per_m_n", file, m.params.pad.k_N_per_m_n);
+    m.params.pad.n = GetOr<double>(pad, "n", file, m.params.pad.n);
+    m.params.pad.alpha_s_per_m = GetOr<double>(pad, "alpha_s_per_m", file, m.params.pad.alpha_s_per_m);
+  }
+  if (const YAML::Node fixed = doc["fixed"]) {
+    for (const auto& f : fixed) m.fixed.push_back(f.as<std::string>());
+  }
+  if (const YAML::Node fit = doc["fit"]) {
+    for (const auto& kv : fit) m.fit[kv.first.as<std::string>()] = Get<double>(fit, kv.first.as<std::string>(), file);
+  }
+  if (const YAML::Node prov = doc["provenance"]) {
+    for (const auto& kv : prov) m.provenance[kv.first.as<std::string>()] = kv.second.as<std::string>("");
+  }
+  try {
+    m.params.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(file, 0, "parameters", e.what());
+  }
+  return m;
+}
+
+void WriteFingerModel(const std::filesystem::path& path, const FingerModelFile& m) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap << YAML::Key << "format" << YAML::Value << "grasp-finger-model/1";
+  out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
+  for (const auto& name : FingerParamNames()) {
+    out << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value
+        << FingerParamValue(m.params, name) << YAML::Key << "std" << YAML::Value
+        << (m.std.count(name) ? m.std.at(name) : 0.0) << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "fixed" << YAML::Value << YAML::Flow << m.fixed;
+  out << YAML::Key << "pad" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "material" << YAML::Value
+      << m.params.pad.material << YAML::Key << "k_N_per_m_n" << YAML::Value << m.params.pad.k_N_per_m_n << YAML::Key
+      << "n" << YAML::Value << m.params.pad.n << YAML::Key << "alpha_s_per_m" << YAML::Value
+      << m.params.pad.alpha_s_per_m << YAML::EndMap;
+  out << YAML::Key << "fit" << YAML::Value << YAML::Flow << m.fit;
+  out << YAML::Key << "provenance" << YAML::Value << m.provenance;
+  out << YAML::EndMap;
+  WriteYamlAtomic(path, out);
+}
+
+}  // namespace graspkit::models

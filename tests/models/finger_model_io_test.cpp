@@ -1,0 +1,57 @@
+#include "graspkit/models/finger_model_io.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
+
+using namespace graspkit;
+using namespace graspkit::models;
+namespace fs = std::filesystem;
+
+TEST(FingerModelIo, RoundTripIsExact) {
+  FingerModelFile m;
+  m.params.R_ohm = 2.345678901234;
+  m.params.pad = PadByName("gel");
+  m.std["R_ohm"] = 0.0123;
+  m.fixed = {"lead_m"};
+  m.fit["x_percent"] = 98.7;
+  const fs::path p = fs::temp_directory_path() / ("fm_" + std::to_string(::getpid()) + ".yaml");
+  WriteFingerModel(p, m);
+  const FingerModelFile r = LoadFingerModel(p);
+  for (const auto& n : FingerParamNames()) EXPECT_EQ(FingerParamValue(r.params, n), FingerParamValue(m.params, n)) << n;
+  EXPECT_EQ(r.std.at("R_ohm"), 0.0123);
+  EXPECT_EQ(r.params.pad.material, "gel");
+  EXPECT_EQ(r.params.pad.k_N_per_m_n, PadByName("gel").k_N_per_m_n);
+  EXPECT_EQ(r.fixed, std::vector<std::string>{"lead_m"});
+  EXPECT_EQ(r.fit.at("x_percent"), 98.7);
+  fs::remove(p);
+}
+
+TEST(FingerModelIo, UnknownParameterNamesFileAndLine) {
+  const fs::path p = fs::temp_directory_path() / ("fm_bad_" + std::to_string(::getpid()) + ".yaml");
+  WriteFileAtomic(p, "format: grasp-finger-model/1\nparameters:\n  R_ohm: {value: 2}\n  Q_x: {value: 1}\n");
+  try {
+    LoadFingerModel(p);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 4u);
+    EXPECT_EQ(e.field(), "parameters.Q_x");
+  }
+  fs::remove(p);
+}
+
+TEST(FingerModel, FreeSpeedMatchesIntegratedSteadyState) {
+  // Integrate the ODE with small explicit steps to steady state and compare with the closed form.
+  FingerParams p;
+  const auto rp = FingerRhsParams<double>::FromParams(p);
+  double s[kFingerStateSize] = {0, 0, 0, 0, 0}, ds[kFingerStateSize];
+  const double dt = 2e-6;
+  for (int k = 0; k < 150000; ++k) {  // 0.3 s, > 20 mechanical time constants
+    CalcFingerDerivatives(rp, s, 3.0, 0.0, ds);
+    for (int j = 0; j < kFingerStateSize; ++j) s[j] += dt * ds[j];
+  }
+  EXPECT_NEAR(s[kV], p.FreeSpeed_m_per_s(3.0), 1e-3 * p.FreeSpeed_m_per_s(3.0));
+  EXPECT_NEAR(CalcGaugeForce(rp, s), 0.0, 1e-6);  // no load, no beam force at constant speed
+}
