@@ -196,7 +196,8 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
   yr.Pad(bar_mode ? 0.0 : 0.06);
   bool has_legend = bar_mode;
   for (const auto& s : series_) has_legend = has_legend || !s.label.empty();
-  if (has_legend) yr.hi += 0.15 * (yr.hi - yr.lo);  // head-room so the legend does not hide data
+  // Head-room so the legend (top right) does not hide data: more for taller legends.
+  if (has_legend) yr.hi += (bar_mode ? 0.12 * static_cast<double>(std::max<std::size_t>(bars_.size(), 1)) : 0.15) * (yr.hi - yr.lo);
   const double x_lo = x_fixed_ ? x_lo_ : xr.lo, x_hi = x_fixed_ ? x_hi_ : xr.hi;
   const double y_lo = y_fixed_ ? y_lo_ : yr.lo, y_hi = y_fixed_ ? y_hi_ : yr.hi;
 

@@ -1,0 +1,89 @@
+#include "graspkit/reports/study_report.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <regex>
+
+#include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
+#include "graspkit/reports/html.hpp"
+
+namespace fs = std::filesystem;
+using namespace graspkit;
+using namespace graspkit::reports;
+
+namespace {
+// A results folder as `grasp analyze` writes it (FORMATS.md columns), with known aggregates.
+fs::path MakeResults() {
+  const fs::path dir = fs::temp_directory_path() / ("graspkit_report_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  CsvWriter w({"trial", "subject", "speed", "mass_g", "status", "first_finger", "pattern", "first_force_mean_N",
+               "disp_first_mm", "disp_lift_mm", "disp_total_mm", "ratio_index", "theta1_range_deg",
+               "theta2_range_deg", "theta3_range_deg", "theta4_range_deg", "theta5_range_deg"});
+  int k = 0;
+  for (const char* s : {"S1", "S2"})
+    for (const char* speed : {"slow", "fast"})
+      for (const char* mass : {"30", "230"})
+        for (int rep = 0; rep < 3; ++rep, ++k) {
+          const bool idx = rep != 2;
+          w.Row().Add(std::string("t") + std::to_string(k)).Add(s).Add(speed).Add(mass).Add("ok")
+              .Add(idx ? "index" : "thumb").Add(idx ? "I" : "III").Add(0.1 + 0.01 * rep)
+              .Add(0.5 + rep).Add(1.0).Add(1.5 + rep).Add(0.8).Add(10.0).Add(20.0).Add(5.0).Add(8.0).Add(12.0);
+        }
+  w.Row().Add("bad").Add("S2").Add("fast").Add("30").Add("forces.csv:7: index_N: expected a number").Add("").Add("")
+      .Empty().Empty().Empty().Empty().Empty().Empty().Empty().Empty().Empty().Empty();
+  w.WriteAtomic(dir / "trials.csv");
+  CsvWriter f({"subject", "finger", "mean_N", "sd_N", "n"});
+  f.Row().Add("S1").Add("index").Add(0.105).Add(0.007).Add(8);
+  f.WriteAtomic(dir / "first_force.csv");
+  return dir;
+}
+}  // namespace
+
+TEST(StudyReport, WritesFiguresPageAndMatchingTables) {
+  const fs::path dir = MakeResults();
+  const ReportSummary s = WriteStudyReport(dir, {"Test study", {{"study", "/data/x"}}, {}});
+  EXPECT_EQ(s.failed_trials, 1u);
+  EXPECT_EQ(s.tables, 2u);
+  // first_finger, first_force, patterns_index, patterns_thumb, displacement, displacement_phase,
+  // finger_ratio, theta_ranges.
+  EXPECT_EQ(s.figures, 8u);
+  std::ifstream in(dir / "index.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), {});
+  // Every referenced file exists; PNGs decode at the default size; SVGs are XML documents.
+  std::regex ref(R"re((?:src|href)="([^"]+)")re");
+  std::size_t refs = 0;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it, ++refs) {
+    const fs::path p = dir / (*it)[1].str();
+    ASSERT_TRUE(fs::exists(p)) << p;
+    if (p.extension() == ".png") {
+      const cv::Mat img = cv::imread(p.string());
+      ASSERT_FALSE(img.empty()) << p;
+      EXPECT_EQ(img.cols, 900);
+      EXPECT_EQ(img.rows, 560);
+    } else {
+      std::ifstream sv(p);
+      const std::string t((std::istreambuf_iterator<char>(sv)), {});
+      EXPECT_NE(t.find("<svg"), std::string::npos) << p;
+      EXPECT_NE(t.rfind("</svg>"), std::string::npos) << p;
+    }
+  }
+  EXPECT_EQ(refs, 16u);
+  // The page's tables carry the CSV cells.
+  const TextTable trials = ReadCsvText(dir / "trials.csv");
+  for (const auto& row : trials.rows)
+    for (const auto& cell : row) EXPECT_NE(html.find("<td>" + HtmlEscape(cell) + "</td>"), std::string::npos) << cell;
+  EXPECT_NE(html.find("forces.csv:7: index_N: expected a number"), std::string::npos);
+  EXPECT_NE(html.find("<td>0.105</td>"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(StudyReport, RefusesFolderWithoutTrials) {
+  const fs::path dir = fs::temp_directory_path() / ("graspkit_report_empty_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  EXPECT_THROW(WriteStudyReport(dir), InputError);
+  fs::remove_all(dir);
+}
