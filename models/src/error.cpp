@@ -4,14 +4,16 @@ namespace graspkit {
 
 std::string FormatLocation(const std::string& file, std::size_t line, std::size_t column,
                            const std::string& field, const std::string& message) {
+  // Built with append() rather than operator+ chains: GCC 12 at -O3 emits a false -Wrestrict
+  // warning for `s += "x" + std::to_string(n)`.
   std::string out = file.empty() ? std::string("<input>") : file;
   if (line > 0) {
-    out += ":" + std::to_string(line);
-    if (column > 0) out += ":" + std::to_string(column);
+    out.append(1, ':').append(std::to_string(line));
+    if (column > 0) out.append(1, ':').append(std::to_string(column));
   }
-  out += ": ";
-  if (!field.empty()) out += field + ": ";
-  out += message;
+  out.append(": ");
+  if (!field.empty()) out.append(field).append(": ");
+  out.append(message);
   return out;
 }
 
