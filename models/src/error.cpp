@@ -1,17 +1,22 @@
 #include "graspkit/models/error.hpp"
 
+#include <string_view>
+
 namespace graspkit {
 
 std::string FormatLocation(const std::string& file, std::size_t line, std::size_t column,
                            const std::string& field, const std::string& message) {
-  std::string out = file.empty() ? std::string("<input>") : file;
+  // append() rather than operator+ chains: GCC 12 emits a false -Wrestrict on the latter.
+  std::string out;
+  out.reserve(file.size() + field.size() + message.size() + 32);
+  out.append(file.empty() ? std::string_view("<input>") : std::string_view(file));
   if (line > 0) {
-    out += ":" + std::to_string(line);
-    if (column > 0) out += ":" + std::to_string(column);
+    out.append(":").append(std::to_string(line));
+    if (column > 0) out.append(":").append(std::to_string(column));
   }
-  out += ": ";
-  if (!field.empty()) out += field + ": ";
-  out += message;
+  out.append(": ");
+  if (!field.empty()) out.append(field).append(": ");
+  out.append(message);
   return out;
 }
 

@@ -36,14 +36,34 @@ struct LedTable {
   std::vector<int> on;
 };
 
+/// What `grasp validate` reports: every problem plus what was checked.
+struct StudyValidation {
+  std::vector<std::string> problems;  ///< one line each, `file:line: field: what was expected`
+  std::size_t trials = 0, force_logs = 0, marker_files = 0, led_files = 0, videos = 0;
+  bool ok() const { return problems.empty(); }
+  /// One line: `<folder>: ok: N trials (F force logs, M markers.csv, L leds.csv, V videos)`.
+  std::string Summary(const std::filesystem::path& folder) const;
+};
+
 /// Reads study.yaml (and each trial.yaml). Trials are the sub-folders holding a trial.yaml.
 Study LoadStudy(const std::filesystem::path& folder);
 /// Every problem in the study, one line each: `file:line: field: what was expected`.
 /// Checks study.yaml, every trial.yaml and every data file each trial names or holds.
 std::vector<std::string> ValidateStudy(const std::filesystem::path& folder);
+/// ValidateStudy plus the counts of what was checked (for the CLI's summary line).
+StudyValidation ValidateStudyFolder(const std::filesystem::path& folder);
+
+/// Reads a study.yaml file alone (no trials); `folder` of the result is its parent folder.
+StudySpec ReadStudyYaml(const std::filesystem::path& study_yaml);
+/// Reads one trial folder's trial.yaml and finds its data files (defaults: forces.csv, video.*,
+/// markers.csv, leds.csv; trial.yaml `files: {forces, video, markers, leds}` names others,
+/// resolved inside the trial folder).
+TrialSpec ReadTrial(const std::filesystem::path& trial_folder);
 
 /// Reads and calibrates a trial's forces.csv per the study's `forces` mapping.
 ForceLog ReadForceLog(const StudySpec& study, const TrialSpec& trial);
+/// Same on a forces.csv given directly (no trial folder).
+ForceLog ReadForceLog(const ForcesSpec& forces, const std::filesystem::path& csv);
 MarkerTable ReadMarkers(const std::filesystem::path& csv);
 LedTable ReadLeds(const std::filesystem::path& csv);
 void WriteMarkers(const std::filesystem::path& csv, const MarkerTable& t);
