@@ -305,7 +305,7 @@ CsvTable Parser::Run() {
   }
   if (t.rows < o_.min_rows)
     throw InputError(file_, CsvTable::LineOfRow(t.rows), "",
-                     "file has " + std::to_string(t.rows) + " data rows; expected at least " + std::to_string(o_.min_rows));
+                     "file has " + std::to_string(t.rows) + (t.rows == 1 ? " data row" : " data rows") + "; expected at least " + std::to_string(o_.min_rows));
   CheckRate(t);
   return t;
 }

@@ -311,7 +311,7 @@ void CheckInside(const fs::path& dir, const fs::path& file, const std::string& y
     throw InputError(yaml, line, field, "'" + file.filename().string() + "' resolves outside the trial folder (a symlink?); refused");
 }
 
-TrialSpec ParseTrial(const fs::path& dir, Problems& pr) {
+TrialSpec ParseTrial(const fs::path& dir, Problems& pr, bool* names_files = nullptr) {
   TrialSpec t;
   t.folder = dir;
   t.id = dir.filename().string();
@@ -340,6 +340,7 @@ TrialSpec ParseTrial(const fs::path& dir, Problems& pr) {
     pr.Try([&] {
       const YAML::Node files = root["files"];
       if (!files || files.IsNull()) return;
+      if (names_files) *names_files = true;
       y.RequireMap(files, "files");
       for (const auto& kv : files) {
         const std::string kind = kv.first.Scalar();
@@ -453,9 +454,11 @@ StudyValidation ValidateStudyFolder(const fs::path& folder) {
   if (dirs.empty())
     pr.Add(InputError(folder.string(), 0, "trials", "no trial folders (sub-folders holding a trial.yaml)"));
   for (const auto& d : dirs) {
-    const TrialSpec t = ParseTrial(d, pr);
+    bool names_files = false;
+    const TrialSpec t = ParseTrial(d, pr, &names_files);
     ++v.trials;
-    if (!t.forces_csv && !t.video && !t.markers_csv)
+    // (when trial.yaml names files, a wrong name was already reported above)
+    if (!t.forces_csv && !t.video && !t.markers_csv && !names_files)
       pr.Add(InputError((d / "trial.yaml").string(), 0, "files",
                         "trial has no data: expected forces.csv, video.* or markers.csv in " + d.string()));
     if (t.forces_csv) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <vector>
 
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
@@ -9,59 +10,79 @@
 namespace graspkit {
 namespace {
 
-// Pre-scan: flow brackets and indentation give an upper bound on nesting depth; `*name` outside
-// quotes and comments counts aliases. Conservative by design: it may refuse an odd-but-valid
-// document, never accept a hostile one.
+// Pre-scan, before yaml-cpp sees the text. Nesting depth is bounded by the stack of block
+// indentation columns (each `- ` sequence entry is a column of its own) plus open flow brackets;
+// aliases are counted as `*` followed by an anchor character. Quotes and comments follow YAML's
+// token rules (a quote opens a scalar only at the start of a token, `#` only after a space), so
+// no text can be hidden from the scan by an unbalanced quote inside a plain scalar. Conservative
+// by design: it may refuse an odd-but-valid document, never accept a hostile one.
 void CheckStructure(const std::string& text, const std::string& name, const YamlLimits& limits) {
-  std::size_t aliases = 0, flow_depth = 0, max_flow = 0, line = 1;
-  std::size_t max_indent_levels = 0;
-  bool in_single = false, in_double = false, in_comment = false, line_start = true;
-  std::size_t indent = 0;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '\n') {
-      ++line;
-      in_comment = false;
-      in_single = false;  // a quoted scalar spanning lines is rare in our files; reset is safe
-      line_start = true;
-      indent = 0;
-      continue;
+  std::size_t aliases = 0, flow_depth = 0, line = 1;
+  std::vector<std::size_t> columns;  // block indentation stack
+  bool in_single = false, in_double = false;
+  const std::size_t n = text.size();
+  auto fail_depth = [&] {
+    throw InputError(name, line, "", "YAML nesting deeper than " + std::to_string(limits.max_depth) + " levels is refused");
+  };
+  std::size_t i = 0;
+  while (i < n) {
+    // --- start of a line: indentation and `- ` entries (not inside flow or quoted text) ---
+    const std::size_t line_begin = i;
+    if (!in_double && !in_single && flow_depth == 0) {
+      std::size_t j = i;
+      while (j < n && text[j] == ' ') ++j;
+      const bool blank = j >= n || text[j] == '\n' || text[j] == '\r' || text[j] == '#';
+      if (!blank) {
+        auto push = [&](std::size_t col) {
+          while (!columns.empty() && columns.back() >= col) columns.pop_back();
+          columns.push_back(col);
+          if (columns.size() > limits.max_depth) fail_depth();
+        };
+        while (j < n && (text[j] == '-' || text[j] == '?' || text[j] == ':') &&
+               (j + 1 >= n || text[j + 1] == ' ' || text[j + 1] == '\n' || text[j + 1] == '\r')) {
+          push(j - line_begin);
+          ++j;
+          while (j < n && text[j] == ' ') ++j;
+        }
+        if (j < n && text[j] != '\n' && text[j] != '\r') push(j - line_begin);
+      }
+      i = j;
     }
-    if (line_start) {
-      if (c == ' ' || c == '-') {
-        ++indent;
+    // --- the rest of the line ---
+    char prev = i > line_begin ? text[i - 1] : ' ';
+    for (; i < n && text[i] != '\n'; prev = text[i], ++i) {
+      const char c = text[i];
+      if (in_double) {
+        if (c == '\\') ++i;
+        else if (c == '"') in_double = false;
         continue;
       }
-      line_start = false;
-      max_indent_levels = std::max(max_indent_levels, indent / 2);
-    }
-    if (in_comment) continue;
-    if (in_double) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_double = false;
-      continue;
-    }
-    if (in_single) {
-      if (c == '\'') in_single = false;
-      continue;
-    }
-    switch (c) {
-      case '#': in_comment = true; break;
-      case '"': in_double = true; break;
-      case '\'': in_single = true; break;
-      case '[': case '{':
-        max_flow = std::max(max_flow, ++flow_depth);
+      if (in_single) {
+        if (c == '\'') in_single = false;
+        continue;
+      }
+      const bool token_start = prev == ' ' || prev == '\t' || i == line_begin ||
+                               (flow_depth > 0 && (prev == '[' || prev == '{' || prev == ',' || prev == ':'));
+      if (c == '#' && (prev == ' ' || prev == '\t' || i == line_begin)) {
+        while (i < n && text[i] != '\n') ++i;
         break;
-      case ']': case '}':
+      }
+      if ((c == '"' || c == '\'') && token_start) {
+        (c == '"' ? in_double : in_single) = true;
+      } else if (c == '[' || c == '{') {
+        ++flow_depth;
+        if (columns.size() + flow_depth > limits.max_depth) fail_depth();
+      } else if (c == ']' || c == '}') {
         if (flow_depth) --flow_depth;
-        break;
-      case '*':
-        if (i + 1 < text.size() && (std::isalnum(static_cast<unsigned char>(text[i + 1])) || text[i + 1] == '_')) ++aliases;
-        break;
-      default: break;
+      } else if (c == '*' && i + 1 < n) {
+        const char d = text[i + 1];
+        if (d != ' ' && d != '\t' && d != '\n' && d != '\r' && d != ',' && d != '[' && d != ']' && d != '{' && d != '}')
+          ++aliases;
+      }
     }
-    if (max_flow + max_indent_levels > limits.max_depth)
-      throw InputError(name, line, "", "YAML nesting deeper than " + std::to_string(limits.max_depth) + " levels is refused");
+    if (i < n) ++i;  // the newline
+    ++line;
+    in_single = false;  // a multi-line single-quoted scalar is rescanned as plain text: only over-counts
   }
   if (aliases > limits.max_aliases)
     throw InputError(name, 0, "", "YAML document has " + std::to_string(aliases) + " aliases, over the limit of " +

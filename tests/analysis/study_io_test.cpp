@@ -1,0 +1,293 @@
+// Study folders: the hand-written good study, the real fda-pinch recordings, every bad study of
+// tests/data/bad/studies/ through ValidateStudy, path containment and the markers/leds writers.
+#include "graspkit/analysis/study_io.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
+
+using namespace graspkit;
+using namespace graspkit::analysis;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kData = fs::path(GRASPKIT_SOURCE_DIR) / "tests" / "data";
+
+fs::path TempDir(const std::string& tag) {
+  const fs::path d = fs::temp_directory_path() / ("graspkit_" + tag + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(LoadStudy, ReadsTheHandWrittenStudy) {
+  const Study s = LoadStudy(kData / "good" / "tiny");
+  EXPECT_EQ(s.spec.name, "tiny");
+  EXPECT_EQ(s.spec.experiment, "contact_force");
+  EXPECT_EQ(s.spec.object.mass_g, 230);
+  EXPECT_EQ(s.spec.object.markers, (std::vector<std::string>{"o1", "o2", "o3"}));
+  ASSERT_TRUE(s.spec.forces);
+  EXPECT_EQ(s.spec.forces->rate_hz, 100);
+  EXPECT_TRUE(s.spec.forces->thumb.raw_volts);
+  EXPECT_EQ(s.spec.forces->thumb.scale_N_per_V, 2.0);
+  EXPECT_EQ(s.spec.forces->thumb.offset_V, 0.5);
+  ASSERT_EQ(s.spec.forces->table.size(), 2u);
+  EXPECT_EQ(s.spec.forces->table[1].column, "load2_N");
+  ASSERT_TRUE(s.spec.camera);
+  EXPECT_EQ(s.spec.camera->fps, 10);
+  EXPECT_EQ(*s.spec.camera->marker_spacing_mm, 20);
+  EXPECT_EQ(s.spec.camera->spacing_between, (std::pair<std::string, std::string>{"o1", "o3"}));
+  EXPECT_EQ(s.spec.camera->leds.at("index_object").x_px, 64);
+  ASSERT_EQ(s.trials.size(), 2u);
+  const TrialSpec& t1 = s.trials[0];
+  EXPECT_EQ(t1.id, "t01");
+  EXPECT_EQ(t1.subject, "S1");
+  ASSERT_EQ(t1.condition.size(), 3u);
+  EXPECT_EQ(t1.condition[0], (std::pair<std::string, std::string>{"speed", "fast"}));
+  EXPECT_EQ(t1.condition[2], (std::pair<std::string, std::string>{"vision", "true"}));
+  EXPECT_TRUE(t1.forces_csv && t1.markers_csv && t1.leds_csv);
+  EXPECT_FALSE(t1.video);
+  ASSERT_TRUE(s.trials[1].forces_csv);
+  EXPECT_EQ(s.trials[1].forces_csv->filename(), "log 2.csv");
+}
+
+TEST(ReadForceLog, CalibratesRawVoltChannels) {
+  const Study s = LoadStudy(kData / "good" / "tiny");
+  const ForceLog log = ReadForceLog(s.spec, s.trials[0]);
+  ASSERT_EQ(log.t_s.size(), 11u);
+  EXPECT_FALSE(log.shared_finger_channel);
+  EXPECT_EQ(log.rate_hz, 100);
+  ASSERT_EQ(log.table_N.size(), 2u);
+  for (std::size_t i = 0; i < 11; ++i) {
+    EXPECT_DOUBLE_EQ(log.t_s[i], i / 100.0);
+    EXPECT_DOUBLE_EQ(log.index_N[i], 0.1 * i);
+    // thumb_V = 0.5 + 0.05 i  →  N = (V − 0.5) · 2 = 0.1 i
+    EXPECT_NEAR(log.thumb_N[i], 0.1 * i, 1e-12);
+    EXPECT_DOUBLE_EQ(log.table_N[0][i], 1.0 - 0.01 * i);
+    EXPECT_EQ(log.table_N[1][i], 1.5);
+  }
+  // The Windows-style log (BOM, CRLF, quoted header, an extra quoted column, blank tail).
+  const ForceLog l2 = ReadForceLog(s.spec, s.trials[1]);
+  ASSERT_EQ(l2.t_s.size(), 11u);
+  EXPECT_DOUBLE_EQ(l2.t_s[0], 0.5);
+  EXPECT_NEAR(l2.thumb_N[10], (1.5 - 0.5) * 2.0, 1e-12);
+}
+
+TEST(ReadForceLog, NamesWhatIsMissing) {
+  Study s = LoadStudy(kData / "good" / "tiny");
+  TrialSpec no_forces = s.trials[0];
+  no_forces.forces_csv.reset();
+  try {
+    ReadForceLog(s.spec, no_forces);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "files.forces");
+  }
+  s.spec.forces.reset();
+  EXPECT_THROW(ReadForceLog(s.spec, s.trials[0]), InputError);
+}
+
+TEST(ReadForceLog, ThousandTrialsOfTwoThousandRowsReadQuickly) {
+  // Not a timing assert (machines differ): it exercises the path other helpers use in batches and
+  // prints the figure; the benchmark is bench/csv_parse_bench.
+  const fs::path d = TempDir("many");
+  ForcesSpec f;
+  f.rate_hz = 200;
+  f.index.column = "index_N";
+  f.thumb.column = "thumb_N";
+  f.table = {{"load1_N"}, {"load2_N"}, {"load3_N"}};
+  CsvWriter w({"t_s", "index_N", "thumb_N", "load1_N", "load2_N", "load3_N"});
+  for (int i = 0; i < 2000; ++i)
+    w.Row().Add(i / 200.0).Add(0.001 * i + 0.123456).Add(0.002 * i).Add(1.25 + 1e-4 * i).Add(0.75).Add(1.0 / (i + 1));
+  w.WriteAtomic(d / "forces.csv");
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t rows = 0;
+  for (int k = 0; k < 1000; ++k) rows += ReadForceLog(f, d / "forces.csv").t_s.size();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(rows, 2000u * 1000u);
+  std::printf("1000 trials x 2000 rows: %.3f s\n", s);
+  fs::remove_all(d);
+}
+
+TEST(LoadStudy, RealFdaPinchMapsOneChannelToBothFingers) {
+  const fs::path real = fs::path(GRASPKIT_SOURCE_DIR) / ".." / "shared" / "real" / "fda-pinch";
+  if (!fs::exists(real)) GTEST_SKIP() << "no ../shared/real/fda-pinch";
+  const Study s = LoadStudy(real);
+  ASSERT_EQ(s.trials.size(), 20u);
+  ASSERT_TRUE(s.spec.forces);
+  EXPECT_EQ(s.spec.forces->rate_hz, 500);
+  EXPECT_EQ(s.spec.forces->lowpass_hz, 50);
+  EXPECT_EQ(s.trials[0].id, "rec01");
+  EXPECT_EQ(s.trials[0].condition[0], (std::pair<std::string, std::string>{"record", "1"}));
+  for (const auto& t : s.trials) {
+    const ForceLog log = ReadForceLog(s.spec, t);
+    EXPECT_TRUE(log.shared_finger_channel);
+    EXPECT_EQ(log.t_s.size(), 151u) << t.id;
+    EXPECT_EQ(log.index_N, log.thumb_N);
+    EXPECT_NEAR(log.t_s.back() - log.t_s.front(), 0.300, 1e-9);
+    EXPECT_TRUE(log.table_N.empty());
+  }
+  EXPECT_TRUE(ValidateStudy(real).empty());
+}
+
+TEST(ValidateStudy, GoodStudyHasNoProblems) {
+  const StudyValidation v = ValidateStudyFolder(kData / "good" / "tiny");
+  EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems[0]);
+  EXPECT_EQ(v.trials, 2u);
+  EXPECT_EQ(v.force_logs, 2u);
+  EXPECT_EQ(v.marker_files, 1u);
+  EXPECT_EQ(v.led_files, 1u);
+}
+
+struct BadStudy {
+  const char* name;      // under tests/data/bad/studies/
+  const char* expected;  // a line of the report, from the file name relative to the study on
+  std::size_t problems;
+};
+
+const BadStudy kStudies[] = {
+    {"yaml_syntax", "study.yaml:8:1: invalid YAML: end of map flow not found", 1},
+    {"alias_bomb", "study.yaml: YAML document has 390 aliases, over the limit of 256 (alias bombs are refused)", 1},
+    {"deep_nesting", "study.yaml:7: YAML nesting deeper than 64 levels is refused", 1},
+    {"deep_block_nesting", "study.yaml:71: YAML nesting deeper than 64 levels is refused", 1},
+    {"wrong_format", "study.yaml:1: format: expected grasp-study/1, got 'grasp-study/2'", 1},
+    {"bad_experiment", "study.yaml:3: experiment: expected one of displacement | contact_force | finger_motion, got 'contact-force'", 1},
+    {"missing_rate", "study.yaml:5: forces.rate_hz: missing; expected the sample rate in Hz", 1},
+    {"rate_not_number", "study.yaml:5: forces.rate_hz: expected a finite number, got 'fast'", 1},
+    {"raw_channel_no_scale", "study.yaml:6: forces.columns.thumb.scale_N_per_V: missing; expected the calibration in N/V", 1},
+    {"lowpass_above_nyquist", "study.yaml:7: forces.lowpass_hz: expected a cut-off below the Nyquist frequency rate_hz/2 = 50 Hz", 1},
+    {"no_trials", ": trials: no trial folders (sub-folders holding a trial.yaml)", 1},
+    {"no_study_yaml", "study.yaml: file not found or not a regular file", 1},
+    {"trial_wrong_format", "t01/trial.yaml:1: format: expected grasp-trial/1, got 'grasp-trial/0'", 1},
+    {"path_escape", "t01/trial.yaml:3: files.forces: path '../../../secret.csv' escapes its folder ('..' is not allowed)", 1},
+    {"absolute_path", "t01/trial.yaml:3: files.forces: absolute path '/etc/passwd' is not allowed", 1},
+    {"named_file_missing", "t01/trial.yaml:3: files.forces: 'log.csv' not found in the trial folder", 1},
+    {"unknown_file_kind", "t01/trial.yaml:3: files.audio: unknown data file kind; expected forces | video | markers | leds", 1},
+    {"no_data", "t01/trial.yaml: files: trial has no data: expected forces.csv, video.* or markers.csv", 1},
+    {"forces_without_section", "study.yaml: forces: missing; expected a forces: section (rate_hz, columns)", 1},
+    {"forces_missing_column", "t01/forces.csv:1: thumb_V: missing column; the header has: t_s, index_N, thumb_N", 1},
+    {"nested_condition", "t01/trial.yaml:3: condition.speed: expected a single value (text, number or true/false)", 1},
+    {"scale_unknown_marker", "study.yaml:9: camera.scale.between: marker 'o9' is not one of the object markers", 1},
+    {"many_problems", "t02/markers.csv:3:11: row has 5 cells; the header has 6", 5},
+};
+
+class BadStudies : public ::testing::TestWithParam<BadStudy> {};
+
+TEST_P(BadStudies, EveryProblemIsOneLineNamingFileLineAndField) {
+  const BadStudy& c = GetParam();
+  const fs::path dir = kData / "bad" / "studies" / c.name;
+  const auto problems = ValidateStudy(dir);
+  ASSERT_EQ(problems.size(), c.problems) << (problems.empty() ? "" : problems[0]);
+  bool found = false;
+  for (const auto& p : problems) {
+    EXPECT_EQ(p.find('\n'), std::string::npos);
+    EXPECT_EQ(p.rfind(dir.string(), 0), 0u) << p;
+    if (p.find(c.expected) != std::string::npos) found = true;
+  }
+  EXPECT_TRUE(found) << "no line contains: " << c.expected << "\nfirst: " << problems[0];
+  // LoadStudy throws the first of them (or, for data-file problems, loads: those are read later).
+  const std::string n = c.name;
+  if (n != "many_problems" && n != "forces_missing_column" && n != "no_trials" && n != "no_data" &&
+      n != "forces_without_section") {
+    EXPECT_THROW(LoadStudy(dir), InputError) << n;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Studies, BadStudies, ::testing::ValuesIn(kStudies),
+                         [](const auto& p) { return std::string(p.param.name); });
+
+TEST(ValidateStudy, ManyProblemsAreAllListed) {
+  const fs::path dir = kData / "bad" / "studies" / "many_problems";
+  const auto p = ValidateStudy(dir);
+  ASSERT_EQ(p.size(), 5u);
+  EXPECT_EQ(p[0], (dir / "t01" / "forces.csv").string() + ":5:1: t_s: expected a number, got '0.03x'");
+  EXPECT_NE(p[1].find("t02/forces.csv:3: t_s: sample rate is 100 Hz (median spacing 0.01 s); study.yaml forces.rate_hz is 200 Hz"),
+            std::string::npos);
+  EXPECT_NE(p[3].find("t03/trial.yaml:2: subject: expected a text value"), std::string::npos);
+}
+
+TEST(ReadTrial, RefusesASymlinkOutOfTheFolderAndFindsVideoByStem) {
+  const fs::path d = TempDir("trial");
+  WriteFileAtomic(d / "outside.csv", "t_s,index_N,thumb_N\n0,1,2\n0.01,1,2\n");
+  fs::create_directories(d / "t1");
+  WriteFileAtomic(d / "t1" / "trial.yaml", "format: grasp-trial/1\n");
+  fs::create_symlink(d / "outside.csv", d / "t1" / "forces.csv");
+  try {
+    ReadTrial(d / "t1");
+    FAIL() << "symlink out of the trial folder accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("resolves outside the trial folder"), std::string::npos) << e.what();
+  }
+  fs::remove(d / "t1" / "forces.csv");
+  WriteFileAtomic(d / "t1" / "video.webm", "x");
+  EXPECT_EQ(ReadTrial(d / "t1").video->filename(), "video.webm");
+  WriteFileAtomic(d / "t1" / "video.mkv", "x");
+  EXPECT_THROW(ReadTrial(d / "t1"), InputError);  // two candidates: must be named
+  WriteFileAtomic(d / "t1" / "trial.yaml", "format: grasp-trial/1\nfiles: {video: video.mkv}\nvideo_offset_s: 0.25\n");
+  const TrialSpec t = ReadTrial(d / "t1");
+  EXPECT_EQ(t.video->filename(), "video.mkv");
+  EXPECT_EQ(t.video_offset_s, 0.25);
+  // Not a video: validate says so.
+  WriteFileAtomic(d / "study.yaml", "format: grasp-study/1\nexperiment: displacement\n");
+  const auto p = ValidateStudy(d);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("video.mkv: cannot be opened as a video"), std::string::npos) << p[0];
+  fs::remove_all(d);
+}
+
+TEST(MarkersAndLeds, RoundTripExactly) {
+  const fs::path d = TempDir("markers");
+  MarkerTable m;
+  for (int f = 0; f < 5; ++f)
+    for (const char* name : {"o1", "index_tip", "a,b \"q\""}) {
+      if (f == 3 && std::string(name) == "o1") continue;  // a missing marker has no row
+      m.frame.push_back(f);
+      m.t_s.push_back(f / 30.0);
+      m.marker.push_back(name);
+      m.x_px.push_back(100.0 / 3.0 + f);
+      m.y_px.push_back(-1e-7 * f);
+      m.quality.push_back(0.1 * f);
+    }
+  WriteMarkers(d / "out" / "markers.csv", m);
+  const MarkerTable r = ReadMarkers(d / "out" / "markers.csv");
+  EXPECT_EQ(r.frame, m.frame);
+  EXPECT_EQ(r.t_s, m.t_s);
+  EXPECT_EQ(r.marker, m.marker);
+  EXPECT_EQ(r.x_px, m.x_px);
+  EXPECT_EQ(r.y_px, m.y_px);
+  EXPECT_EQ(r.quality, m.quality);
+
+  LedTable l;
+  for (int f = 0; f < 4; ++f)
+    for (const char* name : {"object_table", "index_object"}) {
+      l.frame.push_back(f);
+      l.t_s.push_back(f / 30.0);
+      l.led.push_back(name);
+      l.on.push_back(f >= 2);
+    }
+  WriteLeds(d / "leds.csv", l);
+  const LedTable lr = ReadLeds(d / "leds.csv");
+  EXPECT_EQ(lr.frame, l.frame);
+  EXPECT_EQ(lr.t_s, l.t_s);
+  EXPECT_EQ(lr.led, l.led);
+  EXPECT_EQ(lr.on, l.on);
+
+  // An empty table is a valid file (no markers found) and round-trips too.
+  WriteMarkers(d / "empty.csv", MarkerTable{});
+  EXPECT_EQ(ReadMarkers(d / "empty.csv").frame.size(), 0u);
+  m.x_px[0] = std::nan("");
+  EXPECT_THROW(WriteMarkers(d / "nan.csv", m), std::invalid_argument);
+  m.x_px.pop_back();
+  EXPECT_THROW(WriteMarkers(d / "short.csv", m), std::invalid_argument);
+  fs::remove_all(d);
+}
+
+}  // namespace

@@ -1,0 +1,2 @@
+format: grasp-study/1
+experiment: contact_force

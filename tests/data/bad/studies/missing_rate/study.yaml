@@ -1,0 +1,5 @@
+format: grasp-study/1
+name: bad
+experiment: contact_force
+forces:
+  columns: {time: t_s, index: index_N, thumb: thumb_N}

@@ -1,0 +1,1 @@
+format: grasp-trial/0
