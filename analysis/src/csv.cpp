@@ -1,8 +1,16 @@
 #include "graspkit/analysis/csv.hpp"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <charconv>
+#include <memory>
 #include <cmath>
+#include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <system_error>
@@ -19,6 +27,22 @@ namespace {
 
 constexpr double kMaxExactInteger = 9007199254740992.0;  // 2^53
 
+// Page faults dominate a one-pass parser on fresh memory (on the 2-core VM here a 4 KiB fault
+// costs ~10 µs, as much as parsing 2 kB): large buffers are prefaulted with one madvise call
+// (MADV_POPULATE_WRITE, Linux >= 5.14). Failure is harmless: the pages then fault one by one.
+void Prefault(void* p, std::size_t bytes) {
+#ifdef MADV_POPULATE_WRITE
+  if (bytes < (std::size_t{1} << 20)) return;
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const std::uintptr_t b = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+  const std::uintptr_t e = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
+  if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_POPULATE_WRITE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
 bool IsLineEnd(char c) { return c == '\n' || c == '\r'; }
 bool IsDelimiter(char c) { return c == ',' || c == '\n' || c == '\r'; }
 
@@ -33,10 +57,20 @@ struct Plan {
 
 class Parser {
  public:
-  Parser(std::string_view text, const std::string& file, const CsvOptions& o)
-      : p_(text.data()), end_(text.data() + text.size()), file_(file), o_(o) {}
+  Parser(const std::string& file, const CsvOptions& o) : file_(file), o_(o) {}
 
-  CsvTable Run();
+  // The parser works on a window of complete lines (the whole text, or one chunk of a file being
+  // streamed): no line ever spans two windows, so cells never do either.
+  void SetWindow(const char* begin, const char* end) {
+    p_ = begin;
+    end_ = end;
+  }
+  // BOM, header, column plan, reservations. `total_bytes` sizes the reservations; `at_eof` says
+  // whether the window is the rest of the file (to tell an empty file from a blank first line).
+  void Start(std::size_t total_bytes, bool at_eof);
+  void Rows();    // every row of the window
+  CsvTable Finish();
+  const char* position() const { return p_; }
 
  private:
   [[noreturn]] void Fail(const char* at, const std::string& field, const std::string& msg) const {
@@ -60,8 +94,12 @@ class Parser {
   bool RestIsBlank(const char* from) const;
   void CheckRate(CsvTable& t) const;
 
-  const char* p_;
-  const char* end_;
+  const char* p_ = nullptr;
+  const char* end_ = nullptr;
+  std::size_t blank_line_ = 0;  // first blank line seen (an error if a row follows)
+  CsvTable t_;
+  std::vector<Plan> plan_;
+  std::string scratch_;
   const char* line_start_ = nullptr;
   std::size_t line_ = 1;
   const std::string& file_;
@@ -228,8 +266,8 @@ void Parser::CheckRate(CsvTable& t) const {
   throw InputError(file_, CsvTable::LineOfRow(first + 1), o_.rate_column, buf);
 }
 
-CsvTable Parser::Run() {
-  CsvTable t;
+void Parser::Start(std::size_t total_bytes, bool at_eof) {
+  CsvTable& t = t_;
   t.file = file_;
   const std::size_t nopt = o_.columns.size();
   t.numbers.resize(nopt);
@@ -238,13 +276,20 @@ CsvTable Parser::Run() {
 
   if (end_ - p_ >= 3 && std::memcmp(p_, "\xEF\xBB\xBF", 3) == 0) p_ += 3;
   line_start_ = p_;
-  if (RestIsBlank(p_)) throw InputError(file_, 1, "", "empty file; expected a header row naming the columns", 1);
+  // Empty: nothing but blank lines (known when the window is the rest of the file). Otherwise
+  // the header must be line 1.
+  if (at_eof && RestIsBlank(p_)) throw InputError(file_, 1, "", "empty file; expected a header row naming the columns", 1);
+  {
+    const char* q = p_;
+    while (q < end_ && (*q == ' ' || *q == '\t' || *q == '\r')) ++q;
+    if (q == end_ || *q == '\n') throw InputError(file_, 1, "", "line 1 is blank; expected a header row naming the columns", 1);
+  }
 
   ReadHeader();
   t.header = header_;
   const std::size_t ncols = header_.size();
 
-  std::vector<Plan> plan(ncols);
+  plan_.assign(ncols, Plan{});
   for (std::size_t k = 0; k < nopt; ++k) {
     const CsvColumn& want = o_.columns[k];
     const auto it = std::find(header_.begin(), header_.end(), want.name);
@@ -254,7 +299,7 @@ CsvTable Parser::Run() {
       for (const auto& h : header_) have += (have.empty() ? "" : ", ") + h;
       throw InputError(file_, 1, want.name, "missing column; the header has: " + have);
     }
-    Plan& pl = plan[static_cast<std::size_t>(it - header_.begin())];
+    Plan& pl = plan_[static_cast<std::size_t>(it - header_.begin())];
     pl.opt = static_cast<int>(k);
     pl.kind = want.kind;
     pl.order = want.order;
@@ -263,51 +308,77 @@ CsvTable Parser::Run() {
     t.present[k] = true;
   }
 
-  // One reservation up front instead of repeated growth (line count ≈ row count).
-  std::size_t est = 0;
-  for (const char* q = p_; q < end_;) {
-    const void* nl = std::memchr(q, '\n', static_cast<std::size_t>(end_ - q));
-    ++est;
-    if (!nl) break;
-    q = static_cast<const char*>(nl) + 1;
+  // One reservation up front instead of repeated growth, estimated from the first lines' mean
+  // length (+25 %): counting every newline would be an extra pass over memory, which costs as
+  // much as the parse. Vectors still grow if the estimate is short.
+  std::size_t est = 16;
+  {
+    const char* q = p_;
+    std::size_t lines = 0;
+    while (q < end_ && lines < 64) {
+      const void* nl = std::memchr(q, '\n', static_cast<std::size_t>(end_ - q));
+      q = nl ? static_cast<const char*>(nl) + 1 : end_;
+      ++lines;
+    }
+    if (q > p_) {
+      const double per_line = static_cast<double>(q - p_) / static_cast<double>(lines);
+      est += static_cast<std::size_t>(1.25 * static_cast<double>(total_bytes) / per_line);
+    }
   }
   for (std::size_t c = 0; c < ncols; ++c) {
-    if (plan[c].opt < 0) continue;
-    if (plan[c].kind == CsvKind::kText) plan[c].texts->reserve(est);
-    else plan[c].numbers->reserve(est);
+    if (plan_[c].opt < 0) continue;
+    if (plan_[c].kind == CsvKind::kText) {
+      plan_[c].texts->reserve(est);
+    } else {
+      plan_[c].numbers->reserve(est);
+      Prefault(plan_[c].numbers->data(), est * sizeof(double));
+    }
   }
+}
 
-  std::string scratch;
+void Parser::Rows() {
+  const std::size_t ncols = plan_.size();
   while (p_ < end_) {
     line_start_ = p_;
     if (IsLineEnd(*p_)) {  // a blank line: fine only if nothing but blank lines follow
-      if (RestIsBlank(p_)) break;
-      Fail(p_, "", "blank line inside the data (only trailing blank lines are allowed)");
+      if (!blank_line_) blank_line_ = line_;
+      EatLineEnd();
+      ++line_;
+      continue;
     }
+    if (blank_line_)
+      throw InputError(file_, blank_line_, "", "blank line inside the data (only trailing blank lines are allowed)", 1);
     for (std::size_t c = 0; c < ncols; ++c) {
       if (c > 0) {
         if (p_ >= end_ || *p_ != ',')
           Fail(p_, "", "row has " + std::to_string(c) + " cells; the header has " + std::to_string(ncols));
         ++p_;
       }
-      const Plan& pl = plan[c];
-      if (pl.opt < 0) ReadTextCell(c, nullptr);
-      else if (pl.kind == CsvKind::kText) {
-        ReadTextCell(c, &scratch);
-        pl.texts->push_back(scratch);
-      } else ReadNumberCell(c, pl);
+      const Plan& pl = plan_[c];
+      if (pl.opt < 0) {
+        ReadTextCell(c, nullptr);
+      } else if (pl.kind == CsvKind::kText) {
+        ReadTextCell(c, &scratch_);
+        pl.texts->push_back(scratch_);
+      } else {
+        ReadNumberCell(c, pl);
+      }
     }
-    if (p_ < end_ && *p_ == ',')
-      Fail(p_, "", "row has more cells than the header's " + std::to_string(ncols));
+    if (p_ < end_ && *p_ == ',') Fail(p_, "", "row has more cells than the header's " + std::to_string(ncols));
     EatLineEnd();
-    ++t.rows;
+    ++t_.rows;
     ++line_;
   }
+}
+
+CsvTable Parser::Finish() {
+  CsvTable& t = t_;
   if (t.rows < o_.min_rows)
     throw InputError(file_, CsvTable::LineOfRow(t.rows), "",
-                     "file has " + std::to_string(t.rows) + (t.rows == 1 ? " data row" : " data rows") + "; expected at least " + std::to_string(o_.min_rows));
+                     "file has " + std::to_string(t.rows) + (t.rows == 1 ? " data row" : " data rows") +
+                         "; expected at least " + std::to_string(o_.min_rows));
   CheckRate(t);
-  return t;
+  return std::move(t_);
 }
 
 }  // namespace
@@ -344,12 +415,74 @@ CsvTable ParseCsv(std::string_view text, const std::string& file, const CsvOptio
   if (text.size() > options.max_bytes)
     throw InputError(file, "file is " + std::to_string(text.size()) + " bytes, over the limit of " +
                                std::to_string(options.max_bytes) + " bytes");
-  return Parser(text, file, options).Run();
+  Parser parser(file, options);
+  parser.SetWindow(text.data(), text.data() + text.size());
+  parser.Start(text.size(), true);
+  parser.Rows();
+  return parser.Finish();
 }
 
 CsvTable ReadCsv(const std::filesystem::path& path, const CsvOptions& options) {
-  const std::string data = ReadFile(path, options.max_bytes);
-  return ParseCsv(data, path.string(), options);
-}
+  // Streamed in chunks of whole lines through one small buffer, each parsed while it is still in
+  // cache: reading the whole file first (ReadFile) costs a zero-fill, a copy and a cold pass over
+  // memory, more than the parse itself on the machine this was tuned on, and holds the file twice.
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("ReadCsv: " + why);
+  const std::string name = path.string();
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return ParseCsv(ReadFile(path, options.max_bytes), name, options);  // ReadFile words the error
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) throw InputError(name, "file not found or not a regular file");
+  const auto size = static_cast<std::size_t>(st.st_size);
+  auto too_large = [&](std::size_t n) {
+    return InputError(name, "file is " + std::to_string(n) + " bytes, over the limit of " +
+                                std::to_string(options.max_bytes) + " bytes");
+  };
+  if (size > options.max_bytes) throw too_large(size);
 
+  constexpr std::size_t kChunk = std::size_t{256} << 10;  // fits in L2 with the columns' write streams
+  std::unique_ptr<char[]> buf;
+  std::size_t cap = 0, have = 0, total = 0;
+  bool eof = false, started = false;
+  Parser parser(name, options);
+  while (!eof) {
+    if (cap < have + kChunk) {  // grows only for a line longer than a chunk
+      const std::size_t ncap = std::max(have + kChunk, 2 * cap);
+      std::unique_ptr<char[]> nbuf(new char[ncap]);
+      if (have) std::memcpy(nbuf.get(), buf.get(), have);
+      buf = std::move(nbuf);
+      cap = ncap;
+    }
+    const ssize_t r = ::read(fd, buf.get() + have, cap - have);
+    if (r < 0) {
+      if (errno == EINTR) continue;
+      throw InputError(name, std::string("read error: ") + std::strerror(errno));
+    }
+    if (r == 0) eof = true;
+    have += static_cast<std::size_t>(r);
+    total += static_cast<std::size_t>(r);
+    if (total > options.max_bytes) throw too_large(total);  // grew while being read
+    const char* b = buf.get();
+    const char* e = b + have;
+    if (!eof) {
+      const void* nl = ::memrchr(b, '\n', have);
+      if (!nl) continue;  // no complete line yet
+      e = static_cast<const char*>(nl) + 1;
+    }
+    parser.SetWindow(b, e);
+    if (!started) {
+      parser.Start(std::max(size, total), eof || (total >= size && e == b + have));
+      started = true;
+    }
+    parser.Rows();
+    const std::size_t used = static_cast<std::size_t>(parser.position() - b);
+    std::memmove(buf.get(), b + used, have - used);
+    have -= used;
+  }
+  return parser.Finish();
+}
 }  // namespace graspkit::analysis

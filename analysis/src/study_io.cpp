@@ -497,10 +497,14 @@ ForceLog ReadForceLog(const ForcesSpec& f, const fs::path& csv) {
   o.rate_source = "study.yaml forces.rate_hz";
   CsvTable t = ReadCsv(csv, o);
 
-  // Calibrate: a raw channel is N = (V − offset_V) · scale_N_per_V.
+  // Calibrate: a raw channel is N = (V − offset_V) · scale_N_per_V. A column's last user takes
+  // it by move, earlier users (index and thumb on one pinch channel) copy it.
+  std::vector<std::size_t> last_user(o.columns.size(), channels.size());  // never moves the time column
+  for (std::size_t ch = 0; ch < channels.size(); ++ch)
+    if (slot[ch] != 0) last_user[slot[ch]] = ch;
   auto newtons = [&](std::size_t ch) {
     const ChannelSpec& c = *channels[ch];
-    std::vector<double> v = t.numbers[slot[ch]];
+    std::vector<double> v = last_user[slot[ch]] == ch ? std::move(t.numbers[slot[ch]]) : t.numbers[slot[ch]];
     if (c.raw_volts)
       for (double& x : v) x = (x - c.offset_V) * c.scale_N_per_V;
     return v;
