@@ -248,21 +248,25 @@ void Parser::CheckRate(CsvTable& t) const {
   while (k < o_.columns.size() && o_.columns[k].name != o_.rate_column) ++k;
   if (k == o_.columns.size() || !t.present[k]) return;
   const std::vector<double>& x = t.numbers[k];
-  std::vector<double> dt(x.size() - 1);
-  for (std::size_t i = 1; i < x.size(); ++i) dt[i - 1] = x[i] - x[i - 1];
-  std::vector<double> sorted = dt;
-  const auto mid = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
-  std::nth_element(sorted.begin(), mid, sorted.end());
-  const double rate = 1.0 / *mid;
+  // The median of at most 4097 evenly spread spacings: as robust to dropouts as the full median,
+  // without a second column-sized allocation.
+  const std::size_t stride = std::max<std::size_t>(1, (x.size() - 1) / 4096);
+  std::vector<double> dt;
+  dt.reserve((x.size() - 1) / stride + 1);
+  for (std::size_t i = 1; i < x.size(); i += stride) dt.push_back(x[i] - x[i - 1]);
+  const auto mid = dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2);
+  std::nth_element(dt.begin(), mid, dt.end());
+  const double median = *mid;
+  const double rate = 1.0 / median;
   const double want = *o_.rate_hz;
   if (std::fabs(rate / want - 1.0) <= o_.rate_tolerance) return;
   // Point at the first sample whose spacing disagrees, so the user can look there.
   std::size_t first = 0;
-  while (first < dt.size() && std::fabs(1.0 / (dt[first] * want) - 1.0) <= o_.rate_tolerance) ++first;
-  if (first == dt.size()) first = 0;
+  while (first + 1 < x.size() && std::fabs(1.0 / ((x[first + 1] - x[first]) * want) - 1.0) <= o_.rate_tolerance) ++first;
+  if (first + 1 == x.size()) first = 0;
   char buf[160];
   std::snprintf(buf, sizeof buf, "sample rate is %.6g Hz (median spacing %.6g s); %s is %.6g Hz (more than %.3g %% apart)",
-                rate, *mid, o_.rate_source.c_str(), want, o_.rate_tolerance * 100.0);
+                rate, median, o_.rate_source.c_str(), want, o_.rate_tolerance * 100.0);
   throw InputError(file_, CsvTable::LineOfRow(first + 1), o_.rate_column, buf);
 }
 

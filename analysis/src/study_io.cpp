@@ -504,7 +504,9 @@ ForceLog ReadForceLog(const ForcesSpec& f, const fs::path& csv) {
     if (slot[ch] != 0) last_user[slot[ch]] = ch;
   auto newtons = [&](std::size_t ch) {
     const ChannelSpec& c = *channels[ch];
-    std::vector<double> v = last_user[slot[ch]] == ch ? std::move(t.numbers[slot[ch]]) : t.numbers[slot[ch]];
+    std::vector<double> v;
+    if (last_user[slot[ch]] == ch) v = std::move(t.numbers[slot[ch]]);
+    else v = t.numbers[slot[ch]];
     if (c.raw_volts)
       for (double& x : v) x = (x - c.offset_V) * c.scale_N_per_V;
     return v;
