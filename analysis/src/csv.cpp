@@ -328,6 +328,9 @@ void Parser::Start(std::size_t total_bytes, bool at_eof) {
       const double per_line = static_cast<double>(q - p_) / static_cast<double>(lines);
       est += static_cast<std::size_t>(1.25 * static_cast<double>(total_bytes) / per_line);
     }
+    // Capped (8 Mi rows, 64 MiB per column): a few short rows followed by megabytes of trailing
+    // blank lines must not reserve gigabytes; longer files simply grow past it.
+    est = std::min<std::size_t>(est, std::size_t{1} << 23);
   }
   for (std::size_t c = 0; c < ncols; ++c) {
     if (plan_[c].opt < 0) continue;

@@ -1,0 +1,86 @@
+// Golden tests: the real `grasp validate` on the shipped good and bad studies (exit codes and the
+// exact text), and on the real fda-pinch recordings when ../shared is present.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+// Runs grasp from the source dir so paths in messages are the relative ones a user would type.
+std::string RunGrasp(const std::string& args, int* rc) {
+  const std::string cmd = std::string("cd '") + GRASPKIT_SOURCE_DIR + "' && '" + GRASPKIT_GRASP_EXE + "' " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int st = pclose(p);
+  *rc = WEXITSTATUS(st);
+  return out;
+}
+
+TEST(GraspValidate, GoodStudyPrintsOneSummaryLineAndExitsZero) {
+  int rc = -1;
+  const std::string out = RunGrasp("validate tests/data/good/tiny", &rc);
+  EXPECT_EQ(rc, 0);
+  EXPECT_EQ(out, "tests/data/good/tiny: ok: 2 trials (2 force logs, 1 markers.csv, 1 leds.csv, 0 videos)\n");
+}
+
+TEST(GraspValidate, BadStudyListsEveryProblemAndExitsThree) {
+  int rc = -1;
+  const std::string out = RunGrasp("validate tests/data/bad/studies/many_problems", &rc);
+  EXPECT_EQ(rc, 3);
+  const std::string d = "tests/data/bad/studies/many_problems/";
+  EXPECT_EQ(out,
+            d + "t01/forces.csv:5:1: t_s: expected a number, got '0.03x'\n" +
+            d + "t02/forces.csv:3: t_s: sample rate is 100 Hz (median spacing 0.01 s); study.yaml forces.rate_hz is 200 Hz (more than 1 % apart)\n" +
+            d + "t02/markers.csv:3:11: row has 5 cells; the header has 6\n" +
+            d + "t03/trial.yaml:2: subject: expected a text value\n" +
+            d + "t03/forces.csv:3: t_s: sample rate is 100 Hz (median spacing 0.01 s); study.yaml forces.rate_hz is 200 Hz (more than 1 % apart)\n" +
+            "tests/data/bad/studies/many_problems: 5 problems\n");
+}
+
+TEST(GraspValidate, HostileYamlAndPathEscapesAreInputErrors) {
+  int rc = -1;
+  std::string out = RunGrasp("validate tests/data/bad/studies/alias_bomb", &rc);
+  EXPECT_EQ(rc, 3);
+  EXPECT_NE(out.find("study.yaml: YAML document has 390 aliases, over the limit of 256 (alias bombs are refused)\n"),
+            std::string::npos) << out;
+  out = RunGrasp("validate tests/data/bad/studies/path_escape", &rc);
+  EXPECT_EQ(rc, 3);
+  EXPECT_NE(out.find("t01/trial.yaml:3: files.forces: path '../../../secret.csv' escapes its folder"), std::string::npos) << out;
+  out = RunGrasp("validate tests/data/bad/studies/deep_nesting", &rc);
+  EXPECT_EQ(rc, 3);
+  EXPECT_NE(out.find("study.yaml:7: YAML nesting deeper than 64 levels is refused"), std::string::npos) << out;
+}
+
+TEST(GraspValidate, EveryBadStudyExitsThree) {
+  const std::filesystem::path bad = std::filesystem::path(GRASPKIT_SOURCE_DIR) / "tests/data/bad/studies";
+  for (const auto& e : std::filesystem::directory_iterator(bad)) {
+    int rc = -1;
+    const std::string out = RunGrasp("validate tests/data/bad/studies/" + e.path().filename().string(), &rc);
+    EXPECT_EQ(rc, 3) << e.path() << "\n" << out;
+    EXPECT_NE(out.find("problem"), std::string::npos) << out;
+  }
+}
+
+TEST(GraspValidate, MissingFolderAndUsage) {
+  int rc = -1;
+  EXPECT_NE(RunGrasp("validate no/such/study", &rc).find("no/such/study: not a study folder"), std::string::npos);
+  EXPECT_EQ(rc, 3);
+  RunGrasp("validate", &rc);
+  EXPECT_EQ(rc, 2);
+}
+
+TEST(GraspValidate, RealFdaPinch) {
+  if (!std::filesystem::exists(std::string(GRASPKIT_SOURCE_DIR) + "/../shared/real/fda-pinch")) GTEST_SKIP() << "no ../shared";
+  int rc = -1;
+  const std::string out = RunGrasp("validate ../shared/real/fda-pinch", &rc);
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_EQ(out, "../shared/real/fda-pinch: ok: 20 trials (20 force logs, 0 markers.csv, 0 leds.csv, 0 videos)\n");
+}
+
+}  // namespace

@@ -1,0 +1,82 @@
+// The guarded YAML loader: alias bombs and deep nesting are refused before yaml-cpp parses, and
+// the pre-scan cannot be blinded by quotes or comments that YAML itself does not treat as such.
+#include "graspkit/models/yaml_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "graspkit/models/error.hpp"
+
+using namespace graspkit;
+
+namespace {
+std::string ErrorOf(const std::string& text, const YamlLimits& limits = {}) {
+  try {
+    LoadYamlString(text, "t.yaml", limits);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+std::string Bomb(const std::string& anchor_prefix, const std::string& before = "") {
+  // append() rather than operator+ chains: GCC 12 emits a false -Wrestrict on the latter.
+  std::string s = before;
+  s.append("a: &").append(anchor_prefix).append("0 [x, x, x, x, x, x, x, x, x]\n");
+  for (int i = 1; i < 40; ++i) {
+    s.append("b").append(std::to_string(i)).append(": &").append(anchor_prefix).append(std::to_string(i)).append(" [");
+    for (int k = 0; k < 9; ++k) s.append(k ? ", *" : "*").append(anchor_prefix).append(std::to_string(i - 1));
+    s.append("]\n");
+  }
+  return s;
+}
+}  // namespace
+
+TEST(YamlGuard, AcceptsOrdinaryDocuments) {
+  EXPECT_EQ(ErrorOf("a: 1\nb: {c: [1, 2, {d: e}]}\nlist:\n  - x: 1\n    y: \"q # not a comment\"\n  - 'it''s'\n"), "(accepted)");
+  EXPECT_EQ(ErrorOf("a: &x 1\nb: *x\n"), "(accepted)");
+  const YAML::Node n = LoadYamlString("a: &x {k: 2}\nb: *x\n", "t.yaml");
+  EXPECT_EQ(n["b"]["k"].as<int>(), 2);
+}
+
+TEST(YamlGuard, RefusesAliasBombsWhateverTheAnchorNames) {
+  EXPECT_NE(ErrorOf(Bomb("a")).find("aliases, over the limit of 256"), std::string::npos);
+  EXPECT_NE(ErrorOf(Bomb("a.")).find("aliases, over the limit"), std::string::npos);   // punctuation in names
+  EXPECT_NE(ErrorOf(Bomb("-x")).find("aliases, over the limit"), std::string::npos);
+  EXPECT_NE(ErrorOf(Bomb("\xC3\xA9")).find("aliases, over the limit"), std::string::npos);  // UTF-8 names
+  // A quote inside a plain scalar does not open a string in YAML: it must not hide what follows.
+  EXPECT_NE(ErrorOf(Bomb("a", "x: it\"s\n")).find("aliases, over the limit"), std::string::npos);
+  EXPECT_NE(ErrorOf(Bomb("a", "x: a#\"\n")).find("aliases, over the limit"), std::string::npos);
+}
+
+TEST(YamlGuard, RefusesDeepNestingOfEveryKind) {
+  const YamlLimits lim;  // 64 levels
+  EXPECT_NE(ErrorOf("a: " + std::string(100, '[') + std::string(100, ']') + "\n").find("t.yaml:1: YAML nesting deeper than 64"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(100, '{') + std::string(100, '}')).find("nesting deeper"), std::string::npos);
+  // Block mappings indented by one space per level.
+  std::string one;
+  for (int i = 0; i < 100; ++i) one += std::string(static_cast<std::size_t>(i), ' ') + "k:\n";
+  EXPECT_NE(ErrorOf(one).find("nesting deeper"), std::string::npos);
+  // Sequences nested on one line: `- - - - x`.
+  std::string dashes;
+  for (int i = 0; i < 100; ++i) dashes += "- ";
+  EXPECT_NE(ErrorOf(dashes + "x\n").find("t.yaml:1: YAML nesting deeper"), std::string::npos);
+  // Mixed block sequence / mapping nesting.
+  std::string mixed;
+  for (int i = 0; i < 40; ++i) mixed += std::string(static_cast<std::size_t>(3 * i), ' ') + "- k:\n";
+  EXPECT_NE(ErrorOf(mixed).find("nesting deeper"), std::string::npos);
+  // 30 levels are fine.
+  std::string ok;
+  for (int i = 0; i < 30; ++i) ok += std::string(static_cast<std::size_t>(2 * i), ' ') + "k" + std::to_string(i) + ":\n";
+  ok += std::string(60, ' ') + "v: 1\n";
+  EXPECT_EQ(ErrorOf(ok, lim), "(accepted)");
+}
+
+TEST(YamlGuard, SizeLimitAndSyntaxErrorsNameTheFile) {
+  YamlLimits small;
+  small.max_bytes = 10;
+  EXPECT_NE(ErrorOf("a: 123456789012\n", small).find("over the limit of 10"), std::string::npos);
+  EXPECT_EQ(ErrorOf("a: [1, 2\n").rfind("t.yaml:", 0), 0u);
+}
