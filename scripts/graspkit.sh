@@ -49,12 +49,22 @@ case "$cmd" in
     ./build/grasp demo "$@"
     ;;
   test)
+    # Both suites run even if the first fails; the output ends with both ctest summaries.
+    rc=0
     configure_build build
-    ctest --test-dir build --output-on-failure -j "$JOBS"
+    ctest --test-dir build --output-on-failure -j "$JOBS" 2>&1 | tee build/ctest.log || true
+    grep -q "100% tests passed" build/ctest.log || rc=1
     # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer (no benchmarks).
     configure_build build-asan -DGRASPKIT_SANITIZE=ON -DGRASPKIT_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ctest --test-dir build-asan --output-on-failure -j "$JOBS"
+      ctest --test-dir build-asan --output-on-failure -j "$JOBS" 2>&1 | tee build-asan/ctest.log || true
+    grep -q "100% tests passed" build-asan/ctest.log || rc=1
+    echo
+    echo "== Release:"
+    grep -E "tests passed|tests failed|Total Test time" build/ctest.log || echo "(no ctest summary)"
+    echo "== ASan/UBSan:"
+    grep -E "tests passed|tests failed|Total Test time" build-asan/ctest.log || echo "(no ctest summary)"
+    exit $rc
     ;;
   *)
     echo "usage: bash scripts/graspkit.sh {build|demo|test}" >&2
