@@ -403,8 +403,11 @@ std::vector<fs::path> TrialFolders(const fs::path& folder) {
   return dirs;
 }
 
+// FFmpeg only (DEPENDENCIES.md: OpenCV here is built with it): letting OpenCV probe every backend
+// (GStreamer, image sequences, FireWire cameras) on a file that is not a video is slow, noisy on
+// stderr and leaks inside libusb.
 void CheckVideo(const fs::path& p) {
-  cv::VideoCapture cap(p.string());
+  cv::VideoCapture cap(p.string(), cv::CAP_FFMPEG);
   if (!cap.isOpened()) throw InputError(p.string(), 0, "", "cannot be opened as a video (OpenCV/FFmpeg)");
   cv::Mat frame;
   if (!cap.read(frame) || frame.empty()) throw InputError(p.string(), 1, "frame", "video has no readable frame");

@@ -6,7 +6,6 @@
 
 #include <unistd.h>
 
-#include <cctype>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -85,27 +84,21 @@ const BadCase kCases[] = {
     {"leds/on_not_integer.csv", "on_not_integer.csv:2:18: on: expected an integer, got '0.5'"},
 };
 
-class BadCorpus : public ::testing::TestWithParam<BadCase> {};
-
-TEST_P(BadCorpus, IsRejectedWithFileLineColumnAndField) {
-  const BadCase& c = GetParam();
-  const std::string path = kBad + c.file;
-  const std::string name(c.file);
-  const std::string msg = ErrorOf([&] {
-    if (name.rfind("markers/", 0) == 0) ReadMarkers(path);
-    else if (name.rfind("leds/", 0) == 0) ReadLeds(path);
-    else ReadForceLog(Forces100Hz(), path);
-  });
-  EXPECT_NE(msg.find(c.expected), std::string::npos) << "got: " << msg;
-  EXPECT_EQ(msg.rfind(path, 0), 0u) << "message must start with the file: " << msg;
+// One test over the whole table (not one ctest process per file: the suite runs twice in CI).
+TEST(Csv, BadCorpusIsRejectedWithFileLineColumnAndField) {
+  for (const BadCase& c : kCases) {
+    SCOPED_TRACE(c.file);
+    const std::string path = kBad + c.file;
+    const std::string name(c.file);
+    const std::string msg = ErrorOf([&] {
+      if (name.rfind("markers/", 0) == 0) ReadMarkers(path);
+      else if (name.rfind("leds/", 0) == 0) ReadLeds(path);
+      else ReadForceLog(Forces100Hz(), path);
+    });
+    EXPECT_NE(msg.find(c.expected), std::string::npos) << "got: " << msg;
+    EXPECT_EQ(msg.rfind(path, 0), 0u) << "message must start with the file: " << msg;
+  }
 }
-
-INSTANTIATE_TEST_SUITE_P(Csv, BadCorpus, ::testing::ValuesIn(kCases), [](const auto& p) {
-  std::string n = p.param.file;
-  for (char& ch : n)
-    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  return n;
-});
 
 TEST(Csv, SizeLimitIsEnforcedBeforeParsing) {
   CsvOptions o;

@@ -179,30 +179,28 @@ const BadStudy kStudies[] = {
     {"many_problems", "t02/markers.csv:3:11: row has 5 cells; the header has 6", 5},
 };
 
-class BadStudies : public ::testing::TestWithParam<BadStudy> {};
-
-TEST_P(BadStudies, EveryProblemIsOneLineNamingFileLineAndField) {
-  const BadStudy& c = GetParam();
-  const fs::path dir = kData / "bad" / "studies" / c.name;
-  const auto problems = ValidateStudy(dir);
-  ASSERT_EQ(problems.size(), c.problems) << (problems.empty() ? "" : problems[0]);
-  bool found = false;
-  for (const auto& p : problems) {
-    EXPECT_EQ(p.find('\n'), std::string::npos);
-    EXPECT_EQ(p.rfind(dir.string(), 0), 0u) << p;
-    if (p.find(c.expected) != std::string::npos) found = true;
-  }
-  EXPECT_TRUE(found) << "no line contains: " << c.expected << "\nfirst: " << problems[0];
-  // LoadStudy throws the first of them (or, for data-file problems, loads: those are read later).
-  const std::string n = c.name;
-  if (n != "many_problems" && n != "forces_missing_column" && n != "no_trials" && n != "no_data" &&
-      n != "forces_without_section") {
-    EXPECT_THROW(LoadStudy(dir), InputError) << n;
+// One test over the whole table (not one ctest process per study: the suite runs twice in CI).
+TEST(ValidateStudy, EveryBadStudyProblemIsOneLineNamingFileLineAndField) {
+  for (const BadStudy& c : kStudies) {
+    SCOPED_TRACE(c.name);
+    const fs::path dir = kData / "bad" / "studies" / c.name;
+    const auto problems = ValidateStudy(dir);
+    ASSERT_EQ(problems.size(), c.problems) << (problems.empty() ? "" : problems[0]);
+    bool found = false;
+    for (const auto& p : problems) {
+      EXPECT_EQ(p.find('\n'), std::string::npos);
+      EXPECT_EQ(p.rfind(dir.string(), 0), 0u) << p;
+      if (p.find(c.expected) != std::string::npos) found = true;
+    }
+    EXPECT_TRUE(found) << "no line contains: " << c.expected << "\nfirst: " << problems[0];
+    // LoadStudy throws the first of them (data-file problems show only when the data is read).
+    const std::string n = c.name;
+    if (n != "many_problems" && n != "forces_missing_column" && n != "no_trials" && n != "no_data" &&
+        n != "forces_without_section") {
+      EXPECT_THROW(LoadStudy(dir), InputError) << n;
+    }
   }
 }
-
-INSTANTIATE_TEST_SUITE_P(Studies, BadStudies, ::testing::ValuesIn(kStudies),
-                         [](const auto& p) { return std::string(p.param.name); });
 
 TEST(ValidateStudy, ManyProblemsAreAllListed) {
   const fs::path dir = kData / "bad" / "studies" / "many_problems";

@@ -57,13 +57,13 @@ TEST(GraspValidate, HostileYamlAndPathEscapesAreInputErrors) {
   EXPECT_NE(out.find("study.yaml:7: YAML nesting deeper than 64 levels is refused"), std::string::npos) << out;
 }
 
-TEST(GraspValidate, EveryBadStudyExitsThree) {
-  const std::filesystem::path bad = std::filesystem::path(GRASPKIT_SOURCE_DIR) / "tests/data/bad/studies";
-  for (const auto& e : std::filesystem::directory_iterator(bad)) {
+TEST(GraspValidate, BadStudiesOfEachKindExitThree) {
+  // A sample of kinds (syntax, missing file, data file, cross-field); the library test checks all.
+  for (const char* name : {"yaml_syntax", "no_study_yaml", "forces_missing_column", "scale_unknown_marker"}) {
     int rc = -1;
-    const std::string out = RunGrasp("validate tests/data/bad/studies/" + e.path().filename().string(), &rc);
-    EXPECT_EQ(rc, 3) << e.path() << "\n" << out;
-    EXPECT_NE(out.find("problem"), std::string::npos) << out;
+    const std::string out = RunGrasp(std::string("validate tests/data/bad/studies/") + name, &rc);
+    EXPECT_EQ(rc, 3) << name << "\n" << out;
+    EXPECT_NE(out.find(std::string("tests/data/bad/studies/") + name + ": 1 problem\n"), std::string::npos) << out;
   }
 }
 
