@@ -1,0 +1,138 @@
+#pragma once
+// Two-finger grasp simulation (thesis §6.2–6.3): the continuous plant — two ball-screw fingers
+// (models/finger.hpp, each with its own parameters and pad), the strain gauges' analog 10 Hz
+// low-pass, and the object sliding on the table with Coulomb stick–slip — is integrated by CVODE
+// (BDF, dense direct linear solver). Pad contact, stick→slip, slip→stick and tipping are
+// root-found events followed by CVodeReInit; the controller is a zero-order hold at its period,
+// reached exactly through CVodeSetStopTime.
+//
+// Plant state (SI, 14 values): finger 1 [i, x, v, y, w], finger 2 [i, x, v, y, w] (each in its
+// own closing coordinate), gauge filter outputs φ1, φ2 [N], object displacement X and velocity V
+// along finger 1's closing direction.
+//   pad penetration  δ1 = y1 − X − d1,   δ2 = y2 + X − d2      (d_i the initial gaps)
+//   pad forces       F_i = CalcPadForce(δ_i, δ̇_i)               (Hunt–Crossley)
+//   gauge filter     τ φ̇_i = k_f (x_i − y_i) − φ_i,   τ = 1 / (2π f_c)
+//   object, slip     m V̇ = F1 − F2 − s μ_k m g        (s = slip direction)
+//   object, stick    V = 0, while |F1 − F2| ≤ μ_s m g
+//   tipping          |F1 − F2| h_c > m g W / 2        (moment about the base edge; flagged)
+//
+// Controller (zero-order hold, period T):
+//   approach  u_i = PID(e_si), e_si = d̂_i + a + α_d (d̂_i − d̂_j) + α_v (ḋ_i − ḋ_j)   (eq. 6.7;
+//             a = aim_mm) from vision distances (25 Hz, latency) advanced by the encoders, or a
+//             constant voltage;
+//   first contact (filtered gauge > threshold): that finger holds hold_N with a force PID
+//             until the other one touches;
+//   grip      u_i = PID(e_fi), e_fi = β_d d_i + β_f (F* − f_i)   (eq. 6.8; d_i = tip position at
+//             first touch − tip position now, from the encoder minus the gauge's beam deflection);
+//   done      both forces within tolerance of F* for settle_s (the grip law keeps running).
+//
+// Reentrant: no globals, one SUNContext per call, so a tuner may call it from many threads.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "graspkit/control/gains.hpp"
+#include "graspkit/control/scenario.hpp"
+#include "graspkit/models/finger.hpp"
+#include "graspkit/models/finger_model_io.hpp"
+
+namespace graspkit::control {
+
+/// The two fingers as identified (finger 1 closes from the left, finger 2 from the right).
+struct GraspModel {
+  std::array<models::FingerParams, 2> fingers;
+};
+/// Both fingers from one identified model file; `finger2` (optional) gives finger 2 its own.
+GraspModel MakeGraspModel(const models::FingerModelFile& finger1, const models::FingerModelFile* finger2 = nullptr);
+
+enum class Integrator {
+  kCvodeBdf,  ///< variable-step, variable-order BDF (CVODE) — the default
+  kRk4,       ///< fixed-step classical Runge–Kutta with the same events (a baseline for benchmarks)
+};
+
+struct SimOptions {
+  Integrator integrator = Integrator::kCvodeBdf;
+  /// CVODE relative tolerance; absolute tolerances are rtol × a typical scale per state
+  /// (0.1 A, 1 mm, 1 mm/s, 0.1 N). 1e-6 keeps event times within ~1 µs at ~3 k steps per 3 s.
+  double rtol = 1e-6;
+  double rk4_step_s = 2e-5;      ///< step of the RK4 baseline (stability needs < ~0.5 ms)
+  double output_dt_s = 1e-3;     ///< time-series spacing (dense output, does not change the steps); 0 = none
+  bool reinit_at_ticks = true;   ///< CVodeReInit at every controller tick (the ZOH input jumps there)
+  long max_steps = 5'000'000;    ///< total integrator steps before giving up
+  long max_events = 20'000;      ///< root-found events before giving up (chattering guard)
+  double max_wall_s = 120.0;     ///< wall-clock cap of one run
+  double stroke_mm = 80.0;       ///< a finger beyond this travel has diverged
+  double impact_window_s = 0.1;  ///< impact peak: from contact to this long after the finger switched law
+  bool IsValid(std::string* why) const;
+};
+
+enum class SimStatus {
+  kOk,
+  kSolverFailed,  ///< CVODE (or RK4) could not continue: typically unstable gains
+  kDiverged,      ///< a finger left its stroke or a state became non-finite
+  kWorkLimit,     ///< step, event or wall-clock cap reached
+};
+const char* SimStatusName(SimStatus s);
+
+enum class GraspMode { kApproach = 0, kFirstContact = 1, kGrip = 2, kDone = 3 };
+const char* GraspModeName(GraspMode m);
+
+/// Figures of merit (NaN where they do not apply, e.g. a finger never touched).
+struct SimMetrics {
+  double t_contact1_s = NAN, t_contact2_s = NAN;  ///< true pad contact instants (root-found)
+  int first_finger = 0;                           ///< 1, 2, or 0 (no contact)
+  double contact_lag_s = NAN;                     ///< |t_contact1 − t_contact2|
+  double v_contact1_mm_s = NAN, v_contact2_mm_s = NAN;  ///< tip closing speed at own contact
+  double velocity_diff_mm_s = NAN;                ///< |v_contact1 − v_contact2|
+  double t_detect1_s = NAN, t_detect2_s = NAN;    ///< controller saw the threshold
+  double impact_peak1_N = NAN, impact_peak2_N = NAN;  ///< peak filtered gauge force after contact (Fig. 6.4)
+  double pad_peak1_N = NAN, pad_peak2_N = NAN;    ///< peak true pad force over the same window
+  double hold_mean_N = NAN, hold_max_dev_N = NAN; ///< first finger's filtered force while holding
+  double max_object_disp_mm = 0.0;                ///< max |X| over the run
+  double final_object_disp_mm = 0.0;
+  bool tipped = false;
+  double t_tipped_s = NAN;
+  double t_grip_start_s = NAN;                    ///< second contact detected, grip law starts
+  double time_to_grip_s = NAN;                    ///< first instant both forces stay within tolerance for settle_s
+  double final_force1_N = NAN, final_force2_N = NAN;
+  int slips = 0;                                  ///< stick→slip transitions of the object
+};
+
+struct SolverStats {
+  long steps = 0, rhs_evals = 0, jac_evals = 0, error_test_failures = 0, nonlinear_failures = 0;
+  long root_evals = 0, events = 0, reinits = 0;
+  double wall_s = 0.0;
+};
+
+struct TimeSample {
+  double t;
+  GraspMode mode;
+  std::array<double, 2> x_mm, tip_mm, v_mm_s, gap_mm, gauge_N, measured_N, pad_N, u_V;
+  double object_x_mm, object_v_mm_s;
+  bool sticking;
+};
+
+struct SimEvent {
+  double t_s;
+  std::string what;  ///< "contact finger 1", "slip +", "stick", "tipped", "mode grip", ...
+};
+
+struct SimResult {
+  SimStatus status = SimStatus::kOk;
+  std::string message;     ///< empty when ok; else what failed and at which time
+  double t_reached_s = 0;  ///< simulated time at the end
+  std::string scenario;    ///< scenario name
+  SimMetrics metrics;
+  SolverStats stats;
+  std::vector<TimeSample> series;  ///< every output_dt_s (empty if output_dt_s = 0)
+  std::vector<SimEvent> events;
+  bool ok() const { return status == SimStatus::kOk; }
+};
+
+/// Runs one grasp. Throws InputError for an invalid scenario or gains (names the field);
+/// numerical failure is not an exception: it is reported in the result with the time reached.
+SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scenario& scenario,
+                        const SimOptions& options = SimOptions{});
+
+}  // namespace graspkit::control

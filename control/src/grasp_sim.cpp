@@ -1,0 +1,884 @@
+#include "graspkit/control/grasp_sim.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include "graspkit/control/pid.hpp"
+#include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
+
+namespace graspkit::control {
+namespace {
+
+constexpr int kN = 14;             // plant state size
+constexpr int kPhi = 10;           // gauge filter outputs φ1, φ2
+constexpr int kObjX = 12, kObjV = 13;
+constexpr int kRoots = 4;          // contact 1, contact 2, stick/slip, tipping
+constexpr double kGravity = 9.81;
+
+// ---------------------------------------------------------------------------------------------
+// Plant: the continuous part, with the discrete modes that switch at root-found events.
+struct Plant {
+  std::array<models::FingerRhsParams<double>, 2> p;
+  std::array<models::PadParams, 2> pad;
+  double mass = 0, mu_s = 0, mu_k = 0, width = 0, h_c = 0;
+  std::array<double, 2> gap0{};  // initial pad–face gaps [m]
+  double tau_filter = 0;
+  // Discrete state.
+  std::array<double, 2> u{};     // held motor voltages
+  bool sticking = true;
+  double slip_dir = 0;           // ±1 while slipping
+  bool tipped = false;
+
+  double Penetration(const double* s, int f) const {
+    return f == 0 ? s[models::kY] - s[kObjX] - gap0[0] : s[5 + models::kY] + s[kObjX] - gap0[1];
+  }
+  double PenetrationRate(const double* s, int f) const {
+    return f == 0 ? s[models::kW] - s[kObjV] : s[5 + models::kW] + s[kObjV];
+  }
+  double PadForce(const double* s, int f) const {
+    return models::CalcPadForce(pad[f].k_N_per_m_n, pad[f].n, pad[f].alpha_s_per_m, Penetration(s, f),
+                                PenetrationRate(s, f));
+  }
+  double Gauge(const double* s, int f) const { return models::CalcGaugeForce(p[f], s + 5 * f); }
+  double StaticLimit() const { return mu_s * mass * kGravity; }
+  double TipLimit() const { return mass * kGravity * width / 2.0; }
+
+  /// Returns false if the state is not finite (the integrator then retries with a smaller step).
+  bool Rhs(const double* s, double* ds) const {
+    const double F1 = PadForce(s, 0), F2 = PadForce(s, 1);
+    models::CalcFingerDerivatives(p[0], s, u[0], F1, ds);
+    models::CalcFingerDerivatives(p[1], s + 5, u[1], F2, ds + 5);
+    for (int f = 0; f < 2; ++f) ds[kPhi + f] = (Gauge(s, f) - s[kPhi + f]) / tau_filter;
+    if (sticking) {
+      ds[kObjX] = 0.0;
+      ds[kObjV] = 0.0;
+    } else {
+      ds[kObjX] = s[kObjV];
+      ds[kObjV] = (F1 - F2 - slip_dir * mu_k * mass * kGravity) / mass;
+    }
+    for (int k = 0; k < kN; ++k)
+      if (!std::isfinite(ds[k])) return false;
+    return true;
+  }
+
+  // Root functions, each scaled to O(1) (SUNDIALS 6.4's root finder dislikes tiny values):
+  // penetrations in mm, forces in N, velocity in mm/s, tipping as a moment ratio.
+  void Roots(const double* s, double* g) const {
+    g[0] = 1e3 * Penetration(s, 0);
+    g[1] = 1e3 * Penetration(s, 1);
+    const double net = PadForce(s, 0) - PadForce(s, 1);
+    g[2] = sticking ? StaticLimit() - std::abs(net) : 1e3 * slip_dir * s[kObjV];
+    g[3] = tipped ? 1.0 : 1.0 - std::abs(net) * h_c / TipLimit();
+  }
+  static constexpr std::array<int, kRoots> kDirections = {0, 0, -1, -1};
+};
+
+// ---------------------------------------------------------------------------------------------
+// Integrators behind one small interface so the event/controller driver is shared.
+struct Advance {
+  enum Kind { kReached, kRoot, kFailed } kind;
+  double t;
+  std::array<int, kRoots> roots{};  // +1 rising, −1 falling, 0 none
+  std::string message;
+};
+
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  virtual void Reset(double t, const double* y) = 0;
+  /// Integrates toward tout (≤ tstop, never past tstop); y receives the state at the returned t.
+  virtual Advance Step(double tout, double tstop, double* y) = 0;
+  virtual void AddStats(SolverStats* st) = 0;
+};
+
+// CVODE, BDF with a dense direct solver (the pads make the system stiff).
+class CvodeStepper final : public Stepper {
+ public:
+  CvodeStepper(Plant* plant, double rtol, const double* y0) : plant_(plant) {
+    if (SUNContext_Create(nullptr, &ctx_) != 0) throw std::runtime_error("SUNContext_Create failed");
+    y_ = N_VNew_Serial(kN, ctx_);
+    atol_ = N_VNew_Serial(kN, ctx_);
+    std::copy(y0, y0 + kN, N_VGetArrayPointer(y_));
+    // Absolute tolerances = rtol × typical magnitudes: 0.1 A, 1 mm, 1 mm/s, 0.1 N.
+    double* a = N_VGetArrayPointer(atol_);
+    for (int f = 0; f < 2; ++f) {
+      a[5 * f + models::kI] = 0.1 * rtol;
+      a[5 * f + models::kX] = a[5 * f + models::kY] = 1e-3 * rtol;
+      a[5 * f + models::kV] = a[5 * f + models::kW] = 1e-3 * rtol;
+      a[kPhi + f] = 0.1 * rtol;
+    }
+    a[kObjX] = a[kObjV] = 1e-3 * rtol;
+    mem_ = CVodeCreate(CV_BDF, ctx_);
+    Check(CVodeInit(mem_, &CvodeStepper::RhsFn, 0.0, y_), "CVodeInit");
+    Check(CVodeSVtolerances(mem_, rtol, atol_), "CVodeSVtolerances");
+    A_ = SUNDenseMatrix(kN, kN, ctx_);
+    ls_ = SUNLinSol_Dense(y_, A_, ctx_);
+    Check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
+    Check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
+    Check(CVodeRootInit(mem_, kRoots, &CvodeStepper::RootFn), "CVodeRootInit");
+    int dirs[kRoots];
+    std::copy(Plant::kDirections.begin(), Plant::kDirections.end(), dirs);
+    Check(CVodeSetRootDirection(mem_, dirs), "CVodeSetRootDirection");
+    CVodeSetNoInactiveRootWarn(mem_);
+    Check(CVodeSetMaxNumSteps(mem_, 20000), "CVodeSetMaxNumSteps");  // per call: a stuck run fails, never hangs
+    Check(CVodeSetErrHandlerFn(mem_, &CvodeStepper::ErrFn, this), "CVodeSetErrHandlerFn");
+  }
+  ~CvodeStepper() override {
+    CVodeFree(&mem_);
+    SUNLinSolFree(ls_);
+    SUNMatDestroy(A_);
+    N_VDestroy(y_);
+    N_VDestroy(atol_);
+    SUNContext_Free(&ctx_);
+  }
+  CvodeStepper(const CvodeStepper&) = delete;
+  CvodeStepper& operator=(const CvodeStepper&) = delete;
+
+  void Reset(double t, const double* y) override {
+    Accumulate();  // CVodeReInit zeroes the counters
+    std::copy(y, y + kN, N_VGetArrayPointer(y_));
+    Check(CVodeReInit(mem_, t, y_), "CVodeReInit");
+    ++reinits_;
+  }
+
+  Advance Step(double tout, double tstop, double* y) override {
+    Advance r{Advance::kReached, tout, {}, {}};
+    CVodeSetStopTime(mem_, tstop);
+    double t = 0;
+    last_error_.clear();
+    const int flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
+    std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + kN, y);
+    r.t = t;
+    if (flag == CV_ROOT_RETURN) {
+      int info[kRoots];
+      CVodeGetRootInfo(mem_, info);
+      std::copy(info, info + kRoots, r.roots.begin());
+      r.kind = Advance::kRoot;
+    } else if (flag < 0) {
+      // Translate the SUNDIALS code at the boundary.
+      CVodeGetCurrentTime(mem_, &r.t);
+      r.kind = Advance::kFailed;
+      r.message = std::string("CVODE ") + CVodeGetReturnFlagName(flag) + (last_error_.empty() ? "" : ": " + last_error_);
+    }
+    return r;
+  }
+
+  void AddStats(SolverStats* st) override {
+    Accumulate();
+    st->steps += acc_.steps;
+    st->rhs_evals += acc_.rhs_evals;
+    st->jac_evals += acc_.jac_evals;
+    st->error_test_failures += acc_.error_test_failures;
+    st->nonlinear_failures += acc_.nonlinear_failures;
+    st->root_evals += acc_.root_evals;
+    st->reinits += reinits_;
+    acc_ = {};
+    reinits_ = 0;
+  }
+
+ private:
+  void Accumulate() {
+    long v = 0, w = 0;
+    CVodeGetNumSteps(mem_, &v);
+    acc_.steps += v;
+    CVodeGetNumRhsEvals(mem_, &v);
+    CVodeGetNumLinRhsEvals(mem_, &w);
+    acc_.rhs_evals += v + w;
+    CVodeGetNumJacEvals(mem_, &v);
+    acc_.jac_evals += v;
+    CVodeGetNumErrTestFails(mem_, &v);
+    acc_.error_test_failures += v;
+    CVodeGetNumNonlinSolvConvFails(mem_, &v);
+    acc_.nonlinear_failures += v;
+    CVodeGetNumGEvals(mem_, &v);
+    acc_.root_evals += v;
+    // Counters restart after CVodeReInit; reading twice without one would double count, so
+    // remember what was already taken.
+    acc_.steps -= taken_.steps;
+    acc_.rhs_evals -= taken_.rhs_evals;
+    acc_.jac_evals -= taken_.jac_evals;
+    acc_.error_test_failures -= taken_.error_test_failures;
+    acc_.nonlinear_failures -= taken_.nonlinear_failures;
+    acc_.root_evals -= taken_.root_evals;
+    CVodeGetNumSteps(mem_, &taken_.steps);
+    CVodeGetNumRhsEvals(mem_, &v);
+    CVodeGetNumLinRhsEvals(mem_, &w);
+    taken_.rhs_evals = v + w;
+    CVodeGetNumJacEvals(mem_, &taken_.jac_evals);
+    CVodeGetNumErrTestFails(mem_, &taken_.error_test_failures);
+    CVodeGetNumNonlinSolvConvFails(mem_, &taken_.nonlinear_failures);
+    CVodeGetNumGEvals(mem_, &taken_.root_evals);
+  }
+  static void Check(int flag, const char* what) {
+    if (flag < 0) throw std::runtime_error(std::string(what) + " failed: " + CVodeGetReturnFlagName(flag));
+  }
+  static int RhsFn(sunrealtype, N_Vector y, N_Vector ydot, void* ud) {
+    auto* self = static_cast<CvodeStepper*>(ud);
+    return self->plant_->Rhs(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : 1;  // 1 = recoverable
+  }
+  static int RootFn(sunrealtype, N_Vector y, sunrealtype* g, void* ud) {
+    static_cast<CvodeStepper*>(ud)->plant_->Roots(N_VGetArrayPointer(y), g);
+    return 0;
+  }
+  static void ErrFn(int, const char*, const char*, char* msg, void* ud) {
+    static_cast<CvodeStepper*>(ud)->last_error_ = msg;
+  }
+
+  Plant* plant_;
+  SUNContext ctx_ = nullptr;
+  N_Vector y_ = nullptr, atol_ = nullptr;
+  void* mem_ = nullptr;
+  SUNMatrix A_ = nullptr;
+  SUNLinearSolver ls_ = nullptr;
+  std::string last_error_;
+  SolverStats acc_, taken_;
+  long reinits_ = 0;
+};
+
+// Fixed-step classical RK4 with the same root functions: sign changes over a step are located by
+// the Illinois (regula falsi) method on the step fraction, re-integrating a partial RK4 step.
+class Rk4Stepper final : public Stepper {
+ public:
+  Rk4Stepper(const Plant* plant, double h, const double* y0) : plant_(plant), h_(h) { Reset(0.0, y0); }
+
+  void Reset(double t, const double* y) override {
+    t_ = t;
+    std::copy(y, y + kN, y_.begin());
+    plant_->Roots(y_.data(), g_.data());
+    ++stats_.reinits;
+  }
+
+  Advance Step(double tout, double tstop, double* y) override {
+    Advance r{Advance::kReached, tout, {}, {}};
+    std::array<double, kN> y1;
+    std::array<double, kRoots> g1;
+    while (t_ < tout) {
+      const double hh = std::min(h_, tout - t_);
+      if (!RkStep(y_.data(), hh, y1.data())) {
+        r.kind = Advance::kFailed;
+        r.t = t_;
+        r.message = "RK4 state became non-finite";
+        std::copy(y_.begin(), y_.end(), y);
+        return r;
+      }
+      ++stats_.steps;
+      plant_->Roots(y1.data(), g1.data());
+      ++stats_.root_evals;
+      // Earliest crossing over this step.
+      double best = 2.0;
+      std::array<double, kN> ybest{};
+      std::array<int, kRoots> dir{};
+      for (int k = 0; k < kRoots; ++k) {
+        const int d = Crossing(g_[k], g1[k], Plant::kDirections[k]);
+        if (d == 0) continue;
+        std::array<double, kN> yr;
+        const double th = Locate(k, hh, g_[k], g1[k], yr.data());
+        if (th < best - 1e-12) {
+          best = th;
+          ybest = yr;
+          dir = {};
+          dir[k] = d;
+        } else if (std::abs(th - best) <= 1e-12) {
+          dir[k] = d;
+        }
+      }
+      if (best <= 1.0) {
+        t_ += best * hh;
+        y_ = ybest;
+        plant_->Roots(y_.data(), g_.data());
+        std::copy(y_.begin(), y_.end(), y);
+        r.kind = Advance::kRoot;
+        r.t = t_;
+        r.roots = dir;
+        return r;
+      }
+      t_ = (hh == tout - t_) ? tout : t_ + hh;
+      y_ = y1;
+      g_ = g1;
+    }
+    (void)tstop;
+    std::copy(y_.begin(), y_.end(), y);
+    r.t = t_;
+    return r;
+  }
+
+  void AddStats(SolverStats* st) override {
+    st->steps += stats_.steps;
+    st->rhs_evals += stats_.rhs_evals;
+    st->root_evals += stats_.root_evals;
+    st->reinits += stats_.reinits;
+    stats_ = {};
+  }
+
+ private:
+  static int Crossing(double g0, double g1, int direction) {
+    if (g0 == 0.0) return 0;  // an initially-zero root is inactive until it moves away (as CVODE)
+    if (g0 < 0.0 && g1 >= 0.0 && direction >= 0) return 1;
+    if (g0 > 0.0 && g1 <= 0.0 && direction <= 0) return -1;
+    return 0;
+  }
+  bool RkStep(const double* y0, double h, double* y1) {
+    std::array<double, kN> k1, k2, k3, k4, tmp;
+    bool ok = plant_->Rhs(y0, k1.data());
+    for (int i = 0; i < kN; ++i) tmp[i] = y0[i] + 0.5 * h * k1[i];
+    ok = plant_->Rhs(tmp.data(), k2.data()) && ok;
+    for (int i = 0; i < kN; ++i) tmp[i] = y0[i] + 0.5 * h * k2[i];
+    ok = plant_->Rhs(tmp.data(), k3.data()) && ok;
+    for (int i = 0; i < kN; ++i) tmp[i] = y0[i] + h * k3[i];
+    ok = plant_->Rhs(tmp.data(), k4.data()) && ok;
+    stats_.rhs_evals += 4;
+    for (int i = 0; i < kN; ++i) y1[i] = y0[i] + h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    return ok;
+  }
+  // Returns the step fraction θ ∈ (0, 1] of the crossing of root k and the state there (the
+  // state just past the crossing, so the event sees the new side).
+  double Locate(int k, double h, double ga, double gb, double* yr) {
+    double a = 0.0, b = 1.0;
+    std::array<double, kN> ytmp;
+    std::array<double, kRoots> g;
+    int side = 0;
+    for (int it = 0; it < 60 && (b - a) * h > 1e-12; ++it) {
+      double th = b - gb * (b - a) / (gb - ga);
+      if (!(th > a && th < b)) th = 0.5 * (a + b);
+      RkStep(y_.data(), th * h, ytmp.data());
+      plant_->Roots(ytmp.data(), g.data());
+      ++stats_.root_evals;
+      if ((g[k] > 0.0) == (ga > 0.0) && g[k] != 0.0) {
+        a = th;
+        ga = g[k];
+        if (side == -1) gb *= 0.5;
+        side = -1;
+      } else {
+        b = th;
+        gb = g[k];
+        if (side == 1) ga *= 0.5;
+        side = 1;
+      }
+    }
+    RkStep(y_.data(), b * h, yr);
+    return b;
+  }
+
+  const Plant* plant_;
+  double h_;
+  double t_ = 0;
+  std::array<double, kN> y_{};
+  std::array<double, kRoots> g_{};
+  SolverStats stats_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Portable normal deviates: std::normal_distribution differs between standard libraries, so the
+// polar Box–Muller method is written out on top of the (fully specified) mt19937_64.
+class NormalSource {
+ public:
+  explicit NormalSource(std::uint64_t seed) : rng_(seed) {}
+  double operator()() {
+    if (have_) {
+      have_ = false;
+      return spare_;
+    }
+    double u, v, s;
+    do {
+      u = 2.0 * Uniform() - 1.0;
+      v = 2.0 * Uniform() - 1.0;
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double m = std::sqrt(-2.0 * std::log(s) / s);
+    spare_ = v * m;
+    have_ = true;
+    return u * m;
+  }
+
+ private:
+  double Uniform() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
+  std::mt19937_64 rng_;
+  bool have_ = false;
+  double spare_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+// The controller: a state machine per finger over three laws (see the header).
+enum class FingerLaw { kApproach, kHold, kGrip };
+
+struct VisionFrame {
+  double t_capture;
+  std::array<double, 2> gap_m;     // measured pad–face distances
+  std::array<double, 2> encoder_m; // carriage positions at capture (to advance the stale image)
+};
+
+class Controller {
+ public:
+  Controller(const Gains& g, const std::array<double, 2>& k_f, double vision_latency_s)
+      : g_(g),
+        k_f_(k_f),
+        latency_(vision_latency_s),
+        approach_{Pid(g.approach.pid, g.period_s, g.u_max_V, g.period_s),
+                  Pid(g.approach.pid, g.period_s, g.u_max_V, g.period_s)},
+        hold_{Pid(g.first_contact.pid, g.period_s, g.u_max_V, g.period_s),
+              Pid(g.first_contact.pid, g.period_s, g.u_max_V, g.period_s)},
+        grip_{Pid(g.grip.pid, g.period_s, g.u_max_V, g.period_s), Pid(g.grip.pid, g.period_s, g.u_max_V, g.period_s)} {}
+
+  void OnFrame(const VisionFrame& f) { frames_.push_back(f); }
+
+  /// One tick at time t with the sampled gauge forces and encoder positions; returns voltages.
+  std::array<double, 2> Tick(double t, const std::array<double, 2>& force, const std::array<double, 2>& enc) {
+    // Frames become usable after the latency.
+    while (!frames_.empty() && frames_.front().t_capture + latency_ <= t + 1e-12) {
+      latest_ = frames_.front();
+      have_frame_ = true;
+      frames_.pop_front();
+    }
+    std::array<double, 2> vel{};
+    if (have_prev_)
+      for (int i = 0; i < 2; ++i) vel[i] = (enc[i] - prev_enc_[i]) / g_.period_s;
+    prev_enc_ = enc;
+    have_prev_ = true;
+
+    // Contact detection (§6.2.3): the filtered gauge force crosses the threshold.
+    for (int i = 0; i < 2; ++i) {
+      if (law_[i] != FingerLaw::kApproach || !(force[i] > g_.first_contact.threshold_N)) continue;
+      detect_t_[i] = t;
+      tip_ref_[i] = enc[i] - force[i] / k_f_[i];
+      law_[i] = FingerLaw::kHold;
+      hold_[i].Reset();
+      events_.push_back({t, "finger " + std::to_string(i + 1) + " detects contact"});
+    }
+    if (law_[0] != FingerLaw::kApproach && law_[1] != FingerLaw::kApproach && law_[0] != FingerLaw::kGrip) {
+      // Both touched: position + force control (eq. 6.8). The holding finger's integrator carries
+      // over (bumpless); the newcomer starts fresh.
+      for (int i = 0; i < 2; ++i) {
+        grip_[i].Reset();
+        if (!std::isnan(detect_t_[i]) && detect_t_[i] < t) grip_[i].SetIntegrator(hold_[i].integrator());
+        law_[i] = FingerLaw::kGrip;
+      }
+      grip_start_ = t;
+      events_.push_back({t, "mode grip"});
+    }
+
+    std::array<double, 2> u{};
+    // Distances from the latest frame, advanced by the encoder motion since its capture.
+    std::array<double, 2> d{}, ddot{};
+    for (int i = 0; i < 2; ++i) {
+      if (law_[i] != FingerLaw::kApproach) continue;
+      d[i] = have_frame_ ? latest_.gap_m[i] - (enc[i] - latest_.encoder_m[i]) : 0.0;
+      ddot[i] = -vel[i];
+    }
+    for (int i = 0; i < 2; ++i) {
+      const int j = 1 - i;
+      switch (law_[i]) {
+        case FingerLaw::kApproach:
+          if (g_.approach.mode == ApproachMode::kConstantVoltage) {
+            u[i] = std::clamp(g_.approach.voltage_V, -g_.u_max_V, g_.u_max_V);
+          } else if (have_frame_) {
+            // eq. 6.7; a finger already in contact counts as d_j = 0, ḋ_j = 0.
+            const double e = d[i] + 1e-3 * g_.approach.aim_mm + g_.approach.alpha_d * (d[i] - d[j]) +
+                             g_.approach.alpha_v * (ddot[i] - ddot[j]);
+            u[i] = approach_[i].Update(0.0, -e);
+          }
+          break;
+        case FingerLaw::kHold:
+          u[i] = hold_[i].Update(g_.first_contact.hold_N, force[i]);
+          break;
+        case FingerLaw::kGrip: {
+          // eq. 6.8 with e_f = β_d d_i + β_f (F* − f_i) written as set-point − measurement so the
+          // derivative acts on the measurement.
+          const double tip = enc[i] - force[i] / k_f_[i];
+          const double di = tip_ref_[i] - tip;
+          u[i] = grip_[i].Update(g_.grip.beta_f * g_.grip.target_N, g_.grip.beta_f * force[i] - g_.grip.beta_d * di);
+          break;
+        }
+      }
+    }
+    // Done: both forces within tolerance for settle_s.
+    if (law_[0] == FingerLaw::kGrip && law_[1] == FingerLaw::kGrip && !done_) {
+      const double tol = g_.grip.tolerance * g_.grip.target_N;
+      const bool in = std::abs(force[0] - g_.grip.target_N) <= tol && std::abs(force[1] - g_.grip.target_N) <= tol;
+      if (!in) settle_start_ = NAN;
+      else if (std::isnan(settle_start_)) settle_start_ = t;
+      if (in && t - settle_start_ >= g_.grip.settle_s - 1e-9) {
+        done_ = true;
+        time_to_grip_ = settle_start_;
+        events_.push_back({t, "mode done"});
+      }
+    }
+    return u;
+  }
+
+  GraspMode Mode() const {
+    if (done_) return GraspMode::kDone;
+    if (law_[0] == FingerLaw::kGrip) return GraspMode::kGrip;
+    if (law_[0] == FingerLaw::kHold || law_[1] == FingerLaw::kHold) return GraspMode::kFirstContact;
+    return GraspMode::kApproach;
+  }
+  FingerLaw law(int i) const { return law_[i]; }
+  double detect_t(int i) const { return detect_t_[i]; }
+  double grip_start() const { return grip_start_; }
+  double time_to_grip() const { return time_to_grip_; }
+  std::vector<SimEvent>& events() { return events_; }
+
+ private:
+  const Gains& g_;
+  std::array<double, 2> k_f_;
+  double latency_;
+  std::array<Pid, 2> approach_, hold_, grip_;
+  std::array<FingerLaw, 2> law_{FingerLaw::kApproach, FingerLaw::kApproach};
+  std::deque<VisionFrame> frames_;
+  VisionFrame latest_{};
+  bool have_frame_ = false;
+  std::array<double, 2> prev_enc_{};
+  bool have_prev_ = false;
+  std::array<double, 2> detect_t_{NAN, NAN};
+  std::array<double, 2> tip_ref_{};
+  double grip_start_ = NAN, settle_start_ = NAN, time_to_grip_ = NAN;
+  bool done_ = false;
+  std::vector<SimEvent> events_;
+};
+
+models::FingerParams ApplyPad(models::FingerParams p, const std::string& pad) {
+  if (pad != "model") p.pad = models::PadByName(pad);
+  return p;
+}
+
+std::string At(double t) { return "t = " + FormatNumber(std::round(t * 1e6) / 1e6) + " s"; }
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+GraspModel MakeGraspModel(const models::FingerModelFile& finger1, const models::FingerModelFile* finger2) {
+  GraspModel m;
+  m.fingers[0] = finger1.params;
+  m.fingers[1] = finger2 ? finger2->params : finger1.params;
+  return m;
+}
+
+const char* SimStatusName(SimStatus s) {
+  switch (s) {
+    case SimStatus::kOk: return "ok";
+    case SimStatus::kSolverFailed: return "solver_failed";
+    case SimStatus::kDiverged: return "diverged";
+    case SimStatus::kWorkLimit: return "work_limit";
+  }
+  return "?";
+}
+
+const char* GraspModeName(GraspMode m) {
+  switch (m) {
+    case GraspMode::kApproach: return "approach";
+    case GraspMode::kFirstContact: return "first_contact";
+    case GraspMode::kGrip: return "grip";
+    case GraspMode::kDone: return "done";
+  }
+  return "?";
+}
+
+bool SimOptions::IsValid(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(rtol >= 1e-14 && rtol <= 1e-2)) return fail("rtol must be in [1e-14, 1e-2]");
+  if (!(rk4_step_s > 0.0 && rk4_step_s <= 1e-2)) return fail("rk4_step_s must be in (0, 0.01]");
+  if (!(output_dt_s >= 0.0)) return fail("output_dt_s must be >= 0");
+  if (output_dt_s > 0.0 && output_dt_s < 1e-6) return fail("output_dt_s below 1 µs is refused");
+  if (max_steps <= 0 || max_events <= 0 || !(max_wall_s > 0.0)) return fail("work caps must be positive");
+  if (!(stroke_mm > 0.0)) return fail("stroke_mm must be positive");
+  if (!(impact_window_s >= 0.0)) return fail("impact_window_s must be >= 0");
+  return true;
+}
+
+SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scenario& sc, const SimOptions& opt) {
+  std::string why;
+  if (!sc.IsValid(&why)) throw InputError("scenario " + sc.name, why);
+  if (!gains.IsValid(&why)) throw InputError("gains", why);
+  if (!opt.IsValid(&why)) throw InputError("simulation options", why);
+  const auto wall_start = std::chrono::steady_clock::now();
+
+  // Plant from the model and the scenario (pads, finger 2's motor mismatch).
+  std::array<models::FingerParams, 2> fp = {ApplyPad(model.fingers[0], sc.pad1), ApplyPad(model.fingers[1], sc.pad2)};
+  fp[1].k_t_Nm_per_A *= sc.k_t_scale;
+  fp[1].R_ohm *= sc.R_scale;
+  fp[1].F_c_N *= sc.friction_scale;
+  fp[1].F_s_N *= sc.friction_scale;
+  fp[1].c_N_s_per_m *= sc.friction_scale;
+  for (int i = 0; i < 2; ++i) {
+    try {
+      fp[i].Validate();
+    } catch (const std::invalid_argument& e) {
+      throw InputError("finger model " + std::to_string(i + 1), e.what());
+    }
+  }
+  Plant plant;
+  for (int i = 0; i < 2; ++i) {
+    plant.p[i] = models::FingerRhsParams<double>::FromParams(fp[i]);
+    plant.pad[i] = fp[i].pad;
+  }
+  plant.mass = sc.mass_g * 1e-3;
+  plant.mu_s = sc.mu_static;
+  plant.mu_k = sc.mu_kinetic;
+  plant.width = sc.width_mm * 1e-3;
+  plant.h_c = sc.contact_height_mm * 1e-3;
+  plant.gap0 = {sc.d1_effective_mm() * 1e-3, sc.d2_effective_mm() * 1e-3};
+  plant.tau_filter = 1.0 / (2.0 * M_PI * sc.gauge_lowpass_hz);
+
+  std::array<double, kN> y{};
+  std::unique_ptr<Stepper> stepper;
+  if (opt.integrator == Integrator::kCvodeBdf) stepper = std::make_unique<CvodeStepper>(&plant, opt.rtol, y.data());
+  else stepper = std::make_unique<Rk4Stepper>(&plant, opt.rk4_step_s, y.data());
+
+  Controller ctl(gains, {fp[0].k_f_N_per_m, fp[1].k_f_N_per_m}, sc.vision_latency_s);
+  NormalSource gauge_noise(sc.seed), vision_noise(sc.seed ^ 0x9e3779b97f4a7c15ULL);
+
+  SimResult res;
+  res.scenario = sc.name;
+  SimMetrics& m = res.metrics;
+  std::array<double, 2> measured{};
+  std::array<bool, 2> in_contact{false, false};
+  std::array<double, 2> impact_end{INFINITY, INFINITY};
+  double hold_sum = 0, hold_n = 0;
+  m.hold_max_dev_N = NAN;
+
+  const double T = gains.period_s;
+  const double frame_dt = 1.0 / sc.vision_rate_hz;
+  const double monitor_dt = 5e-4;  // metrics sampling grid, independent of the output rate
+  long tick = 0, frame = 0, mon = 0, out = 0;
+  double t = 0.0;
+  const double t_end = sc.duration_s;
+  auto tick_time = [&](long k) { return static_cast<double>(k) * T; };
+  auto frame_time = [&](long k) { return static_cast<double>(k) * frame_dt; };
+
+  auto sample = [&](double ts) {
+    TimeSample s{};
+    s.t = ts;
+    s.mode = ctl.Mode();
+    for (int i = 0; i < 2; ++i) {
+      const double* f = y.data() + 5 * i;
+      s.x_mm[i] = 1e3 * f[models::kX];
+      s.v_mm_s[i] = 1e3 * f[models::kW];
+      s.gap_mm[i] = -1e3 * plant.Penetration(y.data(), i);
+      s.gauge_N[i] = y[kPhi + i];
+      s.measured_N[i] = measured[i];
+      s.pad_N[i] = plant.PadForce(y.data(), i);
+      s.u_V[i] = plant.u[i];
+    }
+    // World positions of the tips (object centre at 0 when centred): finger 1 from the left.
+    s.tip_mm[0] = -sc.width_mm / 2 - sc.d1_mm + 1e3 * y[models::kY];
+    s.tip_mm[1] = sc.width_mm / 2 + sc.d2_mm - 1e3 * y[5 + models::kY];
+    s.object_x_mm = sc.offset_mm + 1e3 * y[kObjX];
+    s.object_v_mm_s = 1e3 * y[kObjV];
+    s.sticking = plant.sticking;
+    res.series.push_back(s);
+  };
+  auto monitor = [&](double ts) {
+    const double disp = std::abs(1e3 * y[kObjX]);
+    m.max_object_disp_mm = std::max(m.max_object_disp_mm, disp);
+    for (int i = 0; i < 2; ++i) {
+      if (!in_contact[i] && std::isnan(i == 0 ? m.t_contact1_s : m.t_contact2_s)) continue;
+      const double tc = i == 0 ? m.t_contact1_s : m.t_contact2_s;
+      if (std::isnan(tc) || ts > impact_end[i]) continue;
+      double& peak = i == 0 ? m.impact_peak1_N : m.impact_peak2_N;
+      double& pad = i == 0 ? m.pad_peak1_N : m.pad_peak2_N;
+      peak = std::isnan(peak) ? y[kPhi + i] : std::max(peak, y[kPhi + i]);
+      const double fpad = plant.PadForce(y.data(), i);
+      pad = std::isnan(pad) ? fpad : std::max(pad, fpad);
+    }
+    // The first finger's hold quality, after its impact window and before the grip starts.
+    if (ctl.Mode() == GraspMode::kFirstContact) {
+      const int i = ctl.law(0) == FingerLaw::kHold ? 0 : 1;
+      if (ts > ctl.detect_t(i) + opt.impact_window_s) {
+        const double dev = std::abs(y[kPhi + i] - gains.first_contact.hold_N);
+        hold_sum += y[kPhi + i];
+        hold_n += 1;
+        m.hold_max_dev_N = std::isnan(m.hold_max_dev_N) ? dev : std::max(m.hold_max_dev_N, dev);
+      }
+    }
+  };
+  auto fail = [&](SimStatus st, const std::string& msg) {
+    res.status = st;
+    res.message = msg;
+  };
+  auto check_state = [&]() -> bool {
+    for (int k = 0; k < kN; ++k)
+      if (!std::isfinite(y[k])) {
+        fail(SimStatus::kDiverged, "state became non-finite at " + At(t) + "; the gains are probably unstable");
+        return false;
+      }
+    for (int i = 0; i < 2; ++i) {
+      const double travel = 1e3 * std::max(std::abs(y[5 * i + models::kX]), std::abs(y[5 * i + models::kY]));
+      if (travel > opt.stroke_mm) {
+        fail(SimStatus::kDiverged, "finger " + std::to_string(i + 1) + " left its " + FormatNumber(opt.stroke_mm) +
+                                       " mm stroke at " + At(t) + "; the gains are probably unstable");
+        return false;
+      }
+    }
+    return true;
+  };
+
+  auto handle_event = [&](const Advance& a) {
+    ++res.stats.events;
+    for (int f = 0; f < 2; ++f) {
+      if (a.roots[f] > 0) {
+        in_contact[f] = true;
+        double& tc = f == 0 ? m.t_contact1_s : m.t_contact2_s;
+        if (std::isnan(tc)) {
+          tc = a.t;
+          (f == 0 ? m.v_contact1_mm_s : m.v_contact2_mm_s) = 1e3 * y[5 * f + models::kW];
+        }
+        res.events.push_back({a.t, "contact finger " + std::to_string(f + 1)});
+      } else if (a.roots[f] < 0) {
+        in_contact[f] = false;
+        res.events.push_back({a.t, "release finger " + std::to_string(f + 1)});
+      }
+    }
+    if (a.roots[2] != 0) {
+      const double net = plant.PadForce(y.data(), 0) - plant.PadForce(y.data(), 1);
+      if (plant.sticking) {
+        plant.sticking = false;
+        plant.slip_dir = net >= 0 ? 1.0 : -1.0;
+        ++m.slips;
+        res.events.push_back({a.t, plant.slip_dir > 0 ? "slip +" : "slip -"});
+      } else {
+        y[kObjV] = 0.0;
+        if (std::abs(net) <= plant.StaticLimit()) {
+          plant.sticking = true;
+          plant.slip_dir = 0.0;
+          res.events.push_back({a.t, "stick"});
+        } else {
+          plant.slip_dir = net >= 0 ? 1.0 : -1.0;
+          res.events.push_back({a.t, plant.slip_dir > 0 ? "slip +" : "slip -"});
+        }
+      }
+    }
+    if (a.roots[3] != 0 && !plant.tipped) {
+      plant.tipped = true;
+      m.tipped = true;
+      m.t_tipped_s = a.t;
+      res.events.push_back({a.t, "tipped"});
+    }
+    stepper->Reset(a.t, y.data());  // the right-hand side changed shape: restart the BDF history
+  };
+
+  // Main loop over the merged sequence of controller ticks and camera frames.
+  bool running = true;
+  std::size_t ctl_events_seen = 0;
+  while (running) {
+    const double t_tick = tick_time(tick), t_frame = frame_time(frame);
+    double t_stop = std::min(t_tick, t_frame);
+    const bool is_end = t_stop >= t_end - 1e-12;
+    if (is_end) t_stop = t_end;
+    // Integrate from t to t_stop, sampling the metrics grid and the output grid on the way.
+    while (t < t_stop) {
+      const double t_mon = mon * monitor_dt;
+      const double t_out = opt.output_dt_s > 0 ? out * opt.output_dt_s : INFINITY;
+      const double tout = std::min({t_stop, t_mon, t_out});
+      if (tout <= t) {  // a grid point at the current time (after an event): take it now
+        if (t_mon <= t) monitor(t), ++mon;
+        if (t_out <= t) sample(t), ++out;
+        continue;
+      }
+      const Advance a = stepper->Step(tout, t_stop, y.data());
+      t = a.t;
+      if (a.kind == Advance::kFailed) {
+        fail(SimStatus::kSolverFailed, a.message + " at " + At(t) + " (of " + FormatNumber(t_end) +
+                                           " s); the gains are probably unstable");
+        running = false;
+        break;
+      }
+      if (!check_state()) {
+        running = false;
+        break;
+      }
+      if (a.kind == Advance::kRoot) {
+        handle_event(a);
+        if (res.stats.events > opt.max_events) {
+          fail(SimStatus::kWorkLimit, "more than " + std::to_string(opt.max_events) + " events by " + At(t) +
+                                          " (stick–slip chattering?)");
+          running = false;
+          break;
+        }
+        continue;
+      }
+      t = tout;
+      if (tout == t_mon) monitor(t), ++mon;
+      if (tout == t_out) sample(t), ++out;
+    }
+    if (!running) break;
+    if (is_end) break;
+    // Discrete instants at t_stop.
+    if (std::abs(t_frame - t_stop) <= 1e-12) {
+      VisionFrame f;
+      f.t_capture = t_stop;
+      for (int i = 0; i < 2; ++i) {
+        f.gap_m[i] = -plant.Penetration(y.data(), i) + 1e-3 * sc.vision_noise_mm * vision_noise();
+        f.encoder_m[i] = y[5 * i + models::kX];
+      }
+      ctl.OnFrame(f);
+      ++frame;
+    }
+    if (std::abs(t_tick - t_stop) <= 1e-12) {
+      for (int i = 0; i < 2; ++i) measured[i] = y[kPhi + i] + sc.gauge_noise_N * gauge_noise();
+      const auto u = ctl.Tick(t_stop, measured, {y[models::kX], y[5 + models::kX]});
+      const bool changed = u != plant.u;
+      plant.u = u;
+      for (; ctl_events_seen < ctl.events().size(); ++ctl_events_seen) {
+        res.events.push_back(ctl.events()[ctl_events_seen]);
+        for (int i = 0; i < 2; ++i)
+          if (std::isnan(i == 0 ? m.t_detect1_s : m.t_detect2_s) && !std::isnan(ctl.detect_t(i))) {
+            (i == 0 ? m.t_detect1_s : m.t_detect2_s) = ctl.detect_t(i);
+            impact_end[i] = ctl.detect_t(i) + opt.impact_window_s;
+          }
+      }
+      if (changed && opt.reinit_at_ticks) stepper->Reset(t_stop, y.data());  // ZOH input jumps here
+      ++tick;
+    }
+    // Work caps, checked once per discrete instant.
+    SolverStats probe = res.stats;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    if (wall > opt.max_wall_s) {
+      fail(SimStatus::kWorkLimit, "wall-clock cap of " + FormatNumber(opt.max_wall_s) + " s reached at " + At(t));
+      break;
+    }
+    stepper->AddStats(&res.stats);
+    (void)probe;
+    if (res.stats.steps > opt.max_steps) {
+      fail(SimStatus::kWorkLimit, "more than " + std::to_string(opt.max_steps) + " integrator steps by " + At(t));
+      break;
+    }
+  }
+  stepper->AddStats(&res.stats);
+  res.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  res.t_reached_s = t;
+
+  // Figures of merit.
+  if (!std::isnan(m.t_contact1_s) || !std::isnan(m.t_contact2_s)) {
+    if (std::isnan(m.t_contact2_s) || m.t_contact1_s < m.t_contact2_s) m.first_finger = 1;
+    else if (std::isnan(m.t_contact1_s) || m.t_contact2_s < m.t_contact1_s) m.first_finger = 2;
+    else m.first_finger = 1;
+  }
+  m.contact_lag_s = std::abs(m.t_contact1_s - m.t_contact2_s);
+  m.velocity_diff_mm_s = std::abs(m.v_contact1_mm_s - m.v_contact2_mm_s);
+  m.hold_mean_N = hold_n > 0 ? hold_sum / hold_n : NAN;
+  m.final_object_disp_mm = 1e3 * y[kObjX];
+  m.t_grip_start_s = ctl.grip_start();
+  m.time_to_grip_s = ctl.time_to_grip();
+  m.final_force1_N = y[kPhi];
+  m.final_force2_N = y[kPhi + 1];
+  std::stable_sort(res.events.begin(), res.events.end(),
+                   [](const SimEvent& a, const SimEvent& b) { return a.t_s < b.t_s; });
+  return res;
+}
+
+}  // namespace graspkit::control

@@ -1,0 +1,140 @@
+#include "graspkit/control/scenario.hpp"
+
+#include <cmath>
+
+#include "yaml_helpers.hpp"
+
+namespace graspkit::control {
+namespace {
+using detail::LineOf;
+using detail::Num;
+using detail::Read;
+using detail::RequireMap;
+
+bool Fail(std::string* why, const std::string& m) {
+  if (why) *why = m;
+  return false;
+}
+bool KnownPad(const std::string& p) { return p == "acrylic" || p == "rubber" || p == "gel" || p == "model"; }
+}  // namespace
+
+bool Scenario::IsValid(std::string* why) const {
+  auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+  if (!positive(mass_g)) return Fail(why, "object.mass_g must be > 0");
+  if (!positive(width_mm)) return Fail(why, "object.width_mm must be > 0");
+  if (!positive(height_mm)) return Fail(why, "object.height_mm must be > 0");
+  if (!(contact_height_mm >= 0.0 && contact_height_mm <= height_mm))
+    return Fail(why, "object.contact_height_mm must be within [0, height_mm]");
+  if (!std::isfinite(offset_mm)) return Fail(why, "object.offset_mm must be finite");
+  if (!(mu_static >= 0.0 && std::isfinite(mu_static))) return Fail(why, "table.mu_static must be >= 0");
+  if (!(mu_kinetic >= 0.0 && mu_kinetic <= mu_static)) return Fail(why, "table.mu_kinetic must be in [0, mu_static]");
+  if (!std::isfinite(d1_mm) || !std::isfinite(d2_mm)) return Fail(why, "start.d1_mm and d2_mm must be finite");
+  if (!(d1_effective_mm() > 0.0))
+    return Fail(why, "finger 1 starts touching or inside the object (d1_mm + offset_mm = " +
+                         FormatNumber(d1_effective_mm()) + " mm, must be > 0)");
+  if (!(d2_effective_mm() > 0.0))
+    return Fail(why, "finger 2 starts touching or inside the object (d2_mm - offset_mm = " +
+                         FormatNumber(d2_effective_mm()) + " mm, must be > 0)");
+  if (d1_effective_mm() > 500.0 || d2_effective_mm() > 500.0) return Fail(why, "start gaps above 500 mm are not a grasp");
+  if (!KnownPad(pad1)) return Fail(why, "pads.finger1 '" + pad1 + "' unknown (acrylic, rubber, gel or model)");
+  if (!KnownPad(pad2)) return Fail(why, "pads.finger2 '" + pad2 + "' unknown (acrylic, rubber, gel or model)");
+  if (!positive(k_t_scale) || !positive(R_scale) || !(friction_scale >= 0.0 && std::isfinite(friction_scale)))
+    return Fail(why, "motor_mismatch scales must be > 0 (friction_scale >= 0)");
+  if (!positive(gauge_lowpass_hz)) return Fail(why, "sensors.gauge_lowpass_hz must be > 0");
+  if (!(gauge_noise_N >= 0.0 && std::isfinite(gauge_noise_N))) return Fail(why, "sensors.gauge_noise_N must be >= 0");
+  if (!positive(vision_rate_hz) || vision_rate_hz > 10000.0) return Fail(why, "sensors.vision_rate_hz must be in (0, 10000]");
+  if (!(vision_latency_s >= 0.0 && vision_latency_s < 1.0)) return Fail(why, "sensors.vision_latency_s must be in [0, 1)");
+  if (!(vision_noise_mm >= 0.0 && std::isfinite(vision_noise_mm))) return Fail(why, "sensors.vision_noise_mm must be >= 0");
+  if (!(duration_s > 0.0 && duration_s <= 600.0)) return Fail(why, "duration_s must be in (0, 600]");
+  return true;
+}
+
+Scenario ScenarioFromYaml(const YAML::Node& doc, const std::string& file, const Scenario& base) {
+  if (!doc || !doc.IsMap()) throw InputError(file, 0, "", "expected a grasp-scenario/1 mapping");
+  if (doc["format"]) {  // optional inside sweep entries, checked when present
+    const std::string format = Get<std::string>(doc, "format", file);
+    if (format != "grasp-scenario/1")
+      throw InputError(file, LineOf(doc["format"]), "format", "expected 'grasp-scenario/1', got '" + format + "'");
+  }
+  Scenario s = base;
+  for (const char* k : {"object", "table", "start", "pads", "motor_mismatch", "sensors"}) RequireMap(doc[k], k, file);
+  Read(doc, "", "name", file, s.name);
+  const YAML::Node o = doc["object"];
+  Read(o, "object", "width_mm", file, s.width_mm);
+  Read(o, "object", "mass_g", file, s.mass_g);
+  Read(o, "object", "height_mm", file, s.height_mm);
+  Read(o, "object", "contact_height_mm", file, s.contact_height_mm);
+  Read(o, "object", "offset_mm", file, s.offset_mm);
+  const YAML::Node t = doc["table"];
+  Read(t, "table", "mu_static", file, s.mu_static);
+  Read(t, "table", "mu_kinetic", file, s.mu_kinetic);
+  const YAML::Node st = doc["start"];
+  Read(st, "start", "d1_mm", file, s.d1_mm);
+  Read(st, "start", "d2_mm", file, s.d2_mm);
+  const YAML::Node p = doc["pads"];
+  Read(p, "pads", "finger1", file, s.pad1);
+  Read(p, "pads", "finger2", file, s.pad2);
+  const YAML::Node m = doc["motor_mismatch"];
+  Read(m, "motor_mismatch", "k_t_scale", file, s.k_t_scale);
+  Read(m, "motor_mismatch", "R_scale", file, s.R_scale);
+  Read(m, "motor_mismatch", "friction_scale", file, s.friction_scale);
+  const YAML::Node se = doc["sensors"];
+  Read(se, "sensors", "gauge_lowpass_hz", file, s.gauge_lowpass_hz);
+  Read(se, "sensors", "gauge_noise_N", file, s.gauge_noise_N);
+  Read(se, "sensors", "vision_rate_hz", file, s.vision_rate_hz);
+  Read(se, "sensors", "vision_latency_s", file, s.vision_latency_s);
+  Read(se, "sensors", "vision_noise_mm", file, s.vision_noise_mm);
+  if (doc["seed"]) {
+    try {
+      s.seed = doc["seed"].as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+      throw InputError(file, LineOf(doc["seed"]), "seed", "expected a non-negative integer");
+    }
+  }
+  Read(doc, "", "duration_s", file, s.duration_s);
+  std::string why;
+  if (!s.IsValid(&why)) throw InputError(file, LineOf(doc), s.name == "default" ? "" : "scenario " + s.name, why);
+  return s;
+}
+
+Scenario LoadScenario(const std::filesystem::path& path) {
+  const YAML::Node doc = LoadYamlFile(path);
+  if (!doc["format"]) throw InputError(path.string(), 0, "format", "missing; expected 'grasp-scenario/1'");
+  return ScenarioFromYaml(doc, path.string());
+}
+
+YAML::Node ScenarioToYaml(const Scenario& s) {
+  YAML::Node d;
+  d["format"] = "grasp-scenario/1";
+  d["name"] = s.name;
+  d["object"]["width_mm"] = Num(s.width_mm);
+  d["object"]["mass_g"] = Num(s.mass_g);
+  d["object"]["height_mm"] = Num(s.height_mm);
+  d["object"]["contact_height_mm"] = Num(s.contact_height_mm);
+  d["object"]["offset_mm"] = Num(s.offset_mm);
+  d["table"]["mu_static"] = Num(s.mu_static);
+  d["table"]["mu_kinetic"] = Num(s.mu_kinetic);
+  d["start"]["d1_mm"] = Num(s.d1_mm);
+  d["start"]["d2_mm"] = Num(s.d2_mm);
+  d["pads"]["finger1"] = s.pad1;
+  d["pads"]["finger2"] = s.pad2;
+  d["motor_mismatch"]["k_t_scale"] = Num(s.k_t_scale);
+  d["motor_mismatch"]["R_scale"] = Num(s.R_scale);
+  d["motor_mismatch"]["friction_scale"] = Num(s.friction_scale);
+  d["sensors"]["gauge_lowpass_hz"] = Num(s.gauge_lowpass_hz);
+  d["sensors"]["gauge_noise_N"] = Num(s.gauge_noise_N);
+  d["sensors"]["vision_rate_hz"] = Num(s.vision_rate_hz);
+  d["sensors"]["vision_latency_s"] = Num(s.vision_latency_s);
+  d["sensors"]["vision_noise_mm"] = Num(s.vision_noise_mm);
+  d["seed"] = s.seed;
+  d["duration_s"] = Num(s.duration_s);
+  return d;
+}
+
+void WriteScenario(const std::filesystem::path& path, const Scenario& s) {
+  YAML::Emitter out;
+  out << ScenarioToYaml(s);
+  WriteYamlAtomic(path, out);
+}
+
+}  // namespace graspkit::control
