@@ -97,6 +97,13 @@ Gains GainsFromYaml(const YAML::Node& doc, const std::string& file, const Gains&
   const YAML::Node r = doc["grip"];
   ReadPid(r, "grip", file, g.grip.pid);
   Read(r, "grip", "beta_d", file, g.grip.beta_d);
+  if (r && r["position"]) {
+    std::string pos;
+    Read(r, "grip", "position", file, pos);
+    if (pos == "differential") g.grip.position = GripPosition::kDifferential;
+    else if (pos == "absolute") g.grip.position = GripPosition::kAbsolute;
+    else throw InputError(file, LineOf(r["position"]), "grip.position", "expected differential or absolute, got '" + pos + "'");
+  }
   Read(r, "grip", "beta_f", file, g.grip.beta_f);
   Read(r, "grip", "target_N", file, g.grip.target_N);
   Read(r, "grip", "tolerance", file, g.grip.tolerance);
@@ -146,6 +153,7 @@ YAML::Node GainsToYaml(const Gains& g) {
   WritePid(r, g.grip.pid);
   r["beta_d"] = Num(g.grip.beta_d);
   r["beta_f"] = Num(g.grip.beta_f);
+  r["position"] = g.grip.position == GripPosition::kDifferential ? "differential" : "absolute";
   r["target_N"] = Num(g.grip.target_N);
   r["tolerance"] = Num(g.grip.tolerance);
   r["settle_s"] = Num(g.grip.settle_s);

@@ -150,6 +150,7 @@ class CvodeStepper final : public Stepper {
     Accumulate();  // CVodeReInit zeroes the counters
     std::copy(y, y + kN, N_VGetArrayPointer(y_));
     Check(CVodeReInit(mem_, t, y_), "CVodeReInit");
+    taken_ = {};
     ++reinits_;
   }
 
@@ -451,7 +452,6 @@ class Controller {
     for (int i = 0; i < 2; ++i) {
       if (law_[i] != FingerLaw::kApproach || !(force[i] > g_.first_contact.threshold_N)) continue;
       detect_t_[i] = t;
-      tip_ref_[i] = enc[i] - force[i] / k_f_[i];
       law_[i] = FingerLaw::kHold;
       hold_[i].Reset();
       events_.push_back({t, "finger " + std::to_string(i + 1) + " detects contact"});
@@ -464,6 +464,8 @@ class Controller {
         if (!std::isnan(detect_t_[i]) && detect_t_[i] < t) grip_[i].SetIntegrator(hold_[i].integrator());
         law_[i] = FingerLaw::kGrip;
       }
+      // Reference tip positions for d_i of eq. 6.8: where the tips are when both touch.
+      for (int i = 0; i < 2; ++i) tip_ref_[i] = enc[i] - force[i] / k_f_[i];
       grip_start_ = t;
       events_.push_back({t, "mode grip"});
     }
@@ -475,6 +477,14 @@ class Controller {
       if (law_[i] != FingerLaw::kApproach) continue;
       d[i] = have_frame_ ? latest_.gap_m[i] - (enc[i] - latest_.encoder_m[i]) : 0.0;
       ddot[i] = -vel[i];
+    }
+    // Grip position errors d_i (eq. 6.8): tip (encoder minus the gauge's beam deflection) relative
+    // to the reference, optionally without the common-mode pad compression.
+    std::array<double, 2> dg{};
+    for (int i = 0; i < 2; ++i) dg[i] = tip_ref_[i] - (enc[i] - force[i] / k_f_[i]);
+    if (g_.grip.position == GripPosition::kDifferential) {
+      const double mean = 0.5 * (dg[0] + dg[1]);
+      dg = {dg[0] - mean, dg[1] - mean};
     }
     for (int i = 0; i < 2; ++i) {
       const int j = 1 - i;
@@ -495,9 +505,7 @@ class Controller {
         case FingerLaw::kGrip: {
           // eq. 6.8 with e_f = β_d d_i + β_f (F* − f_i) written as set-point − measurement so the
           // derivative acts on the measurement.
-          const double tip = enc[i] - force[i] / k_f_[i];
-          const double di = tip_ref_[i] - tip;
-          u[i] = grip_[i].Update(g_.grip.beta_f * g_.grip.target_N, g_.grip.beta_f * force[i] - g_.grip.beta_d * di);
+          u[i] = grip_[i].Update(g_.grip.beta_f * g_.grip.target_N, g_.grip.beta_f * force[i] - g_.grip.beta_d * dg[i]);
           break;
         }
       }
@@ -653,7 +661,7 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
 
   const double T = gains.period_s;
   const double frame_dt = 1.0 / sc.vision_rate_hz;
-  const double monitor_dt = 5e-4;  // metrics sampling grid, independent of the output rate
+  const double monitor_dt = 5e-4;  // metrics sampling grid (pad impacts last a few ms), independent of output_dt
   long tick = 0, frame = 0, mon = 0, out = 0;
   double t = 0.0;
   const double t_end = sc.duration_s;

@@ -9,7 +9,8 @@
 //   controller: {period_s: 0.01, u_max_V: 12}
 //   approach: {mode: sync_pid, kp: .., ki: .., kd: .., alpha_d: 0.75, alpha_v: 0.1, aim_mm: 2, voltage_V: 1.5}
 //   first_contact: {threshold_N: 0.16, hold_N: 0.16, kp: .., ki: .., kd: ..}
-//   grip: {kp: .., ki: .., kd: .., beta_d: .., beta_f: 1, target_N: 1.6, tolerance: 0.05, settle_s: 0.1}
+//   grip: {kp: .., ki: .., kd: .., beta_d: .., beta_f: 1, target_N: 1.6, position: differential,
+//          tolerance: 0.05, settle_s: 0.1}
 //   positioning: {centering_gain: .., simplex: {...}, max_moves: .., handoff_tolerance_mm: 10}
 //
 // Units: approach kp/ki/kd act on the synchronized error e_s in metres (V/m, V/(m·s), V·s/m);
@@ -35,7 +36,7 @@ enum class ApproachMode {
 
 struct ApproachGains {
   ApproachMode mode = ApproachMode::kSyncPid;
-  PidGains pid{300.0, 150.0, 2.0};
+  PidGains pid{400.0, 20.0, 0.0};
   double alpha_d = 0.75;      ///< position synchronization weight (thesis: 0.75)
   double alpha_v = 0.1;       ///< velocity synchronization weight [s] (thesis: 0.1)
   double aim_mm = 2.0;        ///< the set-point lies this far inside the object face, so the
@@ -46,15 +47,27 @@ struct ApproachGains {
 struct FirstContactGains {
   double threshold_N = 0.16;  ///< contact detected when the filtered gauge force exceeds it (§6.2.3)
   double hold_N = 0.16;       ///< force the first finger keeps until the second touches (§6.2.1)
-  PidGains pid{2.0, 40.0, 0.0};  ///< force PID of the hold [V/N, V/(N·s), V·s/N]
+  PidGains pid{0.5, 1.0, 0.0};  ///< force PID of the hold [V/N, V/(N·s), V·s/N]
+};
+
+enum class GripPosition {
+  kDifferential,  ///< d_i taken relative to the pair's mean displacement (object motion only)
+  kAbsolute,      ///< d_i exactly as §6.3.2 defines it (includes the pads' compression)
 };
 
 struct GripGains {
-  PidGains pid{2.0, 40.0, 0.0};  ///< force/position PID on e_f of eq. 6.8
+  PidGains pid{0.5, 1.0, 0.0};   ///< force/position PID on e_f of eq. 6.8 [V/N, V/(N·s), V·s/N]
+  /// How d_i of eq. 6.8 is measured. §6.3.2 defines it as the distance of each fingertip from
+  /// where it touched; squeezing the pads moves both tips inward, so with integral action the
+  /// literal law settles below the target force (β_d d_i = β_f (f_i − F*)). Subtracting the
+  /// common-mode part keeps what the law is for — resisting object motion (Fig. 6.9) — and lets
+  /// both fingers reach F*. "absolute" gives the literal law.
+  GripPosition position = GripPosition::kDifferential;
   double beta_d = 300.0;      ///< position weight of eq. 6.8 [N/m]
   double beta_f = 1.0;        ///< force weight of eq. 6.8 [-]
   double target_N = 1.6;      ///< grip force (§6.2.3: 1.6 N)
-  double tolerance = 0.05;    ///< |f − target| ≤ tolerance·target counts as "gripped"
+  double tolerance = 0.1;     ///< |f − target| ≤ tolerance·target counts as "gripped" (table
+                              ///< stiction lets the two forces differ by up to μ_s m g)
   double settle_s = 0.1;      ///< ... held for this long on both fingers ends the grasp ("done")
 };
 

@@ -1,0 +1,60 @@
+// `grasp simulate`: two-finger grasp simulation (thesis §6.2–6.3) with the shipped defaults for
+// every input; writes timeseries.csv, events.csv, metrics.csv and figures under --out.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "command.hpp"
+#include "graspkit/models/file_io.hpp"
+#include "graspkit/reports/grasp_figures.hpp"
+
+namespace graspkit::cli {
+namespace {
+
+struct SimulateOptions {
+  control::SimulateRequest request;
+  bool no_figures = false;
+};
+
+void setup_simulate(CLI::App& app) {
+  auto opt = std::make_shared<SimulateOptions>();
+  auto* sub = app.add_subcommand("simulate", "Simulate a two-finger grasp (approach, first contact, grip) with CVODE");
+  auto& r = opt->request;
+  sub->add_option("--model", r.model, "finger_model.yaml for both fingers (default: built-in = control/defaults/finger_model.yaml)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--model2", r.model2, "finger_model.yaml for finger 2 only (default: same as --model)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--gains", r.gains, "gains.yaml (default: built-in = control/defaults/gains.yaml)")->check(CLI::ExistingFile);
+  sub->add_option("--scenario", r.scenario, "scenario.yaml (default: built-in = control/defaults/scenario.yaml)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--sweep", r.sweep, "scenarios.yaml: run each overlay of the scenario in parallel")->check(CLI::ExistingFile);
+  sub->add_option("--out", r.out, "output folder")->capture_default_str();
+  sub->add_option("--jobs", r.jobs, "parallel simulations for --sweep (0 = all cores)")->capture_default_str();
+  sub->add_option("--output-dt", r.options.output_dt_s, "time-series spacing [s]")->capture_default_str();
+  sub->add_option("--rtol", r.options.rtol, "CVODE relative tolerance")->capture_default_str();
+  sub->add_flag("--no-figures", opt->no_figures, "write only the CSV files");
+  sub->callback([opt] {
+    const control::SimulateRun run = reports::SimulateWithFigures(opt->request, !opt->no_figures);
+    for (std::size_t k = 0; k < run.results.size(); ++k) {
+      const auto& res = run.results[k];
+      const auto& m = res.metrics;
+      std::cout << run.names[k] << ": " << control::SimStatusName(res.status);
+      if (res.ok()) {
+        std::cout << "  lag " << FormatNumber(std::round(m.contact_lag_s * 1e5) / 1e2) << " ms"
+                  << "  dv " << FormatNumber(std::round(m.velocity_diff_mm_s * 100) / 100) << " mm/s"
+                  << "  object " << FormatNumber(std::round(m.max_object_disp_mm * 1000) / 1000) << " mm"
+                  << "  grip " << (std::isnan(m.time_to_grip_s) ? std::string("not reached")
+                                                                : FormatNumber(std::round(m.time_to_grip_s * 1000) / 1000) + " s")
+                  << (m.tipped ? "  TIPPED" : "") << "  (" << res.stats.steps << " steps)";
+      } else {
+        std::cout << ": " << res.message;
+      }
+      std::cout << "\n";
+    }
+    std::cout << "wrote " << run.written.size() << " files under " << opt->request.out.string() << "\n";
+    if (run.failed > 0) SetExitCode(kExitTrialsFailed);
+  });
+}
+
+}  // namespace
+GRASP_COMMAND(simulate, setup_simulate);
+}  // namespace graspkit::cli
