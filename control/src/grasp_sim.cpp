@@ -418,6 +418,7 @@ struct VisionFrame {
   double t_capture;
   std::array<double, 2> gap_m;     // measured pad–face distances
   std::array<double, 2> encoder_m; // carriage positions at capture (to advance the stale image)
+  double object_m = 0;             // object centre along the closing axis
 };
 
 class Controller {
@@ -452,6 +453,9 @@ class Controller {
     for (int i = 0; i < 2; ++i) {
       if (law_[i] != FingerLaw::kApproach || !(force[i] > g_.first_contact.threshold_N)) continue;
       detect_t_[i] = t;
+      // The object where the first finger touched it (the last image before the touch), the
+      // reference of the grip's position errors.
+      if (law_[1 - i] == FingerLaw::kApproach) object_ref_ = latest_.object_m;
       law_[i] = FingerLaw::kHold;
       hold_[i].Reset();
       events_.push_back({t, "finger " + std::to_string(i + 1) + " detects contact"});
@@ -464,7 +468,7 @@ class Controller {
         if (!std::isnan(detect_t_[i]) && detect_t_[i] < t) grip_[i].SetIntegrator(hold_[i].integrator());
         law_[i] = FingerLaw::kGrip;
       }
-      // Reference tip positions for d_i of eq. 6.8: where the tips are when both touch.
+      // References for d_i of eq. 6.8: where the tips and the object are when both touch.
       for (int i = 0; i < 2; ++i) tip_ref_[i] = enc[i] - force[i] / k_f_[i];
       grip_start_ = t;
       events_.push_back({t, "mode grip"});
@@ -478,13 +482,19 @@ class Controller {
       d[i] = have_frame_ ? latest_.gap_m[i] - (enc[i] - latest_.encoder_m[i]) : 0.0;
       ddot[i] = -vel[i];
     }
-    // Grip position errors d_i (eq. 6.8): tip (encoder minus the gauge's beam deflection) relative
-    // to the reference, optionally without the common-mode pad compression.
+    // Grip position errors d_i (eq. 6.8), positive when finger i should close further.
     std::array<double, 2> dg{};
-    for (int i = 0; i < 2; ++i) dg[i] = tip_ref_[i] - (enc[i] - force[i] / k_f_[i]);
     if (g_.grip.position == GripPosition::kDifferential) {
-      const double mean = 0.5 * (dg[0] + dg[1]);
-      dg = {dg[0] - mean, dg[1] - mean};
+      // Displacement of the touched surface point from where it was touched, from the camera
+      // (object centre, §6.3.4): the object moving toward finger 2 makes finger 1 back off and
+      // finger 2 push. Pad compression does not enter.
+      const double shift = latest_.object_m - object_ref_;
+      dg = {-shift, shift};
+
+    } else {
+      // Literal §6.3.2: fingertip (encoder minus the gauge's beam deflection) from its position
+      // at grip start.
+      for (int i = 0; i < 2; ++i) dg[i] = tip_ref_[i] - (enc[i] - force[i] / k_f_[i]);
     }
     for (int i = 0; i < 2; ++i) {
       const int j = 1 - i;
@@ -550,6 +560,7 @@ class Controller {
   bool have_prev_ = false;
   std::array<double, 2> detect_t_{NAN, NAN};
   std::array<double, 2> tip_ref_{};
+  double object_ref_ = 0;
   double grip_start_ = NAN, settle_start_ = NAN, time_to_grip_ = NAN;
   bool done_ = false;
   std::vector<SimEvent> events_;
@@ -657,6 +668,7 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
   std::array<bool, 2> in_contact{false, false};
   std::array<double, 2> impact_end{INFINITY, INFINITY};
   double hold_sum = 0, hold_n = 0;
+  double x_at_grip = NAN;
   m.hold_max_dev_N = NAN;
 
   const double T = gains.period_s;
@@ -693,6 +705,10 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
   auto monitor = [&](double ts) {
     const double disp = std::abs(1e3 * y[kObjX]);
     m.max_object_disp_mm = std::max(m.max_object_disp_mm, disp);
+    if (ctl.Mode() == GraspMode::kGrip || ctl.Mode() == GraspMode::kDone) {
+      if (std::isnan(x_at_grip)) x_at_grip = y[kObjX];
+      m.grip_object_disp_mm = std::max(m.grip_object_disp_mm, std::abs(1e3 * (y[kObjX] - x_at_grip)));
+    }
     for (int i = 0; i < 2; ++i) {
       if (!in_contact[i] && std::isnan(i == 0 ? m.t_contact1_s : m.t_contact2_s)) continue;
       const double tc = i == 0 ? m.t_contact1_s : m.t_contact2_s;
@@ -779,6 +795,19 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
     stepper->Reset(a.t, y.data());  // the right-hand side changed shape: restart the BDF history
   };
 
+  // The root finder only sees crossings: a stuck object whose net force already exceeds the
+  // static limit (μ_s = 0, or a jump across the limit within one event) starts slipping here.
+  auto start_slip_if_inconsistent = [&]() {
+    if (!plant.sticking) return;
+    const double net = plant.PadForce(y.data(), 0) - plant.PadForce(y.data(), 1);
+    if (std::abs(net) <= plant.StaticLimit() || net == 0.0) return;
+    plant.sticking = false;
+    plant.slip_dir = net > 0 ? 1.0 : -1.0;
+    ++m.slips;
+    res.events.push_back({t, plant.slip_dir > 0 ? "slip +" : "slip -"});
+    stepper->Reset(t, y.data());
+  };
+
   // Main loop over the merged sequence of controller ticks and camera frames.
   bool running = true;
   std::size_t ctl_events_seen = 0;
@@ -811,6 +840,7 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
       }
       if (a.kind == Advance::kRoot) {
         handle_event(a);
+        start_slip_if_inconsistent();
         if (res.stats.events > opt.max_events) {
           fail(SimStatus::kWorkLimit, "more than " + std::to_string(opt.max_events) + " events by " + At(t) +
                                           " (stick–slip chattering?)");
@@ -820,6 +850,7 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
         continue;
       }
       t = tout;
+      start_slip_if_inconsistent();
       if (tout == t_mon) monitor(t), ++mon;
       if (tout == t_out) sample(t), ++out;
     }
@@ -833,6 +864,7 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
         f.gap_m[i] = -plant.Penetration(y.data(), i) + 1e-3 * sc.vision_noise_mm * vision_noise();
         f.encoder_m[i] = y[5 * i + models::kX];
       }
+      f.object_m = y[kObjX] + 1e-3 * sc.vision_noise_mm * vision_noise();
       ctl.OnFrame(f);
       ++frame;
     }

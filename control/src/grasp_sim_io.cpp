@@ -51,14 +51,12 @@ std::vector<SweepEntry> LoadSweep(const std::filesystem::path& path, const Scena
       throw InputError(file, LineOf(e), "scenarios[" + std::to_string(k) + "].name", "duplicate name '" + entry.name + "'");
     try {
       YAML::Node over = YAML::Clone(e);
-      YAML::Node gains_over;
-      if (over["gains"]) {
-        gains_over = over["gains"];
-        over.remove("gains");
-      }
+      const bool has_gains = static_cast<bool>(e["gains"]);
+      const YAML::Node gains_over = has_gains ? YAML::Clone(e["gains"]) : YAML::Node();
+      if (has_gains) over.remove("gains");
       entry.scenario = ScenarioFromYaml(detail::Overlay(base_s, over), file);
       entry.scenario.name = entry.name;
-      entry.gains = gains_over ? GainsFromYaml(detail::Overlay(base_g, gains_over), file) : base_gains;
+      entry.gains = has_gains ? GainsFromYaml(detail::Overlay(base_g, gains_over), file) : base_gains;
     } catch (const InputError& err) {
       // Overlaid nodes lose their marks: name the entry instead of a line.
       entry.error = "scenario " + entry.name + " (line " + std::to_string(LineOf(e)) + "): " +
@@ -113,7 +111,7 @@ const std::vector<std::string>& MetricsHeader() {
       "scenario", "status", "message", "t_reached_s", "first_finger", "t_contact1_s", "t_contact2_s",
       "contact_lag_s", "v_contact1_mm_s", "v_contact2_mm_s", "velocity_diff_mm_s", "t_detect1_s", "t_detect2_s",
       "impact_peak1_N", "impact_peak2_N", "pad_peak1_N", "pad_peak2_N", "hold_mean_N", "hold_max_dev_N",
-      "max_object_disp_mm", "final_object_disp_mm", "tipped", "t_tipped_s", "t_grip_start_s", "time_to_grip_s",
+      "max_object_disp_mm", "final_object_disp_mm", "grip_object_disp_mm", "tipped", "t_tipped_s", "t_grip_start_s", "time_to_grip_s",
       "final_force1_N", "final_force2_N", "slips", "steps", "rhs_evals", "jac_evals", "error_test_failures",
       "nonlinear_failures", "root_evals", "events", "reinits", "wall_s"};
   return h;
@@ -146,7 +144,7 @@ void WriteMetricsCsv(const std::filesystem::path& path, const std::vector<SimRes
     for (double v : {m.t_contact1_s, m.t_contact2_s, m.contact_lag_s, m.v_contact1_mm_s, m.v_contact2_mm_s,
                      m.velocity_diff_mm_s, m.t_detect1_s, m.t_detect2_s, m.impact_peak1_N, m.impact_peak2_N,
                      m.pad_peak1_N, m.pad_peak2_N, m.hold_mean_N, m.hold_max_dev_N, m.max_object_disp_mm,
-                     m.final_object_disp_mm})
+                     m.final_object_disp_mm, m.grip_object_disp_mm})
       AddNum(w, v);
     w.Add(m.tipped ? 1 : 0);
     for (double v : {m.t_tipped_s, m.t_grip_start_s, m.time_to_grip_s, m.final_force1_N, m.final_force2_N}) AddNum(w, v);

@@ -59,11 +59,12 @@ struct GripGains {
   PidGains pid{0.5, 1.0, 0.0};   ///< force/position PID on e_f of eq. 6.8 [V/N, V/(N·s), V·s/N]
   /// How d_i of eq. 6.8 is measured. §6.3.2 defines it as the distance of each fingertip from
   /// where it touched; squeezing the pads moves both tips inward, so with integral action the
-  /// literal law settles below the target force (β_d d_i = β_f (f_i − F*)). Subtracting the
-  /// common-mode part keeps what the law is for — resisting object motion (Fig. 6.9) — and lets
-  /// both fingers reach F*. "absolute" gives the literal law.
+  /// literal law ("absolute", tips from the encoders) settles below the target force
+  /// (β_d d_i = β_f (f_i − F*)). "differential" (default) measures how far the touched surface
+  /// point — the object — has moved, from the camera (§6.3.4 used the object's image centre):
+  /// it keeps what the law is for, resisting object motion (Fig. 6.9), and both reach F*.
   GripPosition position = GripPosition::kDifferential;
-  double beta_d = 300.0;      ///< position weight of eq. 6.8 [N/m]
+  double beta_d = 500.0;      ///< position weight of eq. 6.8 [N/m]
   double beta_f = 1.0;        ///< force weight of eq. 6.8 [-]
   double target_N = 1.6;      ///< grip force (§6.2.3: 1.6 N)
   double tolerance = 0.1;     ///< |f − target| ≤ tolerance·target counts as "gripped" (table

@@ -91,6 +91,7 @@ struct SimMetrics {
   double hold_mean_N = NAN, hold_max_dev_N = NAN; ///< first finger's filtered force while holding
   double max_object_disp_mm = 0.0;                ///< max |X| over the run
   double final_object_disp_mm = 0.0;
+  double grip_object_disp_mm = 0.0;              ///< max object motion after the grip started (Fig. 6.9)
   bool tipped = false;
   double t_tipped_s = NAN;
   double t_grip_start_s = NAN;                    ///< second contact detected, grip law starts
