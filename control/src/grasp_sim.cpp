@@ -757,6 +757,8 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
       if (a.roots[f] > 0) {
         in_contact[f] = true;
         double& tc = f == 0 ? m.t_contact1_s : m.t_contact2_s;
+        if (std::isnan(m.t_contact1_s) && std::isnan(m.t_contact2_s))  // the first touch of all
+          m.velocity_diff_mm_s = 1e3 * std::abs(y[models::kW] - y[5 + models::kW]);
         if (std::isnan(tc)) {
           tc = a.t;
           (f == 0 ? m.v_contact1_mm_s : m.v_contact2_mm_s) = 1e3 * y[5 * f + models::kW];
@@ -909,7 +911,6 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
     else m.first_finger = 1;
   }
   m.contact_lag_s = std::abs(m.t_contact1_s - m.t_contact2_s);
-  m.velocity_diff_mm_s = std::abs(m.v_contact1_mm_s - m.v_contact2_mm_s);
   m.hold_mean_N = hold_n > 0 ? hold_sum / hold_n : NAN;
   m.final_object_disp_mm = 1e3 * y[kObjX];
   m.t_grip_start_s = ctl.grip_start();

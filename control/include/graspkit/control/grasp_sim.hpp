@@ -84,7 +84,7 @@ struct SimMetrics {
   int first_finger = 0;                           ///< 1, 2, or 0 (no contact)
   double contact_lag_s = NAN;                     ///< |t_contact1 − t_contact2|
   double v_contact1_mm_s = NAN, v_contact2_mm_s = NAN;  ///< tip closing speed at own contact
-  double velocity_diff_mm_s = NAN;                ///< |v_contact1 − v_contact2|
+  double velocity_diff_mm_s = NAN;                ///< |v1 − v2| of the tips at the first touch (Fig. 6.8b)
   double t_detect1_s = NAN, t_detect2_s = NAN;    ///< controller saw the threshold
   double impact_peak1_N = NAN, impact_peak2_N = NAN;  ///< peak filtered gauge force after contact (Fig. 6.4)
   double pad_peak1_N = NAN, pad_peak2_N = NAN;    ///< peak true pad force over the same window
