@@ -152,6 +152,7 @@ class CvodeStepper final : public Stepper {
     Check(CVodeReInit(mem_, t, y_), "CVodeReInit");
     taken_ = {};
     ++reinits_;
+    fresh_ = true;
   }
 
   Advance Step(double tout, double tstop, double* y) override {
@@ -159,7 +160,22 @@ class CvodeStepper final : public Stepper {
     CVodeSetStopTime(mem_, tstop);
     double t = 0;
     last_error_.clear();
-    const int flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
+    int flag = CV_SUCCESS;
+    if (fresh_) {
+      // CVODE sizes its first step from the distance to tout. Take that step toward the stop
+      // time (a tick or frame, never an output instant) so the step sequence — and the event
+      // times — do not depend on the output grid; outputs inside it are interpolated.
+      fresh_ = false;
+      flag = CVode(mem_, tstop, y_, &t, CV_ONE_STEP);
+      if (flag >= 0 && flag != CV_ROOT_RETURN && t >= tout) {
+        if (t > tout) CVodeGetDky(mem_, tout, 0, y_);
+        t = tout;
+      } else if (flag >= 0 && flag != CV_ROOT_RETURN) {
+        flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
+      }
+    } else {
+      flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
+    }
     std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + kN, y);
     r.t = t;
     if (flag == CV_ROOT_RETURN) {
@@ -246,6 +262,7 @@ class CvodeStepper final : public Stepper {
   std::string last_error_;
   SolverStats acc_, taken_;
   long reinits_ = 0;
+  bool fresh_ = true;
 };
 
 // Fixed-step classical RK4 with the same root functions: sign changes over a step are located by
@@ -816,16 +833,22 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
   while (running) {
     const double t_tick = tick_time(tick), t_frame = frame_time(frame);
     double t_stop = std::min(t_tick, t_frame);
-    const bool is_end = t_stop >= t_end - 1e-12;
+    const bool is_end = t_stop >= t_end - 1e-9;
     if (is_end) t_stop = t_end;
     // Integrate from t to t_stop, sampling the metrics grid and the output grid on the way.
+    // Instants closer than kTimeEps count as equal (CVODE refuses a tout that close to t).
+    constexpr double kTimeEps = 1e-9;
     while (t < t_stop) {
+      if (t_stop - t < kTimeEps) {
+        t = t_stop;
+        break;
+      }
       const double t_mon = mon * monitor_dt;
       const double t_out = opt.output_dt_s > 0 ? out * opt.output_dt_s : INFINITY;
       const double tout = std::min({t_stop, t_mon, t_out});
-      if (tout <= t) {  // a grid point at the current time (after an event): take it now
-        if (t_mon <= t) monitor(t), ++mon;
-        if (t_out <= t) sample(t), ++out;
+      if (tout - t < kTimeEps) {  // a grid point at the current time (after an event): take it now
+        if (t_mon - t < kTimeEps) monitor(t), ++mon;
+        if (t_out - t < kTimeEps) sample(t), ++out;
         continue;
       }
       const Advance a = stepper->Step(tout, t_stop, y.data());
@@ -852,14 +875,13 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
         continue;
       }
       t = tout;
-      start_slip_if_inconsistent();
-      if (tout == t_mon) monitor(t), ++mon;
+      if (tout == t_mon) start_slip_if_inconsistent(), monitor(t), ++mon;  // on the fixed grid only
       if (tout == t_out) sample(t), ++out;
     }
     if (!running) break;
     if (is_end) break;
     // Discrete instants at t_stop.
-    if (std::abs(t_frame - t_stop) <= 1e-12) {
+    if (std::abs(t_frame - t_stop) <= 1e-9) {
       VisionFrame f;
       f.t_capture = t_stop;
       for (int i = 0; i < 2; ++i) {
@@ -870,7 +892,7 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
       ctl.OnFrame(f);
       ++frame;
     }
-    if (std::abs(t_tick - t_stop) <= 1e-12) {
+    if (std::abs(t_tick - t_stop) <= 1e-9) {
       for (int i = 0; i < 2; ++i) measured[i] = y[kPhi + i] + sc.gauge_noise_N * gauge_noise();
       const auto u = ctl.Tick(t_stop, measured, {y[models::kX], y[5 + models::kX]});
       const bool changed = u != plant.u;

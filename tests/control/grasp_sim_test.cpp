@@ -1,0 +1,288 @@
+#include "graspkit/control/grasp_sim.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "graspkit/control/grasp_sim_io.hpp"
+#include "graspkit/models/error.hpp"
+
+namespace graspkit::control {
+namespace {
+
+GraspModel DefaultModel() { return MakeGraspModel(models::FingerModelFile{}); }
+
+SimOptions Quiet() {
+  SimOptions o;
+  o.output_dt_s = 0;
+  return o;
+}
+
+// Closed form of the linear finger (no Coulomb friction, no contact) under a constant voltage:
+// s(t) = e^{At} s0 + ∫ e^{Aτ} dτ B u, from the exponential of the augmented matrix [[A, Bu], [0, 0]].
+Eigen::Matrix<double, 5, 1> FreeMotion(const models::FingerParams& p, double u, double t) {
+  const double r = p.screw_r_m_per_rad(), M = p.reflected_mass_kg(), k = p.k_t_Nm_per_A;
+  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+  A(0, 0) = -p.R_ohm / p.L_H;
+  A(0, 2) = -k / (r * p.L_H);
+  A(0, 5) = u / p.L_H;
+  A(1, 2) = 1;
+  A(2, 0) = k / (r * M);
+  A(2, 1) = -p.k_f_N_per_m / M;
+  A(2, 2) = -(p.c_N_s_per_m + p.c_f_N_s_per_m) / M;
+  A(2, 3) = p.k_f_N_per_m / M;
+  A(2, 4) = p.c_f_N_s_per_m / M;
+  A(3, 4) = 1;
+  A(4, 1) = p.k_f_N_per_m / p.m_tip_kg;
+  A(4, 2) = p.c_f_N_s_per_m / p.m_tip_kg;
+  A(4, 3) = -p.k_f_N_per_m / p.m_tip_kg;
+  A(4, 4) = -p.c_f_N_s_per_m / p.m_tip_kg;
+  Eigen::Matrix<double, 6, 1> s0 = Eigen::Matrix<double, 6, 1>::Zero();
+  s0(5) = 1.0;
+  const Eigen::Matrix<double, 6, 6> E = (A * t).exp();
+  return (E * s0).head<5>();
+}
+
+TEST(GraspSim, LinearFreeMotionMatchesTheClosedForm) {
+  models::FingerModelFile f;
+  f.params.F_c_N = f.params.F_s_N = 0.0;  // friction off: the finger ODE is linear
+  const GraspModel model = MakeGraspModel(f);
+  Gains g;
+  g.approach.mode = ApproachMode::kConstantVoltage;
+  g.approach.voltage_V = 1.0;
+  Scenario s;
+  s.d1_mm = s.d2_mm = 200.0;  // never touches
+  s.duration_s = 0.5;
+  SimOptions o;
+  o.rtol = 1e-10;
+  o.output_dt_s = 0.005;
+  const SimResult r = SimulateGrasp(model, g, s, o);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_GT(r.series.size(), 90u);
+  double max_x = 0, err_x = 0, err_tip = 0, max_v = 0, err_v = 0;
+  for (const TimeSample& ts : r.series) {
+    const auto exact = FreeMotion(f.params, 1.0, ts.t);
+    const double tip1_m = (ts.tip_mm[0] + s.width_mm / 2 + s.d1_mm) * 1e-3;
+    max_x = std::max(max_x, std::abs(exact(1)));
+    max_v = std::max(max_v, std::abs(exact(4)));
+    err_x = std::max(err_x, std::abs(ts.x_mm[0] * 1e-3 - exact(1)));
+    err_tip = std::max(err_tip, std::abs(tip1_m - exact(3)));
+    err_v = std::max(err_v, std::abs(ts.v_mm_s[0] * 1e-3 - exact(4)));
+    // Finger 2 has the same parameters and voltage.
+    EXPECT_NEAR(ts.x_mm[1], ts.x_mm[0], 1e-9);
+  }
+  EXPECT_GT(max_x, 3e-3);  // it really moved (≈ 7.8 mm/s for 0.5 s)
+  EXPECT_LT(err_x / max_x, 1e-6);
+  EXPECT_LT(err_tip / max_x, 1e-6);
+  EXPECT_LT(err_v / max_v, 1e-6);
+}
+
+TEST(GraspSim, ResultsConvergeAsTolerancesTighten) {
+  const GraspModel model = DefaultModel();
+  const Gains g;
+  const Scenario s;
+  SimOptions o = Quiet();
+  o.rtol = 1e-10;
+  const SimResult ref = SimulateGrasp(model, g, s, o);
+  ASSERT_TRUE(ref.ok()) << ref.message;
+  std::vector<double> err;
+  for (double rtol : {1e-4, 1e-6, 1e-8}) {
+    o.rtol = rtol;
+    const SimResult r = SimulateGrasp(model, g, s, o);
+    ASSERT_TRUE(r.ok()) << r.message;
+    err.push_back(std::max(std::abs(r.metrics.t_contact1_s - ref.metrics.t_contact1_s),
+                           std::abs(r.metrics.t_contact2_s - ref.metrics.t_contact2_s)));
+  }
+  EXPECT_LT(err[1], err[0]);
+  EXPECT_LE(err[2], err[1]);
+  EXPECT_LT(err[2], 1e-7);  // contact instants to 0.1 µs at rtol 1e-8
+}
+
+TEST(GraspSim, EventTimesDoNotMoveWithTheOutputRate) {
+  const GraspModel model = DefaultModel();
+  std::vector<SimResult> runs;
+  for (double dt : {0.0, 1e-3, 1.7e-4}) {
+    SimOptions o;
+    o.output_dt_s = dt;
+    runs.push_back(SimulateGrasp(model, Gains{}, Scenario{}, o));
+    ASSERT_TRUE(runs.back().ok()) << dt << ": " << runs.back().message;
+  }
+  for (std::size_t k = 1; k < runs.size(); ++k) {
+    ASSERT_EQ(runs[k].events.size(), runs[0].events.size());
+    for (std::size_t e = 0; e < runs[0].events.size(); ++e) {
+      EXPECT_EQ(runs[k].events[e].what, runs[0].events[e].what);
+      // Same steps; only the root finder's bracket differs (its tolerance is ~100 ulp of t).
+      EXPECT_NEAR(runs[k].events[e].t_s, runs[0].events[e].t_s, 1e-10) << runs[0].events[e].what;
+    }
+    EXPECT_NEAR(runs[k].metrics.t_contact1_s, runs[0].metrics.t_contact1_s, 1e-10);
+    EXPECT_NEAR(runs[k].metrics.time_to_grip_s, runs[0].metrics.time_to_grip_s, 1e-10);
+  }
+  EXPECT_GT(runs[2].series.size(), runs[1].series.size());
+}
+
+// Thesis §6.3.3 / Fig. 6.8: d1 = 30 mm, d2 = 10 mm, object 50 mm.
+TEST(GraspSim, SynchronizationHalvesTheContactLagAndMatchesVelocities) {
+  const GraspModel model = DefaultModel();
+  Gains sync;  // α_d = 0.75, α_v = 0.1
+  Gains none = sync;
+  none.approach.alpha_d = none.approach.alpha_v = 0.0;
+  const Scenario s;
+  const SimResult a = SimulateGrasp(model, sync, s, Quiet());
+  const SimResult b = SimulateGrasp(model, none, s, Quiet());
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_LT(a.metrics.contact_lag_s, 0.5 * b.metrics.contact_lag_s)
+      << a.metrics.contact_lag_s << " vs " << b.metrics.contact_lag_s;
+  EXPECT_LT(a.metrics.velocity_diff_mm_s, b.metrics.velocity_diff_mm_s);
+  // Also with finger 2's motor 30 % weaker in torque.
+  Scenario mm = s;
+  mm.k_t_scale = 0.7;
+  const SimResult c = SimulateGrasp(model, sync, mm, Quiet());
+  const SimResult d = SimulateGrasp(model, none, mm, Quiet());
+  EXPECT_LT(c.metrics.contact_lag_s, 0.5 * d.metrics.contact_lag_s);
+  EXPECT_LT(c.metrics.velocity_diff_mm_s, d.metrics.velocity_diff_mm_s);
+}
+
+// Fig. 6.9: from touching (d ≈ 0) to 1 N, mismatched motors and pads, a slippery object.
+TEST(GraspSim, PositionAndForceControlMovesTheObjectLessThanForceOnly) {
+  const GraspModel model = DefaultModel();
+  Scenario s;
+  s.d1_mm = s.d2_mm = 0.3;
+  s.mu_static = s.mu_kinetic = 0.0;
+  s.pad2 = "gel";
+  s.k_t_scale = 0.6;
+  s.duration_s = 2.0;
+  Gains pf;
+  pf.grip.target_N = 1.0;
+  Gains fo = pf;
+  fo.grip.beta_d = 0.0;
+  const SimResult a = SimulateGrasp(model, pf, s, Quiet());
+  const SimResult b = SimulateGrasp(model, fo, s, Quiet());
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_LT(a.metrics.max_object_disp_mm, b.metrics.max_object_disp_mm);
+  EXPECT_LT(std::abs(a.metrics.final_object_disp_mm), 0.5 * std::abs(b.metrics.final_object_disp_mm));
+  // Both reach the target force.
+  EXPECT_FALSE(std::isnan(a.metrics.time_to_grip_s));
+  EXPECT_FALSE(std::isnan(b.metrics.time_to_grip_s));
+  EXPECT_NEAR(a.metrics.final_force1_N, 1.0, 0.1);
+  EXPECT_NEAR(a.metrics.final_force2_N, 1.0, 0.1);
+}
+
+// Mean impact over three contact instants a few ms apart: the controller sees the threshold only
+// at its 10 ms ticks, so one run's peak also depends on where the touch falls between two ticks.
+struct Impact {
+  double gauge_N = 0, pad_N = 0;
+};
+Impact PadImpact(const std::string& pad, double volts) {
+  Gains g;
+  g.approach.mode = ApproachMode::kConstantVoltage;
+  g.approach.voltage_V = volts;
+  Impact mean;
+  for (double shift_mm : {0.0, 0.02, 0.04}) {
+    Scenario s;
+    s.d1_mm = 5.0 + shift_mm;  // finger 1 touches alone; finger 2 is far away
+    s.d2_mm = 40.0;
+    s.pad1 = s.pad2 = pad;
+    s.duration_s = 0.3 + 5.0 / (7.8 * volts);
+    const SimResult r = SimulateGrasp(DefaultModel(), g, s, Quiet());
+    EXPECT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.metrics.first_finger, 1);
+    mean.gauge_N += r.metrics.impact_peak1_N / 3;
+    mean.pad_N += r.metrics.pad_peak1_N / 3;
+  }
+  return mean;
+}
+
+// Fig. 6.4: the gel sack gives the smallest impact, bare acrylic the largest; faster is harder.
+// The impact is the pad force on the object; the 10 Hz gauge reading smooths it away (the thesis
+// notes the same in §6.4: "strain gauges could not detect the peak of the impact force").
+TEST(GraspSim, ImpactPeakIsOrderedByPadAndGrowsWithApproachSpeed) {
+  const Impact acrylic = PadImpact("acrylic", 1.5), rubber = PadImpact("rubber", 1.5), gel = PadImpact("gel", 1.5);
+  EXPECT_LT(gel.pad_N, rubber.pad_N);
+  EXPECT_LT(rubber.pad_N, acrylic.pad_N);
+  for (const std::string pad : {"gel", "acrylic"}) {
+    double last = 0;
+    for (double v : {0.75, 1.5, 3.0}) {
+      const Impact r = PadImpact(pad, v);
+      EXPECT_GT(r.pad_N, last) << pad << " " << v << " V";
+      EXPECT_GT(r.gauge_N, 0.16);  // the gauge did see the contact
+      last = r.pad_N;
+    }
+  }
+}
+
+TEST(GraspSim, FirstFingerHoldsTheHoldForceUntilTheSecondTouches) {
+  Gains g;
+  g.approach.mode = ApproachMode::kConstantVoltage;
+  Scenario s;
+  s.d1_mm = 10.0;
+  s.d2_mm = 30.0;  // finger 2 arrives ≈ 1.7 s later
+  s.duration_s = 4.0;
+  const SimResult r = SimulateGrasp(DefaultModel(), g, s, Quiet());
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(r.metrics.first_finger, 1) << r.metrics.time_to_grip_s << " " << r.metrics.final_force1_N << " " << r.metrics.final_force2_N;
+  EXPECT_GT(r.metrics.t_grip_start_s - r.metrics.t_detect1_s, 1.0);
+  EXPECT_NEAR(r.metrics.hold_mean_N, g.first_contact.hold_N, 0.02);
+  EXPECT_LT(r.metrics.hold_max_dev_N, 0.1);
+  // ... and then the grip reaches 1.6 N on both.
+  EXPECT_FALSE(std::isnan(r.metrics.time_to_grip_s));
+  EXPECT_NEAR(r.metrics.final_force1_N, 1.6, 0.16);
+  EXPECT_NEAR(r.metrics.final_force2_N, 1.6, 0.16);
+}
+
+TEST(GraspSim, UnstableGainsEndWithAClearMessageAndTheTimeReached) {
+  Gains g;
+  g.u_max_V = 1e7;
+  g.grip.pid = {1e4, 1e5, 10.0};
+  const SimResult r = SimulateGrasp(DefaultModel(), g, Scenario{}, Quiet());
+  EXPECT_FALSE(r.ok());
+  EXPECT_LT(r.t_reached_s, Scenario{}.duration_s);
+  EXPECT_GT(r.t_reached_s, 0.5);  // the approach was fine; the grip blew up
+  EXPECT_NE(r.message.find("t = "), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("unstable"), std::string::npos) << r.message;
+}
+
+TEST(GraspSim, NonsenseScenariosAreRefused) {
+  Scenario s;
+  s.mass_g = -1;
+  EXPECT_THROW(SimulateGrasp(DefaultModel(), Gains{}, s, Quiet()), InputError);
+  s = Scenario{};
+  s.offset_mm = -31;  // finger 1 (30 mm away) would start inside the object
+  EXPECT_THROW(SimulateGrasp(DefaultModel(), Gains{}, s, Quiet()), InputError);
+  Gains g;
+  g.period_s = 0;
+  EXPECT_THROW(SimulateGrasp(DefaultModel(), g, Scenario{}, Quiet()), InputError);
+}
+
+TEST(GraspSim, Rk4BaselineAgreesWithCvode) {
+  SimOptions o = Quiet();
+  o.rtol = 1e-9;
+  const SimResult cv = SimulateGrasp(DefaultModel(), Gains{}, Scenario{}, o);
+  o.integrator = Integrator::kRk4;
+  o.rk4_step_s = 2e-5;
+  const SimResult rk = SimulateGrasp(DefaultModel(), Gains{}, Scenario{}, o);
+  ASSERT_TRUE(cv.ok() && rk.ok()) << rk.message;
+  EXPECT_NEAR(rk.metrics.t_contact1_s, cv.metrics.t_contact1_s, 1e-5);
+  EXPECT_NEAR(rk.metrics.t_contact2_s, cv.metrics.t_contact2_s, 1e-5);
+  EXPECT_EQ(rk.metrics.t_grip_start_s, cv.metrics.t_grip_start_s);
+}
+
+TEST(GraspSim, SweepIsReentrantAndIndependentOfThreads) {
+  const auto entries = LoadSweep(GRASPKIT_SOURCE_DIR "/control/defaults/scenarios.yaml", Scenario{}, Gains{});
+  ASSERT_GE(entries.size(), 10u);
+  std::vector<SweepEntry> few(entries.begin(), entries.begin() + 4);
+  const auto one = RunSweep(DefaultModel(), few, Quiet(), 1, false);
+  const auto two = RunSweep(DefaultModel(), few, Quiet(), 2, false);
+  for (std::size_t k = 0; k < few.size(); ++k) {
+    ASSERT_TRUE(one[k].ok()) << one[k].message;
+    EXPECT_EQ(one[k].metrics.t_contact1_s, two[k].metrics.t_contact1_s);
+    EXPECT_EQ(one[k].metrics.max_object_disp_mm, two[k].metrics.max_object_disp_mm);
+    EXPECT_EQ(one[k].stats.steps, two[k].stats.steps);
+  }
+  EXPECT_EQ(entries[1].gains.approach.alpha_d, 0.0);  // the overlay reached the gains
+  EXPECT_EQ(entries[1].scenario.d1_mm, 30.0);
+}
+
+}  // namespace
+}  // namespace graspkit::control

@@ -1,0 +1,98 @@
+#include "graspkit/control/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "graspkit/models/error.hpp"
+
+namespace graspkit::control {
+namespace {
+
+std::filesystem::path TempFile(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "graspkit_scenario_test";
+  std::filesystem::create_directories(dir);
+  const auto p = dir / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+void ExpectSame(const Scenario& a, const Scenario& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.width_mm, b.width_mm);
+  EXPECT_EQ(a.mass_g, b.mass_g);
+  EXPECT_EQ(a.height_mm, b.height_mm);
+  EXPECT_EQ(a.contact_height_mm, b.contact_height_mm);
+  EXPECT_EQ(a.offset_mm, b.offset_mm);
+  EXPECT_EQ(a.mu_static, b.mu_static);
+  EXPECT_EQ(a.mu_kinetic, b.mu_kinetic);
+  EXPECT_EQ(a.d1_mm, b.d1_mm);
+  EXPECT_EQ(a.d2_mm, b.d2_mm);
+  EXPECT_EQ(a.pad1, b.pad1);
+  EXPECT_EQ(a.pad2, b.pad2);
+  EXPECT_EQ(a.k_t_scale, b.k_t_scale);
+  EXPECT_EQ(a.R_scale, b.R_scale);
+  EXPECT_EQ(a.friction_scale, b.friction_scale);
+  EXPECT_EQ(a.gauge_lowpass_hz, b.gauge_lowpass_hz);
+  EXPECT_EQ(a.gauge_noise_N, b.gauge_noise_N);
+  EXPECT_EQ(a.vision_rate_hz, b.vision_rate_hz);
+  EXPECT_EQ(a.vision_latency_s, b.vision_latency_s);
+  EXPECT_EQ(a.vision_noise_mm, b.vision_noise_mm);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.duration_s, b.duration_s);
+}
+
+TEST(Scenario, ShippedFileEqualsBuiltInDefaults) {
+  ExpectSame(LoadScenario(GRASPKIT_SOURCE_DIR "/control/defaults/scenario.yaml"), Scenario{});
+  // The thesis's §6.3.3 set-up.
+  const Scenario s;
+  EXPECT_EQ(s.d1_mm, 30.0);
+  EXPECT_EQ(s.d2_mm, 10.0);
+  EXPECT_EQ(s.width_mm, 50.0);
+}
+
+TEST(Scenario, WriteReadRoundTripsExactly) {
+  Scenario s;
+  s.name = "odd";
+  s.mass_g = 12.3456789;
+  s.offset_mm = -3.1;
+  s.pad2 = "gel";
+  s.k_t_scale = 0.7;
+  s.seed = 0xfeedfacecafeULL;
+  const auto p = std::filesystem::temp_directory_path() / "graspkit_scenario_test" / "rt.yaml";
+  std::filesystem::create_directories(p.parent_path());
+  WriteScenario(p, s);
+  ExpectSame(LoadScenario(p), s);
+}
+
+TEST(Scenario, NonsenseIsRefusedWithTheField) {
+  try {
+    LoadScenario(TempFile("neg.yaml", "format: grasp-scenario/1\nobject: {mass_g: -5}\n"));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("object.mass_g"), std::string::npos) << e.what();
+  }
+  try {
+    // Object shifted 12 mm toward finger 2 that starts 10 mm away: finger 2 is inside it.
+    LoadScenario(TempFile("inside.yaml", "format: grasp-scenario/1\nobject: {offset_mm: 12}\n"));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("finger 2 starts touching or inside"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(LoadScenario(TempFile("zero.yaml", "format: grasp-scenario/1\nstart: {d1_mm: 0}\n")), InputError);
+  EXPECT_THROW(LoadScenario(TempFile("mu.yaml", "format: grasp-scenario/1\ntable: {mu_static: 0.2, mu_kinetic: 0.5}\n")),
+               InputError);
+  EXPECT_THROW(LoadScenario(TempFile("pad.yaml", "format: grasp-scenario/1\npads: {finger1: velvet}\n")), InputError);
+  EXPECT_THROW(LoadScenario(TempFile("dur.yaml", "format: grasp-scenario/1\nduration_s: 0\n")), InputError);
+  try {
+    LoadScenario(TempFile("type.yaml", "format: grasp-scenario/1\nstart:\n  d1_mm: far\n"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "start.d1_mm");
+    EXPECT_EQ(e.line(), 3u);
+  }
+}
+
+}  // namespace
+}  // namespace graspkit::control
