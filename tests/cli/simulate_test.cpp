@@ -1,0 +1,54 @@
+// Golden CLI test of `grasp simulate`: the real binary with its shipped defaults and on a bad
+// scenario.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+int RunGrasp(const std::string& args) {
+  const std::string cmd = std::string(GRASPKIT_GRASP_EXE) + " " + args + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string Slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(SimulateCli, ShippedDefaultsRunAndWriteTheOutputs) {
+  const auto out = std::filesystem::temp_directory_path() / "graspkit_cli_simulate";
+  std::filesystem::remove_all(out);
+  ASSERT_EQ(RunGrasp("simulate --no-figures --out " + out.string()), 0);
+  const std::string metrics = Slurp(out / "metrics.csv");
+  EXPECT_EQ(metrics.rfind("scenario,status,message,t_reached_s,first_finger,t_contact1_s", 0), 0u);
+  EXPECT_NE(metrics.find("\ndefault,ok,"), std::string::npos) << metrics;
+  const std::string ts = Slurp(out / "timeseries.csv");
+  EXPECT_EQ(ts.rfind("t_s,mode,x1_mm,x2_mm,tip1_mm,tip2_mm,v1_mm_s,v2_mm_s,d1_mm,d2_mm,f1_N,f2_N", 0), 0u);
+  EXPECT_NE(ts.find(",grip,"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(out / "events.csv"));
+  // The shipped files give the same run as the built-in defaults.
+  const auto out2 = out / "files";
+  const std::string dir = GRASPKIT_SOURCE_DIR "/control/defaults/";
+  ASSERT_EQ(RunGrasp("simulate --no-figures --gains " + dir + "gains.yaml --scenario " + dir + "scenario.yaml --out " +
+                out2.string()),
+            0);
+  EXPECT_EQ(Slurp(out2 / "timeseries.csv"), ts);
+}
+
+TEST(SimulateCli, NonsenseScenarioIsAnInputError) {
+  const auto dir = std::filesystem::temp_directory_path() / "graspkit_cli_simulate_bad";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "bad.yaml") << "format: grasp-scenario/1\nobject: {mass_g: -50}\n";
+  EXPECT_EQ(RunGrasp("simulate --no-figures --scenario " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string()), 3);
+}
+
+}  // namespace
