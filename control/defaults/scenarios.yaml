@@ -12,9 +12,9 @@ scenarios:
   - {name: mismatch, motor_mismatch: {k_t_scale: 0.7}}
   - {name: offset-plus5, object: {offset_mm: 5}}
   - {name: offset-minus5, object: {offset_mm: -5}}
-  - {name: pad-acrylic, start: {d1_mm: 10, d2_mm: 30}, pads: {finger1: acrylic, finger2: acrylic}, gains: {approach: {mode: constant_voltage}}}
-  - {name: pad-rubber, start: {d1_mm: 10, d2_mm: 30}, pads: {finger1: rubber, finger2: rubber}, gains: {approach: {mode: constant_voltage}}}
-  - {name: pad-gel, start: {d1_mm: 10, d2_mm: 30}, pads: {finger1: gel, finger2: gel}, gains: {approach: {mode: constant_voltage}}}
+  - {name: pad-acrylic, duration_s: 4, start: {d1_mm: 10, d2_mm: 30}, pads: {finger1: acrylic, finger2: acrylic}, gains: {approach: {mode: constant_voltage}}}
+  - {name: pad-rubber, duration_s: 4, start: {d1_mm: 10, d2_mm: 30}, pads: {finger1: rubber, finger2: rubber}, gains: {approach: {mode: constant_voltage}}}
+  - {name: pad-gel, duration_s: 4, start: {d1_mm: 10, d2_mm: 30}, pads: {finger1: gel, finger2: gel}, gains: {approach: {mode: constant_voltage}}}
   - {name: rubber-3V, start: {d1_mm: 10, d2_mm: 30}, gains: {approach: {mode: constant_voltage, voltage_V: 3}}}
   - {name: grip-force-only, start: {d1_mm: 0.3, d2_mm: 0.3}, table: {mu_static: 0, mu_kinetic: 0}, pads: {finger2: gel}, motor_mismatch: {k_t_scale: 0.6}, duration_s: 2, gains: {grip: {beta_d: 0, target_N: 1.0}}}
   - {name: grip-position-force, start: {d1_mm: 0.3, d2_mm: 0.3}, table: {mu_static: 0, mu_kinetic: 0}, pads: {finger2: gel}, motor_mismatch: {k_t_scale: 0.6}, duration_s: 2, gains: {grip: {target_N: 1.0}}}

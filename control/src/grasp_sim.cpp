@@ -607,6 +607,7 @@ const char* SimStatusName(SimStatus s) {
     case SimStatus::kSolverFailed: return "solver_failed";
     case SimStatus::kDiverged: return "diverged";
     case SimStatus::kWorkLimit: return "work_limit";
+    case SimStatus::kInputError: return "input_error";
   }
   return "?";
 }

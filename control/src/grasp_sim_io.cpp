@@ -74,17 +74,17 @@ std::vector<SimResult> RunSweep(const GraspModel& model, const std::vector<Sweep
   auto run_one = [&](std::size_t k) {
     const SweepEntry& e = entries[k];
     if (!e.error.empty()) {
-      results[k].status = SimStatus::kSolverFailed;
+      results[k].status = SimStatus::kInputError;
       results[k].scenario = e.name;
-      results[k].message = "input error: " + e.error;
+      results[k].message = e.error;
     } else {
       try {
         results[k] = SimulateGrasp(model, e.gains, e.scenario, options);
       } catch (const std::exception& ex) {
         results[k] = SimResult{};
-        results[k].status = SimStatus::kSolverFailed;
+        results[k].status = SimStatus::kInputError;
         results[k].scenario = e.name;
-        results[k].message = std::string("input error: ") + ex.what();
+        results[k].message = ex.what();
       }
     }
     progress.Tick();

@@ -4,6 +4,8 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "graspkit/control/grasp_sim_io.hpp"
@@ -282,6 +284,30 @@ TEST(GraspSim, SweepIsReentrantAndIndependentOfThreads) {
   }
   EXPECT_EQ(entries[1].gains.approach.alpha_d, 0.0);  // the overlay reached the gains
   EXPECT_EQ(entries[1].scenario.d1_mm, 30.0);
+}
+
+}  // namespace
+}  // namespace graspkit::control
+
+namespace graspkit::control {
+namespace {
+
+TEST(GraspSim, SweepGoesOnPastABadEntry) {
+  const auto dir = std::filesystem::temp_directory_path() / "graspkit_sweep_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "s.yaml") << "format: grasp-scenarios/1\nscenarios:\n"
+                                   "  - {name: heavy-nonsense, object: {mass_g: -1}}\n"
+                                   "  - {name: short, duration_s: 0.2}\n";
+  const auto entries = LoadSweep(dir / "s.yaml", Scenario{}, Gains{});
+  ASSERT_EQ(entries.size(), 2u);
+  EXPECT_NE(entries[0].error.find("object.mass_g"), std::string::npos) << entries[0].error;
+  const auto res = RunSweep(MakeGraspModel(models::FingerModelFile{}), entries, SimOptions{}, 1, false);
+  EXPECT_EQ(res[0].status, SimStatus::kInputError);
+  EXPECT_TRUE(res[1].ok()) << res[1].message;
+  EXPECT_EQ(res[1].scenario, "short");
+  // Duplicate names would overwrite each other's folders: refused.
+  std::ofstream(dir / "d.yaml") << "format: grasp-scenarios/1\nscenarios:\n  - {name: a}\n  - {name: a}\n";
+  EXPECT_THROW(LoadSweep(dir / "d.yaml", Scenario{}, Gains{}), InputError);
 }
 
 }  // namespace

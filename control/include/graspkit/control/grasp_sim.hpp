@@ -72,6 +72,7 @@ enum class SimStatus {
   kSolverFailed,  ///< CVODE (or RK4) could not continue: typically unstable gains
   kDiverged,      ///< a finger left its stroke or a state became non-finite
   kWorkLimit,     ///< step, event or wall-clock cap reached
+  kInputError,    ///< (sweeps only) the entry's scenario or gains could not be used
 };
 const char* SimStatusName(SimStatus s);
 
