@@ -56,7 +56,9 @@ struct SimOptions {
   /// CVODE relative tolerance; absolute tolerances are rtol × a typical scale per state
   /// (0.1 A, 1 mm, 1 mm/s, 0.1 N). 1e-6 keeps event times within ~1 µs at ~3 k steps per 3 s.
   double rtol = 1e-6;
-  double rk4_step_s = 2e-5;      ///< step of the RK4 baseline (stability needs < ~0.5 ms)
+  /// Step of the RK4 alternative. 0.2 ms is as accurate as CVODE at rtol 1e-6 on the default
+  /// grasp (bench/simulate_bench) and stable for all shipped pads (fastest mode ≈ 2.6e3 rad/s).
+  double rk4_step_s = 2e-4;
   double output_dt_s = 1e-3;     ///< time-series spacing (dense output, does not change the steps); 0 = none
   bool reinit_at_ticks = true;   ///< CVodeReInit at every controller tick (the ZOH input jumps there)
   long max_steps = 5'000'000;    ///< total integrator steps before giving up
