@@ -54,7 +54,8 @@ enum class Integrator {
 struct SimOptions {
   Integrator integrator = Integrator::kCvodeBdf;
   /// CVODE relative tolerance; absolute tolerances are rtol × a typical scale per state
-  /// (0.1 A, 1 mm, 1 mm/s, 0.1 N). 1e-6 keeps event times within ~1 µs at ~3 k steps per 3 s.
+  /// (0.1 A, 1 mm, 1 mm/s, 0.1 N). 1e-6 puts contact instants within ~2e-8 s of a tight
+  /// reference (~16 k steps per 3 s grasp); 1e-4 within ~1e-6 s at half the steps.
   double rtol = 1e-6;
   /// Step of the RK4 alternative. 0.2 ms is as accurate as CVODE at rtol 1e-6 on the default
   /// grasp (bench/simulate_bench) and stable for all shipped pads (fastest mode ≈ 2.6e3 rad/s).
