@@ -134,10 +134,12 @@ struct StoppingOptions {
   /// stagnation_relative * |best| over this many iterations. 0 = max(50, 20 n).
   int stagnation_iterations = 0;
   double stagnation_relative = 1e-12;
-  /// Simplex collapse: |det[X_i − X_l]| / Π‖X_i − X_l‖ (1 for orthogonal edges, 0 when the
-  /// vertices lie in a hyperplane) below this triggers a restart from the best vertex (or stops
-  /// when no restart is left). Projection onto a bound is the usual cause.
-  double collapse = 1e-10;
+  /// Simplex collapse: the volume of the unit-normalised edges X_i − X_l, sqrt(det(E E^T)) (1 for
+  /// orthogonal edges, 0 when the vertices lie in a hyperplane), below this triggers a restart
+  /// from the best vertex (or stops when no restart is left). Variables at which every vertex
+  /// sits on the same bound are left out: a simplex lying in an active bound face is not
+  /// collapsed, it works in that face.
+  double collapse = 1e-8;
 };
 
 /// §4.4.3: when the simplex converges (3.10/3.11) while the cost is still high, start a new
@@ -180,6 +182,11 @@ struct ModifiedSimplexOptions {
   /// covers reflection, contraction and expansion at once (§3.3.1: "a line search during the
   /// reflection, expansion, or reduction process").
   double scan_extent = 2.0;
+  /// Points of the segment closer to the centroid X_os than centroid_exclusion · ‖X_h − X_os‖
+  /// are not taken as X_m: a vertex at the centroid would flatten the simplex into the face
+  /// opposite X_h (it then converges inside that face, off the optimum). 0.5 mirrors the
+  /// Nelder–Mead contraction β = 1/2, the closest a Nelder–Mead vertex gets to the centroid.
+  double centroid_exclusion = 0.5;
 };
 
 enum class JacobianEstimator {
@@ -212,9 +219,10 @@ struct GaussNewtonOptions {
   /// with a poor Jacobian estimate.
   double max_step = 10.0;
   /// The initial Jacobian (standalone Gauss–Newton) is estimated by n probing moves of one
-  /// initial step each (forward differences); the same after `reprobe_after` rejected steps in
-  /// a row (counted as a restart).
-  int reprobe_after = 3;
+  /// initial step each (forward differences); again, with steps scaled to the recent progress,
+  /// after `reprobe_after` rejected steps in a row (α_k halved each time) or a step shorter than
+  /// x_spread that was not computed from a fresh probe (each re-probe counts as a restart).
+  int reprobe_after = 8;
 };
 
 struct HybridOptions {
@@ -225,9 +233,11 @@ struct HybridOptions {
   /// ‖Δf − J^T ΔΘ‖ / ‖Δf‖ <= switch_prediction_error.
   double switch_prediction_error = 0.05;
   int window = 0;
-  /// Return to the simplex (a restart around the best point) after this many rejected
-  /// Gauss–Newton steps in a row.
-  int fallback_after = 3;
+  /// Return to the simplex (a restart around the best point, of the size the simplex had when
+  /// it switched) after this many rejected Gauss–Newton steps in a row, or a short step
+  /// (< x_spread) with a cost still above the restart threshold. After
+  /// RestartOptions::max_restarts fallbacks the run goes on as a plain simplex.
+  int fallback_after = 4;
 };
 
 struct Options {
