@@ -139,6 +139,21 @@ class Driver {
 
   /// Stagnation bookkeeping: call once per iteration; true when no progress for too long.
   bool Stagnated();
+  /// A restart is a new search: the stagnation window starts again.
+  void ResetStagnation() {
+    stagnation_best_ = std::numeric_limits<double>::infinity();
+    stagnation_count_ = 0;
+  }
+  /// Counts a restart against RestartOptions::max_restarts (hybrid fallbacks have their own
+  /// limit and are only counted in Summary::restarts). False when none is left.
+  bool TakeRestart() {
+    if (restarts_used_ >= options_.restart.max_restarts) return false;
+    ++restarts_used_;
+    ++summary_.restarts;
+    ResetStagnation();
+    return true;
+  }
+  bool RestartLeft() const { return restarts_used_ < options_.restart.max_restarts; }
 
  private:
   friend struct MoveAwaiter;
@@ -166,6 +181,7 @@ class Driver {
 
   double stagnation_best_ = std::numeric_limits<double>::infinity();
   int stagnation_count_ = 0;
+  int restarts_used_ = 0;
 };
 
 inline void MoveAwaiter::await_suspend(std::coroutine_handle<> h) noexcept { driver->resume_point_ = h; }

@@ -78,12 +78,11 @@ Task GaussNewtonPhase(Driver& d, JacobianEstimate& estimate, Vector& x, double& 
       fell_back = true;
       co_return;
     }
-    if (d.summary().restarts >= o.restart.max_restarts) {
+    // The estimate is wrong here: re-estimate by probing, with moves as small as the progress.
+    if (!d.TakeRestart()) {
       d.Finish(TerminationType::kStagnation, "Gauss–Newton steps kept failing and no re-probe was left");
       co_return;
     }
-    // The estimate is wrong here: re-estimate by probing, with moves as small as the progress.
-    ++d.summary().restarts;
     d.set_phase(Phase::kJacobianProbe);
     {
       Task probe = ProbeJacobian(d, estimate, x, rx, std::clamp(10.0 * last_step, 1e-4, 1.0));

@@ -110,32 +110,62 @@ Task NelderMeadIteration(Driver& d, Simplex& s, const SimplexCoefficients& co, c
   }
 }
 
-/// One iteration of the modified simplex (§3.3.1): the robot scans the segment from X_h through
-/// the centroid to X_os + extent (X_os − X_h); the best point X_m seen along it (samples
-/// included) replaces X_h. If X_h itself is the best of the segment, reduction 3.19 halves every
-/// vertex toward X_l. No contraction step.
-Task ModifiedSimplexIteration(Driver& d, Simplex& s, const ModifiedSimplexOptions& mo,
-                              const std::vector<int>& order) {
-  const int l = order.front(), h = order.back();
+/// Best measured point of `m` better than `f_limit` and at least `min_dist` from `c`, or null.
+const Sample* BestOnSegment(const MoveResult& m, const Vector& c, double min_dist, double f_limit,
+                            const Sample* best) {
+  for (const auto& p : m.seen) {
+    if ((p.x - c).norm() < min_dist) continue;
+    if (p.cost < f_limit && (!best || p.cost < best->cost)) best = &p;
+  }
+  return best;
+}
+
+/// One iteration of the modified simplex (§3.3.1): the best point X_m seen along the reflection
+/// segment (samples included) replaces X_h; if X_h itself is the best of the segment, reduction
+/// 3.19 halves every vertex toward X_l. No contraction step (the scan covers it). See
+/// ModifiedSimplexOptions for the two traversal orders.
+Task ModifiedSimplexIteration(Driver& d, Simplex& s, const SimplexCoefficients& co,
+                              const ModifiedSimplexOptions& mo, const std::vector<int>& order) {
+  const int l = order.front(), h = order.back(), sec = order[order.size() - 2];
   const Vector c = CalcCentroid(s, h);
   const Vector xh = s.x[h];
   const double fh = s.f[h];
-  const auto end = d.MakeFeasible(c + mo.scan_extent * (c - xh), c);
-  const Vector xend = end ? *end : c;
-  // The scan must start at X_h: if the robot is elsewhere, a transfer move brings it there.
-  if ((d.robot() - xh).norm() > 1e-12 * (1.0 + xh.norm())) {
-    co_await d.Move(xh, MoveKind::kTransfer);
-  }
-  const MoveResult m = co_await d.Move(xend, MoveKind::kScan, /*wants_samples=*/true);
   const double min_dist = mo.centroid_exclusion * (xh - c).norm();
   const Sample* best = nullptr;
-  for (const auto& p : m.seen) {
-    if ((p.x - c).norm() < min_dist) continue;
-    if (p.cost < fh && (!best || p.cost < best->cost)) best = &p;
-  }
-  if (best) {
-    Replace(s, h, best->x, best->cost, best->residual);
-    co_return;
+  MoveResult first, second;
+  if (mo.scan_from_reflection) {
+    const auto r = d.MakeFeasible(c + co.reflection * (c - xh), c);
+    const Vector xr = r ? *r : c;
+    first = co_await d.Move(xr, MoveKind::kProbe);
+    const Sample at_r{xr, first.cost, first.residual};
+    if (first.cost < s.f[l]) {
+      // Going well: scan on to the expansion point; keep the best of X_r and the scan.
+      const auto e = d.MakeFeasible(c + co.expansion * co.reflection * (c - xh), c);
+      second = co_await d.Move(e ? *e : xr, MoveKind::kScan, /*wants_samples=*/true);
+      best = BestOnSegment(second, c, min_dist, first.cost, &at_r);
+    } else if (first.cost < s.f[sec]) {
+      best = &at_r;
+    } else {
+      second = co_await d.Move(xh, MoveKind::kScan, /*wants_samples=*/true);  // back along the segment
+      best = BestOnSegment(second, c, min_dist, fh, first.cost < fh ? &at_r : nullptr);
+    }
+    if (best) {
+      Replace(s, h, best->x, best->cost, best->residual);
+      co_return;
+    }
+  } else {
+    const auto end = d.MakeFeasible(c + mo.scan_extent * (c - xh), c);
+    const Vector xend = end ? *end : c;
+    // The scan must start at X_h: if the robot is elsewhere, a transfer move brings it there.
+    if ((d.robot() - xh).norm() > 1e-12 * (1.0 + xh.norm())) {
+      co_await d.Move(xh, MoveKind::kTransfer);
+    }
+    first = co_await d.Move(xend, MoveKind::kScan, /*wants_samples=*/true);
+    best = BestOnSegment(first, c, min_dist, fh, nullptr);
+    if (best) {
+      Replace(s, h, best->x, best->cost, best->residual);
+      co_return;
+    }
   }
   const Vector xl = s.x[l];
   for (int i = 0; i < s.size(); ++i) {  // eq. 3.19
@@ -161,7 +191,7 @@ bool CheckConvergence(Driver& d, const Simplex& s, int best, double restart_thre
   collapsed = check_collapse && !c1 && !c2 && CalcDegeneracy(s, best, d.problem()) < o.stopping.collapse;
   if (!c1 && !c2 && !collapsed) return false;
   const bool high = s.f[best] > restart_threshold;
-  if ((collapsed || high) && d.summary().restarts < o.restart.max_restarts) {
+  if ((collapsed || high) && d.RestartLeft()) {
     restart = true;
     return false;
   }
@@ -215,6 +245,7 @@ Task RunSimplexFamily(Driver& d) {
   }
   if (d.Done()) co_return;
   const double restart_threshold = RestartThreshold(o, s);
+  const double switch_below = o.hybrid.switch_cost_fraction * Mean(s.f);
 
   while (true) {
     const std::vector<int> order = CalcOrder(s);
@@ -224,7 +255,7 @@ Task RunSimplexFamily(Driver& d) {
     if (restart) {
       // §4.4.3: new simplex with base point X_1 = X_l; of the initial size after convergence at a
       // high cost (to leave the local minimum), of the current extent after a collapse.
-      ++d.summary().restarts;
+      d.TakeRestart();
       const double extent = CalcScaledExtent(s, l, step0);
       const Vector step = collapsed ? Vector(step0 * std::max(extent, 1e-6)) : step0;
       Simplex fresh;
@@ -238,7 +269,8 @@ Task RunSimplexFamily(Driver& d) {
       d.Finish(TerminationType::kStagnation, "no decrease of the best cost over the stagnation window");
       co_return;
     }
-    if (hybrid && fallbacks < o.restart.max_restarts && ReadyToSwitch(d, *est, window, o.hybrid.switch_prediction_error)) {
+    if (hybrid && fallbacks < o.restart.max_restarts && s.f[l] <= switch_below &&
+        ReadyToSwitch(d, *est, window, o.hybrid.switch_prediction_error)) {
       if (d.summary().switch_move < 0) d.summary().switch_move = d.summary().robot_moves;
       Vector x = s.x[l];
       double fx = s.f[l];
@@ -253,6 +285,7 @@ Task RunSimplexFamily(Driver& d) {
       d.ClearPredictionErrors();
       ++d.summary().restarts;
       ++fallbacks;
+      d.ResetStagnation();
       // Back to the simplex around the best point, as large as the simplex was when it switched.
       const Vector step = step0 * std::max(CalcScaledExtent(s, l, step0), 1e-6);
       Simplex fresh;
@@ -264,7 +297,7 @@ Task RunSimplexFamily(Driver& d) {
     }
     ++d.summary().iterations;
     if (variant == Method::kModifiedSimplex) {
-      Task it = ModifiedSimplexIteration(d, s, o.modified, order);
+      Task it = ModifiedSimplexIteration(d, s, co, o.modified, order);
       co_await it;
     } else {
       Task it = NelderMeadIteration(d, s, co, order);
@@ -333,7 +366,7 @@ Task RunBoxComplex(Driver& d) {
     bool restart = false, collapsed = false;
     if (CheckConvergence(d, s, l, restart_threshold, /*check_collapse=*/false, restart, collapsed)) co_return;
     if (restart) {  // §4.4.3 with a new random complex around X_l
-      ++d.summary().restarts;
+      d.TakeRestart();
       Simplex fresh;
       Task build = BuildComplex(d, rng, k, s.x[l], s.f[l], s.r[l], fresh);
       co_await build;

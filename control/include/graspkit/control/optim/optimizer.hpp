@@ -177,16 +177,26 @@ struct ComplexOptions {
 };
 
 struct ModifiedSimplexOptions {
-  /// The scanned segment runs from X_h through the centroid to X_os + scan_extent (X_os − X_h):
-  /// 1 = the reflection point X_r (3.2), 2 = the expansion point X_e (3.5), so the line search
-  /// covers reflection, contraction and expansion at once (§3.3.1: "a line search during the
-  /// reflection, expansion, or reduction process").
+  /// Order in which the robot traverses the reflection segment X_h–X_r (§3.3.1).
+  /// true (default): the robot first moves to X_r (one move, measuring f(X_r); no transfer to X_h
+  /// is needed). If f(X_r) < f(X_l) it scans on from X_r to the expansion point X_e (3.5) and
+  /// X_m = the best point of that scan; else if f(X_r) < f(X_s) it keeps X_r (the rest of the
+  /// segment is not needed); else it scans back X_r -> X_h and X_m = the best point seen on the
+  /// segment. So an iteration costs at most the moves a Nelder–Mead iteration costs, and the
+  /// samples replace the contraction and expansion trials.
+  /// false: the literal order of the thesis: a transfer move to X_h (when the robot is elsewhere),
+  /// then one scan X_h -> X_os + scan_extent (X_os − X_h); X_m = the best point of the scan.
+  /// Either way: X_m replaces X_h; when no point of the segment beats f(X_h), reduction 3.19.
+  bool scan_from_reflection = true;
+  /// Literal order only: 1 = the scan ends at X_r (3.2), 2 = at X_e (3.5).
   double scan_extent = 2.0;
   /// Points of the segment closer to the centroid X_os than centroid_exclusion · ‖X_h − X_os‖
   /// are not taken as X_m: a vertex at the centroid would flatten the simplex into the face
-  /// opposite X_h (it then converges inside that face, off the optimum). 0.5 mirrors the
-  /// Nelder–Mead contraction β = 1/2, the closest a Nelder–Mead vertex gets to the centroid.
-  double centroid_exclusion = 0.5;
+  /// opposite X_h (it then converges inside that face, off the optimum). 0.4: a little inside the
+  /// Nelder–Mead contraction point (β = 1/2), the closest a Nelder–Mead vertex gets to the
+  /// centroid, so that a sample near the contraction point qualifies (measured best of 0.25–0.7
+  /// on the standard problems).
+  double centroid_exclusion = 0.4;
 };
 
 enum class JacobianEstimator {
@@ -233,6 +243,11 @@ struct HybridOptions {
   /// ‖Δf − J^T ΔΘ‖ / ‖Δf‖ <= switch_prediction_error.
   double switch_prediction_error = 0.05;
   int window = 0;
+  /// ... and once the simplex is near an optimum: its best cost below switch_cost_fraction × the
+  /// mean cost of the first simplex (1 %, the thesis's "converged" level of §4.3; Gauss–Newton converges to the nearest local minimum, so
+  /// switching while still far away can land in a worse one, e.g. the f ≈ 3.97 minimum of the
+  /// 6-D Rosenbrock function).
+  double switch_cost_fraction = 0.01;
   /// Return to the simplex (a restart around the best point, of the size the simplex had when
   /// it switched) after this many rejected Gauss–Newton steps in a row, or a short step
   /// (< x_spread) with a cost still above the restart threshold. After
