@@ -40,15 +40,17 @@ Task BuildSimplex(Driver& d, const Vector& base, double f_base, const Vector& r_
   s.x = {base};
   s.f = {f_base};
   s.r = {r_base};
+  int best = 0;
   for (int j = 0; j < d.n(); ++j) {
-    Vector v = base;
+    const Vector& from = d.options().simplex.greedy_initial_simplex ? s.x[best] : base;
+    Vector v = from;
     const double a = std::abs(step[j]);
     const double lo = Lower(p, j), hi = Upper(p, j);
-    double t = base[j] + step[j];
-    if (t > hi) t = (hi - base[j] > 0.1 * a) ? hi : base[j] - a;
+    double t = from[j] + step[j];
+    if (t > hi) t = (hi - from[j] > 0.1 * a) ? hi : from[j] - a;
     if (t < lo) {
-      t = (base[j] - lo > 0.1 * a) ? lo : base[j] + a;
-      if (t > hi) t = 0.5 * (base[j] + ((hi - base[j] > base[j] - lo) ? hi : lo));
+      t = (from[j] - lo > 0.1 * a) ? lo : from[j] + a;
+      if (t > hi) t = 0.5 * (from[j] + ((hi - from[j] > from[j] - lo) ? hi : lo));
     }
     v[j] = t;
     const auto feasible = d.MakeFeasible(v, CalcCentroid(s, -1), d.options().complex.retreat);
@@ -61,6 +63,7 @@ Task BuildSimplex(Driver& d, const Vector& base, double f_base, const Vector& r_
     s.x.push_back(*feasible);
     s.f.push_back(m.cost);
     s.r.push_back(m.residual);
+    if (m.cost <= s.f[best]) best = s.size() - 1;  // ties move on, as NLopt's "<=" does
   }
 }
 

@@ -161,6 +161,9 @@ struct SimplexOptions {
   /// bound range.
   Vector initial_step;
   double initial_step_fraction = 0.1;
+  /// true: vertex j + 1 is placed one step along e_j from the best vertex found so far rather
+  /// than from x0 (what NLopt's LN_NELDERMEAD does), so the first simplex already leans downhill.
+  bool greedy_initial_simplex = true;
 };
 
 struct ComplexOptions {
