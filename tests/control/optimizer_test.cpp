@@ -251,7 +251,7 @@ TEST(Optimizer, GaoHanCoefficientsAndVariants) {
   const SimplexCoefficients c2 = GaoHanCoefficients(2);  // equal to the standard ones
   EXPECT_DOUBLE_EQ(c2.expansion, 2.0);
   EXPECT_DOUBLE_EQ(c2.contraction, 0.5);
-  const StandardProblem p = MakeRosenbrock(6);
+  const StandardProblem p = MakeEllipsoid(8);
   Options o;
   o.simplex.adaptive = true;
   o.stopping.target_cost = 1e-6;
