@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <limits>
 #include <numeric>
 #include <random>
 
@@ -250,11 +251,23 @@ Task RunSimplexFamily(Driver& d) {
   const double restart_threshold = RestartThreshold(o, s);
   const double switch_below = o.hybrid.switch_cost_fraction * Mean(s.f);
 
+  // A degenerate simplex that still improves is left alone (e.g. one flattened onto the bound
+  // face that holds the optimum); one that has not improved its best vertex for n + 1
+  // iterations is rebuilt.
+  double simplex_best = std::numeric_limits<double>::infinity();
+  int since_improvement = 0;
   while (true) {
     const std::vector<int> order = CalcOrder(s);
     const int l = order.front();
+    if (s.f[l] < simplex_best) {
+      simplex_best = s.f[l];
+      since_improvement = 0;
+    } else {
+      ++since_improvement;
+    }
     bool restart = false, collapsed = false;
-    if (CheckConvergence(d, s, l, restart_threshold, /*check_collapse=*/true, restart, collapsed)) co_return;
+    if (CheckConvergence(d, s, l, restart_threshold, /*check_collapse=*/since_improvement > n, restart, collapsed))
+      co_return;
     if (restart) {
       // §4.4.3: new simplex with base point X_1 = X_l; of the initial size after convergence at a
       // high cost (to leave the local minimum), of the current extent after a collapse.
@@ -266,6 +279,7 @@ Task RunSimplexFamily(Driver& d) {
       co_await build;
       if (d.Done()) co_return;
       s = std::move(fresh);
+      simplex_best = std::numeric_limits<double>::infinity();
       continue;
     }
     if (d.Stagnated()) {

@@ -138,7 +138,8 @@ struct StoppingOptions {
   /// orthogonal edges, 0 when the vertices lie in a hyperplane), below this triggers a restart
   /// from the best vertex (or stops when no restart is left). Variables at which every vertex
   /// sits on the same bound are left out: a simplex lying in an active bound face is not
-  /// collapsed, it works in that face.
+  /// collapsed, it works in that face. Checked only once the best vertex has not improved for
+  /// n + 1 iterations (a flat simplex that still makes progress is left alone).
   double collapse = 1e-8;
 };
 
@@ -195,11 +196,9 @@ struct ModifiedSimplexOptions {
   double scan_extent = 2.0;
   /// Points of the segment closer to the centroid X_os than centroid_exclusion · ‖X_h − X_os‖
   /// are not taken as X_m: a vertex at the centroid would flatten the simplex into the face
-  /// opposite X_h (it then converges inside that face, off the optimum). 0.4: a little inside the
-  /// Nelder–Mead contraction point (β = 1/2), the closest a Nelder–Mead vertex gets to the
-  /// centroid, so that a sample near the contraction point qualifies (measured best of 0.25–0.7
-  /// on the standard problems).
-  double centroid_exclusion = 0.4;
+  /// opposite X_h (it then converges inside that face, off the optimum). 0.5 = the Nelder–Mead
+  /// contraction β, the closest a Nelder–Mead vertex gets to the centroid.
+  double centroid_exclusion = 0.5;
 };
 
 enum class JacobianEstimator {
