@@ -171,6 +171,7 @@ void Options::Validate(const Problem& problem, const Eigen::Ref<const Vector>& x
     Bad("hybrid.simplex", "must be nelder-mead or modified-simplex");
   if (!(hybrid.switch_prediction_error > 0)) Bad("hybrid.switch_prediction_error", "must be > 0");
   if (!(hybrid.switch_cost_fraction > 0)) Bad("hybrid.switch_cost_fraction", "must be > 0");
+  if (!(hybrid.switch_size_fraction >= 0)) Bad("hybrid.switch_size_fraction", "must be >= 0");
   if (hybrid.window < 0) Bad("hybrid.window", "must be >= 0");
   if (hybrid.fallback_after < 1) Bad("hybrid.fallback_after", "must be >= 1");
 }

@@ -250,6 +250,7 @@ Task RunSimplexFamily(Driver& d) {
   if (d.Done()) co_return;
   const double restart_threshold = RestartThreshold(o, s);
   const double switch_below = o.hybrid.switch_cost_fraction * Mean(s.f);
+  const double switch_size = o.hybrid.switch_size_fraction * CalcXSpread(s);
 
   // A degenerate simplex that still improves is left alone (e.g. one flattened onto the bound
   // face that holds the optimum); one that has not improved its best vertex for n + 1
@@ -286,7 +287,8 @@ Task RunSimplexFamily(Driver& d) {
       d.Finish(TerminationType::kStagnation, "no decrease of the best cost over the stagnation window");
       co_return;
     }
-    if (hybrid && fallbacks < o.restart.max_restarts && s.f[l] <= switch_below &&
+    if (hybrid && fallbacks < o.restart.max_restarts &&
+        (s.f[l] <= switch_below || CalcXSpread(s) <= switch_size) &&
         ReadyToSwitch(d, *est, window, o.hybrid.switch_prediction_error)) {
       if (d.summary().switch_move < 0) d.summary().switch_move = d.summary().robot_moves;
       Vector x = s.x[l];

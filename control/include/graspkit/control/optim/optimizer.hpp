@@ -250,6 +250,9 @@ struct HybridOptions {
   /// switching while still far away can land in a worse one, e.g. the f ≈ 3.97 minimum of the
   /// 6-D Rosenbrock function).
   double switch_cost_fraction = 0.01;
+  /// ... or once the simplex has shrunk below switch_size_fraction × its first size (eq. 3.11
+  /// spread), which does not assume the optimal cost is 0.
+  double switch_size_fraction = 0.2;
   /// Return to the simplex (a restart around the best point, of the size the simplex had when
   /// it switched) after this many rejected Gauss–Newton steps in a row, or a short step
   /// (< x_spread) with a cost still above the restart threshold. After
