@@ -728,6 +728,15 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
       m.grip_object_disp_mm = std::max(m.grip_object_disp_mm, std::abs(1e3 * (y[kObjX] - x_at_grip)));
     }
     for (int i = 0; i < 2; ++i) {
+      const double tc_self = i == 0 ? m.t_contact1_s : m.t_contact2_s;
+      const double tc_other = i == 0 ? m.t_contact2_s : m.t_contact1_s;
+      if (!std::isnan(tc_self) && std::isnan(tc_other)) {
+        double& solo = i == 0 ? m.solo_peak1_N : m.solo_peak2_N;
+        const double fpad = plant.PadForce(y.data(), i);
+        solo = std::isnan(solo) ? fpad : std::max(solo, fpad);
+      }
+    }
+    for (int i = 0; i < 2; ++i) {
       if (!in_contact[i] && std::isnan(i == 0 ? m.t_contact1_s : m.t_contact2_s)) continue;
       const double tc = i == 0 ? m.t_contact1_s : m.t_contact2_s;
       if (std::isnan(tc) || ts > impact_end[i]) continue;

@@ -110,7 +110,7 @@ const std::vector<std::string>& MetricsHeader() {
   static const std::vector<std::string> h = {
       "scenario", "status", "message", "t_reached_s", "first_finger", "t_contact1_s", "t_contact2_s",
       "contact_lag_s", "v_contact1_mm_s", "v_contact2_mm_s", "velocity_diff_mm_s", "t_detect1_s", "t_detect2_s",
-      "impact_peak1_N", "impact_peak2_N", "pad_peak1_N", "pad_peak2_N", "hold_mean_N", "hold_max_dev_N",
+      "impact_peak1_N", "impact_peak2_N", "pad_peak1_N", "pad_peak2_N", "solo_peak1_N", "solo_peak2_N", "hold_mean_N", "hold_max_dev_N",
       "max_object_disp_mm", "final_object_disp_mm", "grip_object_disp_mm", "tipped", "t_tipped_s", "t_grip_start_s", "time_to_grip_s",
       "final_force1_N", "final_force2_N", "slips", "steps", "rhs_evals", "jac_evals", "error_test_failures",
       "nonlinear_failures", "root_evals", "events", "reinits", "wall_s"};
@@ -143,7 +143,7 @@ void WriteMetricsCsv(const std::filesystem::path& path, const std::vector<SimRes
     w.Row().Add(r.scenario).Add(SimStatusName(r.status)).Add(r.message).Add(r.t_reached_s).Add(m.first_finger);
     for (double v : {m.t_contact1_s, m.t_contact2_s, m.contact_lag_s, m.v_contact1_mm_s, m.v_contact2_mm_s,
                      m.velocity_diff_mm_s, m.t_detect1_s, m.t_detect2_s, m.impact_peak1_N, m.impact_peak2_N,
-                     m.pad_peak1_N, m.pad_peak2_N, m.hold_mean_N, m.hold_max_dev_N, m.max_object_disp_mm,
+                     m.pad_peak1_N, m.pad_peak2_N, m.solo_peak1_N, m.solo_peak2_N, m.hold_mean_N, m.hold_max_dev_N, m.max_object_disp_mm,
                      m.final_object_disp_mm, m.grip_object_disp_mm})
       AddNum(w, v);
     w.Add(m.tipped ? 1 : 0);

@@ -92,6 +92,9 @@ struct SimMetrics {
   double t_detect1_s = NAN, t_detect2_s = NAN;    ///< controller saw the threshold
   double impact_peak1_N = NAN, impact_peak2_N = NAN;  ///< peak filtered gauge force after contact (Fig. 6.4)
   double pad_peak1_N = NAN, pad_peak2_N = NAN;    ///< peak true pad force over the same window
+  /// Peak true pad force of a finger while it alone touches the object (before the other
+  /// finger's contact): above μ_s m g it pushes the object along the table.
+  double solo_peak1_N = NAN, solo_peak2_N = NAN;
   double hold_mean_N = NAN, hold_max_dev_N = NAN; ///< first finger's filtered force while holding
   double max_object_disp_mm = 0.0;                ///< max |X| over the run
   double final_object_disp_mm = 0.0;
