@@ -1,0 +1,56 @@
+// `grasp generate`: writes a sample study with ground truth (datasets/study_generator.hpp).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "graspkit/datasets/study_generator.hpp"
+
+namespace graspkit::cli {
+namespace {
+
+struct GenerateCli {
+  datasets::StudyGeneratorOptions study;
+  std::string out;
+};
+
+void RunGenerate(GenerateCli& opt) {
+  if (opt.study.experiment == "gripper") {
+    // Gripper logs are made by datasets::GenerateGripperLogs (datasets/gripper_logs.hpp).
+    std::cerr << "grasp generate: gripper logs: see datasets/gripper_logs.hpp\n";
+    SetExitCode(kExitUsage);
+    return;
+  }
+  opt.study.out = opt.out;
+  const auto r = datasets::GenerateStudy(opt.study);
+  std::printf("%s: %zu trials, %zu video frames, %.1f MB in %.1f s\n", r.folder.string().c_str(), r.trial_ids.size(),
+              r.frames, static_cast<double>(r.bytes) / 1e6, r.seconds);
+}
+
+void setup_generate(CLI::App& app) {
+  auto opt = std::make_shared<GenerateCli>();
+  auto* sub = app.add_subcommand("generate", "Generate a sample study (forces, video, ground truth) from the human grasp model");
+  sub->add_option("--experiment", opt->study.experiment, "displacement | contact_force | finger_motion | gripper")
+      ->required()
+      ->check(CLI::IsMember({"displacement", "contact_force", "finger_motion", "gripper"}));
+  sub->add_option("--subjects", opt->study.subjects, "Number of subjects (0 = the thesis design: 3 or 5)")->check(CLI::Range(0, 99));
+  sub->add_option("--trials", opt->study.trials, "Trials per subject, cycling through the condition cells (0 = one per cell)")
+      ->check(CLI::Range(0, 999));
+  sub->add_option("--seed", opt->study.seed, "Random seed (same seed, same bytes)");
+  sub->add_option("--out", opt->out, "Output folder (created; never an existing non-generated folder)")->required();
+  sub->add_option("--fps", opt->study.fps, "Camera frame rate")->check(CLI::Range(5.0, 240.0));
+  sub->add_option("--noise-scale", opt->study.noise_scale, "Multiplies every sensor noise level")->check(CLI::Range(0.0, 20.0));
+  sub->add_option("--codec", opt->study.codec, "mjpg (video.avi) or ffv1 (video.mkv, lossless)")
+      ->check(CLI::IsMember({"mjpg", "ffv1"}));
+  sub->add_flag("--raw-volts", opt->study.raw_volts, "Write forces in amplifier volts (scale/offset in study.yaml)");
+  sub->add_option("--width", opt->study.width_px, "Image width [px] (field of view fixed)");
+  sub->add_option("--height", opt->study.height_px, "Image height [px]");
+  sub->add_flag("!--no-video", opt->study.video, "Skip the video files (truth CSVs are still written)");
+  sub->add_option("--threads", opt->study.threads, "Parallel trials (0 = all cores)");
+  sub->callback([opt] { RunGenerate(*opt); });
+}
+
+}  // namespace
+GRASP_COMMAND(generate, setup_generate);
+}  // namespace graspkit::cli
