@@ -126,12 +126,18 @@ void FrameCanvas::FillConvexPolygon(const std::vector<Eigen::Vector2d>& pts, flo
 }
 
 cv::Mat FrameCanvas::Finish(double blur_sigma_px, double noise_sd, models::SeededRng& rng) const {
-  cv::Mat f;
+  cv::Mat out;
+  Finish(blur_sigma_px, noise_sd, rng, out);
+  return out;
+}
+
+void FrameCanvas::Finish(double blur_sigma_px, double noise_sd, models::SeededRng& rng, cv::Mat& out) const {
   if (blur_sigma_px > 0)
-    cv::GaussianBlur(img_, f, cv::Size(0, 0), blur_sigma_px, blur_sigma_px, cv::BORDER_REPLICATE);
+    cv::GaussianBlur(img_, blurred_, cv::Size(0, 0), blur_sigma_px, blur_sigma_px, cv::BORDER_REPLICATE);
   else
-    f = img_.clone();
-  cv::Mat out(f.rows, f.cols, CV_8U);
+    img_.copyTo(blurred_);
+  const cv::Mat& f = blurred_;
+  out.create(f.rows, f.cols, CV_8U);
   const auto& table = NoiseTable();
   std::uint64_t bits = 0;
   int left = 0;
@@ -143,11 +149,10 @@ cv::Mat FrameCanvas::Finish(double blur_sigma_px, double noise_sd, models::Seede
       const float n = table[bits & 4095u];
       bits >>= 12;
       --left;
-      const float v = src[x] + static_cast<float>(noise_sd) * n;
-      dst[x] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+      const float v = std::clamp(src[x] + static_cast<float>(noise_sd) * n, 0.0f, 255.0f);
+      dst[x] = static_cast<std::uint8_t>(v + 0.5f);  // round half up (v ≥ 0)
     }
   }
-  return out;
 }
 
 }  // namespace graspkit::datasets

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <tbb/global_control.h>
@@ -181,9 +182,8 @@ class VideoOut {
       throw std::runtime_error("cannot open video writer for " + part_.string() + " (OpenCV without FFmpeg?)");
   }
   void Write(const cv::Mat& grey) {
-    cv::Mat bgr;
-    cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
-    writer_.write(bgr);
+    cv::cvtColor(grey, bgr_, cv::COLOR_GRAY2BGR);
+    writer_.write(bgr_);
   }
   void Close() {
     writer_.release();
@@ -193,6 +193,7 @@ class VideoOut {
  private:
   fs::path final_, part_;
   cv::VideoWriter writer_;
+  cv::Mat bgr_;
 };
 
 void WriteTrialYaml(const fs::path& dir, const std::string& subject, const Cell& cell) {
@@ -282,6 +283,21 @@ struct FrameTruth {
   std::array<bool, 3> leds{};
 };
 
+/// The per-thread canvas reset to the (vignetted) table. Without video only the truth is needed:
+/// a 2×2 canvas makes the drawing calls free.
+FrameCanvas& Canvas(const OverheadCamera& cam, const StudyGeneratorOptions& o) {
+  thread_local FrameCanvas canvas;
+  thread_local cv::Mat background;
+  const int w = o.video ? cam.width_px : 2, h = o.video ? cam.height_px : 2;
+  if (background.cols != w || background.rows != h) {
+    FrameCanvas bg(w, h, kTable);
+    bg.Vignette(0.10);
+    bg.image().copyTo(background);
+  }
+  canvas.Reset(background);
+  return canvas;
+}
+
 /// Renders one frame of a grasp trial; fills the marker truth.
 cv::Mat RenderGraspFrame(const OverheadCamera& cam, const Design& d, const models::GraspSimulation& sim,
                          const models::GraspSample& s, const std::array<int, 5>& marker_order, double back_m,
@@ -289,8 +305,7 @@ cv::Mat RenderGraspFrame(const OverheadCamera& cam, const Design& d, const model
   const auto& obj = sim.object;
   const Vec3 P = s.object_m;
   const double top_z = P.z() + obj.height_m;
-  FrameCanvas cv(cam.width_px, cam.height_px, kTable);
-  cv.Vignette(0.10);
+  FrameCanvas& cv = Canvas(cam, o);
 
   // Hand: digits (tip → knuckle), palm and forearm as capsules; split into pieces so the parts
   // above the top face occlude it and those below are hidden by the object.
@@ -321,8 +336,8 @@ cv::Mat RenderGraspFrame(const OverheadCamera& cam, const Design& d, const model
   for (const auto& pc : pieces)
     if (!pc.over) cv.FillCapsule(pc.a, pc.b, pc.r_px, kSkin);
   // Object: base outline to top face (side wall), top face, fiducials.
-  for (int i = 0; i <= 8; ++i) {
-    const double z = P.z() + obj.height_m * i / 8.0;
+  for (int i = 0; i <= 4; ++i) {
+    const double z = P.z() + obj.height_m * i / 4.0;
     cv.FillDisc(cam.Project(Vec3(P.x(), P.y(), z)), obj.radius_m * cam.PxPerMetreAt(z), kObjectSide);
   }
   cv.FillDisc(cam.Project(Vec3(P.x(), P.y(), top_z)), obj.radius_m * cam.PxPerMetreAt(top_z) - 0.8, kObjectTop);
@@ -351,8 +366,7 @@ cv::Mat RenderFingerFrame(const OverheadCamera& cam, const models::FingerMotionS
                           const models::FingerMotionSample& s, const StudyGeneratorOptions& o, SeededRng& rng,
                           FrameTruth& ft) {
   const auto& p = sim.plan;
-  FrameCanvas cv(cam.width_px, cam.height_px, kTable);
-  cv.Vignette(0.10);
+  FrameCanvas& cv = Canvas(cam, o);
   const double z = p.finger_plane_height_m;
   const auto& m = s.markers_m;
   // The cylinder between the pads (seen from above: a 12 mm wide bar along the pinch axis).
@@ -670,6 +684,12 @@ void WriteStudyYaml(const fs::path& out, const Design& d, const StudyGeneratorOp
 
 }  // namespace
 
+std::vector<std::array<double, 2>> ObjectMarkerLayout(const std::string& experiment) {
+  std::vector<std::array<double, 2>> v;
+  for (const auto& p : MarkerLayout(experiment)) v.push_back({p.x(), p.y()});
+  return v;
+}
+
 const std::vector<std::string>& StudyExperiments() {
   static const std::vector<std::string> v = {"displacement", "contact_force", "finger_motion"};
   return v;
@@ -708,6 +728,13 @@ GenerateStudyResult GenerateStudy(const StudyGeneratorOptions& o) {
       throw InputError(o.out.string(), "out: folder exists, is not empty and is not a generated study (refusing to write into it)");
   }
   fs::create_directories(o.out);
+  // Trials run in parallel; OpenCV's own thread pool inside blur/colour conversion only adds
+  // waiting on a loaded machine. Restored on exit.
+  struct CvThreads {
+    int saved = cv::getNumThreads();
+    CvThreads() { cv::setNumThreads(1); }
+    ~CvThreads() { cv::setNumThreads(saved); }
+  } cv_threads;
 
   const Design d = MakeDesign(o);
   const auto cells = Cells(o.experiment);
@@ -724,7 +751,8 @@ GenerateStudyResult GenerateStudy(const StudyGeneratorOptions& o) {
     for (int t = 1; t <= d.trials; ++t) {
       char id[32];
       std::snprintf(id, sizeof id, "S%d-%0*d", s, width, t);
-      jobs.push_back({id, s, t});
+      if (o.only_trials.empty() || std::find(o.only_trials.begin(), o.only_trials.end(), id) != o.only_trials.end())
+        jobs.push_back({id, s, t});
     }
   std::vector<models::SubjectProfile> profiles;
   for (int s = 1; s <= d.subjects; ++s) profiles.push_back(models::MakeSubjectProfile(s, o.seed));

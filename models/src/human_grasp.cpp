@@ -660,8 +660,9 @@ FingerMotionSimulation SimulateFingerMotion(const FingerMotionPlan& p, const Def
                      -SegmentAngle(pts_t, 2)};
     sim.samples.push_back(smp);
 
-    const double ai = (Ki * (pi - xi) + Bi * (pid - vi) - F) / mdig;
-    const double at = (Kt * (pt - xt) + Bt * (ptd - vt) + F) / mdig;
+    // The cylinder pushes the index pad outwards (+x) and the thumb pad outwards (−x).
+    const double ai = (Ki * (pi - xi) + Bi * (pid - vi) + F) / mdig;
+    const double at = (Kt * (pt - xt) + Bt * (ptd - vt) - F) / mdig;
     vi += dt * ai, vt += dt * at;
     xi += dt * vi, xt += dt * vt;
   }

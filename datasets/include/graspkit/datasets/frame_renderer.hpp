@@ -17,6 +17,9 @@ namespace graspkit::datasets {
 class FrameCanvas {
  public:
   FrameCanvas(int width, int height, float background);
+  FrameCanvas() = default;
+  /// Starts a new frame from a prepared background (same size: no allocation).
+  void Reset(const cv::Mat& background_f32) { background_f32.copyTo(img_); }
   /// Illumination fall-off towards the corners (×(1 − k r²), r = 1 at the corner).
   void Vignette(double k);
   void FillDisc(const Eigen::Vector2d& c, double r, float level);
@@ -26,12 +29,14 @@ class FrameCanvas {
   /// Gaussian blur (optics), then additive Gaussian noise of sd `noise_sd` grey levels, then
   /// rounding to 8 bits. Deterministic for the rng state.
   cv::Mat Finish(double blur_sigma_px, double noise_sd, models::SeededRng& rng) const;
+  void Finish(double blur_sigma_px, double noise_sd, models::SeededRng& rng, cv::Mat& out) const;
   const cv::Mat& image() const { return img_; }
 
  private:
   template <class SignedDistance>
   void Fill(double x0, double y0, double x1, double y1, float level, SignedDistance sd);
   cv::Mat img_;  // CV_32F
+  mutable cv::Mat blurred_;
 };
 
 /// Distance from p to the segment ab.

@@ -16,6 +16,7 @@
 //                 designated {none, index, none, thumb}                            (4 cells)
 //   finger_motion (§5.4) the deformable cylinder (55 mm, 15 g), video of 7 finger markers:
 //                 vision {false, true}                                             (2 cells)
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -37,6 +38,10 @@ struct StudyGeneratorOptions {
   int width_px = 640, height_px = 480;  ///< image size; the field of view stays that of 640 × 480
   int threads = 0;         ///< trials generated in parallel (0 = all cores); output is identical
   int progress = -1;       ///< -1 auto (terminal, not CI), 0 off, 1 on
+  /// Generate only these trial ids (e.g. "S1-01"); empty = all. Each trial has its own random
+  /// streams, so a subset is byte-identical to the same trials of a full run (used by the
+  /// regression tests on the shipped samples).
+  std::vector<std::string> only_trials;
 
   /// False with a reason for the first invalid field.
   bool Validate(std::string* why) const;
@@ -54,6 +59,10 @@ struct GenerateStudyResult {
 /// it is an earlier generated study, which is then replaced file by file). Throws InputError for
 /// invalid options.
 GenerateStudyResult GenerateStudy(const StudyGeneratorOptions& options);
+
+/// Object fiducials o1..o5 source layout on the top face [m, object frame: x right, y away from
+/// the subject], in drawing order (not yet named left to right).
+std::vector<std::array<double, 2>> ObjectMarkerLayout(const std::string& experiment);
 
 /// The experiment names accepted by GenerateStudy.
 const std::vector<std::string>& StudyExperiments();
