@@ -136,8 +136,8 @@ SubjectProfile MakeSubjectProfile(int number, std::uint64_t seed) {
   s.lag_fraction = rng.Uniform(0.05, 0.09);
   s.p_pattern_I = number == 5 ? 0.5 : rng.Uniform(0.65, 0.9);
   s.hold_force_N = {rng.Uniform(0.12, 0.18), rng.Uniform(0.12, 0.19)};
-  s.hold_sd_N = {rng.Uniform(0.015, 0.03), rng.Uniform(0.04, 0.07)};
-  s.tremor_N = {rng.Uniform(0.006, 0.012), rng.Uniform(0.02, 0.035)};
+  s.hold_sd_N = {rng.Uniform(0.012, 0.025), rng.Uniform(0.06, 0.09)};
+  s.tremor_N = {rng.Uniform(0.006, 0.012), rng.Uniform(0.035, 0.055)};
   s.reach_fast_s = rng.Uniform(0.5, 0.6);
   s.reach_slow_s = rng.Uniform(0.9, 1.1);
   s.transport_fast_m = rng.Uniform(0.007, 0.011);
@@ -177,7 +177,7 @@ GraspPlan SampleGraspPlan(const SubjectProfile& subject, const GraspCondition& c
   // A pattern is only visible when the first-contact phase outlasts the touch transient
   // (~40 ms): a flat/oscillating phase needs a longer wait than a rising one.
   if (p.first_finger != FirstFinger::kBoth) {
-    const double min_lag = p.pattern == ContactPattern::kIII ? 0.080 : 0.030;
+    const double min_lag = p.pattern == ContactPattern::kIII ? 0.080 : 0.045;
     if (std::abs(p.lag_s) < min_lag) p.lag_s = std::copysign(min_lag + rng.Uniform(0, 0.02), p.lag_s);
   }
 
@@ -198,8 +198,8 @@ GraspPlan SampleGraspPlan(const SubjectProfile& subject, const GraspCondition& c
     // level is lower so that the phase mean stays in the 0.1–0.2 N band of Fig. 5.10.
     const int d = p.first_finger == FirstFinger::kThumb ? kThumb : kIndex;
     const double f = p.hold_force_N[d];
-    p.hold_force_N[d] = 0.75 * f;
-    p.ramp_N_per_s = std::clamp(1.2 * f / std::abs(p.lag_s), 0.8, 8.0);
+    p.hold_force_N[d] = 0.85 * f;
+    p.ramp_N_per_s = std::clamp(0.7 * f / std::abs(p.lag_s), 0.5, 5.0);
   }
   p.droop_N_per_s = rng.Uniform(0.1, 0.4);
   if (p.pattern == ContactPattern::kIII) {
@@ -215,7 +215,7 @@ GraspPlan SampleGraspPlan(const SubjectProfile& subject, const GraspCondition& c
   // digit's side and away from the subject; much less when the thumb touched first.
   const Vec3 a = Axis(p);
   const Vec3 perp(-a.y(), a.x(), 0);
-  const double psi = rng.Uniform(20, 40) * kPi / 180.0;
+  const double psi = rng.Uniform(10, 25) * kPi / 180.0;
   const double side = p.first_finger == FirstFinger::kThumb ? 1.0 : p.first_finger == FirstFinger::kIndex ? -1.0 : 0.0;
   const double share = p.first_finger == FirstFinger::kThumb ? 0.35 : p.first_finger == FirstFinger::kBoth ? 0.7 : 1.0;
   const double amount = by_speed(subject.transport_fast_m, subject.transport_slow_m) * share * rng.Uniform(0.7, 1.3);
