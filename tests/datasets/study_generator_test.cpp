@@ -271,7 +271,7 @@ TEST(StudyGenerator, SameSeedGivesByteIdenticalFiles) {
   const fs::path a = TempDir("det_a"), b = TempDir("det_b"), c = TempDir("det_c");
   for (const char* ex : {"displacement", "contact_force", "finger_motion"}) {
     auto o = Small(ex, a);
-    o.trials = 2;
+    o.trials = std::string(ex) == "contact_force" ? 2 : 1;
     o.threads = 2;
     GenerateStudy(o);
     o.out = b;

@@ -1,0 +1,3 @@
+format: grasp-trial/1
+subject: S3
+condition: {designated: none}

@@ -1,0 +1,3 @@
+format: grasp-trial/1
+subject: S1
+condition: {speed: slow, mass_g: 120}

@@ -1,0 +1,3 @@
+format: grasp-trial/1
+subject: S2
+condition: {speed: fast, mass_g: 210}
