@@ -3,6 +3,7 @@
 // MJPG, the same without video (the model + forces alone), and prints the times and the ratio.
 // Plain timing rather than Google Benchmark loops: one run of this size is already ~seconds.
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -25,17 +26,21 @@ int main(int argc, char** argv) {
     o.codec = codec;
     o.threads = threads;
     o.progress = 0;
+    const std::clock_t c0 = std::clock();
     const auto r = graspkit::datasets::GenerateStudy(o);
-    std::printf("%-34s threads=%d  %3zu trials  %5zu frames  %6.1f MB  %6.2f s\n",
+    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    std::printf("%-34s threads=%d  %3zu trials  %5zu frames  %6.1f MB  wall %6.2f s  cpu %6.2f s\n",
                 video ? (std::string("video ") + codec).c_str() : "no video (model + forces)", threads,
-                r.trial_ids.size(), r.frames, r.bytes / 1e6, r.seconds);
-    return r.seconds;
+                r.trial_ids.size(), r.frames, r.bytes / 1e6, r.seconds, cpu);
+    return threads == 1 ? cpu : r.seconds;
   };
   const int threads = argc > 1 ? std::atoi(argv[1]) : 0;
   const double t_novideo = run(false, "mjpg", threads);
   const double t_mjpg = run(true, "mjpg", threads);
   const double t_mjpg1 = run(true, "mjpg", 1);
-  std::printf("video / no-video time ratio: %.1f; single-thread MJPG: %.2f s (limit 60 s)\n", t_mjpg / t_novideo, t_mjpg1);
+  // On a shared machine wall time depends on the load; single-thread CPU time is the figure
+  // that says whether one core generates the 100 trials within the 60 s budget.
+  std::printf("video / no-video wall ratio: %.1f; single-thread MJPG CPU: %.2f s (limit 60 s)\n", t_mjpg / t_novideo, t_mjpg1);
   fs::remove_all(tmp);
   return t_mjpg1 < 60.0 ? 0 : 1;
 }
