@@ -1,0 +1,107 @@
+#pragma once
+// Gain tuning (thesis ch. 6 made systematic): minimise a weighted cost of the grasp simulation's
+// figures of merit over a set of scenarios with the simplex optimizers (Box's complex, which
+// handles the gain bounds), subject to constraints, and write everything the next stages need
+// into gains.yaml.
+//
+// Cost of one scenario (each term normalised by a "just acceptable" scale, so 1 = acceptable):
+//   J_s = w_lag  · lag / 20 ms  +  w_dv · |v1 − v2| at contact / 5 mm/s
+//       + w_disp · max object displacement / 1 mm  +  w_impact · (impact peak − hold)+ / 0.1 N
+//       + w_time · time to grip / 1 s
+// Constraints (violations are penalties far larger than any admissible cost, so the complex
+// retreats from them): the object never tips; the first finger's force stays below the object's
+// sliding limit μ_s m g until the second contact; the simulation succeeds and the grip is reached.
+//   J = mean_s J_s + penalty · Σ violations
+// Variables: log10 of every PID gain and β_d (gains span decades), α_d and α_v linearly.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "graspkit/control/gains.hpp"
+#include "graspkit/control/grasp_sim.hpp"
+#include "graspkit/control/scenario.hpp"
+
+namespace graspkit::control {
+
+struct TuneWeights {
+  double lag = 1.0;
+  double velocity_diff = 1.0;
+  double displacement = 2.0;
+  double impact = 1.0;
+  double time_to_grip = 0.5;
+  double penalty = 100.0;  ///< per violated constraint (tip, slide, failure, no grip)
+};
+
+/// The scenario set of the tuning (thesis §6.3: the positioning leaves up to ±10–15 mm; pads of
+/// Fig. 6.4; motors that differ, §6.1; sensor noise).
+struct ScenarioSetOptions {
+  int count = 8;
+  double max_offset_mm = 15.0;
+  double max_mismatch = 0.2;          ///< finger 2's k_t, R, friction scaled in [1 − m, 1 + m]
+  double max_noise_scale = 2.0;       ///< sensor noise scaled in [0.5, max]
+  std::vector<std::string> pads = {"acrylic", "rubber", "gel"};
+  std::uint64_t seed = 1;
+  double duration_s = 3.0;
+};
+
+/// Deterministic for the seed. Offsets are stratified over [−max, +max] so a small set covers it.
+std::vector<Scenario> MakeScenarioSet(const Scenario& base, const ScenarioSetOptions& options);
+/// Reads a scenarios list (grasp-scenarios/1, as `grasp simulate --sweep`) overlaying `base`.
+std::vector<Scenario> LoadScenarioSet(const std::filesystem::path& path, const Scenario& base);
+
+struct TuneOptions {
+  TuneWeights weights;
+  std::int64_t max_evaluations = 150;  ///< cost evaluations (each = one simulation per scenario)
+  std::uint64_t seed = 1;              ///< Box complex initialisation (eq. 3.17)
+  int jobs = 0;                        ///< threads over scenarios (0 = all cores)
+  bool show_progress = true;
+  // Limits of the robustness envelope (the hand-off tolerance to the positioning).
+  double envelope_max_disp_mm = 1.0;
+  double envelope_max_lag_s = 0.05;
+  double envelope_step_mm = 0.5;
+  double envelope_max_offset_mm = 25.0;
+  SimOptions sim;  ///< output_dt_s is forced to 0 (no time series while tuning)
+  bool IsValid(std::string* why) const;
+};
+
+struct ScenarioScore {
+  double cost = 0;
+  int violations = 0;
+  std::string why;  ///< the violated constraints, comma-separated
+};
+
+struct Evaluation {
+  double cost = 0;                  ///< J
+  double mean_scenario_cost = 0;    ///< mean J_s without penalties
+  int violations = 0;
+  std::vector<ScenarioScore> per_scenario;
+};
+
+/// J for `gains` on `scenarios` (simulations in parallel over scenarios, results independent of
+/// jobs).
+Evaluation EvaluateGains(const GraspModel& model, const Gains& gains, const std::vector<Scenario>& scenarios,
+                         const TuneWeights& weights, const SimOptions& sim, int jobs);
+
+/// Largest |object offset| such that every offset of at most that size (both signs, in steps)
+/// keeps the max displacement and the contact lag within the limits. 0 if even a centred object
+/// fails.
+double RobustnessEnvelopeMm(const GraspModel& model, const Gains& gains, const Scenario& base,
+                            const TuneOptions& options);
+
+struct TuneResult {
+  Gains gains;                 ///< tuned, with provenance and the hand-off tolerance filled in
+  Evaluation initial, tuned;   ///< on the tuning scenarios
+  double envelope_mm = 0;
+  std::int64_t evaluations = 0;
+  int iterations = 0;
+  std::string termination;
+  double seconds = 0;
+  double evaluations_per_s = 0;
+};
+
+/// Tunes starting from `start` (its threshold/hold are kept: they come from the human data).
+TuneResult TuneGains(const GraspModel& model, const Gains& start, const std::vector<Scenario>& scenarios,
+                     const TuneOptions& options);
+
+}  // namespace graspkit::control

@@ -1,0 +1,286 @@
+#include "graspkit/control/tune.hpp"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <thread>
+
+#include "graspkit/control/grasp_sim_io.hpp"
+#include "graspkit/control/optim/optimizer.hpp"
+#include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
+#include "graspkit/models/progress.hpp"
+
+namespace graspkit::control {
+namespace {
+
+constexpr double kG = 9.81;
+
+// The tuned variables and their bounds. Gains span decades, so they are tuned in log10.
+struct Var {
+  const char* name;
+  double lo, hi;
+  bool log;
+};
+constexpr Var kVars[] = {
+    {"approach.kp", 1.0, 4.0, true},   {"approach.ki", -1.0, 3.0, true}, {"approach.alpha_d", 0.0, 2.0, false},
+    {"approach.alpha_v", 0.0, 0.5, false}, {"first_contact.kp", -2.0, 1.5, true}, {"first_contact.ki", -2.0, 2.0, true},
+    {"grip.kp", -2.0, 1.5, true},      {"grip.ki", -2.0, 2.0, true},     {"grip.beta_d", 1.0, 4.0, true},
+};
+constexpr int kNumVars = sizeof(kVars) / sizeof(kVars[0]);
+
+double* Field(Gains& g, int i) {
+  switch (i) {
+    case 0: return &g.approach.pid.kp;
+    case 1: return &g.approach.pid.ki;
+    case 2: return &g.approach.alpha_d;
+    case 3: return &g.approach.alpha_v;
+    case 4: return &g.first_contact.pid.kp;
+    case 5: return &g.first_contact.pid.ki;
+    case 6: return &g.grip.pid.kp;
+    case 7: return &g.grip.pid.ki;
+    default: return &g.grip.beta_d;
+  }
+}
+
+optim::Vector ToVector(Gains g) {
+  optim::Vector x(kNumVars);
+  for (int i = 0; i < kNumVars; ++i) {
+    const double v = *Field(g, i);
+    double z = kVars[i].log ? std::log10(std::max(v, 1e-12)) : v;
+    x[i] = std::clamp(z, kVars[i].lo, kVars[i].hi);
+  }
+  return x;
+}
+
+Gains FromVector(const optim::Vector& x, Gains g) {
+  for (int i = 0; i < kNumVars; ++i) *Field(g, i) = kVars[i].log ? std::pow(10.0, x[i]) : x[i];
+  g.approach.mode = ApproachMode::kSyncPid;
+  return g;
+}
+
+double Uniform(std::mt19937_64& rng, double lo, double hi) {
+  // Portable mapping (std::uniform_real_distribution differs across standard libraries).
+  const double u = static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+  return lo + (hi - lo) * u;
+}
+
+ScenarioScore Score(const SimResult& r, const Scenario& s, const Gains& g, const TuneWeights& w) {
+  ScenarioScore sc;
+  auto violate = [&](const std::string& why) {
+    ++sc.violations;
+    if (!sc.why.empty()) sc.why += ", ";
+    sc.why += why;
+  };
+  if (!r.ok()) {
+    violate(std::string("simulation ") + SimStatusName(r.status));
+    return sc;
+  }
+  const SimMetrics& m = r.metrics;
+  auto term = [](double v, double scale) { return std::isfinite(v) ? std::abs(v) / scale : 0.0; };
+  sc.cost += w.lag * term(m.contact_lag_s, 0.020);
+  sc.cost += w.velocity_diff * term(m.velocity_diff_mm_s, 5.0);
+  sc.cost += w.displacement * term(m.max_object_disp_mm, 1.0);
+  const double impact = m.first_finger == 1 ? m.impact_peak1_N : m.first_finger == 2 ? m.impact_peak2_N : NAN;
+  if (std::isfinite(impact)) sc.cost += w.impact * std::max(0.0, impact - g.first_contact.hold_N) / 0.1;
+  if (std::isfinite(m.time_to_grip_s)) sc.cost += w.time_to_grip * m.time_to_grip_s / 1.0;
+  else violate("no grip");
+  if (!std::isfinite(m.t_contact2_s)) violate("no second contact");
+  if (m.tipped) violate("tipped");
+  // Before the second contact only the first finger pushes: above μ_s m g the object slides.
+  const double pad_peak = m.first_finger == 1 ? m.pad_peak1_N : m.first_finger == 2 ? m.pad_peak2_N : NAN;
+  double first_max = std::isfinite(pad_peak) ? pad_peak : 0.0;
+  if (std::isfinite(m.hold_mean_N) && std::isfinite(m.hold_max_dev_N))
+    first_max = std::max(first_max, m.hold_mean_N + m.hold_max_dev_N);
+  const double slide_limit = s.mu_static * s.mass_g * 1e-3 * kG;
+  if (first_max > slide_limit) violate("first finger above the sliding limit");
+  return sc;
+}
+
+SimOptions QuietSim(SimOptions o) {
+  o.output_dt_s = 0.0;
+  return o;
+}
+
+}  // namespace
+
+bool TuneOptions::IsValid(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (max_evaluations < 2 * kNumVars + 1) return fail("max_evaluations must be at least 2n + 1 = 19 (the complex's first vertices)");
+  if (jobs < 0) return fail("jobs must be >= 0");
+  if (!(envelope_step_mm > 0) || !(envelope_max_offset_mm > 0)) return fail("envelope step and max offset must be > 0");
+  if (!(envelope_max_disp_mm > 0) || !(envelope_max_lag_s > 0)) return fail("envelope limits must be > 0");
+  return sim.IsValid(why);
+}
+
+std::vector<Scenario> MakeScenarioSet(const Scenario& base, const ScenarioSetOptions& o) {
+  std::mt19937_64 rng(o.seed);
+  std::vector<Scenario> out;
+  for (int k = 0; k < o.count; ++k) {
+    Scenario s = base;
+    s.name = "tune-" + std::to_string(o.seed) + "-" + std::to_string(k);
+    // Stratified offsets: one per equal-width stratum of [−max, max], jittered inside it.
+    const double lo = -o.max_offset_mm + 2.0 * o.max_offset_mm * k / o.count;
+    const double hi = lo + 2.0 * o.max_offset_mm / o.count;
+    s.offset_mm = Uniform(rng, lo, hi);
+    // Keep both fingers outside the object whatever the offset.
+    const double min_gap = 2.0;
+    s.offset_mm = std::clamp(s.offset_mm, min_gap - s.d1_mm, s.d2_mm - min_gap);
+    s.pad1 = o.pads[static_cast<std::size_t>(rng() % o.pads.size())];
+    s.pad2 = o.pads[static_cast<std::size_t>(rng() % o.pads.size())];
+    s.k_t_scale = Uniform(rng, 1.0 - o.max_mismatch, 1.0 + o.max_mismatch);
+    s.R_scale = Uniform(rng, 1.0 - o.max_mismatch, 1.0 + o.max_mismatch);
+    s.friction_scale = Uniform(rng, 1.0 - o.max_mismatch, 1.0 + o.max_mismatch);
+    const double noise = Uniform(rng, 0.5, o.max_noise_scale);
+    s.gauge_noise_N = base.gauge_noise_N * noise;
+    s.vision_noise_mm = base.vision_noise_mm * noise;
+    s.seed = rng();
+    s.duration_s = o.duration_s;
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<Scenario> LoadScenarioSet(const std::filesystem::path& path, const Scenario& base) {
+  std::vector<Scenario> out;
+  for (const SweepEntry& e : LoadSweep(path, base, Gains{})) {
+    if (!e.error.empty()) throw InputError(path.string(), 0, "scenarios." + e.name, e.error);
+    out.push_back(e.scenario);
+  }
+  if (out.empty()) throw InputError(path.string(), 0, "scenarios", "no scenarios in the file");
+  return out;
+}
+
+Evaluation EvaluateGains(const GraspModel& model, const Gains& gains, const std::vector<Scenario>& scenarios,
+                         const TuneWeights& weights, const SimOptions& sim, int jobs) {
+  Evaluation ev;
+  ev.per_scenario.resize(scenarios.size());
+  const SimOptions quiet = QuietSim(sim);
+  tbb::task_arena arena(jobs > 0 ? jobs : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, scenarios.size(), [&](std::size_t i) {
+      const SimResult r = SimulateGrasp(model, gains, scenarios[i], quiet);
+      ev.per_scenario[i] = Score(r, scenarios[i], gains, weights);
+    });
+  });
+  double sum = 0, pen = 0;
+  for (const auto& s : ev.per_scenario) {
+    sum += s.cost;
+    pen += weights.penalty * s.violations;
+    ev.violations += s.violations;
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(1, scenarios.size()));
+  ev.mean_scenario_cost = sum / n;
+  ev.cost = (sum + pen) / n;
+  return ev;
+}
+
+double RobustnessEnvelopeMm(const GraspModel& model, const Gains& gains, const Scenario& base,
+                            const TuneOptions& options) {
+  std::vector<double> offsets;
+  for (double off = 0.0; off <= options.envelope_max_offset_mm + 1e-9; off += options.envelope_step_mm) offsets.push_back(off);
+  // Each offset is tried toward both fingers; an offset that would put a finger inside the
+  // object ends the envelope there.
+  std::vector<int> pass(offsets.size(), 0);
+  const SimOptions quiet = QuietSim(options.sim);
+  tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, offsets.size(), [&](std::size_t i) {
+      bool ok = true;
+      for (double sign : {1.0, -1.0}) {
+        Scenario s = base;
+        s.offset_mm = sign * offsets[i];
+        s.name = "envelope";
+        std::string why;
+        if (!s.IsValid(&why)) {
+          ok = false;
+          break;
+        }
+        const SimResult r = SimulateGrasp(model, gains, s, quiet);
+        const SimMetrics& m = r.metrics;
+        ok = ok && r.ok() && !m.tipped && std::isfinite(m.contact_lag_s) && m.contact_lag_s <= options.envelope_max_lag_s &&
+             m.max_object_disp_mm <= options.envelope_max_disp_mm && std::isfinite(m.time_to_grip_s);
+        if (!ok) break;
+      }
+      pass[i] = ok ? 1 : 0;
+    });
+  });
+  double envelope = 0.0;
+  for (std::size_t i = 0; i < offsets.size() && pass[i]; ++i) envelope = offsets[i];
+  return pass.empty() || !pass[0] ? 0.0 : envelope;
+}
+
+TuneResult TuneGains(const GraspModel& model, const Gains& start, const std::vector<Scenario>& scenarios,
+                     const TuneOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("tune options", 0, "", why);
+  if (scenarios.empty()) throw InputError("tune scenarios", 0, "", "no scenarios to tune on");
+  const auto t0 = std::chrono::steady_clock::now();
+  TuneResult res;
+  res.initial = EvaluateGains(model, start, scenarios, options.weights, options.sim, options.jobs);
+
+  optim::Problem problem;
+  problem.lower.resize(kNumVars);
+  problem.upper.resize(kNumVars);
+  for (int i = 0; i < kNumVars; ++i) {
+    problem.lower[i] = kVars[i].lo;
+    problem.upper[i] = kVars[i].hi;
+  }
+  optim::Options opt;
+  opt.method = optim::Method::kBoxComplex;
+  opt.complex.seed = options.seed;
+  opt.stopping.max_evaluations = options.max_evaluations;
+  opt.stopping.cost_spread = 1e-4;
+  opt.stopping.x_spread = 1e-3;
+  opt.record_trace = false;
+
+  Progress progress("tune", static_cast<std::size_t>(options.max_evaluations), options.show_progress ? -1 : 0);
+  const optim::Summary summary = optim::Minimize(
+      [&](const optim::Vector& x) {
+        const double c = EvaluateGains(model, FromVector(x, start), scenarios, options.weights, options.sim, options.jobs).cost;
+        progress.Tick();
+        return c;
+      },
+      ToVector(start), opt, problem);
+  progress.Finish();
+
+  Gains best = FromVector(summary.best_x, start);
+  res.tuned = EvaluateGains(model, best, scenarios, options.weights, options.sim, options.jobs);
+  if (res.tuned.cost > res.initial.cost) {  // never hand back something worse than the start
+    best = start;
+    res.tuned = res.initial;
+  }
+  // The envelope is measured on the nominal grasp the positioning hands over: matched motors, the
+  // first scenario's object and pads, both fingers starting the same distance from a centred object.
+  Scenario base = scenarios.front();
+  base.offset_mm = 0.0;
+  base.k_t_scale = base.R_scale = base.friction_scale = 1.0;
+  base.d1_mm = base.d2_mm = 0.5 * (scenarios.front().d1_mm + scenarios.front().d2_mm);
+  res.envelope_mm = RobustnessEnvelopeMm(model, best, base, options);
+  best.positioning.handoff_tolerance_mm = res.envelope_mm;
+  best.provenance["scenarios"] = std::to_string(scenarios.size());
+  best.provenance["cost"] = FormatNumber(res.tuned.cost);
+  best.provenance["initial_cost"] = FormatNumber(res.initial.cost);
+  best.provenance["violations"] = std::to_string(res.tuned.violations);
+  best.provenance["seed"] = std::to_string(options.seed);
+  best.provenance["evaluations"] = std::to_string(summary.evaluations);
+  best.provenance["optimizer"] = std::string(optim::MethodName(opt.method)) + ", " +
+                                 std::string(optim::TerminationName(summary.termination));
+  best.provenance["source"] = "grasp tune";
+  res.gains = best;
+  res.evaluations = summary.evaluations;
+  res.iterations = summary.iterations;
+  res.termination = std::string(optim::TerminationName(summary.termination));
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.evaluations_per_s = res.seconds > 0 ? static_cast<double>(summary.evaluations) / res.seconds : 0.0;
+  return res;
+}
+
+}  // namespace graspkit::control
