@@ -152,6 +152,7 @@ class CvodeStepper final : public Stepper {
     Check(CVodeReInit(mem_, t, y_), "CVodeReInit");
     taken_ = {};
     ++reinits_;
+    fresh_ = true;
   }
 
   Advance Step(double tout, double tstop, double* y) override {
@@ -159,7 +160,22 @@ class CvodeStepper final : public Stepper {
     CVodeSetStopTime(mem_, tstop);
     double t = 0;
     last_error_.clear();
-    const int flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
+    int flag = CV_SUCCESS;
+    if (fresh_) {
+      // CVODE sizes its first step from the distance to tout. Take that step toward the stop
+      // time (a tick or frame, never an output instant) so the step sequence — and the event
+      // times — do not depend on the output grid; outputs inside it are interpolated.
+      fresh_ = false;
+      flag = CVode(mem_, tstop, y_, &t, CV_ONE_STEP);
+      if (flag >= 0 && flag != CV_ROOT_RETURN && t >= tout) {
+        if (t > tout) CVodeGetDky(mem_, tout, 0, y_);
+        t = tout;
+      } else if (flag >= 0 && flag != CV_ROOT_RETURN) {
+        flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
+      }
+    } else {
+      flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
+    }
     std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + kN, y);
     r.t = t;
     if (flag == CV_ROOT_RETURN) {
@@ -246,6 +262,7 @@ class CvodeStepper final : public Stepper {
   std::string last_error_;
   SolverStats acc_, taken_;
   long reinits_ = 0;
+  bool fresh_ = true;
 };
 
 // Fixed-step classical RK4 with the same root functions: sign changes over a step are located by
@@ -418,6 +435,7 @@ struct VisionFrame {
   double t_capture;
   std::array<double, 2> gap_m;     // measured pad–face distances
   std::array<double, 2> encoder_m; // carriage positions at capture (to advance the stale image)
+  double object_m = 0;             // object centre along the closing axis
 };
 
 class Controller {
@@ -452,6 +470,9 @@ class Controller {
     for (int i = 0; i < 2; ++i) {
       if (law_[i] != FingerLaw::kApproach || !(force[i] > g_.first_contact.threshold_N)) continue;
       detect_t_[i] = t;
+      // The object where the first finger touched it (the last image before the touch), the
+      // reference of the grip's position errors.
+      if (law_[1 - i] == FingerLaw::kApproach) object_ref_ = latest_.object_m;
       law_[i] = FingerLaw::kHold;
       hold_[i].Reset();
       events_.push_back({t, "finger " + std::to_string(i + 1) + " detects contact"});
@@ -464,7 +485,7 @@ class Controller {
         if (!std::isnan(detect_t_[i]) && detect_t_[i] < t) grip_[i].SetIntegrator(hold_[i].integrator());
         law_[i] = FingerLaw::kGrip;
       }
-      // Reference tip positions for d_i of eq. 6.8: where the tips are when both touch.
+      // References for d_i of eq. 6.8: where the tips and the object are when both touch.
       for (int i = 0; i < 2; ++i) tip_ref_[i] = enc[i] - force[i] / k_f_[i];
       grip_start_ = t;
       events_.push_back({t, "mode grip"});
@@ -478,13 +499,19 @@ class Controller {
       d[i] = have_frame_ ? latest_.gap_m[i] - (enc[i] - latest_.encoder_m[i]) : 0.0;
       ddot[i] = -vel[i];
     }
-    // Grip position errors d_i (eq. 6.8): tip (encoder minus the gauge's beam deflection) relative
-    // to the reference, optionally without the common-mode pad compression.
+    // Grip position errors d_i (eq. 6.8), positive when finger i should close further.
     std::array<double, 2> dg{};
-    for (int i = 0; i < 2; ++i) dg[i] = tip_ref_[i] - (enc[i] - force[i] / k_f_[i]);
     if (g_.grip.position == GripPosition::kDifferential) {
-      const double mean = 0.5 * (dg[0] + dg[1]);
-      dg = {dg[0] - mean, dg[1] - mean};
+      // Displacement of the touched surface point from where it was touched, from the camera
+      // (object centre, §6.3.4): the object moving toward finger 2 makes finger 1 back off and
+      // finger 2 push. Pad compression does not enter.
+      const double shift = latest_.object_m - object_ref_;
+      dg = {-shift, shift};
+
+    } else {
+      // Literal §6.3.2: fingertip (encoder minus the gauge's beam deflection) from its position
+      // at grip start.
+      for (int i = 0; i < 2; ++i) dg[i] = tip_ref_[i] - (enc[i] - force[i] / k_f_[i]);
     }
     for (int i = 0; i < 2; ++i) {
       const int j = 1 - i;
@@ -550,6 +577,7 @@ class Controller {
   bool have_prev_ = false;
   std::array<double, 2> detect_t_{NAN, NAN};
   std::array<double, 2> tip_ref_{};
+  double object_ref_ = 0;
   double grip_start_ = NAN, settle_start_ = NAN, time_to_grip_ = NAN;
   bool done_ = false;
   std::vector<SimEvent> events_;
@@ -579,6 +607,7 @@ const char* SimStatusName(SimStatus s) {
     case SimStatus::kSolverFailed: return "solver_failed";
     case SimStatus::kDiverged: return "diverged";
     case SimStatus::kWorkLimit: return "work_limit";
+    case SimStatus::kInputError: return "input_error";
   }
   return "?";
 }
@@ -657,6 +686,7 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
   std::array<bool, 2> in_contact{false, false};
   std::array<double, 2> impact_end{INFINITY, INFINITY};
   double hold_sum = 0, hold_n = 0;
+  double x_at_grip = NAN;
   m.hold_max_dev_N = NAN;
 
   const double T = gains.period_s;
@@ -693,6 +723,10 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
   auto monitor = [&](double ts) {
     const double disp = std::abs(1e3 * y[kObjX]);
     m.max_object_disp_mm = std::max(m.max_object_disp_mm, disp);
+    if (ctl.Mode() == GraspMode::kGrip || ctl.Mode() == GraspMode::kDone) {
+      if (std::isnan(x_at_grip)) x_at_grip = y[kObjX];
+      m.grip_object_disp_mm = std::max(m.grip_object_disp_mm, std::abs(1e3 * (y[kObjX] - x_at_grip)));
+    }
     for (int i = 0; i < 2; ++i) {
       if (!in_contact[i] && std::isnan(i == 0 ? m.t_contact1_s : m.t_contact2_s)) continue;
       const double tc = i == 0 ? m.t_contact1_s : m.t_contact2_s;
@@ -741,6 +775,8 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
       if (a.roots[f] > 0) {
         in_contact[f] = true;
         double& tc = f == 0 ? m.t_contact1_s : m.t_contact2_s;
+        if (std::isnan(m.t_contact1_s) && std::isnan(m.t_contact2_s))  // the first touch of all
+          m.velocity_diff_mm_s = 1e3 * std::abs(y[models::kW] - y[5 + models::kW]);
         if (std::isnan(tc)) {
           tc = a.t;
           (f == 0 ? m.v_contact1_mm_s : m.v_contact2_mm_s) = 1e3 * y[5 * f + models::kW];
@@ -779,22 +815,41 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
     stepper->Reset(a.t, y.data());  // the right-hand side changed shape: restart the BDF history
   };
 
+  // The root finder only sees crossings: a stuck object whose net force already exceeds the
+  // static limit (μ_s = 0, or a jump across the limit within one event) starts slipping here.
+  auto start_slip_if_inconsistent = [&]() {
+    if (!plant.sticking) return;
+    const double net = plant.PadForce(y.data(), 0) - plant.PadForce(y.data(), 1);
+    if (std::abs(net) <= plant.StaticLimit() || net == 0.0) return;
+    plant.sticking = false;
+    plant.slip_dir = net > 0 ? 1.0 : -1.0;
+    ++m.slips;
+    res.events.push_back({t, plant.slip_dir > 0 ? "slip +" : "slip -"});
+    stepper->Reset(t, y.data());
+  };
+
   // Main loop over the merged sequence of controller ticks and camera frames.
   bool running = true;
   std::size_t ctl_events_seen = 0;
   while (running) {
     const double t_tick = tick_time(tick), t_frame = frame_time(frame);
     double t_stop = std::min(t_tick, t_frame);
-    const bool is_end = t_stop >= t_end - 1e-12;
+    const bool is_end = t_stop >= t_end - 1e-9;
     if (is_end) t_stop = t_end;
     // Integrate from t to t_stop, sampling the metrics grid and the output grid on the way.
+    // Instants closer than kTimeEps count as equal (CVODE refuses a tout that close to t).
+    constexpr double kTimeEps = 1e-9;
     while (t < t_stop) {
+      if (t_stop - t < kTimeEps) {
+        t = t_stop;
+        break;
+      }
       const double t_mon = mon * monitor_dt;
       const double t_out = opt.output_dt_s > 0 ? out * opt.output_dt_s : INFINITY;
       const double tout = std::min({t_stop, t_mon, t_out});
-      if (tout <= t) {  // a grid point at the current time (after an event): take it now
-        if (t_mon <= t) monitor(t), ++mon;
-        if (t_out <= t) sample(t), ++out;
+      if (tout - t < kTimeEps) {  // a grid point at the current time (after an event): take it now
+        if (t_mon - t < kTimeEps) monitor(t), ++mon;
+        if (t_out - t < kTimeEps) sample(t), ++out;
         continue;
       }
       const Advance a = stepper->Step(tout, t_stop, y.data());
@@ -811,6 +866,7 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
       }
       if (a.kind == Advance::kRoot) {
         handle_event(a);
+        start_slip_if_inconsistent();
         if (res.stats.events > opt.max_events) {
           fail(SimStatus::kWorkLimit, "more than " + std::to_string(opt.max_events) + " events by " + At(t) +
                                           " (stick–slip chattering?)");
@@ -820,23 +876,24 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
         continue;
       }
       t = tout;
-      if (tout == t_mon) monitor(t), ++mon;
+      if (tout == t_mon) start_slip_if_inconsistent(), monitor(t), ++mon;  // on the fixed grid only
       if (tout == t_out) sample(t), ++out;
     }
     if (!running) break;
     if (is_end) break;
     // Discrete instants at t_stop.
-    if (std::abs(t_frame - t_stop) <= 1e-12) {
+    if (std::abs(t_frame - t_stop) <= 1e-9) {
       VisionFrame f;
       f.t_capture = t_stop;
       for (int i = 0; i < 2; ++i) {
         f.gap_m[i] = -plant.Penetration(y.data(), i) + 1e-3 * sc.vision_noise_mm * vision_noise();
         f.encoder_m[i] = y[5 * i + models::kX];
       }
+      f.object_m = y[kObjX] + 1e-3 * sc.vision_noise_mm * vision_noise();
       ctl.OnFrame(f);
       ++frame;
     }
-    if (std::abs(t_tick - t_stop) <= 1e-12) {
+    if (std::abs(t_tick - t_stop) <= 1e-9) {
       for (int i = 0; i < 2; ++i) measured[i] = y[kPhi + i] + sc.gauge_noise_N * gauge_noise();
       const auto u = ctl.Tick(t_stop, measured, {y[models::kX], y[5 + models::kX]});
       const bool changed = u != plant.u;
@@ -877,7 +934,6 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
     else m.first_finger = 1;
   }
   m.contact_lag_s = std::abs(m.t_contact1_s - m.t_contact2_s);
-  m.velocity_diff_mm_s = std::abs(m.v_contact1_mm_s - m.v_contact2_mm_s);
   m.hold_mean_N = hold_n > 0 ? hold_sum / hold_n : NAN;
   m.final_object_disp_mm = 1e3 * y[kObjX];
   m.t_grip_start_s = ctl.grip_start();

@@ -54,9 +54,12 @@ enum class Integrator {
 struct SimOptions {
   Integrator integrator = Integrator::kCvodeBdf;
   /// CVODE relative tolerance; absolute tolerances are rtol × a typical scale per state
-  /// (0.1 A, 1 mm, 1 mm/s, 0.1 N). 1e-6 keeps event times within ~1 µs at ~3 k steps per 3 s.
+  /// (0.1 A, 1 mm, 1 mm/s, 0.1 N). 1e-6 puts contact instants within ~2e-8 s of a tight
+  /// reference (~16 k steps per 3 s grasp); 1e-4 within ~1e-6 s at half the steps.
   double rtol = 1e-6;
-  double rk4_step_s = 2e-5;      ///< step of the RK4 baseline (stability needs < ~0.5 ms)
+  /// Step of the RK4 alternative. 0.2 ms is as accurate as CVODE at rtol 1e-6 on the default
+  /// grasp (bench/simulate_bench) and stable for all shipped pads (fastest mode ≈ 2.6e3 rad/s).
+  double rk4_step_s = 2e-4;
   double output_dt_s = 1e-3;     ///< time-series spacing (dense output, does not change the steps); 0 = none
   bool reinit_at_ticks = true;   ///< CVodeReInit at every controller tick (the ZOH input jumps there)
   long max_steps = 5'000'000;    ///< total integrator steps before giving up
@@ -72,6 +75,7 @@ enum class SimStatus {
   kSolverFailed,  ///< CVODE (or RK4) could not continue: typically unstable gains
   kDiverged,      ///< a finger left its stroke or a state became non-finite
   kWorkLimit,     ///< step, event or wall-clock cap reached
+  kInputError,    ///< (sweeps only) the entry's scenario or gains could not be used
 };
 const char* SimStatusName(SimStatus s);
 
@@ -84,13 +88,14 @@ struct SimMetrics {
   int first_finger = 0;                           ///< 1, 2, or 0 (no contact)
   double contact_lag_s = NAN;                     ///< |t_contact1 − t_contact2|
   double v_contact1_mm_s = NAN, v_contact2_mm_s = NAN;  ///< tip closing speed at own contact
-  double velocity_diff_mm_s = NAN;                ///< |v_contact1 − v_contact2|
+  double velocity_diff_mm_s = NAN;                ///< |v1 − v2| of the tips at the first touch (Fig. 6.8b)
   double t_detect1_s = NAN, t_detect2_s = NAN;    ///< controller saw the threshold
   double impact_peak1_N = NAN, impact_peak2_N = NAN;  ///< peak filtered gauge force after contact (Fig. 6.4)
   double pad_peak1_N = NAN, pad_peak2_N = NAN;    ///< peak true pad force over the same window
   double hold_mean_N = NAN, hold_max_dev_N = NAN; ///< first finger's filtered force while holding
   double max_object_disp_mm = 0.0;                ///< max |X| over the run
   double final_object_disp_mm = 0.0;
+  double grip_object_disp_mm = 0.0;              ///< max object motion after the grip started (Fig. 6.9)
   bool tipped = false;
   double t_tipped_s = NAN;
   double t_grip_start_s = NAN;                    ///< second contact detected, grip law starts
