@@ -44,6 +44,8 @@ endif()
 if(GRASPKIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Tests that run long searches use smaller budgets under the sanitizers (10-20x slower).
+  add_compile_definitions(GRASPKIT_SANITIZED=1)
 endif()
 
 # Git hash for `grasp --version`.

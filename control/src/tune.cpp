@@ -30,6 +30,7 @@ constexpr Var kVars[] = {
     {"approach.kp", 1.0, 4.0, true},   {"approach.ki", -1.0, 3.0, true}, {"approach.alpha_d", 0.0, 2.0, false},
     {"approach.alpha_v", 0.0, 0.5, false}, {"first_contact.kp", -2.0, 1.5, true}, {"first_contact.ki", -2.0, 2.0, true},
     {"grip.kp", -2.0, 1.5, true},      {"grip.ki", -2.0, 2.0, true},     {"grip.beta_d", 1.0, 4.0, true},
+    {"approach.aim_mm", 0.2, 5.0, false},
 };
 constexpr int kNumVars = sizeof(kVars) / sizeof(kVars[0]);
 
@@ -43,7 +44,8 @@ double* Field(Gains& g, int i) {
     case 5: return &g.first_contact.pid.ki;
     case 6: return &g.grip.pid.kp;
     case 7: return &g.grip.pid.ki;
-    default: return &g.grip.beta_d;
+    case 8: return &g.grip.beta_d;
+    default: return &g.approach.aim_mm;
   }
 }
 
@@ -85,19 +87,25 @@ ScenarioScore Score(const SimResult& r, const Scenario& s, const Gains& g, const
   sc.cost += w.lag * term(m.contact_lag_s, 0.020);
   sc.cost += w.velocity_diff * term(m.velocity_diff_mm_s, 5.0);
   sc.cost += w.displacement * term(m.max_object_disp_mm, 1.0);
-  const double impact = m.first_finger == 1 ? m.impact_peak1_N : m.first_finger == 2 ? m.impact_peak2_N : NAN;
-  if (std::isfinite(impact)) sc.cost += w.impact * std::max(0.0, impact - g.first_contact.hold_N) / 0.1;
+  // The first finger's true pad force while it alone touches: its impact peak above the hold
+  // force is the "impact" term, and above μ_s m g it slides the object (a constraint).
+  const double solo = m.first_finger == 1 ? m.solo_peak1_N : m.first_finger == 2 ? m.solo_peak2_N : NAN;
+  if (std::isfinite(solo)) sc.cost += w.impact * std::max(0.0, solo - g.first_contact.hold_N) / 0.1;
   if (std::isfinite(m.time_to_grip_s)) sc.cost += w.time_to_grip * m.time_to_grip_s / 1.0;
   else violate("no grip");
-  if (!std::isfinite(m.t_contact2_s)) violate("no second contact");
+  if (!std::isfinite(m.t_contact1_s) && !std::isfinite(m.t_contact2_s)) {
+    // Never reaching the object is the worst outcome: worse than any grasp that touches.
+    violate("no contact");
+    violate("no contact");
+  }
+  if (!std::isfinite(m.t_contact2_s) || !std::isfinite(m.t_contact1_s)) violate("no second contact");
   if (m.tipped) violate("tipped");
-  // Before the second contact only the first finger pushes: above μ_s m g the object slides.
-  const double pad_peak = m.first_finger == 1 ? m.pad_peak1_N : m.first_finger == 2 ? m.pad_peak2_N : NAN;
-  double first_max = std::isfinite(pad_peak) ? pad_peak : 0.0;
-  if (std::isfinite(m.hold_mean_N) && std::isfinite(m.hold_max_dev_N))
-    first_max = std::max(first_max, m.hold_mean_N + m.hold_max_dev_N);
   const double slide_limit = s.mu_static * s.mass_g * 1e-3 * kG;
-  if (first_max > slide_limit) violate("first finger above the sliding limit");
+  if (std::isfinite(solo) && solo > slide_limit) {
+    violate("first finger above the sliding limit");
+    // Graded beyond the step, so the optimizer sees which way is better inside the violation.
+    sc.cost += w.penalty * (solo - slide_limit) / slide_limit;
+  }
   return sc;
 }
 
@@ -113,7 +121,7 @@ bool TuneOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (max_evaluations < 2 * kNumVars + 1) return fail("max_evaluations must be at least 2n + 1 = 19 (the complex's first vertices)");
+  if (max_evaluations < 2 * kNumVars + 1) return fail("max_evaluations must be at least 2n + 1 = 21 (the complex's first vertices)");
   if (jobs < 0) return fail("jobs must be >= 0");
   if (!(envelope_step_mm > 0) || !(envelope_max_offset_mm > 0)) return fail("envelope step and max offset must be > 0");
   if (!(envelope_max_disp_mm > 0) || !(envelope_max_lag_s > 0)) return fail("envelope limits must be > 0");
@@ -123,6 +131,9 @@ bool TuneOptions::IsValid(std::string* why) const {
 std::vector<Scenario> MakeScenarioSet(const Scenario& base, const ScenarioSetOptions& o) {
   std::mt19937_64 rng(o.seed);
   std::vector<Scenario> out;
+  // Offsets are measured from a symmetric start (both fingers max_offset + 10 mm from a centred
+  // object) so that ±max_offset keeps both fingers outside the object.
+  const double start_gap_mm = std::max(base.d1_mm, o.max_offset_mm + 10.0);
   for (int k = 0; k < o.count; ++k) {
     Scenario s = base;
     s.name = "tune-" + std::to_string(o.seed) + "-" + std::to_string(k);
@@ -130,9 +141,7 @@ std::vector<Scenario> MakeScenarioSet(const Scenario& base, const ScenarioSetOpt
     const double lo = -o.max_offset_mm + 2.0 * o.max_offset_mm * k / o.count;
     const double hi = lo + 2.0 * o.max_offset_mm / o.count;
     s.offset_mm = Uniform(rng, lo, hi);
-    // Keep both fingers outside the object whatever the offset.
-    const double min_gap = 2.0;
-    s.offset_mm = std::clamp(s.offset_mm, min_gap - s.d1_mm, s.d2_mm - min_gap);
+    s.d1_mm = s.d2_mm = start_gap_mm;
     s.pad1 = o.pads[static_cast<std::size_t>(rng() % o.pads.size())];
     s.pad2 = o.pads[static_cast<std::size_t>(rng() % o.pads.size())];
     s.k_t_scale = Uniform(rng, 1.0 - o.max_mismatch, 1.0 + o.max_mismatch);
@@ -264,7 +273,8 @@ TuneResult TuneGains(const GraspModel& model, const Gains& start, const std::vec
   base.k_t_scale = base.R_scale = base.friction_scale = 1.0;
   base.d1_mm = base.d2_mm = 0.5 * (scenarios.front().d1_mm + scenarios.front().d2_mm);
   res.envelope_mm = RobustnessEnvelopeMm(model, best, base, options);
-  best.positioning.handoff_tolerance_mm = res.envelope_mm;
+  if (res.envelope_mm > 0) best.positioning.handoff_tolerance_mm = res.envelope_mm;
+  best.provenance["envelope_mm"] = FormatNumber(res.envelope_mm);
   best.provenance["scenarios"] = std::to_string(scenarios.size());
   best.provenance["cost"] = FormatNumber(res.tuned.cost);
   best.provenance["initial_cost"] = FormatNumber(res.initial.cost);

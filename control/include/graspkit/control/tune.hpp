@@ -12,7 +12,8 @@
 // retreats from them): the object never tips; the first finger's force stays below the object's
 // sliding limit μ_s m g until the second contact; the simulation succeeds and the grip is reached.
 //   J = mean_s J_s + penalty · Σ violations
-// Variables: log10 of every PID gain and β_d (gains span decades), α_d and α_v linearly.
+// Variables: log10 of every PID gain and β_d (gains span decades); α_d, α_v and the approach's
+// aim depth linearly (a shallower aim arrives slower: smaller impact, longer approach).
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -61,7 +62,13 @@ struct TuneOptions {
   double envelope_max_lag_s = 0.05;
   double envelope_step_mm = 0.5;
   double envelope_max_offset_mm = 25.0;
-  SimOptions sim;  ///< output_dt_s is forced to 0 (no time series while tuning)
+  /// output_dt_s is forced to 0 (no time series while tuning). RK4 at 0.2 ms by default: on this
+  /// mildly stiff plant it is ~5× faster than CVODE at matching event accuracy (bench/simulate_bench).
+  SimOptions sim = [] {
+    SimOptions o;
+    o.integrator = Integrator::kRk4;
+    return o;
+  }();
   bool IsValid(std::string* why) const;
 };
 
