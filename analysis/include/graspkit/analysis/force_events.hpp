@@ -1,0 +1,115 @@
+#pragma once
+// Force-log events of one trial (thesis §5.3, Fig. 5.8–5.11): contact onset per finger, first
+// finger, second contact t2, lift-off t_u from the load-cell sum, first-contact mean/SD over
+// t1..t2 and the dF/dt pattern I / II / III.
+//
+// Decision rules (also in README "Force analysis"):
+//  * Contact of a finger: its low-passed force exceeds baseline + onset_k·σ_f for at least
+//    min_duration_s; the instant is where the raw force leaves the baseline (hinge fit, onset.hpp).
+//  * First finger: the earlier contact; `both` when |t_index − t_thumb| ≤ simultaneity_window_s.
+//    t1 = earlier contact, t2 = later contact (second contact).
+//  * Pattern (Fig. 5.11), from the first finger's force in t1..t2:
+//      II  — both rise together: t2 − t1 ≤ pattern_ii_max_lag_s (near-simultaneous contact;
+//            the thesis: pattern II "appeared when both fingertips contacted almost at the same
+//            time"), no phase long enough to judge a derivative in;
+//      I   — rising: over the settled part [t1 + settle_fraction·(t2 − t1), t2] the least-squares
+//            slope of the first finger's force, times that part's duration (the rise), exceeds
+//            max(pattern_rise_k · its standard error, pattern_min_rise_N);
+//      III — otherwise (flat or oscillating: the mean dF/dt is ≤ 0 or not distinguishable from 0).
+//    The settled part skips the contact transient itself (every first contact starts by rising).
+//  * Lift-off t_u: after the second contact, the low-passed load-cell sum falls to
+//    liftoff_k·σ_f(sum) (a noise-adaptive level near zero) and stays there for min_duration_s;
+//    the instant is refined by a hinge fit (the sum reaches zero with a slope, then stays flat).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graspkit/analysis/onset.hpp"
+#include "graspkit/analysis/study.hpp"
+#include "graspkit/analysis/study_io.hpp"
+
+namespace graspkit::analysis {
+
+struct ForceAnalysisOptions {
+  /// Override study.yaml forces.lowpass_hz / lowpass_order (unset = use the study's values).
+  std::optional<double> lowpass_hz;
+  std::optional<int> lowpass_order;
+  /// Longest quiet pre-contact window for the baseline. 0.5 s: long enough for a σ estimate
+  /// good to ~10 % at 200 Hz, short enough to stay before the reach ends in most protocols;
+  /// the window shrinks automatically if a contact starts earlier.
+  double baseline_s = 0.5;
+  /// Shortest quiet window accepted (fewer samples give no usable σ).
+  int baseline_min_samples = 8;
+  /// Detection threshold in σ of the low-passed signal. 5σ: one false alarm in ~10⁶ independent
+  /// filtered samples for Gaussian noise, while a 0.1 N first contact (Fig. 5.10) is still
+  /// ≥ 10σ_f for gauge noise up to ~0.05 N at 200 Hz / 10 Hz.
+  double onset_k = 5.0;
+  /// Noise band for back-tracking, in σ_f: the instant sought is where the force leaves the
+  /// baseline's noise, i.e. within ±1σ_f of it.
+  double band_k = 1.0;
+  /// A crossing must last this long: a contact holds, a spike or an electrical glitch does not.
+  /// 20 ms = 4 samples at 200 Hz, well under the shortest first-contact phase of interest.
+  double min_duration_s = 0.020;
+  /// Exponents of the rise after an onset in the hinge fit, x = b + Σ β_k (t − τ)^p_k.
+  /// {1.5}: a soft pad pressed at a steady speed gives F ∝ δ^1.5 ∝ (t − τ)^1.5 (Hertz /
+  /// Hunt–Crossley, models/finger.hpp PadParams); a free polynomial trades that prior for
+  /// variance and drifts early on slow rises.
+  std::vector<double> onset_powers{1.5};
+  /// Exponents of the load-cell sum's approach to zero before lift-off (mirror-image hinge).
+  std::vector<double> liftoff_powers{1.0, 2.0};
+  /// `both` when the two contacts are at most this far apart (FORMATS.md: 10 ms for forces).
+  double simultaneity_window_s = 0.010;
+  /// Pattern II when the second contact follows within this lag.
+  double pattern_ii_max_lag_s = 0.010;
+  /// Part of t1..t2 skipped before judging dF/dt (the contact transient).
+  double pattern_settle_fraction = 0.3;
+  /// Rise significance for pattern I, in standard errors of the fitted rise.
+  double pattern_rise_k = 3.0;
+  /// Smallest rise that counts as "increasing": 0.02 N ≈ 10–20 % of a human first-contact force
+  /// (0.1–0.2 N, Fig. 5.10).
+  double pattern_min_rise_N = 0.02;
+  /// Lift-off level above zero, in σ_f of the low-passed load-cell sum.
+  double liftoff_k = 5.0;
+  /// A run of identical samples at a channel's maximum at least this long means clipping.
+  double saturation_min_run_s = 0.025;
+  int saturation_min_samples = 5;
+  /// Noise σ never below this (a perfectly quantised or noise-free channel).
+  double noise_floor_N = 1e-6;
+
+  /// Throws graspkit::InputError("options", field, ...) naming the first bad field.
+  void Validate() const;
+};
+
+struct FingerContact {
+  bool contact = false;
+  double t_s = 0;        ///< contact instant (sub-sample)
+  double baseline_N = 0; ///< pre-contact level (subtracted from reported forces)
+  double noise_N = 0;    ///< raw σ
+  double threshold_N = 0;///< detection level above baseline (onset_k·σ_f)
+  std::size_t detect_index = 0;
+};
+
+struct ForceEvents {
+  FingerContact index, thumb;
+  bool shared_channel = false;
+  std::string first_finger;  ///< index | thumb | both | "" (does not apply)
+  std::optional<double> t1_s, t2_s;
+  std::string pattern;  ///< I | II | III | ""
+  std::optional<double> first_force_mean_N, first_force_sd_N;
+  std::size_t first_force_samples = 0;
+  std::optional<double> t_liftoff_s;
+  double lowpass_hz = 0;
+  int lowpass_order = 0;
+  /// Why a trial cannot be analysed (no contact, only one finger); empty = ok.
+  std::string failure;
+  /// What does not apply to this record and why (single channel, no load cells, never lifted).
+  std::vector<std::string> notes;
+};
+
+/// Analyses one calibrated force log. `spec` names the channels (for messages) and gives the
+/// low-pass settings. Throws graspkit::InputError (naming log.file and the channel) for a
+/// cut-off ≥ Nyquist, a saturated channel, a constant channel (e.g. all zeros) or a record too
+/// short for a baseline; returns events with `failure` set when no usable contact pair exists.
+ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const ForceAnalysisOptions& options);
+
+}  // namespace graspkit::analysis

@@ -1,0 +1,324 @@
+#include "graspkit/analysis/force_events.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include "graspkit/analysis/filter.hpp"
+#include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
+
+namespace graspkit::analysis {
+
+void ForceAnalysisOptions::Validate() const {
+  auto bad = [](const std::string& field, const std::string& what) { throw InputError("options", 0, field, what); };
+  if (lowpass_hz && !(*lowpass_hz > 0)) bad("lowpass_hz", "must be > 0 Hz");
+  if (lowpass_order && (*lowpass_order < 1 || *lowpass_order > 12)) bad("lowpass_order", "must be 1..12");
+  if (!(baseline_s > 0)) bad("baseline_s", "must be > 0 s");
+  if (baseline_min_samples < 3) bad("baseline_min_samples", "must be >= 3");
+  if (!(onset_k > 0)) bad("onset_k", "must be > 0");
+  if (!(band_k >= 0) || !(band_k < onset_k)) bad("band_k", "must be >= 0 and below onset_k");
+  if (!(min_duration_s >= 0)) bad("min_duration_s", "must be >= 0 s");
+  for (const auto* pw : {&onset_powers, &liftoff_powers}) {
+    const char* name = pw == &onset_powers ? "onset_powers" : "liftoff_powers";
+    if (pw->empty() || pw->size() > 4) bad(name, "needs 1 to 4 exponents");
+    for (double p : *pw)
+      if (!(p >= 0.5 && p <= 4)) bad(name, "exponents must be in [0.5, 4]");
+  }
+  if (!(simultaneity_window_s >= 0)) bad("simultaneity_window_s", "must be >= 0 s");
+  if (!(pattern_ii_max_lag_s >= 0)) bad("pattern_ii_max_lag_s", "must be >= 0 s");
+  if (!(pattern_settle_fraction >= 0 && pattern_settle_fraction < 1)) bad("pattern_settle_fraction", "must be in [0, 1)");
+  if (!(pattern_rise_k >= 0)) bad("pattern_rise_k", "must be >= 0");
+  if (!(pattern_min_rise_N >= 0)) bad("pattern_min_rise_N", "must be >= 0 N");
+  if (!(liftoff_k > 0)) bad("liftoff_k", "must be > 0");
+  if (!(saturation_min_run_s >= 0)) bad("saturation_min_run_s", "must be >= 0 s");
+  if (saturation_min_samples < 2) bad("saturation_min_samples", "must be >= 2");
+  if (!(noise_floor_N > 0)) bad("noise_floor_N", "must be > 0 N");
+}
+
+namespace {
+
+std::string Num(double v, int digits = 4) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+struct Channel {
+  std::string name;
+  std::span<const double> raw;
+  std::vector<double> filtered;
+  Baseline base;
+};
+
+void CheckChannel(const std::string& file, const std::string& name, std::span<const double> x, double rate_hz,
+                  const ForceAnalysisOptions& o) {
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  if (*lo == *hi)
+    throw InputError(file, 0, name,
+                     "channel is constant at " + Num(*hi) + " N over all " + std::to_string(x.size()) +
+                         " samples (disconnected or not calibrated?)");
+  // Clipping: the channel's maximum held for a run of identical samples.
+  const std::size_t need = std::max<std::size_t>(static_cast<std::size_t>(o.saturation_min_samples),
+                                                 static_cast<std::size_t>(std::ceil(o.saturation_min_run_s * rate_hz)));
+  std::size_t run = 0, best = 0, best_end = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    run = x[i] == *hi ? run + 1 : 0;
+    if (run > best) {
+      best = run;
+      best_end = i;
+    }
+  }
+  if (best >= need)
+    throw InputError(file, best_end + 2 - best, name,
+                     "channel saturated: " + std::to_string(best) + " consecutive samples (" +
+                         Num(static_cast<double>(best) / rate_hz, 3) + " s) stuck at its maximum " + Num(*hi) +
+                         " N; re-record with more amplifier range");
+}
+
+// Interpolated instant where f crosses `level` between samples i−1 and i.
+double CrossingTime(std::span<const double> t, std::span<const double> f, std::size_t i, double level) {
+  if (i == 0) return t[0];
+  const double d = f[i] - f[i - 1];
+  const double a = d != 0 ? std::clamp((level - f[i - 1]) / d, 0.0, 1.0) : 0.0;
+  return t[i - 1] + a * (t[i] - t[i - 1]);
+}
+
+FingerContact DetectContact(std::span<const double> t, Channel& ch, double rate_hz, double cutoff_hz,
+                            const ForceAnalysisOptions& o) {
+  FingerContact c;
+  c.baseline_N = ch.base.level;
+  c.noise_N = ch.base.sigma;
+  c.threshold_N = o.onset_k * ch.base.sigma_filtered;
+  const std::size_t min_n = static_cast<std::size_t>(std::lround(o.min_duration_s * rate_hz));
+  const auto j = FindSustainedCrossing(ch.filtered, ch.base.level, c.threshold_N, ch.base.end, min_n, +1);
+  if (!j) return c;
+  c.contact = true;
+  c.detect_index = *j;
+  const std::span<const double> y = ch.filtered;
+  const double band = ch.base.level + o.band_k * ch.base.sigma_filtered;
+  std::size_t bt = *j;
+  while (bt > 0 && y[bt - 1] > band) --bt;
+  const double t_band = CrossingTime(t, y, bt, band);
+  // The zero-phase filter lets a rise show up to about half its impulse response (≈ fs/(2 fc)
+  // samples) before it happens, so the true onset lies in [band exit − that, detection].
+  const std::size_t spread = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(0.5 * rate_hz / cutoff_hz)));
+  const std::size_t lo = bt > spread ? bt - spread : 0;
+  const std::size_t begin = std::max(ch.base.begin, lo > spread ? lo - spread : 0);
+  // The fit must see as much of the rise as the model describes, and no more: every
+  // candidate window, from 5 samples past detection growing by ~30 % up to 0.3 s, is fitted and
+  // the longest one whose residual variance is still that of the baseline noise (within 3
+  // standard errors of a χ² variance) is kept. Short windows leave τ to a few noisy samples;
+  // long ones run into the contact's plateau, its ramp (pattern I) or the second finger's grip.
+  const std::size_t min_end = std::min(t.size(), *j + 5);
+  const std::size_t max_end = std::min(t.size(), *j + 1 + static_cast<std::size_t>(std::ceil(0.3 * rate_hz)));
+  const double tau_hi = t[std::min(*j, t.size() - 1)];
+  std::optional<HingeFit> fit;
+  for (std::size_t end = min_end;; end = std::max(end + 1, end + (end - begin) * 3 / 10)) {
+    end = std::min(end, max_end);
+    const auto f = FitHinge(t, ch.raw, begin, end, t[lo], tau_hi, o.onset_powers, +1);
+    if (f) {
+      const double dof = static_cast<double>(end - begin) - static_cast<double>(o.onset_powers.size()) - 2.0;
+      const double s2 = ch.base.sigma * ch.base.sigma;
+      const bool consistent = dof > 0 && f->rss / dof <= s2 * (1 + 3 * std::sqrt(2 / dof));
+      if (!fit || consistent) fit = f;
+      if (!consistent) break;
+    }
+    if (end >= max_end) break;
+  }
+  c.t_s = fit ? fit->tau : t_band;
+  return c;
+}
+
+}  // namespace
+
+ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const ForceAnalysisOptions& o) {
+  const std::size_t n = log.t_s.size();
+  if (log.index_N.size() != n || log.thumb_N.size() != n)
+    throw InputError(log.file, "index and thumb channels differ in length from the time column");
+  if (n < static_cast<std::size_t>(2 * o.baseline_min_samples))
+    throw InputError(log.file, 0, spec.time_column,
+                     "record has " + std::to_string(n) + " samples; at least " +
+                         std::to_string(2 * o.baseline_min_samples) + " are needed for a baseline and a contact");
+  double rate = log.rate_hz;
+  if (!(rate > 0)) rate = static_cast<double>(n - 1) / (log.t_s.back() - log.t_s.front());
+  ForceEvents ev;
+  ev.lowpass_hz = o.lowpass_hz.value_or(spec.lowpass_hz);
+  ev.lowpass_order = o.lowpass_order.value_or(spec.lowpass_order);
+  const auto sos = DesignButterworthLowpass(ev.lowpass_order, ev.lowpass_hz, rate, log.file);
+  const double gain = FiltFiltNoiseGain(sos);
+
+  BaselineOptions bo;
+  bo.max_samples = std::max<std::size_t>(static_cast<std::size_t>(o.baseline_min_samples),
+                                         static_cast<std::size_t>(std::lround(o.baseline_s * rate)));
+  bo.min_samples = static_cast<std::size_t>(o.baseline_min_samples);
+  bo.k = o.onset_k;
+  bo.band_k = o.band_k;
+  bo.noise_floor = o.noise_floor_N;
+  bo.edge_samples = std::min<std::size_t>(FiltFiltPadLength(sos, n),
+                                          static_cast<std::size_t>(std::ceil(0.5 * rate / ev.lowpass_hz)));
+
+  const std::span<const double> t = log.t_s;
+  auto prepare = [&](const std::string& name, std::span<const double> raw) {
+    CheckChannel(log.file, name, raw, rate, o);
+    Channel ch;
+    ch.name = name;
+    ch.raw = raw;
+    ch.filtered = FiltFilt(sos, raw);
+    const auto b = EstimateBaseline(raw, ch.filtered, gain, bo);
+    if (!b)
+      throw InputError(log.file, 0, name,
+                       "no quiet pre-contact window: the force is not steady for the first " +
+                           std::to_string(bo.min_samples) + " samples, so no baseline can be measured");
+    ch.base = *b;
+    return ch;
+  };
+
+  ev.shared_channel = log.shared_finger_channel;
+  Channel index = prepare(spec.index.column, log.index_N);
+  ev.index = DetectContact(t, index, rate, ev.lowpass_hz, o);
+  Channel thumb;
+  if (ev.shared_channel) {
+    ev.thumb = ev.index;
+  } else {
+    thumb = prepare(spec.thumb.column, log.thumb_N);
+    ev.thumb = DetectContact(t, thumb, rate, ev.lowpass_hz, o);
+  }
+
+  auto no_contact_text = [&](const std::string& name, const FingerContact& c) {
+    return name + " never rises " + Num(c.threshold_N, 3) + " N (" + Num(o.onset_k, 3) +
+           " sigma) above its baseline " + Num(c.baseline_N, 4) + " N for " + Num(o.min_duration_s * 1000, 3) + " ms";
+  };
+  if (!ev.index.contact && !ev.thumb.contact) {
+    ev.failure = "no contact: " + no_contact_text(spec.index.column, ev.index) +
+                 (ev.shared_channel ? "" : "; " + no_contact_text(spec.thumb.column, ev.thumb));
+    return ev;
+  }
+  if (ev.shared_channel) {
+    ev.t1_s = ev.index.t_s;
+    ev.notes.push_back("index and thumb share one channel (" + spec.index.column +
+                       "): first finger, second contact, first-contact force and pattern do not apply");
+  } else if (!ev.index.contact || !ev.thumb.contact) {
+    const bool idx = ev.index.contact;
+    const auto& touched = idx ? ev.index : ev.thumb;
+    ev.first_finger = idx ? "index" : "thumb";
+    ev.t1_s = touched.t_s;
+    ev.failure = "only one finger touches: " + (idx ? spec.index.column : spec.thumb.column) + " at " +
+                 Num(touched.t_s, 6) + " s, but " +
+                 no_contact_text(idx ? spec.thumb.column : spec.index.column, idx ? ev.thumb : ev.index);
+    return ev;
+  } else {
+    const double ti = ev.index.t_s, tt = ev.thumb.t_s;
+    const double lag = std::abs(ti - tt);
+    ev.first_finger = lag <= o.simultaneity_window_s ? "both" : (ti < tt ? "index" : "thumb");
+    ev.t1_s = std::min(ti, tt);
+    ev.t2_s = std::max(ti, tt);
+    const bool index_first = ti <= tt;
+    const Channel& first = index_first ? index : thumb;
+    const double t1 = *ev.t1_s, t2 = *ev.t2_s;
+
+    // First-contact force (Fig. 5.10): raw samples (the filter would leak the second finger's
+    // grip rise back into t1..t2), baseline removed; SD with the measured noise variance removed.
+    if (ev.first_finger != "both") {
+      double s = 0, ss = 0;
+      std::size_t m = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (t[i] < t1 || t[i] >= t2) continue;
+        const double f = first.raw[i] - first.base.level;
+        s += f;
+        ss += f * f;
+        ++m;
+      }
+      ev.first_force_samples = m;
+      if (m >= 1) {
+        const double mean = s / static_cast<double>(m);
+        ev.first_force_mean_N = mean;
+        const double var = m > 1 ? (ss - static_cast<double>(m) * mean * mean) / static_cast<double>(m - 1) : 0.0;
+        ev.first_force_sd_N = std::sqrt(std::max(0.0, var - first.base.sigma * first.base.sigma));
+      }
+    }
+
+    // Pattern (Fig. 5.11); rule in force_events.hpp.
+    if (lag <= o.pattern_ii_max_lag_s) {
+      ev.pattern = "II";
+    } else {
+      const double from = t1 + o.pattern_settle_fraction * (t2 - t1);
+      double st = 0, sx = 0, stt = 0, stx = 0;
+      std::size_t m = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (t[i] < from || t[i] >= t2) continue;
+        const double tc = t[i] - from, f = first.raw[i];
+        st += tc;
+        sx += f;
+        stt += tc * tc;
+        stx += tc * f;
+        ++m;
+      }
+      bool rising = false;
+      if (m >= 3) {
+        const double md = static_cast<double>(m);
+        const double sxx_t = stt - st * st / md;
+        const double slope = (stx - st * sx / md) / sxx_t;
+        const double rise = slope * (t2 - from);
+        const double se = first.base.sigma / std::sqrt(sxx_t) * (t2 - from);
+        rising = rise > std::max(o.pattern_rise_k * se, o.pattern_min_rise_N);
+      } else {
+        ev.notes.push_back("first-contact phase has " + std::to_string(m) +
+                           " samples after the contact transient: too few to see a rise, pattern III assumed");
+      }
+      ev.pattern = rising ? "I" : "III";
+    }
+  }
+
+  // Lift-off t_u from the load-cell sum.
+  if (log.table_N.empty()) {
+    ev.notes.push_back("no load cells in the study: lift-off does not apply");
+    return ev;
+  }
+  std::vector<double> sum(n, 0.0);
+  for (std::size_t c = 0; c < log.table_N.size(); ++c) {
+    const auto& col = log.table_N[c];
+    if (col.size() != n) throw InputError(log.file, "load-cell channel differs in length from the time column");
+    CheckChannel(log.file, c < spec.table.size() ? spec.table[c].column : "load" + std::to_string(c + 1), col, rate, o);
+    for (std::size_t i = 0; i < n; ++i) sum[i] += col[i];
+  }
+  const auto ys = FiltFilt(sos, sum);
+  const std::size_t first_detect = std::min(ev.index.contact ? ev.index.detect_index : n,
+                                            ev.thumb.contact ? ev.thumb.detect_index : n);
+  BaselineOptions lbo = bo;
+  lbo.max_samples = std::min(bo.max_samples, first_detect);
+  const auto lb = EstimateBaseline(sum, ys, gain, lbo);
+  if (!lb) {
+    ev.notes.push_back("load-cell sum is not steady before the first contact: lift-off not measured");
+    return ev;
+  }
+  const double level = o.liftoff_k * lb->sigma_filtered;
+  if (lb->level <= 2 * level) {
+    ev.notes.push_back("load cells carry no measurable object weight (" + Num(lb->level, 3) +
+                       " N before contact, noise level " + Num(level, 3) + " N): lift-off does not apply");
+    return ev;
+  }
+  const std::size_t from = std::max(ev.index.detect_index, ev.thumb.detect_index);
+  const std::size_t min_n = static_cast<std::size_t>(std::lround(o.min_duration_s * rate));
+  const auto i = FindSustainedCrossing(ys, level, 0.0, from, min_n, -1);
+  if (!i) {
+    double mn = ys[from];
+    for (std::size_t k = from; k < n; ++k) mn = std::min(mn, ys[k]);
+    ev.notes.push_back("object never lifts: the load-cell sum stays above " + Num(level, 3) + " N (lowest " +
+                       Num(mn, 3) + " N of " + Num(lb->level, 3) + " N before contact)");
+    return ev;
+  }
+  const double t_cross = CrossingTime(t, ys, *i, level);
+  const std::size_t spread =
+      std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(0.5 * rate / ev.lowpass_hz)));
+  std::size_t begin = *i;
+  while (begin > from && ys[begin - 1] < 0.5 * lb->level && *i - begin < 8 * spread) --begin;
+  begin = begin > spread ? begin - spread : 0;
+  const std::size_t end = std::min(n, *i + 1 + 2 * spread);
+  const std::size_t lo = *i > spread ? *i - spread : 0;
+  const auto fit = FitHinge(t, sum, begin, end, t[lo], t[std::min(n - 1, *i + spread)], o.liftoff_powers, -1);
+  ev.t_liftoff_s = fit ? fit->tau : t_cross;
+  return ev;
+}
+
+}  // namespace graspkit::analysis

@@ -1,0 +1,94 @@
+// Force events on in-memory trials from the documented model in synthetic_trials.hpp, scored
+// against its truth with the issue's tolerances (issue #4 "Must show").
+#include "graspkit/analysis/force_events.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "graspkit/models/error.hpp"
+#include "synthetic_trials.hpp"
+
+namespace graspkit::analysis {
+namespace {
+
+using synth::MakeSyntheticTrial;
+using synth::SyntheticSpec;
+
+double Quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  if (v.empty()) return NAN;
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(pos);
+  const double f = pos - static_cast<double>(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+struct Score {
+  std::vector<double> err_index, err_thumb;
+  int n = 0, first_ok = 0, pattern_ok = 0, force_n = 0, force_ok = 0, lift_n = 0, lift_ok = 0, failed = 0;
+};
+
+Score ScoreTrials(int count, double noise_scale, std::uint64_t seed0) {
+  Score s;
+  const ForceAnalysisOptions o;
+  for (int k = 0; k < count; ++k) {
+    const auto st = MakeSyntheticTrial(seed0 + static_cast<std::uint64_t>(k), noise_scale);
+    const auto ev = AnalyzeForces(st.log, SyntheticSpec(), o);
+    ++s.n;
+    if (!ev.failure.empty()) {
+      ++s.failed;
+      continue;
+    }
+    s.err_index.push_back(std::abs(ev.index.t_s - st.truth.t_index_s));
+    s.err_thumb.push_back(std::abs(ev.thumb.t_s - st.truth.t_thumb_s));
+    s.first_ok += ev.first_finger == st.truth.first_finger;
+    s.pattern_ok += ev.pattern == st.truth.pattern;
+    if (st.truth.first_finger != "both") {
+      ++s.force_n;
+      s.force_ok += ev.first_force_mean_N && std::abs(*ev.first_force_mean_N - st.truth.first_force_mean_N) <= 0.02;
+    }
+    ++s.lift_n;
+    s.lift_ok += ev.t_liftoff_s && std::abs(*ev.t_liftoff_s - st.truth.t_liftoff_s) <= 0.010;
+  }
+  return s;
+}
+
+TEST(ForceEvents, MeetsIssueAccuracyOnModelTrials) {
+  const Score s = ScoreTrials(300, 1.0, 1000);
+  const double med_i = Quantile(s.err_index, 0.5) * 1e3, p95_i = Quantile(s.err_index, 0.95) * 1e3;
+  const double med_t = Quantile(s.err_thumb, 0.5) * 1e3, p95_t = Quantile(s.err_thumb, 0.95) * 1e3;
+  std::printf("contact |err| index median %.2f ms p95 %.2f ms; thumb median %.2f ms p95 %.2f ms\n", med_i, p95_i,
+              med_t, p95_t);
+  std::printf("first finger %d/%d, pattern %d/%d, first-force %d/%d, lift-off %d/%d, failed %d\n", s.first_ok, s.n,
+              s.pattern_ok, s.n, s.force_ok, s.force_n, s.lift_ok, s.lift_n, s.failed);
+  EXPECT_EQ(s.failed, 0);
+  EXPECT_LE(med_i, 2.5);
+  EXPECT_LE(p95_i, 10.0);
+  EXPECT_LE(med_t, 2.5);
+  EXPECT_LE(p95_t, 10.0);
+  EXPECT_GE(s.first_ok, 0.97 * s.n);
+  EXPECT_GE(s.pattern_ok, 0.90 * s.n);
+  EXPECT_GE(s.force_ok, 0.95 * s.force_n);
+  EXPECT_GE(s.lift_ok, 0.95 * s.lift_n);
+}
+
+TEST(ForceEvents, NoiseRobustnessSweep) {
+  // 200 trials per level; the issue requires first-finger accuracy ≥ 95 % at 2× noise.
+  for (double scale : {0.5, 1.0, 2.0, 4.0}) {
+    const Score s = ScoreTrials(200, scale, 5000);
+    const double ff = 100.0 * s.first_ok / s.n;
+    std::printf("noise x%.1f: first finger %.1f %%, pattern %.1f %%, contact median |err| %.2f/%.2f ms, "
+                "lift-off %.1f %%, failed %d\n",
+                scale, ff, 100.0 * s.pattern_ok / s.n, Quantile(s.err_index, 0.5) * 1e3,
+                Quantile(s.err_thumb, 0.5) * 1e3, 100.0 * s.lift_ok / std::max(1, s.lift_n), s.failed);
+    if (scale <= 2.0) {
+      EXPECT_GE(ff, 95.0) << "noise x" << scale;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace graspkit::analysis
