@@ -76,6 +76,12 @@ void CheckChannel(const std::string& file, const std::string& name, std::span<co
                          " N; re-record with more amplifier range");
 }
 
+double MedianAbsDeviation(std::vector<double> v) {
+  const double m = Median(v);
+  for (double& x : v) x = std::abs(x - m);
+  return Median(v);
+}
+
 // Interpolated instant where f crosses `level` between samples i−1 and i.
 double CrossingTime(std::span<const double> t, std::span<const double> f, std::size_t i, double level) {
   if (i == 0) return t[0];
@@ -110,22 +116,60 @@ FingerContact DetectContact(std::span<const double> t, Channel& ch, double rate_
   // the longest one whose residual variance is still that of the baseline noise (within 3
   // standard errors of a χ² variance) is kept. Short windows leave τ to a few noisy samples;
   // long ones run into the contact's plateau, its ramp (pattern I) or the second finger's grip.
-  const std::size_t min_end = std::min(t.size(), *j + 5);
-  const std::size_t max_end = std::min(t.size(), *j + 1 + static_cast<std::size_t>(std::ceil(0.3 * rate_hz)));
-  const double tau_hi = t[std::min(*j, t.size() - 1)];
+  const std::size_t min_end = std::min(t.size(), *j + 3);
+  std::size_t max_end = std::min(t.size(), *j + 1 + static_cast<std::size_t>(std::ceil(0.3 * rate_hz)));
+  // A contact's initial rise ends where its slope stops growing (a soft pad's δ^1.5 rise bends
+  // into a plateau, a ramp or the grip): the first local maximum of the filtered dF/dt after
+  // detection. The model holds up to there. The slope's
+  // noise is measured on the baseline window (neighbouring filtered samples are correlated).
+  std::size_t peak_slope_index = *j;
+  {
+    std::size_t k = std::max<std::size_t>(*j, 1);
+    auto slope = [&](std::size_t i) { return y[std::min(i + 1, t.size() - 1)] - y[i - 1]; };
+    // "Stops growing" with a tolerance of 3 σ of the slope's noise and of 20 % of the peak slope.
+    std::vector<double> noise_slopes;
+    for (std::size_t i = std::max<std::size_t>(ch.base.begin + spread, 1); i + 1 < ch.base.end; ++i)
+      noise_slopes.push_back(slope(i));
+    const double tol = noise_slopes.size() >= 4 ? 3 * 1.4826 * MedianAbsDeviation(noise_slopes)
+                                                : 3 * std::sqrt(2.0) * ch.base.sigma_filtered;
+    double best = slope(k);
+    std::size_t arg = k;
+    while (k + 2 < max_end) {
+      ++k;
+      const double sk = slope(k);
+      if (sk > best) {
+        best = sk;
+        arg = k;
+      } else if (sk < best - std::max(0.2 * best, tol)) {
+        break;
+      }
+    }
+    max_end = std::min(max_end, std::max(min_end, arg + 1));
+    peak_slope_index = arg;
+    // End of the contact transient (for the pattern rule): the slope has fallen to half its peak.
+    std::size_t knee = arg;
+    while (knee + 2 < t.size() && slope(knee) > 0.5 * best) ++knee;
+    c.rise_end_s = t[knee];
+  }
+  // The zero-phase filter also lets a sharp rise cross the threshold before it starts, so τ may
+  // lie past detection — but not past the steepest point of the rise.
+  const double tau_hi = t[std::min({peak_slope_index, *j + spread, t.size() - 1})];
   std::optional<HingeFit> fit;
+  const double s2 = ch.base.sigma * ch.base.sigma;
   for (std::size_t end = min_end;; end = std::max(end + 1, end + (end - begin) * 3 / 10)) {
     end = std::min(end, max_end);
     const auto f = FitHinge(t, ch.raw, begin, end, t[lo], tau_hi, o.onset_powers, +1);
     if (f) {
       const double dof = static_cast<double>(end - begin) - static_cast<double>(o.onset_powers.size()) - 2.0;
-      const double s2 = ch.base.sigma * ch.base.sigma;
       const bool consistent = dof > 0 && f->rss / dof <= s2 * (1 + 3 * std::sqrt(2 / dof));
-      if (!fit || consistent) fit = f;
-      if (!consistent) break;
+      if (consistent) fit = f;
+      if (!consistent && fit) break;
     }
     if (end >= max_end) break;
   }
+  // No window consistent with the noise (a sharp, early-detected rise leaves only noise in the
+  // short ones): use the whole initial rise.
+  if (!fit) fit = FitHinge(t, ch.raw, begin, max_end, t[lo], tau_hi, o.onset_powers, +1);
   c.t_s = fit ? fit->tau : t_band;
   return c;
 }
@@ -242,7 +286,11 @@ ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const For
     if (lag <= o.pattern_ii_max_lag_s) {
       ev.pattern = "II";
     } else {
-      const double from = t1 + o.pattern_settle_fraction * (t2 - t1);
+      // The settled part starts after the first finger's contact transient (its rise has
+      // slowed to half its peak slope) and never before settle_fraction of the phase. A force
+      // still in its initial rise when the other finger arrives is increasing: pattern I.
+      const double rise_end = index_first ? ev.index.rise_end_s : ev.thumb.rise_end_s;
+      const double from = std::max(t1 + o.pattern_settle_fraction * (t2 - t1), rise_end);
       double st = 0, sx = 0, stt = 0, stx = 0;
       std::size_t m = 0;
       for (std::size_t i = 0; i < n; ++i) {
@@ -255,7 +303,9 @@ ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const For
         ++m;
       }
       bool rising = false;
-      if (m >= 3) {
+      if (from >= t2 - 2 / rate) {
+        rising = true;
+      } else if (m >= 3) {
         const double md = static_cast<double>(m);
         const double sxx_t = stt - st * st / md;
         const double slope = (stx - st * sx / md) / sxx_t;

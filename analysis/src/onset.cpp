@@ -24,7 +24,21 @@ double DiffNoiseSigma(std::span<const double> x) {
   std::vector<double> a(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) a[i] = std::abs(d[i] - md);
   const double mad = Median(a);
-  if (mad > 0) return 1.4826 * mad / std::sqrt(2.0);
+  if (mad > 0) {
+    // MAD is robust but only ~37 % efficient; refine with the RMS of the differences inside
+    // ±4 robust σ (≈ 95 % efficient for Gaussian noise, still blind to the few big steps of a
+    // contact). 1.0007 undoes the variance lost by the ±4σ truncation.
+    const double s_mad = 1.4826 * mad;
+    double ss = 0;
+    std::size_t m = 0;
+    for (double v : d) {
+      if (std::abs(v - md) > 4 * s_mad) continue;
+      ss += (v - md) * (v - md);
+      ++m;
+    }
+    if (m >= 2) return 1.0007 * std::sqrt(ss / static_cast<double>(m - 1) / 2.0);
+    return s_mad / std::sqrt(2.0);
+  }
   double ss = 0;
   for (double v : d) ss += v * v;
   return std::sqrt(ss / static_cast<double>(d.size()) / 2.0);
@@ -84,7 +98,8 @@ namespace {
 
 // Least-squares RSS of the hinge model at a given τ (normal equations; ≤ 4 unknowns).
 double HingeRss(std::span<const double> t, std::span<const double> x, std::size_t begin, std::size_t end, double tau,
-                std::span<const double> powers, int direction, double* level, double* slope) {
+                std::span<const double> powers, int direction, double* level, double* slope,
+                std::vector<double>* coef = nullptr) {
   const int p = static_cast<int>(powers.size()) + 1;
   Eigen::Matrix<double, 5, 5> ata = Eigen::Matrix<double, 5, 5>::Zero();
   Eigen::Matrix<double, 5, 1> atb = Eigen::Matrix<double, 5, 1>::Zero();
@@ -109,6 +124,7 @@ double HingeRss(std::span<const double> t, std::span<const double> x, std::size_
   if (!beta.allFinite()) return std::numeric_limits<double>::infinity();
   if (level) *level = beta[0];
   if (slope) *slope = p > 1 ? beta[1] : 0.0;
+  if (coef) coef->assign(beta.data(), beta.data() + p);
   return std::max(0.0, xx - beta.dot(bvec));
 }
 
@@ -155,15 +171,23 @@ std::optional<HingeFit> FitHinge(std::span<const double> t, std::span<const doub
   }
   const double tau_ref = (a + c) / 2;
   HingeFit fit;
-  const double r_ref = HingeRss(t, x, begin, end, tau_ref, powers, direction, &fit.level, &fit.slope);
+  const double r_ref = HingeRss(t, x, begin, end, tau_ref, powers, direction, &fit.level, &fit.slope, &fit.beta);
   if (r_ref <= best) {
     fit.tau = tau_ref;
     fit.rss = r_ref;
   } else {
     fit.tau = best_tau;
-    fit.rss = HingeRss(t, x, begin, end, best_tau, powers, direction, &fit.level, &fit.slope);
+    fit.rss = HingeRss(t, x, begin, end, best_tau, powers, direction, &fit.level, &fit.slope, &fit.beta);
   }
   return fit;
+}
+
+double PredictHinge(const HingeFit& fit, std::span<const double> powers, double t, int direction) {
+  const double s = std::max(0.0, direction * (t - fit.tau));
+  double v = fit.beta.empty() ? fit.level : fit.beta[0];
+  for (std::size_t k = 0; k + 1 < fit.beta.size() && k < powers.size(); ++k)
+    v += fit.beta[k + 1] * (s > 0 ? std::pow(s, powers[k]) : 0.0);
+  return v;
 }
 
 }  // namespace graspkit::analysis

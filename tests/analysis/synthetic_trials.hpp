@@ -4,8 +4,9 @@
 //
 // Model per trial (seeded, portable: mt19937_64 + Box–Muller, no std distributions):
 //  * first contact t1 ~ U(0.8, 1.5) s; case: 40 % index first, 30 % thumb first, 30 % both;
-//    lag t2 − t1 ~ U(0, 3 ms) for both, U(40, 250 ms) otherwise (FORMATS.md keeps true lags
-//    away from the 10 ms label boundary; 40 ms leaves the pattern rule ≥ 5 samples to judge).
+//    lag t2 − t1 ~ U(0, 3 ms) for both, U(Tr + 30 ms, 250 ms) otherwise (FORMATS.md keeps true
+//    lags away from the 10 ms label boundary; a pattern is a property of the force after its
+//    contact transient Tr, so the other finger arrives at least 30 ms after that).
 //  * a touching finger's force starts like a soft pad, F = Fc·(s/Tr)^1.5 for s = t − t_c < Tr,
 //    Fc ~ U(0.08, 0.2) N (Fig. 5.10), Tr ~ U(20, 50) ms; then
 //      pattern I  : F = Fc + r·(s − Tr), r ~ U(0.6, 2) N/s (rising until the other finger);
@@ -63,7 +64,8 @@ inline SyntheticTrial MakeSyntheticTrial(std::uint64_t seed, double noise_scale 
   const double c = rng.Uniform();
   const bool both = c >= 0.7;
   const bool index_first = c < 0.4;
-  const double lag = both ? rng.Uniform(0.0, 0.003) : rng.Uniform(0.04, 0.25);
+  const double trise = rng.Uniform(0.02, 0.05);
+  const double lag = both ? rng.Uniform(0.0, 0.003) : rng.Uniform(trise + 0.03, 0.25);
   const double t2 = t1 + lag;
   if (both) {
     tr.first_finger = "both";
@@ -76,7 +78,7 @@ inline SyntheticTrial MakeSyntheticTrial(std::uint64_t seed, double noise_scale 
   const bool idx_leads = both ? rng.Uniform() < 0.5 : index_first;
   tr.t_index_s = idx_leads ? t1 : t2;
   tr.t_thumb_s = idx_leads ? t2 : t1;
-  const double fc = rng.Uniform(0.08, 0.2), trise = rng.Uniform(0.02, 0.05);
+  const double fc = rng.Uniform(0.08, 0.2);
   const double r = rng.Uniform(0.6, 2.0), d = rng.Uniform(0.0, 0.3), amp = rng.Uniform(0.003, 0.01),
                fo = rng.Uniform(3, 8);
   const double grip = rng.Uniform(1.5, 3.0), tg = rng.Uniform(0.3, 0.6);

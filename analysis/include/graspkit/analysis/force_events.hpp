@@ -12,11 +12,13 @@
 //      II  — both rise together: t2 − t1 ≤ pattern_ii_max_lag_s (near-simultaneous contact;
 //            the thesis: pattern II "appeared when both fingertips contacted almost at the same
 //            time"), no phase long enough to judge a derivative in;
-//      I   — rising: over the settled part [t1 + settle_fraction·(t2 − t1), t2] the least-squares
-//            slope of the first finger's force, times that part's duration (the rise), exceeds
-//            max(pattern_rise_k · its standard error, pattern_min_rise_N);
+//      I   — rising: over the settled part [max(t1 + settle_fraction·(t2 − t1), end of the contact
+//            transient), t2] the least-squares slope of the first finger's raw force, times that
+//            part's duration (the rise), exceeds max(pattern_rise_k · its standard error,
+//            pattern_min_rise_N); or the transient itself lasts until t2 (still rising);
 //      III — otherwise (flat or oscillating: the mean dF/dt is ≤ 0 or not distinguishable from 0).
-//    The settled part skips the contact transient itself (every first contact starts by rising).
+//    The settled part skips the contact transient itself (every first contact starts by rising);
+//    the transient ends where the low-passed dF/dt has fallen to half its peak.
 //  * Lift-off t_u: after the second contact, the low-passed load-cell sum falls to
 //    liftoff_k·σ_f(sum) (a noise-adaptive level near zero) and stays there for min_duration_s;
 //    the instant is refined by a hinge fit (the sum reaches zero with a slope, then stays flat).
@@ -87,6 +89,7 @@ struct FingerContact {
   double noise_N = 0;    ///< raw σ
   double threshold_N = 0;///< detection level above baseline (onset_k·σ_f)
   std::size_t detect_index = 0;
+  double rise_end_s = 0;  ///< end of the contact transient: the slope has fallen to half its peak
 };
 
 struct ForceEvents {

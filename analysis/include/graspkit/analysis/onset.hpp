@@ -65,7 +65,10 @@ struct HingeFit {
   double rss = 0;
   double level = 0;  ///< b
   double slope = 0;  ///< β_1
+  std::vector<double> beta;  ///< b, β_1, β_2, …
 };
+/// The fitted model's value at t.
+double PredictHinge(const HingeFit& fit, std::span<const double> powers, double t, int direction);
 std::optional<HingeFit> FitHinge(std::span<const double> t, std::span<const double> x, std::size_t begin,
                                  std::size_t end, double tau_lo, double tau_hi, std::span<const double> powers,
                                  int direction);
