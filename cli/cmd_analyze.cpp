@@ -1,0 +1,72 @@
+// `grasp analyze STUDY --out DIR`: force events per trial (contact instants, first finger,
+// first-contact force, pattern I/II/III, lift-off) and the study tables (README "Force analysis").
+// Exit 1 if any trial failed (each printed on stderr, and in trials.csv `status`).
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "command.hpp"
+#include "graspkit/analysis/analyze.hpp"
+
+namespace graspkit::cli {
+namespace {
+
+struct AnalyzeCliOptions {
+  std::string study, out;
+  analysis::AnalyzeOptions lib;
+  double lowpass_hz = 0;
+  int lowpass_order = 0;
+};
+
+void setup_analyze(CLI::App& app) {
+  auto o = std::make_shared<AnalyzeCliOptions>();
+  auto& f = o->lib.force;
+  auto* sub = app.add_subcommand("analyze", "Analyse a study's force logs: contact events, first finger, "
+                                            "first-contact force, patterns I/II/III, lift-off; write the tables");
+  sub->add_option("STUDY", o->study, "Study folder (holding study.yaml); never written to")->required();
+  sub->add_option("--out", o->out, "Output folder for trials.csv, first_finger_counts.csv, patterns.csv, "
+                                   "first_force.csv")->required();
+  sub->add_option("--jobs", o->lib.jobs, "Worker threads (0 = all cores)")->capture_default_str();
+  sub->add_option("--group-by", o->lib.group_by, "Condition keys for first_finger_counts.csv")->capture_default_str();
+  sub->add_option("--lowpass-hz", o->lowpass_hz, "Override study.yaml forces.lowpass_hz");
+  sub->add_option("--lowpass-order", o->lowpass_order, "Override study.yaml forces.lowpass_order");
+  sub->add_option("--baseline-s", f.baseline_s, "Longest quiet pre-contact window for the baseline")->capture_default_str();
+  sub->add_option("--onset-k", f.onset_k, "Contact threshold in sigma of the filtered noise")->capture_default_str();
+  sub->add_option("--band-k", f.band_k, "Noise band for back-tracking, in sigma")->capture_default_str();
+  sub->add_option("--min-duration-s", f.min_duration_s, "A contact must stay above threshold this long")
+      ->capture_default_str();
+  sub->add_option("--simultaneity-window-s", f.simultaneity_window_s, "'both' when contacts are this close")
+      ->capture_default_str();
+  sub->add_option("--pattern-ii-max-lag-s", f.pattern_ii_max_lag_s, "Pattern II when t2 - t1 is at most this")
+      ->capture_default_str();
+  sub->add_option("--pattern-settle-fraction", f.pattern_settle_fraction, "Part of t1..t2 skipped before judging dF/dt")
+      ->capture_default_str();
+  sub->add_option("--pattern-rise-k", f.pattern_rise_k, "Pattern I rise significance, in standard errors")
+      ->capture_default_str();
+  sub->add_option("--pattern-min-rise-N", f.pattern_min_rise_N, "Smallest rise over the settled phase for pattern I")
+      ->capture_default_str();
+  sub->add_option("--liftoff-k", f.liftoff_k, "Lift-off level above zero, in sigma of the filtered load sum")
+      ->capture_default_str();
+  sub->callback([o] {
+    if (o->lowpass_hz > 0) o->lib.force.lowpass_hz = o->lowpass_hz;
+    if (o->lowpass_order > 0) o->lib.force.lowpass_order = o->lowpass_order;
+    const analysis::StudyResult r = analysis::AnalyzeStudy(o->study, o->lib);
+    analysis::WriteStudyTables(r, o->out);
+    std::map<std::string, int> notes;
+    for (const auto& t : r.trials) {
+      if (!t.ok()) std::cerr << "grasp: trial " << t.trial << ": " << t.status << "\n";
+      for (const auto& n : t.notes) ++notes[n];
+    }
+    for (const auto& [n, count] : notes) std::cerr << "grasp: note (" << count << " trials): " << n << "\n";
+    const std::size_t failed = r.failed();
+    std::cout << "analyzed " << r.trials.size() << " trials of " << o->study << ": " << r.trials.size() - failed
+              << " ok, " << failed << " failed; tables in " << o->out << "\n";
+    if (failed > 0) SetExitCode(kExitTrialsFailed);
+  });
+}
+
+}  // namespace
+GRASP_COMMAND(analyze, setup_analyze);
+}  // namespace graspkit::cli
