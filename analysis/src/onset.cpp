@@ -50,34 +50,52 @@ std::optional<Baseline> EstimateBaseline(std::span<const double> raw, std::span<
   std::size_t end = std::min(n, std::max(o.min_samples, o.max_samples));
   if (end < o.min_samples) return std::nullopt;
   Baseline b;
+  auto measure = [&](std::size_t e) {
+    b.begin = 0;
+    b.end = e;
+    const auto win = raw.subspan(0, e);
+    b.level = Median(win);
+    b.sigma = std::max(DiffNoiseSigma(win), o.noise_floor);
+    b.sigma_filtered = std::max(b.sigma * noise_gain, o.noise_floor);
+  };
+  // First index in [from, to) where the filtered signal leaves level ± k·σ_f, moved back to where
+  // it left the ±band_k·σ_f band and 2 samples more (the filter's own spread ahead of it).
+  auto quiet_until = [&](std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i) {
+      if (std::abs(filtered[i] - b.level) > o.k * b.sigma_filtered) {
+        std::size_t cut = i;
+        while (cut > 0 && std::abs(filtered[cut - 1] - b.level) > o.band_k * b.sigma_filtered) --cut;
+        return cut > 2 ? cut - 2 : std::size_t{0};
+      }
+    }
+    return to;
+  };
+  // Then grow the quiet window again with its own level and σ: a first window that started
+  // mostly inside a contact shrinks too far.
+  auto grow = [&] {
+    const std::size_t limit = std::min(n, std::max(o.min_samples, o.max_samples));
+    for (int pass = 0; pass < 4; ++pass) {
+      const std::size_t e = quiet_until(b.end, limit);
+      if (e <= b.end + 1) break;
+      measure(e);
+    }
+    return b;
+  };
   // Each pass measures level and σ on the window and cuts it where the filtered signal first
   // leaves level ± k·σ_f (back-tracked to the noise band). A window that starts mostly inside a
   // contact has a high median, so the quiet start itself falls outside and the window shrinks
   // towards it; a few passes converge.
   for (int pass = 0; pass < 8; ++pass) {
-    b.begin = 0;
-    b.end = end;
-    const auto win = raw.subspan(0, end);
-    b.level = Median(win);
-    b.sigma = std::max(DiffNoiseSigma(win), o.noise_floor);
-    b.sigma_filtered = std::max(b.sigma * noise_gain, o.noise_floor);
-    std::size_t cut = end;
-    for (std::size_t i = std::min(o.edge_samples, end); i < end; ++i) {
-      if (std::abs(filtered[i] - b.level) > o.k * b.sigma_filtered) {
-        cut = i;
-        break;
-      }
-    }
-    if (cut == end) return b;
-    while (cut > 0 && std::abs(filtered[cut - 1] - b.level) > o.band_k * b.sigma_filtered) --cut;
-    cut = cut > 2 ? cut - 2 : 0;  // the filter's own spread ahead of the excursion
+    measure(end);
+    std::size_t cut = quiet_until(std::min(o.edge_samples, end), end);
+    if (cut == end) return grow();
     if (cut < o.min_samples) {
       if (end == o.min_samples) return std::nullopt;
       cut = o.min_samples;
     }
     end = cut;
   }
-  return b;
+  return grow();
 }
 
 std::optional<std::size_t> FindSustainedCrossing(std::span<const double> f, double level, double threshold,

@@ -141,3 +141,50 @@ inline analysis::ForcesSpec SyntheticSpec(double rate_hz = 200.0) {
 }
 
 }  // namespace graspkit::synth
+
+#include <filesystem>
+#include <fstream>
+
+namespace graspkit::synth {
+
+/// Writes `count` model trials as a study folder per FORMATS.md (study.yaml, <trial>/trial.yaml,
+/// forces.csv); subjects S1..S<subjects>, condition speed fast/slow alternating. Returns truths
+/// in trial-id order.
+inline std::vector<SyntheticTruth> WriteSyntheticStudy(const std::filesystem::path& dir, int count,
+                                                       double noise_scale = 1.0, std::uint64_t seed0 = 1,
+                                                       int subjects = 3, double duration_s = 4.0) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  {
+    std::ofstream y(dir / "study.yaml");
+    y << "format: grasp-study/1\nname: synthetic\nexperiment: contact_force\n"
+         "object: {mass_g: 230, width_mm: 55, height_mm: 100}\n"
+         "forces:\n  rate_hz: 200\n  columns: {time: t_s, index: index_N, thumb: thumb_N, "
+         "table: [load1_N, load2_N, load3_N]}\n  lowpass_hz: 10\n";
+  }
+  std::vector<SyntheticTruth> truths;
+  char id[32];
+  for (int k = 0; k < count; ++k) {
+    std::snprintf(id, sizeof id, "t%04d", k);
+    const fs::path td = dir / id;
+    fs::create_directories(td);
+    const auto st = MakeSyntheticTrial(seed0 + static_cast<std::uint64_t>(k), noise_scale, 200.0, duration_s);
+    {
+      std::ofstream y(td / "trial.yaml");
+      y << "format: grasp-trial/1\nsubject: S" << (k % subjects) + 1 << "\ncondition: {speed: "
+        << ((k / subjects) % 2 ? "slow" : "fast") << "}\n";
+    }
+    std::string csv = "t_s,index_N,thumb_N,load1_N,load2_N,load3_N\n";
+    char buf[160];
+    for (std::size_t i = 0; i < st.log.t_s.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "%.4f,%.5f,%.5f,%.5f,%.5f,%.5f\n", st.log.t_s[i], st.log.index_N[i],
+                    st.log.thumb_N[i], st.log.table_N[0][i], st.log.table_N[1][i], st.log.table_N[2][i]);
+      csv += buf;
+    }
+    std::ofstream(td / "forces.csv") << csv;
+    truths.push_back(st.truth);
+  }
+  return truths;
+}
+
+}  // namespace graspkit::synth
