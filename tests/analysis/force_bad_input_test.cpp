@@ -1,0 +1,144 @@
+// Bad inputs give one clear line each and never crash (issue #4).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "graspkit/analysis/analyze.hpp"
+#include "graspkit/analysis/force_events.hpp"
+#include "graspkit/models/error.hpp"
+#include "synthetic_trials.hpp"
+
+namespace graspkit::analysis {
+namespace {
+
+using synth::MakeSyntheticTrial;
+using synth::SyntheticSpec;
+
+ForceLog Base() { return MakeSyntheticTrial(42).log; }
+void NoiseOnly(std::vector<double>& ch, std::uint64_t seed) {
+  synth::PortableRng rng(seed);
+  for (double& v : ch) v = 0.01 + 0.008 * rng.Normal();
+}
+std::string ErrorOf(const ForceLog& log, const ForceAnalysisOptions& o = {}) {
+  try {
+    AnalyzeForces(log, SyntheticSpec(), o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+bool OneLine(const std::string& s) { return !s.empty() && s.find('\n') == std::string::npos; }
+
+TEST(ForceBadInput, NoContactAtAll) {
+  auto log = Base();
+  NoiseOnly(log.index_N, 1);
+  NoiseOnly(log.thumb_N, 2);
+  const auto ev = AnalyzeForces(log, SyntheticSpec(), {});
+  EXPECT_TRUE(OneLine(ev.failure));
+  EXPECT_EQ(ev.failure.rfind("no contact: index_N never rises", 0), 0u) << ev.failure;
+  EXPECT_NE(ev.failure.find("thumb_N never rises"), std::string::npos) << ev.failure;
+}
+
+TEST(ForceBadInput, OnlyOneFingerTouches) {
+  auto log = Base();
+  NoiseOnly(log.thumb_N, 3);
+  const auto ev = AnalyzeForces(log, SyntheticSpec(), {});
+  EXPECT_TRUE(OneLine(ev.failure));
+  EXPECT_EQ(ev.failure.rfind("only one finger touches: index_N at ", 0), 0u) << ev.failure;
+  EXPECT_EQ(ev.first_finger, "index");
+  EXPECT_TRUE(ev.index.contact);
+}
+
+TEST(ForceBadInput, ObjectNeverLiftsIsANoteNotAFailure) {
+  auto log = Base();
+  synth::PortableRng rng(4);
+  for (auto& cell : log.table_N)
+    for (double& v : cell) v = 0.75 + 0.02 * rng.Normal();
+  const auto ev = AnalyzeForces(log, SyntheticSpec(), {});
+  EXPECT_TRUE(ev.failure.empty()) << ev.failure;
+  EXPECT_FALSE(ev.t_liftoff_s);
+  ASSERT_FALSE(ev.notes.empty());
+  EXPECT_EQ(ev.notes.back().rfind("object never lifts: the load-cell sum stays above", 0), 0u) << ev.notes.back();
+  EXPECT_FALSE(ev.pattern.empty());
+}
+
+TEST(ForceBadInput, SaturatedChannel) {
+  auto log = Base();
+  for (double& v : log.index_N) v = std::min(v, 0.5);
+  const std::string e = ErrorOf(log);
+  EXPECT_TRUE(OneLine(e));
+  EXPECT_NE(e.find("index_N: channel saturated:"), std::string::npos) << e;
+  EXPECT_NE(e.find("stuck at its maximum 0.5 N"), std::string::npos) << e;
+}
+
+TEST(ForceBadInput, ChannelOfZeros) {
+  auto log = Base();
+  std::fill(log.thumb_N.begin(), log.thumb_N.end(), 0.0);
+  const std::string e = ErrorOf(log);
+  EXPECT_TRUE(OneLine(e));
+  EXPECT_NE(e.find("thumb_N: channel is constant at 0 N over all 800 samples"), std::string::npos) << e;
+  auto log2 = Base();
+  std::fill(log2.table_N[1].begin(), log2.table_N[1].end(), 0.0);
+  EXPECT_NE(ErrorOf(log2).find("load2_N: channel is constant"), std::string::npos);
+}
+
+TEST(ForceBadInput, CutoffAtOrAboveNyquist) {
+  ForceAnalysisOptions o;
+  o.lowpass_hz = 100;
+  const std::string e = ErrorOf(Base(), o);
+  EXPECT_TRUE(OneLine(e));
+  EXPECT_NE(e.find("lowpass_hz: cut-off 100 Hz must be above 0 and below the Nyquist frequency 100 Hz"),
+            std::string::npos)
+      << e;
+}
+
+TEST(ForceBadInput, TooShortAndBadOptions) {
+  auto log = Base();
+  log.t_s.resize(10);
+  log.index_N.resize(10);
+  log.thumb_N.resize(10);
+  EXPECT_NE(ErrorOf(log).find("record has 10 samples"), std::string::npos);
+  ForceAnalysisOptions o;
+  o.onset_k = -1;
+  EXPECT_THROW(o.Validate(), InputError);
+  o = {};
+  o.band_k = 9;
+  EXPECT_THROW(o.Validate(), InputError);
+  EXPECT_NO_THROW(ForceAnalysisOptions{}.Validate());
+}
+
+// A study with one broken trial: that trial gets its error as status, the others go on; the CLI
+// exits 1, and refuses (exit 3) to write inside the study.
+TEST(ForceBadInput, BatchGoesOnPastABadTrialAndExitsOne) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(GRASPKIT_BINARY_DIR) / "test-tmp" / "bad-batch";
+  fs::remove_all(dir);
+  synth::WriteSyntheticStudy(dir / "study", 4, 1.0, 7);
+  std::ofstream(dir / "study" / "t0002" / "forces.csv") << "t_s,index_N,thumb_N,load1_N,load2_N,load3_N\n0,1,2,3\n";
+  AnalyzeOptions o;
+  o.progress = 0;
+  const auto r = AnalyzeStudy(dir / "study", o);
+  ASSERT_EQ(r.trials.size(), 4u);
+  EXPECT_EQ(r.failed(), 1u);
+  EXPECT_FALSE(r.trials[2].ok());
+  EXPECT_TRUE(OneLine(r.trials[2].status));
+  EXPECT_NE(r.trials[2].status.find("forces.csv:2"), std::string::npos) << r.trials[2].status;
+  EXPECT_TRUE(r.trials[0].ok() && r.trials[1].ok() && r.trials[3].ok());
+
+  const std::string exe = GRASPKIT_GRASP_EXE;
+  const std::string cmd = exe + " analyze " + (dir / "study").string() + " --out " + (dir / "out").string() +
+                          " > " + (dir / "log.txt").string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  EXPECT_TRUE(fs::exists(dir / "out" / "trials.csv"));
+  const std::string inside = exe + " analyze " + (dir / "study").string() + " --out " +
+                             (dir / "study" / "results").string() + " > /dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(inside.c_str())), 3);
+  EXPECT_FALSE(fs::exists(dir / "study" / "results"));
+}
+
+}  // namespace
+}  // namespace graspkit::analysis

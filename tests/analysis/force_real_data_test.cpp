@@ -1,0 +1,68 @@
+// The real pinch-force recordings (../shared/real, fda R package; see its README): one channel
+// mapped to both fingers, ~2 N background, 500 Hz, no load cells, no truth. The analysis must run
+// cleanly, report what does not apply instead of inventing it, and put the impulse onsets where a
+// person would.
+//
+// By-eye criterion (stated before looking at our estimates' residuals): a person marks the onset
+// at the foot of the impulse — after the last background sample and before the force is clearly
+// up. "Clearly up" = the first sample from which the force stays more than 0.5 N (5 % of the
+// ~10 N impulse) above the background (median of the first 10 samples, 20 ms, quiet in all 40
+// records) up to the peak; the rise to there takes 2–6 samples in these records. The onset must
+// lie within 7 samples (14 ms) before that sample and at least 1 sample before it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "graspkit/analysis/analyze.hpp"
+#include "graspkit/analysis/onset.hpp"
+#include "graspkit/analysis/study_io.hpp"
+
+namespace graspkit::analysis {
+namespace {
+
+namespace fs = std::filesystem;
+
+void CheckStudy(const std::string& name) {
+  const fs::path dir = fs::path(GRASPKIT_SOURCE_DIR) / ".." / "shared" / "real" / name;
+  if (!fs::exists(dir)) GTEST_SKIP() << "no " << dir;
+  AnalyzeOptions o;
+  o.progress = 0;
+  const StudyResult r = AnalyzeStudy(dir, o);
+  ASSERT_EQ(r.trials.size(), 20u);
+  const Study study = LoadStudy(dir);
+  int checked = 0;
+  for (std::size_t k = 0; k < r.trials.size(); ++k) {
+    const auto& t = r.trials[k];
+    SCOPED_TRACE(name + "/" + t.trial);
+    EXPECT_EQ(t.status, "ok");
+    // What does not apply is left empty and said so.
+    EXPECT_EQ(t.first_finger, "");
+    EXPECT_EQ(t.pattern, "");
+    EXPECT_FALSE(t.t_liftoff_s);
+    EXPECT_FALSE(t.first_force_mean_N);
+    ASSERT_EQ(t.notes.size(), 2u);
+    EXPECT_NE(t.notes[0].find("share one channel (pinch_N)"), std::string::npos);
+    EXPECT_NE(t.notes[1].find("no load cells"), std::string::npos);
+    ASSERT_TRUE(t.t_contact_index_s && t.t_contact_thumb_s);
+    EXPECT_EQ(*t.t_contact_index_s, *t.t_contact_thumb_s);
+
+    const ForceLog log = ReadForceLog(study.spec, study.trials[k]);
+    const auto& x = log.index_N;
+    const double b = Median(std::span<const double>(x).subspan(0, 10));
+    const std::size_t peak = static_cast<std::size_t>(std::max_element(x.begin(), x.end()) - x.begin());
+    std::size_t up = peak;
+    while (up > 0 && x[up - 1] > b + 0.5) --up;
+    const double onset_samples = *t.t_contact_index_s * log.rate_hz;
+    EXPECT_LE(onset_samples, static_cast<double>(up) - 1.0) << "clearly-up sample " << up;
+    EXPECT_GE(onset_samples, static_cast<double>(up) - 7.0) << "clearly-up sample " << up;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 20);
+}
+
+TEST(ForceRealData, FdaPinchRaw) { CheckStudy("fda-pinch"); }
+TEST(ForceRealData, FdaPinchRegistered) { CheckStudy("fda-pinch-registered"); }
+
+}  // namespace
+}  // namespace graspkit::analysis
