@@ -45,7 +45,8 @@ void setup_analyze(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--pattern-rise-k", f.pattern_rise_k, "Pattern I rise significance, in standard errors")
       ->capture_default_str();
-  sub->add_option("--pattern-min-rise-N", f.pattern_min_rise_N, "Smallest rise over the settled phase for pattern I")
+  sub->add_option("--pattern-min-slope-N-per-s", f.pattern_min_slope_N_per_s,
+                  "Smallest mean dF/dt over the settled phase for pattern I")
       ->capture_default_str();
   sub->add_option("--liftoff-k", f.liftoff_k, "Lift-off level above zero, in sigma of the filtered load sum")
       ->capture_default_str();

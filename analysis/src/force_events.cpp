@@ -29,7 +29,7 @@ void ForceAnalysisOptions::Validate() const {
   if (!(pattern_ii_max_lag_s >= 0)) bad("pattern_ii_max_lag_s", "must be >= 0 s");
   if (!(pattern_settle_fraction >= 0 && pattern_settle_fraction < 1)) bad("pattern_settle_fraction", "must be in [0, 1)");
   if (!(pattern_rise_k >= 0)) bad("pattern_rise_k", "must be >= 0");
-  if (!(pattern_min_rise_N >= 0)) bad("pattern_min_rise_N", "must be >= 0 N");
+  if (!(pattern_min_slope_N_per_s >= 0)) bad("pattern_min_slope_N_per_s", "must be >= 0 N/s");
   if (!(liftoff_k > 0)) bad("liftoff_k", "must be > 0");
   if (!(saturation_min_run_s >= 0)) bad("saturation_min_run_s", "must be >= 0 s");
   if (saturation_min_samples < 2) bad("saturation_min_samples", "must be >= 2");
@@ -48,6 +48,7 @@ struct Channel {
   std::string name;
   std::span<const double> raw;
   std::vector<double> filtered;
+  std::vector<double> sharp;  ///< lightly low-passed copy (4× the cut-off) for the rise's shape
   Baseline base;
 };
 
@@ -82,6 +83,19 @@ double MedianAbsDeviation(std::vector<double> v) {
   return Median(v);
 }
 
+// Hinge fit with each candidate rise exponent alone; the best residual wins (an impact's near-step
+// rise wants p ≤ 1, a soft pad pressed steadily p ≈ 1.5, a slow squeeze p ≈ 2).
+std::optional<HingeFit> FitBestPower(std::span<const double> t, std::span<const double> x, std::size_t begin,
+                                     std::size_t end, double lo, double hi, const std::vector<double>& powers) {
+  std::optional<HingeFit> best;
+  for (double p : powers) {
+    const double one[1] = {p};
+    auto f = FitHinge(t, x, begin, end, lo, hi, one, +1);
+    if (f && (!best || f->rss < best->rss)) best = f;
+  }
+  return best;
+}
+
 // Interpolated instant where f crosses `level` between samples i−1 and i.
 double CrossingTime(std::span<const double> t, std::span<const double> f, std::size_t i, double level) {
   if (i == 0) return t[0];
@@ -111,72 +125,64 @@ FingerContact DetectContact(std::span<const double> t, Channel& ch, double rate_
   const std::size_t spread = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(0.5 * rate_hz / cutoff_hz)));
   const std::size_t lo = bt > spread ? bt - spread : 0;
   const std::size_t begin = std::max(ch.base.begin, lo > spread ? lo - spread : 0);
-  // The fit must see as much of the rise as the model describes, and no more: every
-  // candidate window, from 5 samples past detection growing by ~30 % up to 0.3 s, is fitted and
-  // the longest one whose residual variance is still that of the baseline noise (within 3
-  // standard errors of a χ² variance) is kept. Short windows leave τ to a few noisy samples;
-  // long ones run into the contact's plateau, its ramp (pattern I) or the second finger's grip.
-  const std::size_t min_end = std::min(t.size(), *j + 3);
-  std::size_t max_end = std::min(t.size(), *j + 1 + static_cast<std::size_t>(std::ceil(0.3 * rate_hz)));
-  // A contact's initial rise ends where its slope stops growing (a soft pad's δ^1.5 rise bends
-  // into a plateau, a ramp or the grip): the first local maximum of the filtered dF/dt after
-  // detection. The model holds up to there. The slope's
-  // noise is measured on the baseline window (neighbouring filtered samples are correlated).
-  std::size_t peak_slope_index = *j;
-  {
-    std::size_t k = std::max<std::size_t>(*j, 1);
-    auto slope = [&](std::size_t i) { return y[std::min(i + 1, t.size() - 1)] - y[i - 1]; };
-    // "Stops growing" with a tolerance of 3 σ of the slope's noise and of 20 % of the peak slope.
-    std::vector<double> noise_slopes;
-    for (std::size_t i = std::max<std::size_t>(ch.base.begin + spread, 1); i + 1 < ch.base.end; ++i)
-      noise_slopes.push_back(slope(i));
-    const double tol = noise_slopes.size() >= 4 ? 3 * 1.4826 * MedianAbsDeviation(noise_slopes)
-                                                : 3 * std::sqrt(2.0) * ch.base.sigma_filtered;
-    double best = slope(k);
-    std::size_t arg = k;
-    while (k + 2 < max_end) {
-      ++k;
-      const double sk = slope(k);
-      if (sk > best) {
-        best = sk;
-        arg = k;
-      } else if (sk < best - std::max(0.2 * best, tol)) {
-        break;
-      }
+  // The fit must see the initial rise and no more (its plateau, a pattern-I ramp or the second
+  // finger's grip would pull τ early). The rise ends where its slope stops growing; that is found
+  // on a copy filtered at 4× the cut-off (the detection filter merges an impact with the grip
+  // rise that follows it): walking from detection, the first slope maximum that is 3 σ above the
+  // slope's noise (measured on the baseline window — filtered neighbours are correlated) and is
+  // then followed by a drop of max(20 % of it, 3 σ). The window ends two samples past it.
+  const std::size_t limit = std::min(t.size(), *j + 1 + static_cast<std::size_t>(std::ceil(0.3 * rate_hz)));
+  const std::span<const double> ys = ch.sharp;
+  auto slope = [&](std::size_t i) { return ys[std::min(i + 1, t.size() - 1)] - ys[i - 1]; };
+  std::vector<double> noise_slopes;
+  for (std::size_t i = std::max<std::size_t>(ch.base.begin + spread, 1); i + 1 < ch.base.end; ++i)
+    noise_slopes.push_back(slope(i));
+  const double tol = noise_slopes.size() >= 4 ? 3 * 1.4826 * MedianAbsDeviation(noise_slopes)
+                                              : 3 * std::sqrt(2.0) * ch.base.sigma_filtered;
+  std::size_t k = std::max<std::size_t>(*j, 1), peak = k;
+  double best = slope(k);
+  while (k + 2 < limit) {
+    const double sk = slope(++k);
+    if (sk > best) {
+      best = sk;
+      peak = k;
+    } else if (best > tol && sk < best - std::max(0.2 * best, tol)) {
+      break;
     }
-    max_end = std::min(max_end, std::max(min_end, arg + 1));
-    peak_slope_index = arg;
-    // End of the contact transient (for the pattern rule): the slope has fallen to half its peak.
-    std::size_t knee = arg;
-    while (knee + 2 < t.size() && slope(knee) > 0.5 * best) ++knee;
-    c.rise_end_s = t[knee];
   }
+  // End of the contact transient (for the pattern rule): the slope has fallen to half its peak.
+  std::size_t knee = peak;
+  while (knee + 2 < t.size() && slope(knee) > 0.5 * best) ++knee;
+  c.rise_end_s = t[knee];
+  const std::size_t end = std::min(t.size(), std::max(*j + 3, peak + 3));
   // The zero-phase filter also lets a sharp rise cross the threshold before it starts, so τ may
   // lie past detection — but not past the steepest point of the rise.
-  const double tau_hi = t[std::min({peak_slope_index, *j + spread, t.size() - 1})];
-  std::optional<HingeFit> fit;
+  const double tau_hi = t[std::min({peak, *j + spread, t.size() - 1})];
+  // Longer windows, growing by ~30 %, are kept while the fit still explains them to within the
+  // baseline noise (residual variance within 1 standard error of σ²): a slow squeeze keeps its
+  // shape for a long time and every extra sample sharpens τ; an impact followed by a ramp does not.
+  std::optional<HingeFit> fit = FitBestPower(t, ch.raw, begin, end, t[lo], tau_hi, o.onset_powers);
   const double s2 = ch.base.sigma * ch.base.sigma;
-  for (std::size_t end = min_end;; end = std::max(end + 1, end + (end - begin) * 3 / 10)) {
-    end = std::min(end, max_end);
-    const auto f = FitHinge(t, ch.raw, begin, end, t[lo], tau_hi, o.onset_powers, +1);
-    if (f) {
-      const double dof = static_cast<double>(end - begin) - static_cast<double>(o.onset_powers.size()) - 2.0;
-      const bool consistent = dof > 0 && f->rss / dof <= s2 * (1 + 3 * std::sqrt(2 / dof));
-      if (consistent) fit = f;
-      if (!consistent && fit) break;
+  auto consistent = [&](const HingeFit& f, std::size_t e) {
+    const double dof = static_cast<double>(e - begin) - 3.0;
+    return dof > 0 && f.rss / dof <= s2 * (1 + std::sqrt(2 / dof));
+  };
+  if (fit && consistent(*fit, end)) {
+    for (std::size_t e = end; e < limit;) {
+      e = std::min(limit, std::max(e + 1, e + (e - begin) * 3 / 10));
+      const auto f = FitBestPower(t, ch.raw, begin, e, t[lo], tau_hi, o.onset_powers);
+      if (!f || !consistent(*f, e)) break;
+      fit = f;
     }
-    if (end >= max_end) break;
   }
-  // No window consistent with the noise (a sharp, early-detected rise leaves only noise in the
-  // short ones): use the whole initial rise.
-  if (!fit) fit = FitHinge(t, ch.raw, begin, max_end, t[lo], tau_hi, o.onset_powers, +1);
   c.t_s = fit ? fit->tau : t_band;
   return c;
 }
 
 }  // namespace
 
-ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const ForceAnalysisOptions& o) {
+ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const ForceAnalysisOptions& o_in) {
+  const ForceAnalysisOptions& o = o_in;
   const std::size_t n = log.t_s.size();
   if (log.index_N.size() != n || log.thumb_N.size() != n)
     throw InputError(log.file, "index and thumb channels differ in length from the time column");
@@ -191,6 +197,9 @@ ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const For
   ev.lowpass_order = o.lowpass_order.value_or(spec.lowpass_order);
   const auto sos = DesignButterworthLowpass(ev.lowpass_order, ev.lowpass_hz, rate, log.file);
   const double gain = FiltFiltNoiseGain(sos);
+  // The end of a contact's initial rise is located on a copy filtered at 4× the cut-off (at most
+  // 0.35·rate): the detection filter smooths a step followed by the grip's rise into one bump.
+  const auto sos_sharp = DesignButterworthLowpass(2, std::min(4 * ev.lowpass_hz, 0.35 * rate), rate, log.file);
 
   BaselineOptions bo;
   bo.max_samples = std::max<std::size_t>(static_cast<std::size_t>(o.baseline_min_samples),
@@ -209,6 +218,7 @@ ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const For
     ch.name = name;
     ch.raw = raw;
     ch.filtered = FiltFilt(sos, raw);
+    ch.sharp = FiltFilt(sos_sharp, raw);
     const auto b = EstimateBaseline(raw, ch.filtered, gain, bo);
     if (!b)
       throw InputError(log.file, 0, name,
@@ -291,7 +301,7 @@ ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const For
       // still in its initial rise when the other finger arrives is increasing: pattern I.
       const double rise_end = index_first ? ev.index.rise_end_s : ev.thumb.rise_end_s;
       const double from = std::max(t1 + o.pattern_settle_fraction * (t2 - t1), rise_end);
-      double st = 0, sx = 0, stt = 0, stx = 0;
+      double st = 0, sx = 0, stt = 0, stx = 0, sxx_x = 0;
       std::size_t m = 0;
       for (std::size_t i = 0; i < n; ++i) {
         if (t[i] < from || t[i] >= t2) continue;
@@ -300,6 +310,7 @@ ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const For
         sx += f;
         stt += tc * tc;
         stx += tc * f;
+        sxx_x += f * f;
         ++m;
       }
       bool rising = false;
@@ -310,8 +321,13 @@ ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const For
         const double sxx_t = stt - st * st / md;
         const double slope = (stx - st * sx / md) / sxx_t;
         const double rise = slope * (t2 - from);
-        const double se = first.base.sigma / std::sqrt(sxx_t) * (t2 - from);
-        rising = rise > std::max(o.pattern_rise_k * se, o.pattern_min_rise_N);
+        // Standard error from the regression's own residuals (tremor included), never below
+        // the sensor noise.
+        const double sxx = sxx_x - sx * sx / md;
+        const double res_var = m > 2 ? std::max(0.0, (sxx - slope * slope * sxx_t) / (md - 2)) : 0.0;
+        const double s_res = std::max(first.base.sigma, std::sqrt(res_var));
+        const double se = s_res / std::sqrt(sxx_t) * (t2 - from);
+        rising = slope >= o.pattern_min_slope_N_per_s && rise > o.pattern_rise_k * se;
       } else {
         ev.notes.push_back("first-contact phase has " + std::to_string(m) +
                            " samples after the contact transient: too few to see a rise, pattern III assumed");
@@ -342,20 +358,28 @@ ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const For
     ev.notes.push_back("load-cell sum is not steady before the first contact: lift-off not measured");
     return ev;
   }
-  const double level = o.liftoff_k * lb->sigma_filtered;
-  if (lb->level <= 2 * level) {
-    ev.notes.push_back("load cells carry no measurable object weight (" + Num(lb->level, 3) +
-                       " N before contact, noise level " + Num(level, 3) + " N): lift-off does not apply");
-    return ev;
-  }
+  // Load cells rarely read exactly 0 N unloaded (tare drift): the lifted level z is measured
+  // where the sum is lowest after the second contact (median of ±50 ms of raw samples there).
+  // Lifted means that plateau lies ≥ 10 σ_f below the object's weight and below half of it.
   const std::size_t from = std::max(ev.index.detect_index, ev.thumb.detect_index);
   const std::size_t min_n = static_cast<std::size_t>(std::lround(o.min_duration_s * rate));
-  const auto i = FindSustainedCrossing(ys, level, 0.0, from, min_n, -1);
+  std::size_t m = from;
+  for (std::size_t k = from; k < n; ++k)
+    if (ys[k] < ys[m]) m = k;
+  const std::size_t w = std::max<std::size_t>(min_n, static_cast<std::size_t>(std::lround(0.05 * rate)));
+  const std::size_t z0 = m > from + w ? m - w : from, z1 = std::min(n, m + w + 1);
+  const double zero = Median(std::span<const double>(sum).subspan(z0, z1 - z0));
+  const double level = zero + o.liftoff_k * lb->sigma_filtered;
+  if (lb->level - 2 * o.liftoff_k * lb->sigma_filtered <= 0) {
+    ev.notes.push_back("load cells carry no measurable object weight (" + Num(lb->level, 3) +
+                       " N before contact): lift-off does not apply");
+    return ev;
+  }
+  const bool lifted = lb->level - zero >= 10 * lb->sigma_filtered && zero < 0.5 * lb->level;
+  const auto i = lifted ? FindSustainedCrossing(ys, level, 0.0, from, min_n, -1) : std::nullopt;
   if (!i) {
-    double mn = ys[from];
-    for (std::size_t k = from; k < n; ++k) mn = std::min(mn, ys[k]);
-    ev.notes.push_back("object never lifts: the load-cell sum stays above " + Num(level, 3) + " N (lowest " +
-                       Num(mn, 3) + " N of " + Num(lb->level, 3) + " N before contact)");
+    ev.notes.push_back("object never lifts: the load-cell sum falls to " + Num(zero, 3) + " N at the lowest, from " +
+                       Num(lb->level, 3) + " N before contact (lifted = below half the weight)");
     return ev;
   }
   const double t_cross = CrossingTime(t, ys, *i, level);

@@ -61,7 +61,7 @@ TEST(ForceBadInput, ObjectNeverLiftsIsANoteNotAFailure) {
   EXPECT_TRUE(ev.failure.empty()) << ev.failure;
   EXPECT_FALSE(ev.t_liftoff_s);
   ASSERT_FALSE(ev.notes.empty());
-  EXPECT_EQ(ev.notes.back().rfind("object never lifts: the load-cell sum stays above", 0), 0u) << ev.notes.back();
+  EXPECT_EQ(ev.notes.back().rfind("object never lifts: the load-cell sum falls to", 0), 0u) << ev.notes.back();
   EXPECT_FALSE(ev.pattern.empty());
 }
 

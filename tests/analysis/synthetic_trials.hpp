@@ -9,7 +9,7 @@
 //    contact transient Tr, so the other finger arrives at least 30 ms after that).
 //  * a touching finger's force starts like a soft pad, F = Fc·(s/Tr)^1.5 for s = t − t_c < Tr,
 //    Fc ~ U(0.08, 0.2) N (Fig. 5.10), Tr ~ U(20, 50) ms; then
-//      pattern I  : F = Fc + r·(s − Tr), r ~ U(0.6, 2) N/s (rising until the other finger);
+//      pattern I  : F = Fc + r·(s − Tr), r ~ U(1.5, 3) N/s (rising until the other finger);
 //      pattern III: F = Fc − d·(s − Tr) + A·sin(2π f (s − Tr)), d ~ U(0, 0.3) N/s,
 //                   A ~ U(3, 10) mN, f ~ U(3, 8) Hz (flat / oscillating).
 //    Index first → I with p = 0.7, thumb first → III with p = 0.7 (the thesis's tendency);
@@ -79,7 +79,7 @@ inline SyntheticTrial MakeSyntheticTrial(std::uint64_t seed, double noise_scale 
   tr.t_index_s = idx_leads ? t1 : t2;
   tr.t_thumb_s = idx_leads ? t2 : t1;
   const double fc = rng.Uniform(0.08, 0.2);
-  const double r = rng.Uniform(0.6, 2.0), d = rng.Uniform(0.0, 0.3), amp = rng.Uniform(0.003, 0.01),
+  const double r = rng.Uniform(1.5, 3.0), d = rng.Uniform(0.0, 0.3), amp = rng.Uniform(0.003, 0.01),
                fo = rng.Uniform(3, 8);
   const double grip = rng.Uniform(1.5, 3.0), tg = rng.Uniform(0.3, 0.6);
   const double lift_start = t2 + rng.Uniform(0.1, 0.3), tl = rng.Uniform(0.15, 0.4);

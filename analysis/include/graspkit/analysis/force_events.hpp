@@ -5,23 +5,28 @@
 //
 // Decision rules (also in README "Force analysis"):
 //  * Contact of a finger: its low-passed force exceeds baseline + onset_k·σ_f for at least
-//    min_duration_s; the instant is where the raw force leaves the baseline (hinge fit, onset.hpp).
+//    min_duration_s; the instant is where the raw force leaves the baseline: a hinge fit
+//    x = b + β·max(0, t − τ)^p over the initial rise (onset.hpp), p the best of onset_powers.
 //  * First finger: the earlier contact; `both` when |t_index − t_thumb| ≤ simultaneity_window_s.
 //    t1 = earlier contact, t2 = later contact (second contact).
-//  * Pattern (Fig. 5.11), from the first finger's force in t1..t2:
-//      II  — both rise together: t2 − t1 ≤ pattern_ii_max_lag_s (near-simultaneous contact;
-//            the thesis: pattern II "appeared when both fingertips contacted almost at the same
+//  * Pattern (Fig. 5.11), from the first finger's raw force in t1..t2:
+//      II  — both rise together: t2 − t1 ≤ pattern_ii_max_lag_s (near-simultaneous contact; the
+//            thesis: pattern II "appeared when both fingertips contacted almost at the same
 //            time"), no phase long enough to judge a derivative in;
 //      I   — rising: over the settled part [max(t1 + settle_fraction·(t2 − t1), end of the contact
-//            transient), t2] the least-squares slope of the first finger's raw force, times that
-//            part's duration (the rise), exceeds max(pattern_rise_k · its standard error,
-//            pattern_min_rise_N); or the transient itself lasts until t2 (still rising);
-//      III — otherwise (flat or oscillating: the mean dF/dt is ≤ 0 or not distinguishable from 0).
-//    The settled part skips the contact transient itself (every first contact starts by rising);
-//    the transient ends where the low-passed dF/dt has fallen to half its peak.
-//  * Lift-off t_u: after the second contact, the low-passed load-cell sum falls to
-//    liftoff_k·σ_f(sum) (a noise-adaptive level near zero) and stays there for min_duration_s;
-//    the instant is refined by a hinge fit (the sum reaches zero with a slope, then stays flat).
+//            transient), t2) the least-squares slope (mean dF/dt) is at least
+//            pattern_min_slope_N_per_s and the rise it makes over that part exceeds
+//            pattern_rise_k standard errors (from the fit's own residuals, tremor included);
+//            or the transient itself lasts until t2 (the force is still rising when the other
+//            finger arrives);
+//      III — otherwise: flat or oscillating, mean dF/dt ≤ 0 or too small to be a rise.
+//    The settled part skips the contact transient (every contact starts by rising); it ends
+//    where the slope of the force (low-passed at 4× the cut-off) has fallen to half its peak.
+//  * Lift-off t_u: after the second contact the low-passed load-cell sum falls to its lifted
+//    level z + liftoff_k·σ_f(sum) and stays there for min_duration_s; z is measured where the sum
+//    is lowest (load cells rarely read 0 N exactly); the object counts as lifted when that level
+//    is ≥ 10 σ_f below its weight and below half of it. The instant is refined by a mirror-image
+//    hinge fit (the sum reaches z with a slope, then stays flat).
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,11 +57,12 @@ struct ForceAnalysisOptions {
   /// A crossing must last this long: a contact holds, a spike or an electrical glitch does not.
   /// 20 ms = 4 samples at 200 Hz, well under the shortest first-contact phase of interest.
   double min_duration_s = 0.020;
-  /// Exponents of the rise after an onset in the hinge fit, x = b + Σ β_k (t − τ)^p_k.
-  /// {1.5}: a soft pad pressed at a steady speed gives F ∝ δ^1.5 ∝ (t − τ)^1.5 (Hertz /
-  /// Hunt–Crossley, models/finger.hpp PadParams); a free polynomial trades that prior for
-  /// variance and drifts early on slow rises.
-  std::vector<double> onset_powers{1.5};
+  /// Candidate exponents of the rise after an onset, x = b + β (t − τ)^p, the best fit wins.
+  /// 0.75: an impact — the pad's Hunt–Crossley force k δ^1.5 while the fingertip decelerates
+  /// rises faster than linearly at first (the generator's contacts and most real taps); 1.5: a
+  /// soft pad pressed at a steady speed (F ∝ δ^1.5 ∝ (t − τ)^1.5). Both at once as a free
+  /// polynomial would trade that prior for variance.
+  std::vector<double> onset_powers{0.75, 1.5};
   /// Exponents of the load-cell sum's approach to zero before lift-off (mirror-image hinge).
   std::vector<double> liftoff_powers{1.0, 2.0};
   /// `both` when the two contacts are at most this far apart (FORMATS.md: 10 ms for forces).
@@ -67,10 +73,11 @@ struct ForceAnalysisOptions {
   double pattern_settle_fraction = 0.3;
   /// Rise significance for pattern I, in standard errors of the fitted rise.
   double pattern_rise_k = 3.0;
-  /// Smallest rise that counts as "increasing": 0.02 N ≈ 10–20 % of a human first-contact force
-  /// (0.1–0.2 N, Fig. 5.10).
-  double pattern_min_rise_N = 0.02;
-  /// Lift-off level above zero, in σ_f of the low-passed load-cell sum.
+  /// Smallest mean dF/dt over the settled phase that counts as "increasing" (pattern I).
+  /// 1.2 N/s: a 0.1–0.2 N first contact (Fig. 5.10) that grows by ≥ 60 % in 100 ms; the
+  /// tremor and force-loop settling of a held contact (pattern III) stay below ~1 N/s on average.
+  double pattern_min_slope_N_per_s = 1.2;
+  /// Lift-off level above the lifted level, in σ_f of the low-passed load-cell sum.
   double liftoff_k = 5.0;
   /// A run of identical samples at a channel's maximum at least this long means clipping.
   double saturation_min_run_s = 0.025;
