@@ -170,7 +170,10 @@ FingerContact DetectContact(std::span<const double> t, Channel& ch, double rate_
   if (fit && consistent(*fit, end)) {
     for (std::size_t e = end; e < limit;) {
       e = std::min(limit, std::max(e + 1, e + (e - begin) * 3 / 10));
-      const auto f = FitBestPower(t, ch.raw, begin, e, t[lo], tau_hi, o.onset_powers);
+      // A longer window moves τ little: search ±2 samples around the last estimate.
+      const double dt = 1.0 / rate_hz;
+      const auto f = FitBestPower(t, ch.raw, begin, e, std::max(t[lo], fit->tau - 2 * dt),
+                                  std::min(tau_hi, fit->tau + 2 * dt), o.onset_powers);
       if (!f || !consistent(*f, e)) break;
       fit = f;
     }

@@ -114,6 +114,17 @@ std::optional<std::size_t> FindSustainedCrossing(std::span<const double> f, doub
 
 namespace {
 
+// s^p without std::pow for the exponents the detectors use (pow dominates the fit's cost).
+inline double PowFast(double s, double p) {
+  if (p == 1.0) return s;
+  if (p == 2.0) return s * s;
+  if (p == 1.5) return s * std::sqrt(s);
+  if (p == 0.5) return std::sqrt(s);
+  if (p == 0.75) return std::sqrt(s * std::sqrt(s));
+  if (p == 3.0) return s * s * s;
+  return std::pow(s, p);
+}
+
 // Least-squares RSS of the hinge model at a given τ (normal equations; ≤ 4 unknowns).
 double HingeRss(std::span<const double> t, std::span<const double> x, std::size_t begin, std::size_t end, double tau,
                 std::span<const double> powers, int direction, double* level, double* slope,
@@ -126,7 +137,7 @@ double HingeRss(std::span<const double> t, std::span<const double> x, std::size_
   for (std::size_t i = begin; i < end; ++i) {
     const double s = std::max(0.0, direction * (t[i] - tau));
     phi[0] = 1;
-    for (int d = 1; d < p; ++d) phi[d] = s > 0 ? std::pow(s, powers[static_cast<std::size_t>(d - 1)]) : 0.0;
+    for (int d = 1; d < p; ++d) phi[d] = s > 0 ? PowFast(s, powers[static_cast<std::size_t>(d - 1)]) : 0.0;
     for (int r = 0; r < p; ++r) {
       atb[r] += phi[r] * x[i];
       for (int c = 0; c <= r; ++c) ata(r, c) += phi[r] * phi[c];
@@ -135,10 +146,12 @@ double HingeRss(std::span<const double> t, std::span<const double> x, std::size_
   }
   for (int r = 0; r < p; ++r)
     for (int c = r + 1; c < p; ++c) ata(r, c) = ata(c, r);
-  const auto A = ata.topLeftCorner(p, p);
-  const auto bvec = atb.head(p);
-  Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
-  Eigen::VectorXd beta = ldlt.solve(bvec);
+  // Fixed-capacity matrices: no heap allocation in this inner loop.
+  using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 5, 5>;
+  using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 5, 1>;
+  const Mat A = ata.topLeftCorner(p, p);
+  const Vec bvec = atb.head(p);
+  const Vec beta = Eigen::LDLT<Mat>(A).solve(bvec);
   if (!beta.allFinite()) return std::numeric_limits<double>::infinity();
   if (level) *level = beta[0];
   if (slope) *slope = p > 1 ? beta[1] : 0.0;
@@ -204,7 +217,7 @@ double PredictHinge(const HingeFit& fit, std::span<const double> powers, double 
   const double s = std::max(0.0, direction * (t - fit.tau));
   double v = fit.beta.empty() ? fit.level : fit.beta[0];
   for (std::size_t k = 0; k + 1 < fit.beta.size() && k < powers.size(); ++k)
-    v += fit.beta[k + 1] * (s > 0 ? std::pow(s, powers[k]) : 0.0);
+    v += fit.beta[k + 1] * (s > 0 ? PowFast(s, powers[k]) : 0.0);
   return v;
 }
 
