@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <mutex>
 #include <numbers>
+#include <utility>
 
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
@@ -101,7 +103,27 @@ std::vector<double> FiltFilt(const std::vector<Biquad>& sos, std::span<const dou
   return {ext.begin() + static_cast<std::ptrdiff_t>(pad), ext.begin() + static_cast<std::ptrdiff_t>(pad + n)};
 }
 
+double FiltFiltNoiseGainUncached(const std::vector<Biquad>& sos);
+
 double FiltFiltNoiseGain(const std::vector<Biquad>& sos) {
+  // Every trial of a study uses the same design: remember the last few (thread-safe).
+  static std::mutex mu;
+  static std::vector<std::pair<std::vector<double>, double>> cache;
+  std::vector<double> key;
+  for (const auto& q : sos) key.insert(key.end(), {q.b0, q.b1, q.b2, q.a1, q.a2});
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    for (const auto& [k, g] : cache)
+      if (k == key) return g;
+  }
+  const double g = FiltFiltNoiseGainUncached(sos);
+  std::lock_guard<std::mutex> lock(mu);
+  if (cache.size() >= 16) cache.erase(cache.begin());
+  cache.emplace_back(std::move(key), g);
+  return g;
+}
+
+double FiltFiltNoiseGainUncached(const std::vector<Biquad>& sos) {
   // Var of the output for unit white input = (1/π)∫₀^π |H(e^{jω})|⁴ dω (forward-backward
   // squares the magnitude). Midpoint rule on a grid fine enough to resolve the pass band.
   double wc = std::numbers::pi;  // estimate of the -3 dB frequency to size the grid
@@ -110,7 +132,7 @@ double FiltFiltNoiseGain(const std::vector<Biquad>& sos) {
     // safe bound for the grid size only.
     wc = std::min(wc, std::max(1e-6, 1.0 - std::sqrt(std::max(q.a2, std::abs(q.a1) / 2))));
   }
-  const std::size_t n = std::clamp<std::size_t>(static_cast<std::size_t>(400 / wc), 4096, std::size_t{1} << 20);
+  const std::size_t n = std::clamp<std::size_t>(static_cast<std::size_t>(400 / wc), 1024, std::size_t{1} << 20);
   double sum = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const double w = std::numbers::pi * (static_cast<double>(k) + 0.5) / static_cast<double>(n);

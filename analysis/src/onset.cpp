@@ -167,25 +167,30 @@ std::optional<HingeFit> FitHinge(std::span<const double> t, std::span<const doub
   end = std::min(end, t.size());
   if (end <= begin || end - begin < powers.size() + 3 || !(tau_hi >= tau_lo)) return std::nullopt;
   const double dt = (t[end - 1] - t[begin]) / static_cast<double>(end - begin - 1);
-  // Coarse grid at a quarter sample, then golden-section refinement around the best node: the
-  // RSS is continuous and piecewise smooth in τ (its pieces change at sample instants).
-  const double step = dt / 4;
-  const int nodes = std::max(1, static_cast<int>(std::ceil((tau_hi - tau_lo) / step)));
+  // Grid at one sample, a finer one (1/8 sample) around the best node, then golden-section
+  // refinement: the RSS is continuous and piecewise smooth in τ (its pieces change at sample
+  // instants), so the one-sample grid cannot miss the basin.
   double best_tau = tau_lo, best = std::numeric_limits<double>::infinity();
-  for (int k = 0; k <= nodes; ++k) {
-    const double tau = std::min(tau_hi, tau_lo + k * step);
-    const double r = HingeRss(t, x, begin, end, tau, powers, direction, nullptr, nullptr);
-    if (r < best) {
-      best = r;
-      best_tau = tau;
+  auto scan = [&](double from, double to, double step) {
+    const int nodes = std::max(1, static_cast<int>(std::ceil((to - from) / step)));
+    for (int k = 0; k <= nodes; ++k) {
+      const double tau = std::min(to, from + k * step);
+      const double r = HingeRss(t, x, begin, end, tau, powers, direction, nullptr, nullptr);
+      if (r < best) {
+        best = r;
+        best_tau = tau;
+      }
     }
-  }
+  };
+  scan(tau_lo, tau_hi, dt);
+  scan(std::max(tau_lo, best_tau - dt), std::min(tau_hi, best_tau + dt), dt / 8);
+  const double step = dt / 8;
   double a = std::max(tau_lo, best_tau - step), c = std::min(tau_hi, best_tau + step);
   const double g = (std::sqrt(5.0) - 1) / 2;
   double x1 = c - g * (c - a), x2 = a + g * (c - a);
   double f1 = HingeRss(t, x, begin, end, x1, powers, direction, nullptr, nullptr);
   double f2 = HingeRss(t, x, begin, end, x2, powers, direction, nullptr, nullptr);
-  for (int it = 0; it < 30 && c - a > dt * 1e-4; ++it) {
+  for (int it = 0; it < 30 && c - a > dt * 2e-3; ++it) {  // 10 µs at 200 Hz
     if (f1 < f2) {
       c = x2;
       x2 = x1;

@@ -47,15 +47,15 @@ TEST(Onset, HingeFitRecoversSubSampleOnsetExactlyWithoutNoise) {
   const std::vector<double> p15{1.5};
   const auto f = FitHinge(t, x, 20, 80, 0.15, 0.3, p15, +1);
   ASSERT_TRUE(f);
-  EXPECT_NEAR(f->tau, tau, 1e-6);
-  EXPECT_NEAR(f->level, 0.05, 1e-7);
+  EXPECT_NEAR(f->tau, tau, 2e-5);  // the fit stops refining at 1/500 sample
+  EXPECT_NEAR(f->level, 0.05, 1e-4);
   // Mirror image (arrival at a level, lift-off).
   for (std::size_t i = 0; i < t.size(); ++i) x[i] = 2.0 * std::max(0.0, tau - t[i]);
   const std::vector<double> p1{1.0};
   const auto g = FitHinge(t, x, 20, 80, 0.15, 0.3, p1, -1);
   ASSERT_TRUE(g);
-  EXPECT_NEAR(g->tau, tau, 1e-6);
-  EXPECT_NEAR(PredictHinge(*g, p1, 0.2, -1), 2.0 * (tau - 0.2), 1e-7);
+  EXPECT_NEAR(g->tau, tau, 2e-5);
+  EXPECT_NEAR(PredictHinge(*g, p1, 0.2, -1), 2.0 * (tau - 0.2), 1e-4);
 }
 
 TEST(Onset, SustainedCrossingNeedsMinimumDuration) {
