@@ -35,9 +35,10 @@ namespace graspkit::models {
 /// Softer pads (smaller k, larger n·α) spread the impact and lower its peak (Fig. 6.4).
 struct PadParams {
   std::string material = "rubber";
-  double k_N_per_m_n = 2.0e4;  ///< stiffness coefficient [N/m^n]
+  // Defaults = PadByName("rubber") (they used to differ from it: k 2e4, α 0.5, under the same name).
+  double k_N_per_m_n = 2.0e5;  ///< stiffness coefficient [N/m^n]
   double n = 1.5;              ///< exponent (1.5 = Hertz sphere on flat)
-  double alpha_s_per_m = 0.5;  ///< Hunt–Crossley damping [s/m]
+  double alpha_s_per_m = 0.6;  ///< Hunt–Crossley damping [s/m]
 };
 
 /// Named pads with the defaults used by the simulator and the generator.
@@ -116,6 +117,14 @@ void CalcFingerDerivatives(const FingerRhsParams<T>& p, const T* s, const T& u, 
   ds[kV] = ((p.k_t / r) * s[kI] - p.c * s[kV] - CalcFriction(s[kV], p.F_c, p.F_s, p.v_s, p.v_eps) - F_beam) / M;
   ds[kY] = s[kW];
   ds[kW] = (F_beam - F_ext) / p.m_tip;
+}
+
+/// Pad force when the fingertip presses against a rigid obstacle face at wall [m] (an object held
+/// still, or the approach-until-contact stop): the pad is compressed by δ = y − wall while the
+/// tip is past the face, at rate δ̇ = w. This is the F_ext of CalcFingerDerivatives.
+template <class T>
+T CalcPadWallForce(const T& k, const T& n, const T& alpha, const T& y, const T& w, const T& wall) {
+  return CalcPadForce(k, n, alpha, T(y - wall), w);
 }
 
 /// What the strain gauge reads [N]: the beam's elastic force k_f (x − y).
