@@ -122,7 +122,7 @@ Generated Run(const LogSpec& spec, const FingerParams& truth, Rng& rng, double n
     std::string xs, fs;
     if (noise > 0) {
       xs = Fixed(std::round(x_mm / kEncoderStep_mm) * kEncoderStep_mm, 4);
-      fs = Fixed(std::round((f + noise * kGaugeNoise_N * rng.Normal()) / kAdcStep_N) * kAdcStep_N, 4);
+      fs = Fixed(std::round((f + noise * kGaugeNoise_N * rng.Normal()) / kAdcStep_N) * kAdcStep_N, 5);
     } else {
       xs = Fixed(x_mm, 9);
       fs = Fixed(f, 9);
@@ -146,7 +146,7 @@ Generated Run(const LogSpec& spec, const FingerParams& truth, Rng& rng, double n
         u = prbs_level;
         break;
       case Input::kSteps:
-        u = steps[std::min<std::size_t>(steps.size() - 1, static_cast<std::size_t>(t / 0.25))];
+        u = steps[static_cast<std::size_t>(t / 0.25) % steps.size()];
         break;
       case Input::kApproach:
       case Input::kMixed:
@@ -194,14 +194,17 @@ std::vector<std::filesystem::path> GenerateGripperLogs(const GripperLogOptions& 
   if (options.out.empty()) throw std::invalid_argument("gripper logs: no output folder");
   if (!(options.noise_scale >= 0) || !std::isfinite(options.noise_scale))
     throw std::invalid_argument("gripper logs: noise_scale must be >= 0");
+  if (!(options.duration_scale > 0) || options.duration_scale > 100)
+    throw std::invalid_argument("gripper logs: duration_scale must be in (0, 100]");
+  const double ds = options.duration_scale;
   Rng rng(options.seed);
   const FingerParams truth = TruthParams(rng);
   const std::vector<LogSpec> specs = {
-      {"chirp", Input::kChirp, 2.5, HUGE_VAL},
-      {"prbs", Input::kPrbs, 2.5, HUGE_VAL},
-      {"steps", Input::kSteps, 2.0, HUGE_VAL},
-      {"approach", Input::kApproach, 3.0, rng.Uniform(3.0, 4.0)},
-      {"validate", Input::kMixed, 3.0, rng.Uniform(6.0, 7.0)},
+      {"chirp", Input::kChirp, 2.5 * ds, HUGE_VAL},
+      {"prbs", Input::kPrbs, 2.5 * ds, HUGE_VAL},
+      {"steps", Input::kSteps, 2.0 * ds, HUGE_VAL},
+      {"approach", Input::kApproach, 3.0 * ds, rng.Uniform(3.0, 4.0)},
+      {"validate", Input::kMixed, 3.0 * ds, rng.Uniform(6.0, 7.0)},
   };
   std::vector<std::filesystem::path> written;
   YAML::Emitter y;

@@ -451,6 +451,7 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
   // ---- Stage 2: single shooting over whole logs, reweighted ------------------------------------
   std::vector<std::array<double, kZ>> z0(logs.size());
   for (std::size_t l = 0; l < logs.size(); ++l) z0[l] = zseg[l][0];
+  const bool robust = options.loss != "none";
   auto residual_stats = [&](std::vector<Channels>* sims) {
     double sx = 0, sf = 0;
     std::size_t nx = 0, nf = 0;
@@ -470,6 +471,22 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
     }
     sig_x = std::max(std::sqrt(sx / static_cast<double>(nx)), 1e-12);
     if (nf > 0) sig_f = std::max(std::sqrt(sf / static_cast<double>(nf)), 1e-9);
+    if (robust) {
+      // With a robust loss the scale must not be inflated by the outliers it is meant to
+      // down-weight: 1.4826·MAD of the residuals instead of their RMS.
+      std::vector<double> ex, ef;
+      for (std::size_t l = 0; l < logs.size(); ++l)
+        for (std::size_t k = 0; k < logs[l].size(); ++k) {
+          ex.push_back(std::abs((*sims)[l].x[k] - logs[l].x_m[k]));
+          if (logs[l].has_force()) ef.push_back(std::abs((*sims)[l].f[k] - logs[l].f_N[k]));
+        }
+      auto mad = [](std::vector<double>& v) {
+        std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+        return 1.4826 * v[v.size() / 2];
+      };
+      sig_x = std::max(mad(ex), 1e-12);
+      if (!ef.empty()) sig_f = std::max(mad(ef), 1e-9);
+    }
   };
   std::unique_ptr<ceres::LossFunction> loss;
   if (options.loss == "huber") loss = std::make_unique<ceres::HuberLoss>(options.loss_scale);
@@ -606,6 +623,9 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
       }
       if (!any_contact && std::find(bad.begin(), bad.end(), "k_f_N_per_m") != bad.end())
         reasons += " no log presses against an obstacle (f_N never exceeds its noise), so the beam stiffness is never loaded;";
+      if (!any_contact && std::find(bad.begin(), bad.end(), "L_H") != bad.end())
+        reasons += " the electrical time constant L/R (" + FormatNumber(std::round(su.prior.L_H / su.prior.R_ohm * 1e5) / 100) +
+                   " ms) is about one sample and, with no pressing log, f_N never shows the current's rise;";
       if (fitted[tR])
         reasons += " without a current measurement R scales with L and inversely with J, c and F_c (fix R from the "
                    "datasheet or an ohmmeter);";

@@ -13,9 +13,13 @@ struct GripperLogOptions {
   std::uint64_t seed = 1;
   std::filesystem::path out;
   double noise_scale = 1.0;  ///< multiplies every sensor noise level (0 = noise-free)
+  double duration_scale = 1.0;  ///< multiplies every log's duration (1: 2–3 s each; benchmarks use more)
 };
 
-/// Writes the logs and their truth into options.out; returns the paths written.
+/// Writes chirp.csv, prbs.csv, steps.csv (free motion), approach.csv (constant voltage until the
+/// gauge reads 0.16 N, then pressing at several hold voltages), validate.csv (PRBS then
+/// approach-until-contact) and truth.yaml (parameters, obstacle positions, sensor models) into
+/// options.out; returns the paths written. Same options, same bytes.
 std::vector<std::filesystem::path> GenerateGripperLogs(const GripperLogOptions& options);
 
 }  // namespace graspkit::datasets

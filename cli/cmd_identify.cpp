@@ -1,0 +1,86 @@
+// `grasp identify LOG.csv [LOG2.csv ...] --out finger_model.yaml [--validate LOG3.csv] [--plot DIR]`:
+// fits the ball-screw finger model to gripper logs (models/identify.hpp) and prints the estimates.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "command.hpp"
+#include "graspkit/models/identify.hpp"
+#include "graspkit/reports/figure.hpp"
+
+namespace graspkit::cli {
+namespace {
+
+struct IdentifyCliOptions {
+  models::IdentifyRun run;
+  std::string fit;  // comma-separated
+  std::string pad = "rubber";
+  IdentifyCliOptions() { run.options.num_threads = 2; }
+};
+
+// Measured vs simulated, one figure per channel and log (the CSV is written by RunIdentify).
+void Plot(const models::LogFit& lf, const std::filesystem::path& dir, const std::string& suffix) {
+  const std::string stem = std::filesystem::path(lf.name).stem().string() + suffix;
+  std::vector<double> x, xs;
+  for (std::size_t k = 0; k < lf.x_m.size(); ++k) {
+    x.push_back(lf.x_m[k] * 1e3);
+    xs.push_back(lf.x_sim_m[k] * 1e3);
+  }
+  char title[160];
+  std::snprintf(title, sizeof title, "%s: position, fit %.2f %%", stem.c_str(), lf.x_percent);
+  reports::Figure fx(title, "time [s]", "carriage position x [mm]");
+  fx.AddLine(lf.t_s, x, "measured").AddLine(lf.t_s, xs, "simulated", -1, reports::LineStyle::kDashed);
+  fx.Save(dir / (stem + "_x"));
+  if (!lf.f_N.empty()) {
+    std::snprintf(title, sizeof title, "%s: gauge force, fit %.2f %%", stem.c_str(), lf.f_percent);
+    reports::Figure ff(title, "time [s]", "finger force f [N]");
+    ff.AddLine(lf.t_s, lf.f_N, "measured").AddLine(lf.t_s, lf.f_sim_N, "simulated", -1, reports::LineStyle::kDashed);
+    ff.Save(dir / (stem + "_f"));
+  }
+}
+
+void setup_identify(CLI::App& app) {
+  auto opt = std::make_shared<IdentifyCliOptions>();
+  auto* sub = app.add_subcommand("identify", "Fit the ball-screw finger model to gripper logs (t_s,u_V,x_mm[,f_N])");
+  sub->add_option("logs", opt->run.logs, "Gripper logs to fit")->required()->check(CLI::ExistingFile);
+  sub->add_option("--out", opt->run.out, "finger_model.yaml to write")->required();
+  sub->add_option("--validate", opt->run.validate, "Logs for validation by free simulation")->check(CLI::ExistingFile);
+  sub->add_option("--plot", opt->run.plot_dir, "Folder for measured-vs-simulated CSV, PNG and SVG");
+  sub->add_option("--prior", opt->run.prior_model,
+                  "finger_model.yaml with the fixed (datasheet) values and start values; default: built-in")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--fit", opt->fit, "Comma-separated parameters to estimate (default L_H,k_t_Nm_per_A,J_kgm2,F_c_N[,k_f_N_per_m])");
+  sub->add_option("--pad", opt->pad, "Pad on the fingertip in the logs (acrylic, rubber, gel); ignored with --prior")
+      ->check(CLI::IsMember({"acrylic", "rubber", "gel"}));
+  sub->add_option("--loss", opt->run.options.loss, "none, huber or cauchy (robust to outlier samples)")
+      ->check(CLI::IsMember({"none", "huber", "cauchy"}));
+  sub->add_option("--substeps", opt->run.options.substeps, "RK4 steps per sample")->check(CLI::Range(1, 100));
+  sub->add_option("--threads", opt->run.options.num_threads, "Ceres threads")->check(CLI::Range(1, 64));
+  sub->callback([opt] {
+    models::IdentifyRun run = opt->run;
+    run.options.prior.pad = models::PadByName(opt->pad);
+    std::string f = opt->fit;
+    for (std::size_t a = 0; a < f.size();) {
+      std::size_t b = f.find(',', a);
+      if (b == std::string::npos) b = f.size();
+      if (b > a) run.options.fit.push_back(f.substr(a, b - a));
+      a = b + 1;
+    }
+    const models::IdentifyResult r = models::RunIdentify(run);
+    if (!run.plot_dir.empty()) {
+      for (const auto& lf : r.fitting) Plot(lf, run.plot_dir, "_fit");
+      for (const auto& lf : r.validation) Plot(lf, run.plot_dir, "_validation");
+    }
+    std::printf("%-16s %14s %12s %9s\n", "parameter", "value", "std", "rel std");
+    for (const auto& e : r.estimates)
+      if (e.fitted) std::printf("%-16s %14.6g %12.3g %8.3f%%\n", e.name.c_str(), e.value, e.std, 100 * e.std / e.value);
+    std::printf("fit: x %.2f %%, f %.2f %% over %zu samples (s^2 = %.3f)\n", r.x_percent, r.f_percent, r.samples, r.s2);
+    if (!r.validation.empty())
+      std::printf("validation: x %.2f %%, f %.2f %%\n", r.validation_x_percent, r.validation_f_percent);
+    std::printf("wrote %s\n", run.out.string().c_str());
+  });
+}
+
+}  // namespace
+GRASP_COMMAND(identify, setup_identify);
+}  // namespace graspkit::cli

@@ -1,0 +1,84 @@
+#include "graspkit/datasets/gripper_logs.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+
+#include "graspkit/models/file_io.hpp"
+#include "graspkit/models/identify.hpp"
+#include "graspkit/models/yaml_io.hpp"
+
+using namespace graspkit;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path TempDir(const std::string& tag) {
+  const fs::path d = fs::temp_directory_path() / ("gripper_" + tag + "_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+}  // namespace
+
+TEST(GripperLogs, ShippedFilesRegenerateByteForByte) {
+  const fs::path shipped = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "gripper";
+  const fs::path dir = TempDir("regen");
+  const auto written = datasets::GenerateGripperLogs({.seed = 1, .out = dir, .noise_scale = 1.0});
+  ASSERT_EQ(written.size(), 6u);
+  for (const auto& p : written) EXPECT_EQ(ReadFile(p), ReadFile(shipped / p.filename())) << p.filename();
+  fs::remove_all(dir);
+}
+
+TEST(GripperLogs, SameSeedSameBytesOtherSeedOtherTruth) {
+  const fs::path a = TempDir("a"), b = TempDir("b");
+  datasets::GenerateGripperLogs({.seed = 7, .out = a, .noise_scale = 1.0});
+  datasets::GenerateGripperLogs({.seed = 8, .out = b, .noise_scale = 1.0});
+  EXPECT_NE(ReadFile(a / "truth.yaml"), ReadFile(b / "truth.yaml"));
+  datasets::GenerateGripperLogs({.seed = 7, .out = b, .noise_scale = 1.0});
+  EXPECT_EQ(ReadFile(a / "prbs.csv"), ReadFile(b / "prbs.csv"));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(GripperLogs, FormatAndSensorModel) {
+  const fs::path dir = TempDir("fmt");
+  datasets::GenerateGripperLogs({.seed = 3, .out = dir, .noise_scale = 1.0});
+  const models::GripperLog log = models::ReadGripperLog(dir / "approach.csv");
+  EXPECT_NEAR(log.dt_s, 1e-3, 1e-12);
+  ASSERT_TRUE(log.has_force());
+  // Encoder counts of 0.5 µm and ADC steps of 40/16384 N.
+  for (std::size_t k = 0; k < log.size(); ++k) {
+    const double counts = log.x_m[k] / 5e-7;
+    ASSERT_NEAR(counts, std::round(counts), 1e-6) << k;
+    const double lsb = log.f_N[k] / (40.0 / 16384);
+    ASSERT_NEAR(lsb, std::round(lsb), 0.01) << k;  // printed to 10 µN
+  }
+  // Approach until contact: the force crosses the 0.16 N threshold and the truth says twice.
+  const YAML::Node truth = LoadYamlFile(dir / "truth.yaml");
+  EXPECT_EQ(truth["logs"]["approach"]["contacts"].as<int>(), 2);
+  EXPECT_GT(*std::max_element(log.f_N.begin(), log.f_N.end()), 1.0);
+  fs::remove_all(dir);
+}
+
+// A noise-free log (noise_scale 0: no noise, no quantisation of x and f) gives the truth to
+// 0.1 % — the only model error left is the fit's RK4 at 0.5 ms against the generator's 25 µs.
+TEST(GripperLogs, NoiseFreeLogsIdentifyWithin0p1Percent) {
+  const fs::path dir = TempDir("clean");
+  datasets::GenerateGripperLogs({.seed = 5, .out = dir, .noise_scale = 0.0});
+  std::vector<models::GripperLog> logs;
+  for (const char* n : {"chirp", "approach"}) logs.push_back(models::ReadGripperLog(dir / (std::string(n) + ".csv")));
+  models::IdentifyOptions opt;
+  opt.num_threads = 2;
+  const models::IdentifyResult r = models::IdentifyFinger(logs, opt);
+  const YAML::Node truth = LoadYamlFile(dir / "truth.yaml");
+  int fitted = 0;
+  for (const auto& e : r.estimates) {
+    if (!e.fitted) continue;
+    ++fitted;
+    const double t = truth["parameters"][e.name].as<double>();
+    EXPECT_NEAR(e.value, t, 1e-3 * std::abs(t)) << e.name;
+  }
+  EXPECT_EQ(fitted, 5);
+  EXPECT_GT(r.x_percent, 99.9);
+  fs::remove_all(dir);
+}

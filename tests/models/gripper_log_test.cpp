@@ -1,0 +1,94 @@
+#include "graspkit/models/gripper_log.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "graspkit/models/error.hpp"
+
+using namespace graspkit;
+using namespace graspkit::models;
+using ::testing::HasSubstr;
+
+namespace {
+std::string Log(std::size_t n, const std::string& header = "t_s,u_V,x_mm,f_N") {
+  std::string s = header + "\n";
+  for (std::size_t k = 0; k < n; ++k) s += std::to_string(k * 0.001) + ",1.0," + std::to_string(k * 0.01) + ",0.0\n";
+  return s;
+}
+template <class F>
+InputError Catch(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected InputError";
+  return InputError("", "");
+}
+}  // namespace
+
+TEST(GripperLog, ParsesColumnsInAnyOrderAndConvertsMm) {
+  std::string s = "x_mm,extra,t_s,u_V\n";
+  for (int k = 0; k < 60; ++k) s += std::to_string(k) + ",9," + std::to_string(k * 0.001) + ",0.5\n";
+  const GripperLog log = ParseGripperLog(s, "a.csv");
+  EXPECT_EQ(log.size(), 60u);
+  EXPECT_FALSE(log.has_force());
+  EXPECT_DOUBLE_EQ(log.x_m[2], 2e-3);
+  EXPECT_NEAR(log.dt_s, 1e-3, 1e-12);
+}
+
+TEST(GripperLog, MissingVoltageColumn) {
+  const InputError e = Catch([] { ParseGripperLog(Log(60, "t_s,volts,x_mm,f_N"), "a.csv"); });
+  EXPECT_EQ(e.field(), "u_V");
+  EXPECT_EQ(e.line(), 1u);
+  EXPECT_THAT(e.what(), HasSubstr("a.csv:1:1: u_V: missing column"));
+}
+
+TEST(GripperLog, ConstantTimeNamesLine) {
+  std::string s = Log(60);
+  const std::string bad = "0.001000,1.0,0.5,0.0\n";  // repeats the time of the row above
+  const std::size_t third = s.find('\n', s.find('\n', s.find('\n') + 1) + 1) + 1;
+  s.insert(third, bad);
+  const InputError e = Catch([&] { ParseGripperLog(s, "a.csv"); });
+  EXPECT_EQ(e.line(), 4u);
+  EXPECT_EQ(e.field(), "t_s");
+  EXPECT_THAT(e.what(), HasSubstr("strictly"));
+}
+
+TEST(GripperLog, AllTimesEqual) {
+  std::string s = "t_s,u_V,x_mm\n";
+  for (int k = 0; k < 60; ++k) s += "0.5,1,2\n";
+  EXPECT_EQ(Catch([&] { ParseGripperLog(s, "a.csv"); }).line(), 3u);
+}
+
+TEST(GripperLog, NanCellNamesLineColumnField) {
+  std::string s = Log(60);
+  s.replace(s.find("\n0.002000,1.0,") + 1, 14, "0.002000,nan,");
+  const InputError e = Catch([&] { ParseGripperLog(s, "a.csv"); });
+  EXPECT_EQ(e.line(), 4u);
+  EXPECT_EQ(e.column(), 10u);
+  EXPECT_EQ(e.field(), "u_V");
+  EXPECT_THAT(e.what(), HasSubstr("finite"));
+}
+
+TEST(GripperLog, GarbageAndShortRows) {
+  std::string s = Log(60);
+  s += "0.06,1.0,0.6x,0\n";
+  EXPECT_EQ(Catch([&] { ParseGripperLog(s, "a.csv"); }).field(), "x_mm");
+  s = Log(60) + "0.06,1.0\n";
+  EXPECT_EQ(Catch([&] { ParseGripperLog(s, "a.csv"); }).field(), "row");
+}
+
+TEST(GripperLog, ThreeSamplesAreTooFew) {
+  const InputError e = Catch([] { ParseGripperLog(Log(3), "a.csv"); });
+  EXPECT_THAT(e.what(), HasSubstr("only 3 samples"));
+}
+
+TEST(GripperLog, NonUniformSampling) {
+  std::string s = "t_s,u_V,x_mm\n";
+  for (int k = 0; k < 60; ++k) s += std::to_string(k * 0.001 + (k == 30 ? 0.0004 : 0.0)) + ",1,2\n";
+  const InputError e = Catch([&] { ParseGripperLog(s, "a.csv"); });
+  EXPECT_THAT(e.what(), HasSubstr("non-uniform"));
+}
+
+TEST(GripperLog, EmptyFile) { EXPECT_THROW(ParseGripperLog("", "a.csv"), InputError); }
