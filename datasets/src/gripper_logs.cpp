@@ -105,8 +105,10 @@ Generated Run(const LogSpec& spec, const FingerParams& truth, Rng& rng, double n
   const double chirp_a = 1.5, f0 = 0.5, f1 = 30.0;
   double prbs_level = 0, prbs_until = 0;
   const std::array<double, 8> steps = {1.0, 0.0, -1.5, 0.5, -0.5, 2.0, -2.0, 0.25};
-  // Pressing: hold voltages (stall force ≈ (2π k_t / lead) u / R ≈ 55 N/V).
-  const std::array<double, 5> press = {0.02, 0.045, 0.03, 0.055, 0.012};
+  // Pressing: hold voltages. The stall force would be (2π k_t / lead) u / R ≈ 55 N/V, but the
+  // back-EMF damping K²/R ≈ 7e3 N·s/m against the beam + pad stiffness (a few kN/m) makes the
+  // force creep towards it over seconds; these levels load the finger to 1–3 N within 0.25 s each.
+  const std::array<double, 5> press = {0.1, 0.225, 0.15, 0.275, 0.06};
   enum Phase { kApproach1, kPress1, kRetract, kApproach2, kPress2, kFree } phase =
       spec.input == Input::kMixed ? kFree : kApproach1;
   double phase_t0 = 0;
