@@ -37,6 +37,7 @@ void Fit(benchmark::State& state, bool numeric) {
   for (const auto& l : Logs()) samples += l.size();
   models::IdentifyResult r;
   for (auto _ : state) r = models::IdentifyFinger(Logs(), opt);
+  std::fprintf(stderr, "%s:\n%s", numeric ? "numeric differences" : "Jets", r.report.c_str());
   state.counters["samples"] = static_cast<double>(samples);
   state.counters["iterations"] = r.iterations;
   state.counters["x_percent"] = r.x_percent;

@@ -93,6 +93,7 @@ Generated Run(const LogSpec& spec, const FingerParams& truth, Rng& rng, double n
   const double dt = 1.0 / kRate_Hz;
   const std::size_t n = static_cast<std::size_t>(std::lround(spec.duration_s * kRate_Hz));
   const auto rp = models::FingerRhsParams<double>::FromParams(truth);
+  const auto rq = models::FingerRhsConstants<double>::From(rp);
   models::FingerContact<double> contact;
   contact.enabled = std::isfinite(spec.wall_mm);
   contact.k = truth.pad.k_N_per_m_n;
@@ -185,7 +186,7 @@ Generated Run(const LogSpec& spec, const FingerParams& truth, Rng& rng, double n
     }
     const std::string us = Fixed(std::round(u / kDacStep_V) * kDacStep_V, 3);
     out.csv += Fixed(t, 3) + "," + us + "," + xs + "," + fs + "\n";
-    models::AdvanceFinger(rp, contact, Parse(us), dt, kTruthSubsteps, s.data());
+    models::AdvanceFinger(rq, contact, Parse(us), dt, kTruthSubsteps, s.data());
   }
   return out;
 }

@@ -5,6 +5,7 @@ namespace graspkit::models {
 FingerTrajectory SimulateFinger(const FingerParams& params, const std::vector<double>& u_V, double dt_s,
                                 const std::array<double, kFingerStateSize>& s0, double wall_m, int substeps) {
   const auto p = FingerRhsParams<double>::FromParams(params);
+  const auto q = FingerRhsConstants<double>::From(p);
   FingerContact<double> c;
   c.enabled = std::isfinite(wall_m);
   c.k = params.pad.k_N_per_m_n;
@@ -20,7 +21,7 @@ FingerTrajectory SimulateFinger(const FingerParams& params, const std::vector<do
     out.x_m.push_back(s[kX]);
     out.f_N.push_back(CalcGaugeForce(p, s.data()));
     out.state.push_back(s);
-    if (k + 1 < u_V.size()) AdvanceFinger(p, c, u_V[k], dt_s, substeps, s.data());
+    if (k + 1 < u_V.size()) AdvanceFinger(q, c, u_V[k], dt_s, substeps, s.data());
   }
   return out;
 }

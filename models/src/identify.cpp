@@ -91,10 +91,11 @@ struct SegmentResidual {
   template <class T>
   bool operator()(const T* th, const T* z0, const T* wall_mm, T* r) const {
     const FingerRhsParams<T> p = MakeRhs(*su, th);
+    const FingerRhsConstants<T> q = FingerRhsConstants<T>::From(p);
     FingerContact<T> c;
     c.enabled = ld->contact;
     c.k = T(su->prior.pad.k_N_per_m_n);
-    c.n = T(su->prior.pad.n);
+    c.n = su->prior.pad.n;
     c.alpha = T(su->prior.pad.alpha_s_per_m);
     c.wall = wall_mm[0] * 1e-3;
     T s[kZ];
@@ -106,7 +107,7 @@ struct SegmentResidual {
       const std::size_t k = k0 + j;
       r[m++] = (s[kX] - log.x_m[k]) * (wx * ld->rw_x[k]);
       if (has_f) r[m++] = (CalcGaugeForce(p, s) - log.f_N[k]) * (wf * ld->rw_f[k]);
-      if (j + 1 < n || has_next) AdvanceFinger(p, c, T(log.u_V[k]), su->dt, su->substeps, s);
+      if (j + 1 < n || has_next) AdvanceFinger(q, c, T(log.u_V[k]), su->dt, su->substeps, s);
     }
     T zend[kZ];
     StateToZ(s, zend);
@@ -249,6 +250,13 @@ std::string JoinNames(const std::vector<GripperLog>& logs) {
   std::string s;
   for (const auto& l : logs) s += (s.empty() ? "" : ", ") + l.name;
   return s;
+}
+
+std::string Timing(const ceres::Solver::Summary& s) {
+  return ", " + FormatNumber(std::round(s.total_time_in_seconds * 1000) / 1000) + " s (jacobians " +
+         FormatNumber(std::round(s.jacobian_evaluation_time_in_seconds * 1000) / 1000) + " s, residuals " +
+         FormatNumber(std::round(s.residual_evaluation_time_in_seconds * 1000) / 1000) + " s, linear solver " +
+         FormatNumber(std::round(s.linear_solver_time_in_seconds * 1000) / 1000) + " s)";
 }
 
 std::string Percent(double v) {
@@ -444,7 +452,7 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
     ceres::Solver::Summary sum;
     ceres::Solve(so, &pb, &sum);
     res.iterations += static_cast<int>(sum.iterations.size());
-    res.report += "multiple shooting: " + sum.BriefReport() + ", " + FormatNumber(sum.total_time_in_seconds) + " s\n";
+    res.report += "multiple shooting: " + sum.BriefReport() + Timing(sum) + "\n";
     if (!sum.IsSolutionUsable()) throw InputError(JoinNames(logs), "the fit failed: " + sum.message);
   }
 
@@ -539,7 +547,7 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
     ceres::Solver::Summary sum;
     ceres::Solve(so2, ss.get(), &sum);
     res.iterations += static_cast<int>(sum.iterations.size());
-    res.report += "single shooting: " + sum.BriefReport() + ", " + FormatNumber(sum.total_time_in_seconds) + " s\n";
+    res.report += "single shooting: " + sum.BriefReport() + Timing(sum) + "\n";
     if (!sum.IsSolutionUsable()) throw InputError(JoinNames(logs), "the fit failed: " + sum.message);
   }
 

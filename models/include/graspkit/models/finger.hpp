@@ -76,8 +76,10 @@ inline constexpr int kFingerStateSize = 5;
 enum FingerStateIndex { kI = 0, kX = 1, kV = 2, kY = 3, kW = 4 };
 
 /// Pad force for penetration delta [m] and penetration rate delta_dot [m/s] (Hunt–Crossley).
-template <class T>
-T CalcPadForce(const T& k, const T& n, const T& alpha, const T& delta, const T& delta_dot) {
+/// The exponent may be a plain double when it is not differentiated (pow(Jet, double) is far
+/// cheaper than pow(Jet, Jet)).
+template <class T, class N = T>
+T CalcPadForce(const T& k, const N& n, const T& alpha, const T& delta, const T& delta_dot) {
   using std::pow;
   using std::max;
   if (!(delta > T(0.0))) return T(0.0);
@@ -122,9 +124,54 @@ void CalcFingerDerivatives(const FingerRhsParams<T>& p, const T* s, const T& u, 
 /// Pad force when the fingertip presses against a rigid obstacle face at wall [m] (an object held
 /// still, or the approach-until-contact stop): the pad is compressed by δ = y − wall while the
 /// tip is past the face, at rate δ̇ = w. This is the F_ext of CalcFingerDerivatives.
+template <class T, class N = T>
+T CalcPadWallForce(const T& k, const N& n, const T& alpha, const T& y, const T& w, const T& wall) {
+  return CalcPadForce<T, N>(k, n, alpha, T(y - wall), w);
+}
+
+/// The parameter combinations of CalcFingerDerivatives, computed once per parameter set: they are
+/// constant along a simulation, and with ceres::Jet the divisions are the costly operations.
 template <class T>
-T CalcPadWallForce(const T& k, const T& n, const T& alpha, const T& y, const T& w, const T& wall) {
-  return CalcPadForce(k, n, alpha, T(y - wall), w);
+struct FingerRhsConstants {
+  T R, inv_L, K, inv_M, c, F_c, dF_s, inv_v_s, inv_v_eps, k_f, c_f, inv_m_tip;
+  bool stribeck = true;  ///< false when F_s == F_c (the exp term vanishes)
+  static FingerRhsConstants From(const FingerRhsParams<T>& p) {
+    FingerRhsConstants q;
+    const T r = p.lead / T(2.0 * M_PI);
+    q.R = p.R;
+    q.inv_L = T(1.0) / p.L;
+    q.K = p.k_t / r;
+    q.inv_M = T(1.0) / (p.J / (r * r) + p.m_carriage);
+    q.c = p.c;
+    q.F_c = p.F_c;
+    q.dF_s = p.F_s - p.F_c;
+    q.stribeck = !(p.F_s == p.F_c);
+    q.inv_v_s = T(1.0) / p.v_s;
+    q.inv_v_eps = T(1.0) / p.v_eps;
+    q.k_f = p.k_f;
+    q.c_f = p.c_f;
+    q.inv_m_tip = T(1.0) / p.m_tip;
+    return q;
+  }
+};
+
+/// The same equations as CalcFingerDerivatives(FingerRhsParams...), on precomputed constants.
+template <class T>
+void CalcFingerDerivatives(const FingerRhsConstants<T>& q, const T* s, const T& u, const T& F_ext, T* ds) {
+  using std::exp;
+  using std::tanh;
+  const T F_beam = q.k_f * (s[kX] - s[kY]) + q.c_f * (s[kV] - s[kW]);
+  T F_fric = q.F_c;
+  if (q.stribeck) {
+    const T ratio = s[kV] * q.inv_v_s;
+    F_fric += q.dF_s * exp(-ratio * ratio);
+  }
+  F_fric *= tanh(s[kV] * q.inv_v_eps);
+  ds[kI] = (u - q.R * s[kI] - q.K * s[kV]) * q.inv_L;  // k_e ω = (k_t / r) v
+  ds[kX] = s[kV];
+  ds[kV] = (q.K * s[kI] - q.c * s[kV] - F_fric - F_beam) * q.inv_M;
+  ds[kY] = s[kW];
+  ds[kW] = (F_beam - F_ext) * q.inv_m_tip;
 }
 
 /// What the strain gauge reads [N]: the beam's elastic force k_f (x − y).
