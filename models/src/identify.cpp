@@ -67,6 +67,16 @@ FingerRhsParams<T> MakeRhs(const Setup& su, const T* th) {
   return p;
 }
 
+inline double Value(double x) { return x; }
+template <class J>
+double Value(const J& x) {
+  return x.a;
+}
+template <class T>
+bool FiniteValue(const T& x) {
+  return std::isfinite(Value(x));
+}
+
 // One log as the residuals see it, with per-sample robust weights (1 without a loss).
 struct LogData {
   const GripperLog* log = nullptr;
@@ -100,6 +110,8 @@ struct SegmentResidual {
     c.wall = wall_mm[0] * 1e-3;
     T s[kZ];
     ZToState(z0, s);
+    // RK4's stability interval on the real axis is |hλ| < 2.78; the armature pole is −R/L.
+    if (!(Value(p.R / p.L) * (su->dt / su->substeps) < 2.5)) return false;
     const GripperLog& log = *ld->log;
     const bool has_f = log.has_force();
     int m = 0;
@@ -112,6 +124,10 @@ struct SegmentResidual {
     T zend[kZ];
     StateToZ(s, zend);
     for (int i = 0; i < kZ; ++i) r[m++] = has_next ? zend[i] * ContinuityWeight(i) : T(0.0);
+    // A trial step outside RK4's stability region (e.g. L near its lower bound) blows up; report
+    // it as a failed evaluation so Ceres shrinks the step instead of meeting non-finite values.
+    for (int i = 0; i < kZ; ++i)
+      if (!FiniteValue(zend[i])) return false;
     return true;
   }
 };
@@ -603,15 +619,21 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
       std::vector<int> order(nfree);
       std::iota(order.begin(), order.end(), 0);
       std::sort(order.begin(), order.end(), [&](int a, int b) { return std::abs(v[a]) > std::abs(v[b]); });
-      std::ostringstream dir;
+      std::ostringstream names, dir;
+      dir.precision(2);
       for (int i : order) {
         if (std::abs(v[i]) < 0.2) break;
         const std::string& name = FittableFingerParams()[free_idx[i]];
         if (std::find(bad.begin(), bad.end(), name) == bad.end()) bad.push_back(name);
-        dir << (dir.tellp() > 0 ? (v[i] * v[order[0]] > 0 ? " + " : " − ") : "") << name;
+        names << (names.tellp() > 0 ? ", " : "") << name;
+        const double coef = v[i] * (v[order[0]] > 0 ? 1 : -1);
+        dir << (dir.tellp() > 0 ? (coef > 0 ? " + " : " − ") : (coef > 0 ? "" : "−")) << std::abs(coef) << "·d" << name;
       }
-      msg << (msg.tellp() > 0 ? "; " : "") << "{" << dir.str() << "} vary together ("
-          << (std::isinf(rel_std) ? std::string("no information") : "relative std " + Percent(rel_std)) << ")";
+      msg << (msg.tellp() > 0 ? "; " : "") << names.str()
+          << (names.str().find(',') == std::string::npos ? " is not determined" : " are not determined separately")
+          << ": the relative change "
+          << dir.str() << " has "
+          << (std::isinf(rel_std) ? std::string("no information") : "a standard deviation of " + Percent(rel_std));
     }
     if (!bad.empty()) {
       std::string reasons;
