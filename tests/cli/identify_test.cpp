@@ -1,0 +1,63 @@
+// Golden tests of `grasp identify` on the shipped gripper logs and on bad inputs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string RunIdentifyCli(const std::string& args, int* rc) {
+  const std::string cmd = std::string(GRASPKIT_GRASP_EXE) + " identify " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  *rc = WEXITSTATUS(pclose(p));
+  return out;
+}
+const std::string kData = std::string(GRASPKIT_SOURCE_DIR) + "/datasets/gripper/";
+fs::path Tmp() {
+  const fs::path d = fs::temp_directory_path() / ("cli_identify_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+}  // namespace
+
+TEST(GraspIdentify, FitsShippedLogsWritesModelAndPlots) {
+  const fs::path d = Tmp();
+  int rc = -1;
+  const std::string out = RunIdentifyCli(kData + "chirp.csv " + kData + "approach.csv --validate " + kData +
+                                  "validate.csv --out " + (d / "m.yaml").string() + " --plot " + (d / "plots").string(),
+                              &rc);
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("k_t_Nm_per_A"), std::string::npos) << out;
+  EXPECT_NE(out.find("validation: x"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(d / "m.yaml"));
+  for (const char* f : {"approach_fit.csv", "approach_fit_x.png", "approach_fit_f.svg", "validate_validation_x.png"})
+    EXPECT_TRUE(fs::exists(d / "plots" / f)) << f;
+  fs::remove_all(d);
+}
+
+TEST(GraspIdentify, BadLogIsInputErrorNamingLine) {
+  const fs::path d = Tmp();
+  std::ofstream(d / "short.csv") << "t_s,u_V,x_mm\n0,1,0\n0.001,1,0\n0.002,1,0\n";
+  int rc = -1;
+  const std::string out = RunIdentifyCli((d / "short.csv").string() + " --out " + (d / "m.yaml").string(), &rc);
+  EXPECT_EQ(rc, 3) << out;
+  EXPECT_NE(out.find("short.csv:4: rows: only 3 samples"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(d / "m.yaml"));
+  fs::remove_all(d);
+}
+
+TEST(GraspIdentify, UnknownParameterIsRefused) {
+  int rc = -1;
+  const std::string out = RunIdentifyCli(kData + "steps.csv --fit lead_m --out /nonexistent/m.yaml", &rc);
+  EXPECT_EQ(rc, 3) << out;
+  EXPECT_NE(out.find("cannot fit 'lead_m'"), std::string::npos) << out;
+}
