@@ -1,6 +1,8 @@
 // `grasp identify LOG.csv [LOG2.csv ...] --out finger_model.yaml [--validate LOG3.csv] [--plot DIR]`:
 // fits the ball-screw finger model to gripper logs (models/identify.hpp) and prints the estimates.
 #include <CLI/CLI.hpp>
+#include <glog/logging.h>
+
 #include <cstdio>
 #include <iostream>
 
@@ -57,6 +59,10 @@ void setup_identify(CLI::App& app) {
   sub->add_option("--substeps", opt->run.options.substeps, "RK4 steps per sample")->check(CLI::Range(1, 100));
   sub->add_option("--threads", opt->run.options.num_threads, "Ceres threads")->check(CLI::Range(1, 64));
   sub->callback([opt] {
+    // Ceres reports through glog; every outcome it logs (a rank-deficient covariance on the way
+    // to a non-identifiability refusal, a rejected trial step) reaches the user through the
+    // library's result or its one-line error instead.
+    FLAGS_minloglevel = google::GLOG_FATAL;
     models::IdentifyRun run = opt->run;
     run.options.prior.pad = models::PadByName(opt->pad);
     std::string f = opt->fit;

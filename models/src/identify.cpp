@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <numeric>
@@ -519,7 +520,7 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
   const int rounds = loss ? 3 : 1;
   std::unique_ptr<ceres::Problem> ss;
   std::vector<double*> nuisance_blocks;
-  std::size_t n_data = 0;
+  std::size_t n_data = 0, free_z = 0;
   for (int round = 0; round < rounds; ++round) {
     residual_stats(&sims);
     if (loss) {
@@ -543,12 +544,22 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
     ss->SetParameterBlockConstant(dummy.data());
     nuisance_blocks.clear();
     n_data = 0;
+    free_z = 0;
     for (std::size_t l = 0; l < logs.size(); ++l) {
       auto* f = new SegmentResidual{&su, &data[l], 0, logs[l].size(), false, 1.0 / sig_x, 1.0 / sig_f};
       n_data += static_cast<std::size_t>(f->NumResiduals() - kZ);
       ss->AddResidualBlock(MakeCost(f, options.numeric_diff), nullptr, theta.data(), z0[l].data(), dummy.data(),
                            &walls[l]);
       nuisance_blocks.push_back(z0[l].data());
+      // A log that starts free of contact barely sees its initial current, beam deflection and
+      // tip slip (they decay within a few ms, below the noise): keep the multiple-shooting values
+      // so the covariance Jacobian stays full-rank; only x and v are re-estimated.
+      if (logs[l].has_force() && std::abs(logs[l].f_N[0]) > std::max(0.05, 10 * sig_f)) {
+        free_z += kZ;
+      } else {
+        ss->SetManifold(z0[l].data(), new ceres::SubsetManifold(kZ, {0, 3, 4}));
+        free_z += 2;
+      }
       if (data[l].contact)
         nuisance_blocks.push_back(&walls[l]);
       else
@@ -568,54 +579,91 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
   }
 
   // ---- Uncertainty and identifiability ---------------------------------------------------------
+  const auto t_unc = std::chrono::steady_clock::now();
+  const int nfree = static_cast<int>(free_idx.size());
+  std::size_t p_count = static_cast<std::size_t>(nfree) + free_z;
+  for (std::size_t l = 0; l < logs.size(); ++l) p_count += data[l].contact ? 1 : 0;
+  if (n_data <= p_count) throw InputError(JoinNames(logs), "fewer samples than parameters");
   double cost = 0;
-  ceres::CRSMatrix jac;
   {
     ceres::Problem::EvaluateOptions eo;
-    eo.parameter_blocks.push_back(theta.data());
-    for (double* b : nuisance_blocks) eo.parameter_blocks.push_back(b);
     eo.apply_loss_function = false;
-    ss->Evaluate(eo, &cost, nullptr, nullptr, &jac);
+    eo.num_threads = options.num_threads;
+    ss->Evaluate(eo, &cost, nullptr, nullptr, nullptr);
   }
-  const int nfree = static_cast<int>(free_idx.size());
-  const int ncols = jac.num_cols;
-  const std::size_t p_count = static_cast<std::size_t>(ncols);
-  if (n_data <= p_count) throw InputError(JoinNames(logs), "fewer samples than parameters");
   res.s2 = 2 * cost / static_cast<double>(n_data - p_count);
-  Eigen::MatrixXd JtJ = Eigen::MatrixXd::Zero(ncols, ncols);
-  {
+  Eigen::VectorXd scale(nfree);
+  for (int i = 0; i < nfree; ++i) scale[i] = theta[free_idx[i]];
+  // Covariance of the fitted multipliers (tangent space of the SubsetManifold) from
+  // ceres::Covariance, DENSE_SVD, unscaled: cov = (JᵀJ)⁻¹ with the nuisance (initial states,
+  // obstacle positions) marginalised. null_space_rank = 0 makes Compute() fail on a numerically
+  // singular Jacobian instead of silently dropping the null directions.
+  auto covariance = [&](int null_space_rank, Eigen::MatrixXd* cov) {
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = null_space_rank;
+    co.apply_loss_function = false;
+    co.num_threads = options.num_threads;
+    ceres::Covariance covar(co);
+    const std::vector<std::pair<const double*, const double*>> blocks = {{theta.data(), theta.data()}};
+    if (!covar.Compute(blocks, ss.get())) return false;
+    std::vector<double> buf(static_cast<std::size_t>(nfree * nfree));
+    covar.GetCovarianceBlockInTangentSpace(theta.data(), theta.data(), buf.data());
+    *cov = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(buf.data(), nfree,
+                                                                                                     nfree);
+    return true;
+  };
+  // Directions in relative parameter space (d p / p) with their standard deviations.
+  std::vector<std::pair<double, Eigen::VectorXd>> directions;
+  Eigen::MatrixXd cov_theta;
+  if (covariance(0, &cov_theta)) {
+    const Eigen::MatrixXd rel = res.s2 * (scale.asDiagonal().inverse() * cov_theta * scale.asDiagonal().inverse());
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ec(rel);
+    for (int k = 0; k < nfree; ++k)
+      directions.emplace_back(std::sqrt(std::max(0.0, ec.eigenvalues()[k])), ec.eigenvectors().col(k));
+  } else {
+    // Rank-deficient somewhere: find out whether the fitted parameters or only the nuisance are.
+    ceres::CRSMatrix jac;
+    ceres::Problem::EvaluateOptions eo;
+    eo.parameter_blocks.push_back(theta.data());
+    for (double* blk : nuisance_blocks) eo.parameter_blocks.push_back(blk);
+    eo.apply_loss_function = false;
+    eo.num_threads = options.num_threads;
+    ss->Evaluate(eo, nullptr, nullptr, nullptr, &jac);
+    const int ncols = jac.num_cols;
+    Eigen::MatrixXd JtJ = Eigen::MatrixXd::Zero(ncols, ncols);
     for (int r = 0; r < jac.num_rows; ++r) {
       Eigen::VectorXd row = Eigen::VectorXd::Zero(ncols);
       for (int q = jac.rows[r]; q < jac.rows[r + 1]; ++q) row[jac.cols[q]] = jac.values[q];
       JtJ.selfadjointView<Eigen::Lower>().rankUpdate(row);
     }
     JtJ = JtJ.selfadjointView<Eigen::Lower>();
-  }
-  // Information about the fitted parameters after the nuisance (initial states, obstacle
-  // positions) is profiled out: the Schur complement A − B D⁺ Bᵀ, in relative units (the block
-  // holds multipliers of the prior, so scale by θ to get d p / p).
-  const Eigen::MatrixXd A = JtJ.topLeftCorner(nfree, nfree);
-  const Eigen::MatrixXd B = JtJ.topRightCorner(nfree, ncols - nfree);
-  const Eigen::MatrixXd D = JtJ.bottomRightCorner(ncols - nfree, ncols - nfree);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ed(D);
-  Eigen::VectorXd dinv = ed.eigenvalues();
-  const double dmax = dinv.cwiseAbs().maxCoeff();
-  for (int i = 0; i < dinv.size(); ++i) dinv[i] = dinv[i] > 1e-12 * dmax ? 1.0 / dinv[i] : 0.0;
-  const Eigen::MatrixXd Dp = ed.eigenvectors() * dinv.asDiagonal() * ed.eigenvectors().transpose();
-  Eigen::MatrixXd info = A - B * Dp * B.transpose();
-  Eigen::VectorXd scale(nfree);
-  for (int i = 0; i < nfree; ++i) scale[i] = theta[free_idx[i]];
-  info = scale.asDiagonal().inverse() * info * scale.asDiagonal().inverse();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ei(info);
-  {
-    std::vector<std::string> bad;
-    std::ostringstream msg;
+    // Information about the fitted parameters after the nuisance (initial states, obstacle
+    // positions) is profiled out: the Schur complement A − B D⁺ Bᵀ, in relative units (the block
+    // holds multipliers of the prior, so scale by θ to get d p / p).
+    const Eigen::MatrixXd A = JtJ.topLeftCorner(nfree, nfree);
+    const Eigen::MatrixXd B = JtJ.topRightCorner(nfree, ncols - nfree);
+    const Eigen::MatrixXd D = JtJ.bottomRightCorner(ncols - nfree, ncols - nfree);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ed(D);
+    Eigen::VectorXd dinv = ed.eigenvalues();
+    const double dmax = dinv.cwiseAbs().maxCoeff();
+    for (int i = 0; i < dinv.size(); ++i) dinv[i] = dinv[i] > 1e-12 * dmax ? 1.0 / dinv[i] : 0.0;
+    const Eigen::MatrixXd Dp = ed.eigenvectors() * dinv.asDiagonal() * ed.eigenvectors().transpose();
+    Eigen::MatrixXd info = A - B * Dp * B.transpose();
+    info = scale.asDiagonal().inverse() * info * scale.asDiagonal().inverse();
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ei(info);
     const double imax = std::max(ei.eigenvalues().cwiseAbs().maxCoeff(), 1e-300);
     for (int k = 0; k < nfree; ++k) {
       const double mu = ei.eigenvalues()[k];
-      const double rel_std = mu > 1e-13 * imax ? std::sqrt(res.s2 / mu) : std::numeric_limits<double>::infinity();
+      directions.emplace_back(mu > 1e-13 * imax ? std::sqrt(res.s2 / mu) : std::numeric_limits<double>::infinity(),
+                              ei.eigenvectors().col(k));
+    }
+  }
+  {
+    std::vector<std::string> bad;
+    std::ostringstream msg;
+    for (const auto& [rel_std, v] : directions) {
       if (rel_std <= options.max_relative_std) continue;
-      const Eigen::VectorXd v = ei.eigenvectors().col(k);
       std::vector<int> order(nfree);
       std::iota(order.begin(), order.end(), 0);
       std::sort(order.begin(), order.end(), [&](int a, int b) { return std::abs(v[a]) > std::abs(v[b]); });
@@ -667,21 +715,12 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
                                  bad);
     }
   }
-  // Standard deviations from ceres::Covariance on the final single-shooting problem (DENSE_SVD:
-  // robust to nuisance directions the logs do not see, e.g. the tip's initial deflection).
-  std::array<double, kTheta * kTheta> cov{};
-  {
-    ceres::Covariance::Options co;
-    co.algorithm_type = ceres::DENSE_SVD;
-    co.null_space_rank = -1;
-    co.apply_loss_function = false;
-    ceres::Covariance covar(co);
-    std::vector<std::pair<const double*, const double*>> blocks = {{theta.data(), theta.data()}};
-    if (!covar.Compute(blocks, ss.get()))
-      throw InputError(JoinNames(logs), "the covariance of the fit could not be computed");
-    covar.GetCovarianceBlock(theta.data(), theta.data(), cov.data());
-  }
+  if (cov_theta.size() == 0 && !covariance(-1, &cov_theta))
+    throw InputError(JoinNames(logs), "the covariance of the fit could not be computed");
 
+  res.report += "identifiability + covariance: " +
+                FormatNumber(std::round(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_unc).count() * 1000) / 1000) +
+                " s\n";
   // ---- Results ---------------------------------------------------------------------------------
   res.params = ParamsFromTheta(su, theta.data());
   for (int j = 0; j < kTheta; ++j) {
@@ -690,7 +729,9 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
     e.prior = su.nominal[j];
     e.value = FingerParamValue(res.params, e.name);
     e.fitted = fitted[j];
-    e.std = fitted[j] ? std::sqrt(std::max(0.0, res.s2 * cov[j * kTheta + j])) * su.nominal[j] : 0.0;
+    const auto it = std::find(free_idx.begin(), free_idx.end(), j);
+    const long ti = it - free_idx.begin();
+    e.std = fitted[j] ? std::sqrt(std::max(0.0, res.s2 * cov_theta(ti, ti))) * su.nominal[j] : 0.0;
     res.estimates.push_back(e);
   }
   res.sigma_x_m = sig_x;
