@@ -49,7 +49,7 @@ struct IdentifyOptions {
   std::vector<std::string> fit;
   /// Start values of the fitted parameters and values of all fixed ones (datasheet R, lead...)
   /// and the pad (its material must match the logs' pad). F_s = F_c in the prior means "no
-  /// Stribeck": F_s then follows F_c unless F_s itself is fitted.
+  /// Stribeck": F_s then follows the fitted F_c.
   FingerParams prior;
   /// Multiple-shooting segment length. Shorter = more robust to a poor start, more states.
   double segment_s = 0.2;
