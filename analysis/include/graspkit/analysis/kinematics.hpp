@@ -1,0 +1,93 @@
+#pragma once
+// Quantities derived from tracked markers (thesis §5.2.2, §5.4.2): contact instants from LED
+// states, object displacement in the first-contact and lift-up phases (Fig. 5.3–5.5, Table 5.2),
+// the index:thumb fingertip displacement ratio (Fig. 5.17/5.18) and the joint angles θ1..θ5
+// (Fig. 5.19–5.21).
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/types.hpp>
+
+#include "graspkit/analysis/study.hpp"
+#include "graspkit/analysis/study_io.hpp"
+
+namespace graspkit::analysis {
+
+/// Markers per frame: NaN where a marker is missing. `interpolated` marks positions filled by
+/// FillGaps (derived quantities only; markers.csv never holds them).
+struct MarkerSeries {
+  int n_frames = 0;
+  std::vector<double> t_s;  ///< per frame (NaN for a frame with no row at all)
+  std::map<std::string, std::vector<cv::Point2d>> xy;
+  std::map<std::string, std::vector<std::uint8_t>> interpolated;
+  /// Position of `name` at frame k, or nullopt when missing (or unknown name / out of range).
+  std::optional<cv::Point2d> At(const std::string& name, int k) const;
+};
+
+/// Builds the per-frame series from markers.csv rows. `n_frames` ≤ 0: max frame + 1.
+MarkerSeries ToSeries(const MarkerTable& t, int n_frames = 0);
+
+/// Fills interior gaps of at most `max_gap_frames` missing frames by linear interpolation between
+/// the frames either side (a gap at the start or end is never filled). Returns the number filled.
+int FillGaps(MarkerSeries& s, int max_gap_frames);
+
+/// mm per pixel from camera.scale: mm_per_px, or marker_spacing_mm / distance between the two
+/// named markers (mean over the frames where both are visible). Throws InputError(`source`,
+/// camera.scale) when the scale is missing or its markers never both visible.
+double CalcMmPerPx(const CameraSpec& camera, const MarkerSeries& s, const std::string& source);
+
+/// Contact events read from the LED states (FORMATS.md LED names object_table, index_object,
+/// thumb_object). A contact is the first frame the LED is on; lift-off is the first frame after
+/// the later contact in which object_table is off. Frames, not interpolated: the contact happened
+/// in (t[k−1], t[k]].
+struct LedEvents {
+  std::optional<int> index_frame, thumb_frame, liftoff_frame;
+  std::optional<double> index_s, thumb_s, liftoff_s;
+  /// index | thumb | both ("both": within `simultaneity_frames` frames, 0 = the same frame) | "".
+  std::string first_finger;
+};
+LedEvents CalcLedEvents(const LedTable& leds, int simultaneity_frames = 0);
+
+/// Object displacement (Fig. 5.3–5.5). Reference = each marker's mean position over the
+/// `pre_frames` frames before the first contact (frame 0 when contact is at frame 0). With
+/// p_m(k) the marker's position at frame k and the mean taken over the object markers visible
+/// at both frames:
+///   disp_first = mean_m |p_m(second contact) − ref_m|   (first-contact phase, t1..t2)
+///   disp_lift  = mean_m |p_m(lift-off) − p_m(second contact)|   (lift-up phase)
+///   disp_total = mean_m |p_m(lift-off) − ref_m|   (before contact → lift, Fig. 5.3)
+struct Displacement {
+  std::optional<double> first_mm, lift_mm, total_mm;
+  int markers_used = 0;
+  bool used_interpolated = false;  ///< a position came from FillGaps
+};
+Displacement CalcObjectDisplacement(const MarkerSeries& s, const std::vector<std::string>& object_markers,
+                                    double mm_per_px, int first_contact_frame, std::optional<int> second_contact_frame,
+                                    std::optional<int> liftoff_frame, int pre_frames = 5);
+
+/// The 5 joint angles (Fig. 5.19) of the hand polygon index_tip–index_dip–index_pip–index_mcp–
+/// thumb_mcp–thumb_ip–thumb_tip (Fig. 5.16): θj is the signed turning angle at the j-th interior
+/// vertex (θ1 index DIP, θ2 index PIP, θ3 index MCP, θ4 thumb MCP, θ5 thumb IP) from the incoming
+/// segment's direction to the outgoing one, radians in (−π, π], positive counter-clockwise as seen
+/// on the screen (image y points down, so this is atan2(−cross, dot) of image vectors).
+/// `chain` holds the 7 points in the polygon's order.
+std::array<double, 5> CalcJointAngles(const std::array<cv::Point2d, 7>& chain);
+
+/// Finger motion in a squeeze (§5.4): from the first frame with all seven finger markers to the
+/// frame of the smallest tip-to-tip distance (the object most compressed: the action complete).
+///   ratio_index = |Δ index_tip| / (|Δ index_tip| + |Δ thumb_tip|)   (Fig. 5.17/5.18)
+///   theta_range_deg[j] = θj(end) − θj(start), signed (Fig. 5.20/5.21)
+struct FingerMotion {
+  std::optional<double> ratio_index, index_travel_mm, thumb_travel_mm;
+  std::optional<std::array<double, 5>> theta_range_deg;
+  int start_frame = -1, end_frame = -1;
+  bool used_interpolated = false;
+};
+/// index = [mcp, pip, dip, tip], thumb = [mcp, ip, tip] (camera.markers order).
+FingerMotion CalcFingerMotion(const MarkerSeries& s, const std::vector<std::string>& index,
+                              const std::vector<std::string>& thumb, double mm_per_px);
+
+}  // namespace graspkit::analysis

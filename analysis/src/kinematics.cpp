@@ -1,0 +1,236 @@
+#include "graspkit/analysis/kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "graspkit/models/error.hpp"
+
+namespace graspkit::analysis {
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+bool Valid(const cv::Point2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+}  // namespace
+
+std::optional<cv::Point2d> MarkerSeries::At(const std::string& name, int k) const {
+  const auto it = xy.find(name);
+  if (it == xy.end() || k < 0 || k >= n_frames) return std::nullopt;
+  const auto& p = it->second[k];
+  if (!Valid(p)) return std::nullopt;
+  return p;
+}
+
+MarkerSeries ToSeries(const MarkerTable& t, int n_frames) {
+  MarkerSeries s;
+  int n = n_frames;
+  if (n <= 0)
+    for (int f : t.frame) n = std::max(n, f + 1);
+  s.n_frames = n;
+  s.t_s.assign(n, kNaN);
+  for (std::size_t i = 0; i < t.frame.size(); ++i) {
+    const int k = t.frame[i];
+    if (k < 0 || k >= n) continue;
+    auto& v = s.xy[t.marker[i]];
+    if (v.empty()) {
+      v.assign(n, cv::Point2d(kNaN, kNaN));
+      s.interpolated[t.marker[i]].assign(n, 0);
+    }
+    v[k] = {t.x_px[i], t.y_px[i]};
+    s.t_s[k] = t.t_s[i];
+  }
+  return s;
+}
+
+int FillGaps(MarkerSeries& s, int max_gap) {
+  int filled = 0;
+  for (auto& [name, v] : s.xy) {
+    auto& flag = s.interpolated[name];
+    int last = -1;
+    for (int k = 0; k < s.n_frames; ++k) {
+      if (!Valid(v[k])) continue;
+      const int gap = k - last - 1;
+      if (last >= 0 && gap > 0 && gap <= max_gap) {
+        for (int j = last + 1; j < k; ++j) {
+          const double a = double(j - last) / (k - last);
+          v[j] = v[last] * (1 - a) + v[k] * a;
+          flag[j] = 1;
+          ++filled;
+        }
+      }
+      last = k;
+    }
+  }
+  return filled;
+}
+
+double CalcMmPerPx(const CameraSpec& camera, const MarkerSeries& s, const std::string& source) {
+  if (camera.mm_per_px) return *camera.mm_per_px;
+  if (!camera.marker_spacing_mm)
+    throw InputError(source, 0, "camera.scale",
+                     "missing: give {mm_per_px: S} or {marker_spacing_mm: D, between: [a, b]} to turn pixels into mm");
+  const auto& [a, b] = camera.spacing_between;
+  double sum = 0;
+  int n = 0;
+  for (int k = 0; k < s.n_frames; ++k) {
+    const auto pa = s.At(a, k), pb = s.At(b, k);
+    if (!pa || !pb) continue;
+    sum += cv::norm(*pa - *pb);
+    ++n;
+  }
+  if (n == 0 || !(sum > 0))
+    throw InputError(source, 0, "camera.scale.between",
+                     "markers '" + a + "' and '" + b + "' are never both visible: no scale");
+  return *camera.marker_spacing_mm / (sum / n);
+}
+
+LedEvents CalcLedEvents(const LedTable& leds, int simultaneity_frames) {
+  LedEvents e;
+  std::map<std::string, std::vector<std::pair<int, int>>> by;  // led → (frame, on), frame order
+  std::map<int, double> time;
+  for (std::size_t i = 0; i < leds.frame.size(); ++i) {
+    by[leds.led[i]].emplace_back(leds.frame[i], leds.on[i]);
+    time[leds.frame[i]] = leds.t_s[i];
+  }
+  for (auto& [n, v] : by) std::sort(v.begin(), v.end());
+  auto first_on = [&](const std::string& name) -> std::optional<int> {
+    const auto it = by.find(name);
+    if (it == by.end()) return std::nullopt;
+    for (const auto& [f, on] : it->second)
+      if (on) return f;
+    return std::nullopt;
+  };
+  e.index_frame = first_on("index_object");
+  e.thumb_frame = first_on("thumb_object");
+  if (e.index_frame) e.index_s = time[*e.index_frame];
+  if (e.thumb_frame) e.thumb_s = time[*e.thumb_frame];
+  if (e.index_frame && e.thumb_frame) {
+    const int d = *e.index_frame - *e.thumb_frame;
+    e.first_finger = std::abs(d) <= simultaneity_frames ? "both" : d < 0 ? "index" : "thumb";
+  } else if (e.index_frame) {
+    e.first_finger = "index";
+  } else if (e.thumb_frame) {
+    e.first_finger = "thumb";
+  }
+  if (const auto it = by.find("object_table"); it != by.end() && (e.index_frame || e.thumb_frame)) {
+    const int after = std::max(e.index_frame.value_or(-1), e.thumb_frame.value_or(-1));
+    bool was_on = false;
+    for (const auto& [f, on] : it->second) {
+      if (on) was_on = true;
+      // The object must have stood on the table (LED lit) before it can leave it.
+      if (f >= after && !on && was_on) {
+        e.liftoff_frame = f;
+        e.liftoff_s = time[f];
+        break;
+      }
+    }
+  }
+  return e;
+}
+
+Displacement CalcObjectDisplacement(const MarkerSeries& s, const std::vector<std::string>& object_markers,
+                                    double mm_per_px, int first_contact_frame, std::optional<int> second_contact_frame,
+                                    std::optional<int> liftoff_frame, int pre_frames) {
+  Displacement d;
+  double sf = 0, sl = 0, st = 0;
+  int nf = 0, nl = 0, nt = 0;
+  auto flagged = [&](const std::string& m, int k) {
+    const auto it = s.interpolated.find(m);
+    return it != s.interpolated.end() && k >= 0 && k < s.n_frames && it->second[k];
+  };
+  for (const auto& m : object_markers) {
+    cv::Point2d ref(0, 0);
+    int nref = 0;
+    const int k0 = std::max(0, first_contact_frame - pre_frames), k1 = std::max(1, first_contact_frame);
+    for (int k = k0; k < k1; ++k)
+      if (const auto p = s.At(m, k)) {
+        ref += *p;
+        ++nref;
+        d.used_interpolated |= flagged(m, k);
+      }
+    if (nref == 0) continue;
+    ref *= 1.0 / nref;
+    ++d.markers_used;
+    std::optional<cv::Point2d> p2, pl;
+    if (second_contact_frame) p2 = s.At(m, *second_contact_frame);
+    if (liftoff_frame) pl = s.At(m, *liftoff_frame);
+    if (p2) {
+      sf += cv::norm(*p2 - ref);
+      ++nf;
+      d.used_interpolated |= flagged(m, *second_contact_frame);
+    }
+    if (pl) {
+      st += cv::norm(*pl - ref);
+      ++nt;
+      d.used_interpolated |= flagged(m, *liftoff_frame);
+    }
+    if (p2 && pl) {
+      sl += cv::norm(*pl - *p2);
+      ++nl;
+    }
+  }
+  if (nf) d.first_mm = sf / nf * mm_per_px;
+  if (nl) d.lift_mm = sl / nl * mm_per_px;
+  if (nt) d.total_mm = st / nt * mm_per_px;
+  return d;
+}
+
+std::array<double, 5> CalcJointAngles(const std::array<cv::Point2d, 7>& c) {
+  std::array<double, 5> th{};
+  for (int j = 1; j <= 5; ++j) {
+    const cv::Point2d a = c[j] - c[j - 1], b = c[j + 1] - c[j];
+    const double cross = a.x * b.y - a.y * b.x, dot = a.dot(b);
+    th[j - 1] = std::atan2(-cross, dot);  // image y down: negate for counter-clockwise on screen
+  }
+  return th;
+}
+
+FingerMotion CalcFingerMotion(const MarkerSeries& s, const std::vector<std::string>& index,
+                              const std::vector<std::string>& thumb, double mm_per_px) {
+  FingerMotion f;
+  if (index.size() != 4 || thumb.size() != 3) return f;
+  const std::array<std::string, 7> names = {index[3], index[2], index[1], index[0], thumb[0], thumb[1], thumb[2]};
+  auto chain = [&](int k) -> std::optional<std::array<cv::Point2d, 7>> {
+    std::array<cv::Point2d, 7> c;
+    for (int i = 0; i < 7; ++i) {
+      const auto p = s.At(names[i], k);
+      if (!p) return std::nullopt;
+      c[i] = *p;
+    }
+    return c;
+  };
+  int start = -1, end = -1;
+  double best = std::numeric_limits<double>::max();
+  for (int k = 0; k < s.n_frames; ++k) {
+    const auto c = chain(k);
+    if (!c) continue;
+    if (start < 0) start = k;
+    const double gap = cv::norm((*c)[0] - (*c)[6]);
+    if (gap < best) {
+      best = gap;
+      end = k;
+    }
+  }
+  if (start < 0 || end <= start) return f;
+  const auto c0 = *chain(start), c1 = *chain(end);
+  for (int i = 0; i < 7; ++i) {
+    const auto& fl = s.interpolated.at(names[i]);
+    f.used_interpolated |= fl[start] || fl[end];
+  }
+  f.start_frame = start;
+  f.end_frame = end;
+  const double di = cv::norm(c1[0] - c0[0]) * mm_per_px, dt = cv::norm(c1[6] - c0[6]) * mm_per_px;
+  f.index_travel_mm = di;
+  f.thumb_travel_mm = dt;
+  if (di + dt > 0) f.ratio_index = di / (di + dt);
+  const auto a0 = CalcJointAngles(c0), a1 = CalcJointAngles(c1);
+  std::array<double, 5> r{};
+  for (int j = 0; j < 5; ++j) {
+    double d = a1[j] - a0[j];
+    d = std::remainder(d, 2 * M_PI);
+    r[j] = d * 180.0 / M_PI;
+  }
+  f.theta_range_deg = r;
+  return f;
+}
+
+}  // namespace graspkit::analysis

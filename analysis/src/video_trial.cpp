@@ -1,0 +1,207 @@
+#include "graspkit/analysis/video_trial.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
+#include "graspkit/models/progress.hpp"
+
+namespace graspkit::analysis {
+namespace fs = std::filesystem;
+
+std::string VideoAnalysisOptions::Validate() const {
+  if (auto e = track.Validate(); !e.empty()) return e;
+  if (max_gap_frames < 0) return "max_gap_frames: must be >= 0";
+  if (pre_contact_frames < 1) return "pre_contact_frames: must be >= 1";
+  if (simultaneity_frames < 0) return "simultaneity_frames: must be >= 0";
+  return {};
+}
+
+VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& trial, const VideoAnalysisOptions& o) {
+  const std::string yaml = (study.folder / "study.yaml").string();
+  if (auto e = o.Validate(); !e.empty()) throw InputError(yaml, 0, "options", e);
+  if (!study.camera) throw InputError(yaml, 0, "camera", "the study has no camera section (needed for video analysis)");
+  const CameraSpec& cam = *study.camera;
+  VideoTrialResult r;
+  r.trial = trial.id;
+  r.subject = trial.subject;
+  const auto targets = TrackTargets::FromSpecs(cam, study.object, yaml);
+  if (trial.video) {
+    r.track = TrackVideo(*trial.video, targets, o.track);
+    r.tracked = true;
+  } else if (trial.markers_csv) {
+    r.track.markers = ReadMarkers(*trial.markers_csv);
+    if (trial.leds_csv) r.track.leds = ReadLeds(*trial.leds_csv);
+    int n = 0;
+    for (int f : r.track.markers.frame) n = std::max(n, f + 1);
+    for (int f : r.track.leds.frame) n = std::max(n, f + 1);
+    r.track.frames = n;
+    r.track.fps = cam.fps;
+  } else {
+    throw InputError(trial.folder.string(), 0, "video", "the trial has neither a video nor markers.csv");
+  }
+  r.frames = r.track.frames;
+  r.fps = r.track.fps;
+  r.container_timestamps = r.track.container_timestamps;
+  const std::string source = trial.video ? trial.video->string() : trial.markers_csv->string();
+
+  MarkerSeries series = ToSeries(r.track.markers, r.track.frames);
+  // Missing samples: after a marker's first row, frames without a row.
+  for (const auto& [name, v] : series.xy) {
+    int first = -1;
+    for (int k = 0; k < series.n_frames; ++k) {
+      const bool ok = std::isfinite(v[k].x);
+      if (ok && first < 0) first = k;
+      if (!ok && first >= 0) ++r.missing_samples;
+    }
+  }
+  r.interpolated_samples = FillGaps(series, o.max_gap_frames);
+  r.mm_per_px = CalcMmPerPx(cam, series, yaml);
+
+  const LedEvents ev = CalcLedEvents(r.track.leds, o.simultaneity_frames);
+  r.first_finger_video = ev.first_finger;
+  r.frame_contact_index = ev.index_frame;
+  r.frame_contact_thumb = ev.thumb_frame;
+  r.frame_liftoff = ev.liftoff_frame;
+  if (ev.index_s) r.t_contact_index_video_s = *ev.index_s + trial.video_offset_s;
+  if (ev.thumb_s) r.t_contact_thumb_video_s = *ev.thumb_s + trial.video_offset_s;
+  if (ev.liftoff_s) r.t_liftoff_video_s = *ev.liftoff_s + trial.video_offset_s;
+
+  const auto& objects = targets.object;
+  if (!objects.empty() && (ev.index_frame || ev.thumb_frame)) {
+    const int first = std::min(ev.index_frame.value_or(1 << 30), ev.thumb_frame.value_or(1 << 30));
+    std::optional<int> second;
+    if (ev.index_frame && ev.thumb_frame) second = std::max(*ev.index_frame, *ev.thumb_frame);
+    const auto d = CalcObjectDisplacement(series, objects, r.mm_per_px, first, second, ev.liftoff_frame,
+                                          o.pre_contact_frames);
+    r.disp_first_mm = d.first_mm;
+    r.disp_lift_mm = d.lift_mm;
+    r.disp_total_mm = d.total_mm;
+    r.gaps_used |= d.used_interpolated;
+  }
+  if (!targets.index.empty() || !targets.thumb.empty()) {
+    if (targets.index.size() != 4 || targets.thumb.size() != 3)
+      throw InputError(yaml, 0, "camera.markers",
+                       "finger motion needs 4 index markers (mcp, pip, dip, tip) and 3 thumb markers (mcp, ip, tip)");
+    const auto f = CalcFingerMotion(series, targets.index, targets.thumb, r.mm_per_px);
+    r.ratio_index = f.ratio_index;
+    r.index_travel_mm = f.index_travel_mm;
+    r.thumb_travel_mm = f.thumb_travel_mm;
+    r.theta_range_deg = f.theta_range_deg;
+    r.gaps_used |= f.used_interpolated;
+  }
+  (void)source;
+  return r;
+}
+
+VideoForceAlignment AlignVideoToForces(const VideoTrialResult& v, std::optional<double> ti, std::optional<double> tt) {
+  VideoForceAlignment a;
+  std::vector<double> d;
+  if (ti && v.t_contact_index_video_s) d.push_back(*ti - *v.t_contact_index_video_s);
+  if (tt && v.t_contact_thumb_video_s) d.push_back(*tt - *v.t_contact_thumb_video_s);
+  a.fingers = static_cast<int>(d.size());
+  if (d.empty()) return a;
+  double s = 0;
+  for (double x : d) s += x;
+  a.offset_s = s / d.size();
+  if (d.size() == 2) a.spread_s = std::abs(d[0] - d[1]);
+  return a;
+}
+
+namespace {
+TrackedTrial WriteTrack(const VideoTrack& v, const fs::path& out, const std::string& id) {
+  // Both tables are built in memory first, then each written atomically: a failure never leaves
+  // a half-written file (a failed trial leaves none at all).
+  WriteMarkers(out / "markers.csv", v.markers);
+  WriteLeds(out / "leds.csv", v.leds);
+  TrackedTrial t;
+  t.trial = id;
+  t.frames = v.frames;
+  t.fps = v.fps;
+  t.marker_rows = static_cast<int>(v.markers.frame.size());
+  return t;
+}
+}  // namespace
+
+TrackedTrial TrackOneVideo(const fs::path& video, const StudySpec& study, const fs::path& out, const TrackOptions& o) {
+  const auto v = TrackVideo(video, study, o);
+  return WriteTrack(v, out, video.stem().string());
+}
+
+std::vector<TrackedTrial> TrackStudy(const fs::path& folder, const fs::path& out, const TrackOptions& o, bool progress) {
+  const Study study = LoadStudy(folder);
+  const std::string yaml = (study.spec.folder / "study.yaml").string();
+  if (!study.spec.camera) throw InputError(yaml, 0, "camera", "the study has no camera section: nothing to track");
+  std::vector<TrackedTrial> res;
+  std::size_t with_video = 0;
+  for (const auto& t : study.trials) with_video += t.video ? 1 : 0;
+  Progress bar("track", with_video, progress ? -1 : 0);
+  for (const auto& t : study.trials) {
+    if (!t.video) continue;
+    try {
+      auto r = WriteTrack(TrackVideo(*t.video, study.spec, o), out / t.id, t.id);
+      res.push_back(r);
+    } catch (const std::exception& e) {
+      TrackedTrial bad;
+      bad.trial = t.id;
+      bad.status = e.what();
+      res.push_back(bad);
+    }
+    bar.Tick();
+  }
+  bar.Finish();
+  return res;
+}
+
+void WriteDisplacementCsv(const fs::path& csv, const Study& study, const std::vector<VideoTrialResult>& results) {
+  std::map<std::string, const TrialSpec*> by_id;
+  for (const auto& t : study.trials) by_id[t.id] = &t;
+  struct Acc {
+    std::vector<double> f, l, t;
+  };
+  std::map<std::tuple<std::string, std::string, std::string>, Acc> groups;
+  for (const auto& r : results) {
+    if (r.status != "ok") continue;
+    std::string mass = FormatNumber(study.spec.object.mass_g), speed;
+    if (const auto it = by_id.find(r.trial); it != by_id.end())
+      for (const auto& [k, v] : it->second->condition) {
+        if (k == "mass_g") mass = v;
+        if (k == "speed") speed = v;
+      }
+    auto& a = groups[{r.subject, mass, speed}];
+    if (r.disp_first_mm) a.f.push_back(*r.disp_first_mm);
+    if (r.disp_lift_mm) a.l.push_back(*r.disp_lift_mm);
+    if (r.disp_total_mm) a.t.push_back(*r.disp_total_mm);
+  }
+  CsvWriter w({"subject", "mass_g", "speed", "disp_first_mean_mm", "disp_first_sd_mm", "disp_first_n", "disp_lift_mean_mm",
+               "disp_lift_sd_mm", "disp_lift_n", "disp_total_mean_mm", "disp_total_sd_mm", "disp_total_n"});
+  auto stats = [&](const std::vector<double>& v) {
+    if (v.empty()) {
+      w.Empty().Empty().Add(0);
+      return;
+    }
+    double m = 0;
+    for (double x : v) m += x;
+    m /= v.size();
+    double ss = 0;
+    for (double x : v) ss += (x - m) * (x - m);
+    w.Add(m);
+    if (v.size() > 1)
+      w.Add(std::sqrt(ss / (v.size() - 1)));
+    else
+      w.Empty();
+    w.Add(v.size());
+  };
+  for (const auto& [key, a] : groups) {
+    w.Row().Add(std::get<0>(key)).Add(std::get<1>(key)).Add(std::get<2>(key));
+    stats(a.f);
+    stats(a.l);
+    stats(a.t);
+  }
+  w.WriteAtomic(csv);
+}
+
+}  // namespace graspkit::analysis

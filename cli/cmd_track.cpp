@@ -1,0 +1,73 @@
+// `grasp track VIDEO|STUDY --out DIR`: marker tracking and LED states → markers.csv + leds.csv
+// (FORMATS.md). A study writes DIR/<trial>/ per trial with a video; one video (with --study for the
+// camera spec) writes DIR/ directly.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "command.hpp"
+#include "graspkit/analysis/study_io.hpp"
+#include "graspkit/analysis/video_trial.hpp"
+#include "graspkit/models/error.hpp"
+
+namespace graspkit::cli {
+namespace {
+namespace fs = std::filesystem;
+
+struct TrackCliOptions {
+  std::string input, out, study;
+  analysis::TrackOptions track;
+  bool no_container_time = false;
+};
+
+void setup_track(CLI::App& app) {
+  auto opt = std::make_shared<TrackCliOptions>();
+  auto* sub = app.add_subcommand("track", "Track markers and LED states in overhead videos → markers.csv, leds.csv");
+  sub->add_option("INPUT", opt->input, "A video file (with --study), or a study folder")->required();
+  sub->add_option("--out", opt->out, "Output folder")->required();
+  sub->add_option("--study", opt->study, "Study folder or study.yaml giving the camera spec (for a single video)");
+  sub->add_option("--polarity", opt->track.polarity, "bright | dark | auto (default: study.yaml camera.polarity)")
+      ->check(CLI::IsMember({"bright", "dark", "auto"}));
+  sub->add_option("--gate-px", opt->track.gate_px, "Largest predicted-to-detected distance, px")->capture_default_str();
+  sub->add_option("--min-radius-px", opt->track.min_radius_px, "Smallest marker radius, px")->capture_default_str();
+  sub->add_option("--max-radius-px", opt->track.max_radius_px, "Largest marker radius, px")->capture_default_str();
+  sub->add_flag("--frame-times", opt->no_container_time, "Time frames as k / fps even when the container has timestamps");
+  sub->callback([opt] {
+    opt->track.use_container_timestamps = !opt->no_container_time;
+    if (const auto e = opt->track.Validate(); !e.empty()) throw InputError("grasp track", 0, "options", e);
+    const fs::path in = opt->input, out = opt->out;
+    std::error_code ec;
+    if (fs::exists(out, ec) && fs::exists(in, ec) && fs::equivalent(in, out, ec))
+      throw InputError(out.string(), "--out must not be the input folder (inputs are never written to)");
+    if (fs::is_directory(in, ec)) {
+      const auto res = analysis::TrackStudy(in, out, opt->track);
+      int bad = 0;
+      for (const auto& t : res) {
+        if (t.status == "ok")
+          std::cout << t.trial << ": ok: " << t.frames << " frames, " << t.marker_rows << " marker rows\n";
+        else {
+          std::cerr << t.trial << ": " << t.status << "\n";
+          ++bad;
+        }
+      }
+      std::cout << in.string() << ": tracked " << (res.size() - bad) << " of " << res.size() << " videos into "
+                << out.string() << "\n";
+      if (bad) SetExitCode(kExitTrialsFailed);
+      return;
+    }
+    if (opt->study.empty())
+      throw InputError(in.string(), 0, "--study", "a single video needs --study STUDY for the camera spec");
+    fs::path sy = opt->study;
+    if (fs::is_directory(sy, ec)) sy /= "study.yaml";
+    const auto spec = analysis::ReadStudyYaml(sy);
+    const auto t = analysis::TrackOneVideo(in, spec, out, opt->track);
+    std::cout << in.string() << ": ok: " << t.frames << " frames, " << t.marker_rows << " marker rows → "
+              << (out / "markers.csv").string() << ", " << (out / "leds.csv").string() << "\n";
+  });
+}
+
+}  // namespace
+GRASP_COMMAND(track, setup_track);
+}  // namespace graspkit::cli
