@@ -1,6 +1,7 @@
 #include "graspkit/analysis/tracking.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <functional>
@@ -221,11 +222,16 @@ std::vector<Blob> DetectBlobs(const cv::Mat& gray, bool bright, const TrackOptio
   const double sigma = EstimateNoiseSigma(gray);
   if (noise_sigma) *noise_sigma = sigma;
   // Local background: a median over a window twice as wide as the largest marker. A median (unlike a
-  // mean) keeps step edges — the object's top face against the table — so they leave no residue.
+  // mean) keeps step edges — the object's top face against the table — so they leave no residue. It
+  // is taken on a 4× smaller image (area-averaged) and scaled back: a 61-px median at full size costs
+  // ~50 ms, a third of a whole MJPG video's decoding; the background is smooth, so nothing is lost.
   cv::Mat g = bright ? gray : 255 - gray;
-  cv::Mat bg;
-  const int k = 2 * static_cast<int>(std::ceil(2 * o.max_radius_px)) + 1;
-  cv::medianBlur(g, bg, std::min(k, 255));
+  const int shrink = std::clamp(static_cast<int>(o.max_radius_px / 3), 1, 4);
+  cv::Mat small, small_bg, bg;
+  cv::resize(g, small, cv::Size((g.cols + shrink - 1) / shrink, (g.rows + shrink - 1) / shrink), 0, 0, cv::INTER_AREA);
+  const int k = 2 * static_cast<int>(std::ceil(2 * o.max_radius_px / shrink)) + 1;
+  cv::medianBlur(small, small_bg, std::min(k, 255));
+  cv::resize(small_bg, bg, g.size(), 0, 0, cv::INTER_LINEAR);
   cv::Mat diff;
   cv::subtract(g, bg, diff, cv::noArray(), CV_16S);
   for (const auto& [name, s] : exclude)
@@ -476,8 +482,19 @@ void MarkerTracker::Push(const cv::Mat& frame, int k, double t_s) {
     else
       gray = frame;
     if (frames_seen_ == 1) {
-      std::vector<double> all(gray.begin<std::uint8_t>(), gray.end<std::uint8_t>());
-      background_ = MedianOf(all);
+      // Median grey level of the scene from its histogram (decides LEDs that never change).
+      std::array<std::size_t, 256> hist{};
+      for (int y = 0; y < gray.rows; ++y) {
+        const std::uint8_t* p = gray.ptr<std::uint8_t>(y);
+        for (int x = 0; x < gray.cols; ++x) ++hist[p[x]];
+      }
+      const std::size_t half = gray.total() / 2;
+      std::size_t acc = 0;
+      for (int v = 0; v < 256; ++v)
+        if ((acc += hist[v]) > half) {
+          background_ = v;
+          break;
+        }
     }
     Initialize(gray, k, t_s);
     return;
