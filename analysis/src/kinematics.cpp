@@ -174,23 +174,33 @@ Displacement CalcObjectDisplacement(const MarkerSeries& s, const std::vector<std
   return d;
 }
 
-std::array<double, 5> CalcJointAngles(const std::array<cv::Point2d, 7>& c) {
-  std::array<double, 5> th{};
-  for (int j = 1; j <= 5; ++j) {
-    const cv::Point2d a = c[j] - c[j - 1], b = c[j + 1] - c[j];
-    const double cross = a.x * b.y - a.y * b.x, dot = a.dot(b);
-    th[j - 1] = std::atan2(-cross, dot);  // image y down: negate for counter-clockwise on screen
-  }
-  return th;
+std::array<int, 2> CalcFlexionSense(const FingerPoints& p) {
+  auto angle = [](const cv::Point2d& a, const cv::Point2d& b) { return std::atan2(b.y - a.y, b.x - a.x); };
+  // Total turn from the proximal to the distal visible segment (image y down, so + is clockwise on
+  // screen but counter-clockwise in the image's own x-right/y-down frame; only consistency matters).
+  const double ti = std::remainder(angle(p[2], p[3]) - angle(p[0], p[1]), 2 * M_PI);
+  const double tt = std::remainder(angle(p[5], p[6]) - angle(p[4], p[5]), 2 * M_PI);
+  constexpr double kStraight = 2.0 * M_PI / 180.0;
+  int si = std::abs(ti) > kStraight ? (ti > 0 ? 1 : -1) : 0;
+  int st = std::abs(tt) > kStraight ? (tt > 0 ? 1 : -1) : 0;
+  if (si == 0) si = st ? -st : 1;  // digits oppose each other in a pinch
+  if (st == 0) st = -si;
+  return {si, st};
+}
+
+std::array<double, 5> CalcSegmentAngles(const FingerPoints& p, const std::array<int, 2>& sense) {
+  auto angle = [](const cv::Point2d& a, const cv::Point2d& b) { return std::atan2(b.y - a.y, b.x - a.x); };
+  return {sense[0] * angle(p[2], p[3]), sense[0] * angle(p[1], p[2]), sense[0] * angle(p[0], p[1]),
+          sense[1] * angle(p[4], p[5]), sense[1] * angle(p[5], p[6])};
 }
 
 FingerMotion CalcFingerMotion(const MarkerSeries& s, const std::vector<std::string>& index,
                               const std::vector<std::string>& thumb, double mm_per_px) {
   FingerMotion f;
   if (index.size() != 4 || thumb.size() != 3) return f;
-  const std::array<std::string, 7> names = {index[3], index[2], index[1], index[0], thumb[0], thumb[1], thumb[2]};
-  auto chain = [&](int k) -> std::optional<std::array<cv::Point2d, 7>> {
-    std::array<cv::Point2d, 7> c;
+  const std::array<std::string, 7> names = {index[0], index[1], index[2], index[3], thumb[0], thumb[1], thumb[2]};
+  auto chain = [&](int k) -> std::optional<FingerPoints> {
+    FingerPoints c;
     for (int i = 0; i < 7; ++i) {
       const auto p = s.At(names[i], k);
       if (!p) return std::nullopt;
@@ -204,7 +214,7 @@ FingerMotion CalcFingerMotion(const MarkerSeries& s, const std::vector<std::stri
     const auto c = chain(k);
     if (!c) continue;
     if (start < 0) start = k;
-    const double gap = cv::norm((*c)[0] - (*c)[6]);
+    const double gap = cv::norm((*c)[3] - (*c)[6]);
     if (gap < best) {
       best = gap;
       end = k;
@@ -218,11 +228,12 @@ FingerMotion CalcFingerMotion(const MarkerSeries& s, const std::vector<std::stri
   }
   f.start_frame = start;
   f.end_frame = end;
-  const double di = cv::norm(c1[0] - c0[0]) * mm_per_px, dt = cv::norm(c1[6] - c0[6]) * mm_per_px;
+  const double di = cv::norm(c1[3] - c0[3]) * mm_per_px, dt = cv::norm(c1[6] - c0[6]) * mm_per_px;
   f.index_travel_mm = di;
   f.thumb_travel_mm = dt;
   if (di + dt > 0) f.ratio_index = di / (di + dt);
-  const auto a0 = CalcJointAngles(c0), a1 = CalcJointAngles(c1);
+  const auto sense = CalcFlexionSense(c0);
+  const auto a0 = CalcSegmentAngles(c0, sense), a1 = CalcSegmentAngles(c1, sense);
   std::array<double, 5> r{};
   for (int j = 0; j < 5; ++j) {
     double d = a1[j] - a0[j];

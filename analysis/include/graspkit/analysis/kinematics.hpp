@@ -68,18 +68,26 @@ Displacement CalcObjectDisplacement(const MarkerSeries& s, const std::vector<std
                                     double mm_per_px, int first_contact_frame, std::optional<int> second_contact_frame,
                                     std::optional<int> liftoff_frame, int pre_frames = 5);
 
-/// The 5 joint angles (Fig. 5.19) of the hand polygon index_tip–index_dip–index_pip–index_mcp–
-/// thumb_mcp–thumb_ip–thumb_tip (Fig. 5.16): θj is the signed turning angle at the j-th interior
-/// vertex (θ1 index DIP, θ2 index PIP, θ3 index MCP, θ4 thumb MCP, θ5 thumb IP) from the incoming
-/// segment's direction to the outgoing one, radians in (−π, π], positive counter-clockwise as seen
-/// on the screen (image y points down, so this is atan2(−cross, dot) of image vectors).
-/// `chain` holds the 7 points in the polygon's order.
-std::array<double, 5> CalcJointAngles(const std::array<cv::Point2d, 7>& chain);
+/// The 7 finger markers in camera.markers order: index_mcp, index_pip, index_dip, index_tip,
+/// thumb_mcp, thumb_ip, thumb_tip.
+using FingerPoints = std::array<cv::Point2d, 7>;
+
+/// Flexion sense of each digit (+1: counter-clockwise in image coordinates, −1: clockwise): the
+/// sense in which the digit's chain already curls from its proximal to its distal segment (a finger
+/// flexes further the way it is bent). A straight digit takes the opposite of the other digit's.
+std::array<int, 2> CalcFlexionSense(const FingerPoints& p);
+
+/// θ1..θ5 (Fig. 5.19: "the back of the finger is a straight line, the angle is its gradient"): the
+/// direction of each segment's line in the image, radians — θ1 index DIP→tip, θ2 index PIP→DIP,
+/// θ3 index MCP→PIP, θ4 thumb MCP→IP, θ5 thumb IP→tip — signed so that flexion (the segment's
+/// distal end turning towards the other digit) is positive: angle × the digit's flexion sense.
+std::array<double, 5> CalcSegmentAngles(const FingerPoints& p, const std::array<int, 2>& sense);
 
 /// Finger motion in a squeeze (§5.4): from the first frame with all seven finger markers to the
 /// frame of the smallest tip-to-tip distance (the object most compressed: the action complete).
 ///   ratio_index = |Δ index_tip| / (|Δ index_tip| + |Δ thumb_tip|)   (Fig. 5.17/5.18)
-///   theta_range_deg[j] = θj(end) − θj(start), signed (Fig. 5.20/5.21)
+///   theta_range_deg[j] = θj(end) − θj(start), wrapped to (−180°, 180°], signed (Fig. 5.20/5.21),
+///   with the flexion sense taken once, at the start frame
 struct FingerMotion {
   std::optional<double> ratio_index, index_travel_mm, thumb_travel_mm;
   std::optional<std::array<double, 5>> theta_range_deg;
