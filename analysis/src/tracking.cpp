@@ -268,21 +268,35 @@ std::vector<Blob> DetectBlobs(const cv::Mat& gray, bool bright, const TrackOptio
 }
 
 namespace {
-// Shortest open chain through the points (brute force over orders; ≤ 9 finger markers).
-std::vector<int> ShortestChain(const std::vector<cv::Point2d>& p) {
+// Splits the finger markers into an index chain of ni points and a thumb chain of nt points with
+// the least total segment length (brute force over orders: 7! = 5040 for the thesis's 7 markers),
+// then orients each chain so its proximal segment is the longer end (phalanges shorten distally:
+// index ≈ 45/26/20 mm, thumb ≈ 34/28 mm). Returns the point order: index mcp…tip, thumb mcp…tip.
+std::vector<int> SplitFingerChains(const std::vector<cv::Point2d>& p, std::size_t ni, std::size_t nt) {
   const int n = static_cast<int>(p.size());
   std::vector<int> order(n), best;
   std::iota(order.begin(), order.end(), 0);
   double best_len = std::numeric_limits<double>::max();
-  do {
-    if (order.front() > order.back()) continue;  // each chain once, not reversed
+  auto chain_len = [&](const std::vector<int>& o, std::size_t from, std::size_t count) {
     double len = 0;
-    for (int i = 0; i + 1 < n && len < best_len; ++i) len += cv::norm(p[order[i]] - p[order[i + 1]]);
-    if (len < best_len) {
+    for (std::size_t i = from; i + 1 < from + count; ++i) len += cv::norm(p[o[i]] - p[o[i + 1]]);
+    return len;
+  };
+  do {
+    const double len = chain_len(order, 0, ni) + chain_len(order, ni, nt);
+    if (len < best_len - 1e-9) {
       best_len = len;
       best = order;
     }
   } while (std::next_permutation(order.begin(), order.end()));
+  auto orient = [&](std::size_t from, std::size_t count) {
+    if (count < 3) return;
+    const double first = cv::norm(p[best[from]] - p[best[from + 1]]);
+    const double last = cv::norm(p[best[from + count - 2]] - p[best[from + count - 1]]);
+    if (first < last) std::reverse(best.begin() + from, best.begin() + from + count);
+  };
+  orient(0, ni);
+  orient(ni, nt);
   return best;
 }
 }  // namespace
@@ -413,24 +427,16 @@ std::map<std::string, int> NameMarkers(const std::vector<Blob>& blobs, const Tra
     }
   }
   if (!fingers.empty()) {
-    // Finger markers lie on one open chain index_tip … index_mcp, thumb_mcp … thumb_tip (Fig. 5.16's
-    // polygon). The chain is the shortest path through them; the index side is the end holding
-    // |index| markers whose mean is higher in the image (smaller y), ties: further left.
+    // Finger markers: an index chain (mcp, pip, dip, tip) and a thumb chain (mcp, ip, tip); see
+    // SplitFingerChains. Which of the 4- and 3-point chains is which follows from their sizes.
     std::vector<cv::Point2d> p;
     for (int i : fingers) p.emplace_back(blobs[i].x_px, blobs[i].y_px);
-    auto order = ShortestChain(p);
     const std::size_t ni = t.index.size(), nt = t.thumb.size();
-    auto side_mean = [&](const std::vector<int>& ord, std::size_t n) {
-      cv::Point2d m(0, 0);
-      for (std::size_t i = 0; i < n; ++i) m += p[ord[i]];
-      return m * (1.0 / std::max<std::size_t>(n, 1));
-    };
-    std::vector<int> rev(order.rbegin(), order.rend());
-    const cv::Point2d a = side_mean(order, ni), b = side_mean(rev, ni);
-    const bool use_rev = (b.y < a.y - 1e-9) || (std::abs(b.y - a.y) <= 1e-9 && b.x < a.x);
-    const auto& ord = use_rev ? rev : order;
-    // ord starts at the index tip: index names are listed mcp→tip, thumb names mcp→tip.
-    for (std::size_t i = 0; i < ni; ++i) names[t.index[ni - 1 - i]] = fingers[ord[i]];
+    if (ni + nt > 9)
+      throw InputError(source, static_cast<std::size_t>(frame), "camera.markers",
+                       "at most 9 finger markers can be named from their layout");
+    const auto ord = SplitFingerChains(p, ni, nt);
+    for (std::size_t i = 0; i < ni; ++i) names[t.index[i]] = fingers[ord[i]];
     for (std::size_t i = 0; i < nt; ++i) names[t.thumb[i]] = fingers[ord[ni + i]];
   }
   return names;

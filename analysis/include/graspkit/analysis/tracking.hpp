@@ -4,7 +4,8 @@
 //
 // Detection: in the first frame, blobs brighter (or darker) than a local background are found over
 // the whole image and named by the layout rule (object markers o1..oN left to right, ties top
-// first, or object.marker_layout_mm; finger markers along the index–thumb chain). After that, work
+// first, or object.marker_layout_mm; finger markers split into the shortest 4-point index and
+// 3-point thumb chains, each oriented proximal-segment-longest). After that, work
 // is limited to a window around each marker's constant-velocity prediction: candidate blobs there
 // are refined to a sub-pixel centroid (intensity-weighted over a background-subtracted window, the
 // background being the median of the window's border) and matched to tracks by a minimum-cost

@@ -1,0 +1,282 @@
+// Whole-video analysis on generated videos with truth: MJPG and FFV1 files written here, a study
+// folder around them, AnalyzeTrialVideo / TrackStudy / `grasp track`, and the bad inputs.
+#include "graspkit/analysis/video_trial.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "graspkit/analysis/study_io.hpp"
+#include "graspkit/models/error.hpp"
+#include "synth_frames.hpp"
+
+namespace graspkit::analysis {
+namespace {
+namespace fs = std::filesystem;
+using graspkit::testing::Disc;
+using graspkit::testing::DrawDisc;
+using graspkit::testing::NoiseSource;
+using graspkit::testing::Quantise;
+
+fs::path TempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() /
+                     ("graspkit_video_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void WriteText(const fs::path& p, const std::string& s) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << s;
+}
+
+const char* kStudyYaml = R"(format: grasp-study/1
+name: video-test
+experiment: displacement
+object: {mass_g: 30, width_mm: 55, height_mm: 100, markers: [o1, o2, o3, o4, o5]}
+camera:
+  fps: 30
+  scale: {mm_per_px: 0.45}
+  leds:
+    object_table: {x: 24, y: 20, r: 7}
+    index_object: {x: 64, y: 20, r: 7}
+    thumb_object: {x: 104, y: 20, r: 7}
+  markers:
+    object: [o1, o2, o3, o4, o5]
+)";
+
+// The displacement scene: object at rest, index touches at frame 20, thumb at 26, lift-off at 45.
+// The object is pushed (2, 1) px during the first-contact phase and (1.5, −0.5) px more in the
+// lift-up phase. o5 is hidden in frames 24..26 (a 3-frame gap over the second contact).
+constexpr int kIndexOn = 20, kThumbOn = 26, kLift = 45, kFrames = 60;
+cv::Point2d ObjectShift(int k) {
+  cv::Point2d s(0, 0);
+  if (k > kIndexOn) s += cv::Point2d(2.0, 1.0) * std::min(1.0, double(k - kIndexOn) / (kThumbOn - kIndexOn));
+  if (k > kThumbOn) s += cv::Point2d(1.5, -0.5) * std::min(1.0, double(k - kThumbOn) / (kLift - kThumbOn));
+  return s;
+}
+
+void WriteDisplacementVideo(const fs::path& p, const std::string& fourcc, double sigma, int frames = kFrames) {
+  cv::VideoWriter w(p.string(), cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]), 30,
+                    cv::Size(640, 480), true);
+  ASSERT_TRUE(w.isOpened());
+  NoiseSource rng(99);
+  static const double ox[5] = {-60, 0, 0, 30, 60}, oy[5] = {0, -40, 40, 0, 10};
+  for (int k = 0; k < frames; ++k) {
+    cv::Mat f(480, 640, CV_32F, cv::Scalar(50));
+    const cv::Point2d s = ObjectShift(k);
+    DrawDisc(f, {320 + s.x, 240 + s.y, 90, 80});
+    for (int m = 0; m < 5; ++m) DrawDisc(f, {320.3 + ox[m] + s.x, 240.6 + oy[m] + s.y, 5, 215});
+    if (k >= 24 && k <= 26) cv::rectangle(f, cv::Rect(int(380 + s.x) - 12, int(250 + s.y) - 12, 28, 28), cv::Scalar(95), cv::FILLED);
+    DrawDisc(f, {64, 20, 7, k >= kIndexOn ? 250.0 : 70.0});
+    DrawDisc(f, {104, 20, 7, k >= kThumbOn ? 250.0 : 70.0});
+    DrawDisc(f, {24, 20, 7, k < kLift ? 250.0 : 70.0});
+    w.write(Quantise(f, sigma, rng, true));
+  }
+}
+
+fs::path MakeStudy(const std::string& name, const std::string& fourcc, const std::string& ext,
+                   const std::string& yaml = kStudyYaml) {
+  const fs::path d = TempDir(name);
+  WriteText(d / "study.yaml", yaml);
+  WriteText(d / "t01" / "trial.yaml", "format: grasp-trial/1\nsubject: S1\ncondition: {speed: fast, mass_g: 30}\n");
+  WriteDisplacementVideo(d / "t01" / ("video" + ext), fourcc, 2.0);
+  return d;
+}
+
+void CheckDisplacementTrial(const VideoTrialResult& r) {
+  EXPECT_EQ(r.frames, kFrames);
+  EXPECT_EQ(r.first_finger_video, "index");
+  ASSERT_TRUE(r.frame_contact_index && r.frame_contact_thumb && r.frame_liftoff);
+  EXPECT_EQ(*r.frame_contact_index, kIndexOn);
+  EXPECT_EQ(*r.frame_contact_thumb, kThumbOn);
+  EXPECT_EQ(*r.frame_liftoff, kLift);
+  EXPECT_NEAR(*r.t_contact_thumb_video_s, kThumbOn / 30.0, 1e-3);
+  const double first = std::hypot(2.0, 1.0) * 0.45, lift = std::hypot(1.5, -0.5) * 0.45,
+               total = std::hypot(3.5, 0.5) * 0.45;
+  auto tol = [](double v) { return std::max(0.1, 0.05 * v); };
+  EXPECT_NEAR(*r.disp_first_mm, first, tol(first));
+  EXPECT_NEAR(*r.disp_lift_mm, lift, tol(lift));
+  EXPECT_NEAR(*r.disp_total_mm, total, tol(total));
+  EXPECT_EQ(r.missing_samples, 3);  // o5 in frames 24..26, never invented
+  EXPECT_EQ(r.interpolated_samples, 3);
+  EXPECT_TRUE(r.gaps_used);  // o5's position at the second contact was interpolated
+  for (std::size_t i = 0; i < r.track.markers.frame.size(); ++i) {
+    if (r.track.markers.marker[i] == "o5") {
+      EXPECT_TRUE(r.track.markers.frame[i] < 24 || r.track.markers.frame[i] > 26);
+    }
+  }
+}
+
+TEST(AnalyzeTrialVideo, DisplacementMjpg) {
+  const auto d = MakeStudy("disp_mjpg", "MJPG", ".avi");
+  const Study st = LoadStudy(d);
+  ASSERT_EQ(st.trials.size(), 1u);
+  const auto r = AnalyzeTrialVideo(st.spec, st.trials[0]);
+  EXPECT_TRUE(r.tracked);
+  EXPECT_TRUE(r.container_timestamps);
+  CheckDisplacementTrial(r);
+  // displacement.csv: one group with n = 1.
+  WriteDisplacementCsv(d / "out" / "displacement.csv", st, {r});
+  std::ifstream in(d / "out" / "displacement.csv");
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(header.rfind("subject,mass_g,speed,disp_first_mean_mm", 0), 0u);
+  EXPECT_EQ(row.rfind("S1,30,fast,", 0), 0u) << row;
+  fs::remove_all(d);
+}
+
+TEST(AnalyzeTrialVideo, DisplacementFfv1AndVideoForceOffset) {
+  const auto d = MakeStudy("disp_ffv1", "FFV1", ".mkv");
+  const Study st = LoadStudy(d);
+  const auto r = AnalyzeTrialVideo(st.spec, st.trials[0]);
+  CheckDisplacementTrial(r);
+  // Force onsets 0.4 frame before the lit frames: the clocks agree to within a frame.
+  const auto a = AlignVideoToForces(r, (kIndexOn - 0.4) / 30.0, (kThumbOn - 0.4) / 30.0);
+  EXPECT_EQ(a.fingers, 2);
+  EXPECT_NEAR(*a.offset_s, -0.4 / 30.0, 1e-3);
+  EXPECT_NEAR(*a.spread_s, 0.0, 1e-3);
+  fs::remove_all(d);
+}
+
+TEST(AnalyzeTrialVideo, FingerMotionFromVideo) {
+  const fs::path d = TempDir("fingers");
+  WriteText(d / "study.yaml", R"(format: grasp-study/1
+name: fingers
+experiment: finger_motion
+object: {mass_g: 15, width_mm: 55, height_mm: 12}
+camera:
+  fps: 30
+  scale: {mm_per_px: 0.3}
+  polarity: bright
+  markers:
+    index: [index_mcp, index_pip, index_dip, index_tip]
+    thumb: [thumb_mcp, thumb_ip, thumb_tip]
+)");
+  WriteText(d / "t01" / "trial.yaml", "format: grasp-trial/1\nsubject: S2\ncondition: {vision: false}\n");
+  // A hand squeezing (index flexing 2:1.5:1 over its segments, thumb barely) then releasing.
+  auto hand = [](double f_deg, std::array<cv::Point2d, 7>& p) {
+    const double f = f_deg * M_PI / 180;
+    p[0] = {260, 150};
+    const double ai[3] = {-0.5 + f, 0.1 + 1.5 * f, 0.6 + 2 * f}, li[3] = {60, 40, 32};
+    for (int j = 0; j < 3; ++j) p[j + 1] = p[j] + cv::Point2d(std::cos(ai[j]), std::sin(ai[j])) * li[j];
+    p[4] = {250, 330};
+    const double at[2] = {-0.2 - 0.25 * f, -0.8 - 0.4 * f}, lt[2] = {55, 45};
+    for (int j = 0; j < 2; ++j) p[j + 5] = p[j + 4] + cv::Point2d(std::cos(at[j]), std::sin(at[j])) * lt[j];
+  };
+  cv::VideoWriter w((d / "t01" / "video.mkv").string(), cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 30,
+                    cv::Size(640, 480), true);
+  ASSERT_TRUE(w.isOpened());
+  NoiseSource rng(5);
+  const int n = 50, peak = 25;
+  for (int k = 0; k < n; ++k) {
+    const double f = 15.0 * (k <= peak ? double(k) / peak : double(n - 1 - k) / (n - 1 - peak));
+    std::array<cv::Point2d, 7> p;
+    hand(f, p);
+    cv::Mat img(480, 640, CV_32F, cv::Scalar(45));
+    for (const auto& q : p) DrawDisc(img, {q.x, q.y, 4, 225});
+    w.write(Quantise(img, 2.0, rng, true));
+  }
+  w.release();
+  const Study st = LoadStudy(d);
+  const auto r = AnalyzeTrialVideo(st.spec, st.trials[0]);
+  std::array<cv::Point2d, 7> p0, p1;
+  hand(0, p0);
+  hand(15, p1);
+  const double di = cv::norm(p1[3] - p0[3]), dt = cv::norm(p1[6] - p0[6]);
+  ASSERT_TRUE(r.ratio_index);
+  EXPECT_NEAR(*r.ratio_index, di / (di + dt), 0.02);
+  const double expect[5] = {30, 22.5, 15, 3.75, 6};
+  ASSERT_TRUE(r.theta_range_deg);
+  for (int j = 0; j < 5; ++j) EXPECT_NEAR((*r.theta_range_deg)[j], expect[j], 1.0) << "theta" << j + 1;
+  EXPECT_NEAR(*r.index_travel_mm, di * 0.3, 0.1);
+  fs::remove_all(d);
+}
+
+TEST(AnalyzeTrialVideo, MissingScaleIsOneClearError) {
+  std::string yaml = kStudyYaml;
+  yaml.replace(yaml.find("  scale: {mm_per_px: 0.45}\n"), std::string("  scale: {mm_per_px: 0.45}\n").size(), "");
+  const auto d = MakeStudy("noscale", "MJPG", ".avi", yaml);
+  const Study st = LoadStudy(d);
+  try {
+    AnalyzeTrialVideo(st.spec, st.trials[0]);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "camera.scale");
+  }
+  fs::remove_all(d);
+}
+
+TEST(TrackVideo, BadFilesGiveOneLineErrors) {
+  const fs::path d = TempDir("bad");
+  TrackTargets t;
+  t.object = {"o1", "o2", "o3", "o4", "o5"};
+  t.leds = {{"index_object", {64, 20, 7}}};
+  // Not a video at all.
+  WriteText(d / "text.avi", "this is not a video\n");
+  EXPECT_THROW(TrackVideo(d / "text.avi", t), InputError);
+  // Missing file.
+  EXPECT_THROW(TrackVideo(d / "none.avi", t), InputError);
+  // Zero frames: a container with a header and nothing in it.
+  {
+    cv::VideoWriter w((d / "empty.avi").string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30, cv::Size(640, 480), true);
+  }
+  EXPECT_THROW(TrackVideo(d / "empty.avi", t), InputError);
+  // Truncated: the first 60 % of a good file.
+  WriteDisplacementVideo(d / "good.avi", "MJPG", 2.0, 30);
+  {
+    std::ifstream in(d / "good.avi", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(d / "cut.avi", std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 6 / 10));
+  }
+  EXPECT_NO_THROW(TrackVideo(d / "good.avi", t));
+  try {
+    TrackVideo(d / "cut.avi", t);
+    ADD_FAILURE() << "a truncated video must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cut.avi"), std::string::npos);
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+  }
+  fs::remove_all(d);
+}
+
+TEST(GraspTrack, StudyToMarkersAndLedsAndBadTrialSkipped) {
+  const auto d = MakeStudy("cli", "MJPG", ".avi");
+  WriteText(d / "t02" / "trial.yaml", "format: grasp-trial/1\nsubject: S1\ncondition: {speed: slow, mass_g: 30}\n");
+  WriteText(d / "t02" / "video.avi", "garbage, not a video");
+  const fs::path out = d.parent_path() / (d.filename().string() + "_out");
+  fs::remove_all(out);
+  const std::string cmd = std::string(GRASPKIT_GRASP_EXE) + " track " + d.string() + " --out " + out.string() + " > " +
+                          (out.string() + ".log") + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);  // one trial failed
+  EXPECT_TRUE(fs::exists(out / "t01" / "markers.csv"));
+  EXPECT_TRUE(fs::exists(out / "t01" / "leds.csv"));
+  EXPECT_FALSE(fs::exists(out / "t02"));
+  const auto m = ReadMarkers(out / "t01" / "markers.csv");
+  EXPECT_EQ(m.frame.size(), 5u * kFrames - 3u);
+  const auto l = ReadLeds(out / "t01" / "leds.csv");
+  EXPECT_EQ(l.frame.size(), 3u * kFrames);
+  // A single video with --study.
+  const std::string one = std::string(GRASPKIT_GRASP_EXE) + " track " + (d / "t01" / "video.avi").string() +
+                          " --study " + d.string() + " --out " + (out / "one").string() + " > /dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(one.c_str())), 0);
+  EXPECT_TRUE(fs::exists(out / "one" / "markers.csv"));
+  const std::string nostudy = std::string(GRASPKIT_GRASP_EXE) + " track " + (d / "t01" / "video.avi").string() +
+                              " --out " + (out / "two").string() + " > /dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(nostudy.c_str())), 3);
+  fs::remove_all(d);
+  fs::remove_all(out);
+  fs::remove(out.string() + ".log");
+}
+
+}  // namespace
+}  // namespace graspkit::analysis
