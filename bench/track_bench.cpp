@@ -56,8 +56,6 @@ fs::path MakeVideo(const std::string& fourcc, const std::string& ext) {
   return p;
 }
 
-std::map<std::string, double> g_rate;
-
 void Decode(benchmark::State& state, const std::string& fourcc, const std::string& ext) {
   const auto p = MakeVideo(fourcc, ext);
   std::int64_t frames = 0;
@@ -96,6 +94,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
     for (const auto& r : runs) {
       const auto it = r.counters.find("fps");
       if (it != r.counters.end()) rate_[r.benchmark_name()] = it->second;
+      // Frames per CPU-second of the whole process (decoder threads included): robust to other
+      // processes competing for the cores, which the wall-clock rate is not.
+      if (it != r.counters.end() && r.cpu_accumulated_time > 0)
+        cpu_rate_[r.benchmark_name()] = it->second * r.real_accumulated_time / r.cpu_accumulated_time;
     }
   }
   void Finalize() override {
@@ -104,13 +106,13 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const std::string d = std::string("Decode/") + c + "/min_time:2.000/real_time",
                         t = std::string("Track/") + c + "/min_time:2.000/real_time";
       if (rate_.count(d) && rate_.count(t))
-        std::printf("%s 640x480: decode-only %.0f fps, tracking %.0f fps, ratio %.2f (target >= 0.70)\n", c, rate_[d],
-                    rate_[t], rate_[t] / rate_[d]);
+        std::printf("%s 640x480: decode-only %.0f fps, tracking %.0f fps, ratio %.2f wall-clock, %.2f per CPU-second "
+                    "(target >= 0.70)\n", c, rate_[d], rate_[t], rate_[t] / rate_[d], cpu_rate_[t] / cpu_rate_[d]);
     }
   }
 
  private:
-  std::map<std::string, double> rate_;
+  std::map<std::string, double> rate_, cpu_rate_;
 };
 
 }  // namespace

@@ -73,23 +73,26 @@ void FindBlobs(const cv::Mat& gray, const cv::Rect& roi, bool bright, double thr
   out.clear();
   const int w = roi.width, h = roi.height;
   seen.assign(static_cast<std::size_t>(w) * h, 0);
-  auto level = [&](int y, int x) {
-    const int g = gray.ptr<std::uint8_t>(roi.y + y)[roi.x + x];
-    return bright ? g : 255 - g;
-  };
+  // Levels are integers, so "level > thr" is "level > floor(thr)"; the dark case compares the
+  // raw grey value against the mirrored threshold, keeping the scan a plain byte compare.
+  const int ithr = static_cast<int>(std::floor(thr));
+  auto above = [&](const std::uint8_t* row, int x) { return bright ? row[x] > ithr : 255 - row[x] > ithr; };
   for (int y = 0; y < h; ++y) {
+    const std::uint8_t* row = gray.ptr<std::uint8_t>(roi.y + y) + roi.x;
+    std::uint8_t* srow = seen.data() + static_cast<std::size_t>(y) * w;
     for (int x = 0; x < w; ++x) {
-      if (seen[y * w + x] || level(y, x) <= thr) continue;
+      if (!above(row, x) || srow[x]) continue;
       RawBlob b;
       b.x0 = b.x1 = x;
       b.y0 = b.y1 = y;
       stack.clear();
       stack.emplace_back(x, y);
-      seen[y * w + x] = 1;
+      srow[x] = 1;
       while (!stack.empty()) {
         const cv::Point p = stack.back();
         stack.pop_back();
-        const int l = level(p.y, p.x);
+        const std::uint8_t* prow = gray.ptr<std::uint8_t>(roi.y + p.y) + roi.x;
+        const int l = bright ? prow[p.x] : 255 - prow[p.x];
         b.sx += p.x;
         b.sy += p.y;
         ++b.area;
@@ -106,9 +109,9 @@ void FindBlobs(const cv::Mat& gray, const cv::Rect& roi, bool bright, double thr
         const cv::Point nb[4] = {{p.x + 1, p.y}, {p.x - 1, p.y}, {p.x, p.y + 1}, {p.x, p.y - 1}};
         for (const auto& q : nb) {
           if (q.x < 0 || q.y < 0 || q.x >= w || q.y >= h) continue;
-          auto& s = seen[q.y * w + q.x];
-          if (s || level(q.y, q.x) <= thr) continue;
-          s = 1;
+          auto& sq = seen[static_cast<std::size_t>(q.y) * w + q.x];
+          if (sq || !above(gray.ptr<std::uint8_t>(roi.y + q.y) + roi.x, q.x)) continue;
+          sq = 1;
           stack.push_back(q);
         }
       }
@@ -225,21 +228,23 @@ std::vector<Blob> DetectBlobs(const cv::Mat& gray, bool bright, const TrackOptio
   // mean) keeps step edges — the object's top face against the table — so they leave no residue. It
   // is taken on a 4× smaller image (area-averaged) and scaled back: a 61-px median at full size costs
   // ~50 ms, a third of a whole MJPG video's decoding; the background is smooth, so nothing is lost.
-  cv::Mat g = bright ? gray : 255 - gray;
+  // (The median commutes with inverting the grey levels, so one background serves both polarities.)
   const int shrink = std::clamp(static_cast<int>(o.max_radius_px / 3), 1, 4);
   cv::Mat small, small_bg, bg;
-  cv::resize(g, small, cv::Size((g.cols + shrink - 1) / shrink, (g.rows + shrink - 1) / shrink), 0, 0, cv::INTER_AREA);
+  cv::resize(gray, small, cv::Size((gray.cols + shrink - 1) / shrink, (gray.rows + shrink - 1) / shrink), 0, 0,
+             cv::INTER_AREA);
   const int k = 2 * static_cast<int>(std::ceil(2 * o.max_radius_px / shrink)) + 1;
   cv::medianBlur(small, small_bg, std::min(k, 255));
-  cv::resize(small_bg, bg, g.size(), 0, 0, cv::INTER_LINEAR);
-  cv::Mat diff;
-  cv::subtract(g, bg, diff, cv::noArray(), CV_16S);
-  for (const auto& [name, s] : exclude)
-    cv::circle(diff, cv::Point(int(std::lround(s.x_px)), int(std::lround(s.y_px))),
-               int(std::ceil(s.r_px + 3 + o.max_radius_px * 0.25)), cv::Scalar(0), cv::FILLED);
-  // A diff image in polarity-corrected form, offset so FindBlobs' 8-bit reader can be reused.
+  cv::resize(small_bg, bg, gray.size(), 0, 0, cv::INTER_LINEAR);
+  // Polarity-corrected excess over the background, saturated at 0 (8-bit subtraction saturates).
   cv::Mat d8;
-  diff.convertTo(d8, CV_8U, 1.0, 0.0);  // negative → 0, saturates at 255
+  if (bright)
+    cv::subtract(gray, bg, d8);
+  else
+    cv::subtract(bg, gray, d8);
+  for (const auto& [name, s] : exclude)
+    cv::circle(d8, cv::Point(int(std::lround(s.x_px)), int(std::lround(s.y_px))),
+               int(std::ceil(s.r_px + 3 + o.max_radius_px * 0.25)), cv::Scalar(0), cv::FILLED);
   std::vector<RawBlob> raw;
   std::vector<std::uint8_t> seen;
   std::vector<cv::Point> stack;
@@ -249,20 +254,30 @@ std::vector<Blob> DetectBlobs(const cv::Mat& gray, bool bright, const TrackOptio
   // Pass 1 at a noise-relative level finds candidates and their contrast; pass 2 thresholds at half
   // the typical contrast so a blob's area is its area at half height (the marker's drawn size).
   FindBlobs(d8, all, true, std::max(6.0 * sigma, 8.0), raw, seen, stack);
+  std::vector<RawBlob> cand;
   std::vector<double> contrasts;
   for (const auto& b : raw)
-    if (keep(b)) contrasts.push_back(b.peak);
-  if (contrasts.empty()) return {};
-  const double half = 0.5 * MedianOf(contrasts);
-  FindBlobs(d8, all, true, std::max(half, 3.0 * sigma), raw, seen, stack);
+    if (keep(b)) {
+      cand.push_back(b);
+      contrasts.push_back(b.peak);
+    }
+  if (cand.empty()) return {};
+  const double half = std::max(0.5 * MedianOf(contrasts), 3.0 * sigma);
   std::vector<Blob> blobs;
-  for (const auto& b : raw) {
-    if (!keep(b) || b.peak < 0.5 * half) continue;
-    const double r_eq = std::sqrt(b.area / M_PI);
-    if (r_eq < o.min_radius_px || r_eq > o.max_radius_px) continue;
-    const int hw = static_cast<int>(std::ceil(1.5 * r_eq + 2));
-    auto c = RefineCentroid(gray, b.sx / b.area, b.sy / b.area, hw, bright, sigma);
-    if (c) blobs.push_back(*c);
+  std::vector<RawBlob> sub;
+  for (const auto& c : cand) {
+    if (c.peak < half) continue;  // far fainter than the typical mark: clutter
+    // Pass 2 only inside the candidate's box: the area at half the typical contrast.
+    const cv::Rect box = cv::Rect(c.x0 - 2, c.y0 - 2, c.x1 - c.x0 + 5, c.y1 - c.y0 + 5) & all;
+    FindBlobs(d8, box, true, half, sub, seen, stack);
+    for (const auto& b : sub) {
+      if (!keep(b)) continue;
+      const double r_eq = std::sqrt(b.area / M_PI);
+      if (r_eq < o.min_radius_px || r_eq > o.max_radius_px) continue;
+      const int hw = static_cast<int>(std::ceil(1.5 * r_eq + 2));
+      auto r = RefineCentroid(gray, box.x + b.sx / b.area, box.y + b.sy / b.area, hw, bright, sigma);
+      if (r) blobs.push_back(*r);
+    }
   }
   return blobs;
 }
@@ -490,11 +505,13 @@ void MarkerTracker::Push(const cv::Mat& frame, int k, double t_s) {
     if (frames_seen_ == 1) {
       // Median grey level of the scene from its histogram (decides LEDs that never change).
       std::array<std::size_t, 256> hist{};
-      for (int y = 0; y < gray.rows; ++y) {
+      std::size_t total = 0;
+      for (int y = 0; y < gray.rows; y += 4) {  // every 4th row: a robust level needs no more
         const std::uint8_t* p = gray.ptr<std::uint8_t>(y);
         for (int x = 0; x < gray.cols; ++x) ++hist[p[x]];
+        total += gray.cols;
       }
-      const std::size_t half = gray.total() / 2;
+      const std::size_t half = total / 2;
       std::size_t acc = 0;
       for (int v = 0; v < 256; ++v)
         if ((acc += hist[v]) > half) {
