@@ -97,6 +97,25 @@ VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& tria
   return r;
 }
 
+std::vector<std::pair<std::string, std::string>> VideoTrialCells(const VideoTrialResult& r) {
+  auto opt = [](const std::optional<double>& v) { return v ? FormatNumber(*v) : std::string(); };
+  std::vector<std::pair<std::string, std::string>> c = {
+      {"first_finger_video", r.first_finger_video},
+      {"t_contact_index_video_s", opt(r.t_contact_index_video_s)},
+      {"t_contact_thumb_video_s", opt(r.t_contact_thumb_video_s)},
+      {"t_liftoff_video_s", opt(r.t_liftoff_video_s)},
+      {"disp_first_mm", opt(r.disp_first_mm)},
+      {"disp_lift_mm", opt(r.disp_lift_mm)},
+      {"disp_total_mm", opt(r.disp_total_mm)},
+      {"ratio_index", opt(r.ratio_index)}};
+  for (int j = 0; j < 5; ++j)
+    c.emplace_back("theta" + std::to_string(j + 1) + "_range_deg",
+                   r.theta_range_deg ? FormatNumber((*r.theta_range_deg)[j]) : std::string());
+  c.emplace_back("video_missing_samples", std::to_string(r.missing_samples));
+  c.emplace_back("video_gaps_used", r.gaps_used ? "1" : "0");
+  return c;
+}
+
 VideoForceAlignment AlignVideoToForces(const VideoTrialResult& v, std::optional<double> ti, std::optional<double> tt) {
   VideoForceAlignment a;
   std::vector<double> d;

@@ -123,6 +123,11 @@ TEST(AnalyzeTrialVideo, DisplacementMjpg) {
   EXPECT_TRUE(r.tracked);
   EXPECT_TRUE(r.container_timestamps);
   CheckDisplacementTrial(r);
+  const auto cells = VideoTrialCells(r);
+  ASSERT_EQ(cells.size(), 15u);
+  EXPECT_EQ(cells[0], (std::pair<std::string, std::string>{"first_finger_video", "index"}));
+  EXPECT_EQ(cells[7].second, "");  // no ratio in a displacement study
+  EXPECT_EQ(cells[14].second, "1");
   // displacement.csv: one group with n = 1.
   WriteDisplacementCsv(d / "out" / "displacement.csv", st, {r});
   std::ifstream in(d / "out" / "displacement.csv");

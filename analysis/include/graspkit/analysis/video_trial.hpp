@@ -56,6 +56,12 @@ struct VideoTrialResult {
 VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& trial,
                                    const VideoAnalysisOptions& options = {});
 
+/// The result as trials.csv cells (FORMATS.md names), "" where a value does not apply:
+/// first_finger_video, t_contact_index_video_s, t_contact_thumb_video_s, t_liftoff_video_s,
+/// disp_first_mm, disp_lift_mm, disp_total_mm, ratio_index, theta1_range_deg..theta5_range_deg,
+/// video_missing_samples, video_gaps_used (0/1: a value used an interpolated position).
+std::vector<std::pair<std::string, std::string>> VideoTrialCells(const VideoTrialResult& r);
+
 /// Offset between the video and force clocks from the contact instants both saw:
 /// offset_s = mean over fingers of (t_force − t_video); the LED instant is the first lit frame,
 /// so it is late by up to one frame: expect offset ≈ −½ frame for a correctly aligned trial.
