@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numeric>
 
 #include <opencv2/imgproc.hpp>
@@ -135,6 +136,7 @@ std::string TrackOptions::Validate() const {
   if (!(min_area_fraction > 0 && min_area_fraction < 1)) return "min_area_fraction: must be in (0, 1)";
   if (!(max_area_factor > 1)) return "max_area_factor: must be > 1";
   if (coast_frames < 0) return "coast_frames: must be >= 0";
+  if (max_shape_residual_px < 0) return "max_shape_residual_px: must be >= 0";
   if (init_search_frames < 1) return "init_search_frames: must be >= 1";
   if (!(led_hysteresis_fraction >= 0 && led_hysteresis_fraction < 0.5)) return "led_hysteresis_fraction: must be in [0, 0.5)";
   if (!(led_min_contrast > 0)) return "led_min_contrast: must be > 0";
@@ -173,7 +175,8 @@ double EstimateNoiseSigma(const cv::Mat& gray) {
 }
 
 std::optional<Blob> RefineCentroid(const cv::Mat& gray, double x0, double y0, int half_px, bool bright,
-                                   double noise_sigma) {
+                                   double noise_sigma, double disc_radius_px) {
+  const double disc2 = disc_radius_px > 0 ? disc_radius_px * disc_radius_px : std::numeric_limits<double>::max();
   assert(gray.type() == CV_8UC1);
   std::vector<double> buf;
   double cx = x0, cy = y0;
@@ -188,9 +191,10 @@ std::optional<Blob> RefineCentroid(const cv::Mat& gray, double x0, double y0, in
     double sw = 0, swx = 0, swy = 0, peak = 0;
     for (int y = r.y; y < r.y + r.height; ++y) {
       const std::uint8_t* p = gray.ptr<std::uint8_t>(y);
+      const double dy2 = (y - cy) * (y - cy);
       for (int x = r.x; x < r.x + r.width; ++x) {
         const double d = (bright ? p[x] : 255 - p[x]) - bg;
-        if (d <= cut) continue;
+        if (d <= cut || (x - cx) * (x - cx) + dy2 > disc2) continue;
         sw += d;
         swx += d * x;
         swy += d * y;
@@ -213,10 +217,34 @@ std::optional<Blob> RefineCentroid(const cv::Mat& gray, double x0, double y0, in
       out.y_px = cy;
       out.area_px = area;
       out.contrast = peak;
+      out.background = bg;
       return out;
     }
   }
   return std::nullopt;
+}
+
+ShapeResidual CalcShapeResidual(const cv::Mat& gray, const Blob& b, double R, double contrast, bool bright) {
+  ShapeResidual r;
+  const double half = b.background + 0.5 * contrast, odd = 0.25 * contrast;
+  const double r_in = std::max(0.0, R - 1.5), r_out0 = R + 1.5, r_out1 = R + 3.0;
+  const int x0 = std::max(0, int(std::floor(b.x_px - r_out1))), x1 = std::min(gray.cols - 1, int(std::ceil(b.x_px + r_out1)));
+  const int y0 = std::max(0, int(std::floor(b.y_px - r_out1))), y1 = std::min(gray.rows - 1, int(std::ceil(b.y_px + r_out1)));
+  for (int y = y0; y <= y1; ++y) {
+    const std::uint8_t* p = gray.ptr<std::uint8_t>(y);
+    for (int x = x0; x <= x1; ++x) {
+      const double d = std::hypot(x - b.x_px, y - b.y_px);
+      const int l = bright ? p[x] : 255 - p[x];
+      if (d <= r_in) {
+        ++r.core;
+        if (l < half) ++r.holes;
+      } else if (d >= r_out0 && d <= r_out1) {
+        if (l > half) ++r.spill;
+        if (std::abs(l - b.background) > odd) ++r.odd_ring;
+      }
+    }
+  }
+  return r;
 }
 
 std::vector<Blob> DetectBlobs(const cv::Mat& gray, bool bright, const TrackOptions& o,
@@ -275,7 +303,7 @@ std::vector<Blob> DetectBlobs(const cv::Mat& gray, bool bright, const TrackOptio
       const double r_eq = std::sqrt(b.area / M_PI);
       if (r_eq < o.min_radius_px || r_eq > o.max_radius_px) continue;
       const int hw = static_cast<int>(std::ceil(1.5 * r_eq + 2));
-      auto r = RefineCentroid(gray, box.x + b.sx / b.area, box.y + b.sy / b.area, hw, bright, sigma);
+      auto r = RefineCentroid(gray, box.x + b.sx / b.area, box.y + b.sy / b.area, hw, bright, sigma, r_eq + 2.5);
       if (r) blobs.push_back(*r);
     }
   }
@@ -565,6 +593,7 @@ void MarkerTracker::Initialize(const cv::Mat& gray, int k, double t_s) {
     tr.y = b.y_px;
     tr.last_frame = k;
     tr.area = b.area_px;
+    tr.odd_ring = CalcShapeResidual(gray, b, std::sqrt(b.area_px / M_PI), b.contrast, bright_).odd_ring;
     tracks_.push_back(tr);
     contrast_.push_back(b.contrast);
     markers_.frame.push_back(k);
@@ -621,8 +650,11 @@ void MarkerTracker::Step(const cv::Mat& frame, int k, double t_s) {
       if (dup) continue;
       const double r_eq = std::sqrt(rb.area / M_PI);
       const int hw = static_cast<int>(std::ceil(1.5 * std::max(r_eq, r) + 2));
-      auto c = RefineCentroid(gray_roi_, rb.sx / rb.area, rb.sy / rb.area, hw, bright_, sigma_);
+      auto c = RefineCentroid(gray_roi_, rb.sx / rb.area, rb.sy / rb.area, hw, bright_, sigma_, r + 2.5);
       if (!c) continue;
+      const auto res = CalcShapeResidual(gray_roi_, *c, r, contrast_[i], bright_);
+      if (res.holes + res.spill + std::max(0, res.odd_ring - tracks_[i].odd_ring) > options_.max_shape_residual_px)
+        continue;  // partly covered, or something touching it
       c->x_px += roi.x;
       c->y_px += roi.y;
       cands.push_back({*c, sx, sy});

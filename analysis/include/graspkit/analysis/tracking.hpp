@@ -45,6 +45,11 @@ struct TrackOptions {
   /// A blob smaller than this fraction of the marker's first-frame area is taken as partly
   /// occluded (reported missing): its centroid would be biased toward the visible part.
   double min_area_fraction = 0.6;
+  /// Most pixels a marker may differ from a clean disc (ShapeResidual holes + spill + odd ring
+  /// pixels beyond its first frame's) and still be measured. Even a 3-px cover of a 5 px-radius
+  /// mark moves its centroid by ≈ 0.1 px, so more than one odd pixel means "missing" (FORMATS.md:
+  /// a partly hidden marker has no row rather than a biased one).
+  int max_shape_residual_px = 1;
   /// A blob larger than this multiple of the first-frame area is a merge (marker + occluder/LED).
   double max_area_factor = 1.8;
   /// After this many consecutive missing frames the prediction stops extrapolating the velocity.
@@ -84,13 +89,29 @@ struct Blob {
   double x_px = 0, y_px = 0;  ///< sub-pixel centroid (pixel centres at integer coordinates)
   double area_px = 0;         ///< pixels above half contrast
   double contrast = 0;        ///< peak minus local background, grey levels (polarity-corrected)
+  double background = 0;      ///< the local background level (polarity-corrected)
 };
 
+/// How far a blob is from a clean disc of radius `radius_px` at its centroid: `holes` = pixels of
+/// the disc's core (r ≤ R − 1.5) below half contrast, `spill` = pixels of the ring just outside it
+/// (R + 1.5 ≤ r ≤ R + 3) above half contrast. A marker partly covered by a finger shows holes (the
+/// finger differs from the mark) or spill (the finger looks like the mark and joins it); either
+/// biases the centroid, so such a blob is reported missing, not measured. `odd_ring` counts ring
+/// pixels more than a quarter of the contrast away from the background either way: something
+/// (a finger, in any grey) touches the mark; the tracker compares it with the marker's first frame.
+struct ShapeResidual {
+  int holes = 0, spill = 0, odd_ring = 0, core = 0;
+};
+ShapeResidual CalcShapeResidual(const cv::Mat& gray, const Blob& blob, double radius_px, double contrast,
+                                bool bright);
+
 /// Sub-pixel centroid of the blob near (x0, y0): intensity-weighted over a window of half-size
-/// `half_px`, background = median of the window border, weights = max(0, I − bg) above 2σ noise.
-/// Iterates re-centring the window. `gray` is CV_8UC1; dark marks are handled by `bright = false`.
+/// `half_px`, background = median of the window border, weights = I − bg for pixels above 2σ noise
+/// and (when disc_radius_px > 0) within that distance of the current estimate — so a finger or the
+/// object's edge nearby does not pull the centroid. Iterates re-centring the window. `gray` is
+/// CV_8UC1; dark marks are handled by `bright = false`.
 std::optional<Blob> RefineCentroid(const cv::Mat& gray, double x0, double y0, int half_px, bool bright,
-                                   double noise_sigma);
+                                   double noise_sigma, double disc_radius_px = 0);
 
 /// All marker-like blobs in a whole frame (first frame only: costs a full-frame filter).
 /// `exclude` spots (LEDs) are masked out.
@@ -127,6 +148,7 @@ class MarkerTracker {
     double x = 0, y = 0, vx = 0, vy = 0;
     int last_frame = 0, missing = 0;
     double area = 0;
+    int odd_ring = 0;  ///< first-frame ShapeResidual::odd_ring (e.g. the object's edge nearby)
   };
   void Initialize(const cv::Mat& gray, int k, double t_s);
   void Step(const cv::Mat& frame, int k, double t_s);
