@@ -593,6 +593,8 @@ void MarkerTracker::Initialize(const cv::Mat& gray, int k, double t_s) {
     tr.y = b.y_px;
     tr.last_frame = k;
     tr.area = b.area_px;
+    tr.background = b.background;
+    tr.object = std::find(targets_.object.begin(), targets_.object.end(), n) != targets_.object.end();
     tr.odd_ring = CalcShapeResidual(gray, b, std::sqrt(b.area_px / M_PI), b.contrast, bright_).odd_ring;
     tracks_.push_back(tr);
     contrast_.push_back(b.contrast);
@@ -635,8 +637,10 @@ void MarkerTracker::Step(const cv::Mat& frame, int k, double t_s) {
       cv::cvtColor(frame(roi), gray_roi_, cv::COLOR_BGR2GRAY);
     else
       frame(roi).copyTo(gray_roi_);
-    const double bg = BorderMedian(gray_roi_, cv::Rect(0, 0, roi.width, roi.height), bright_, buf);
-    FindBlobs(gray_roi_, cv::Rect(0, 0, roi.width, roi.height), bright_, bg + 0.5 * contrast_[i], raw, seen_, stack_);
+    // Threshold at half contrast over the marker's own surroundings (its last refine window's
+    // background): a finger mark sits on skin, while most of this window may be table.
+    FindBlobs(gray_roi_, cv::Rect(0, 0, roi.width, roi.height), bright_, tr.background + 0.5 * contrast_[i], raw, seen_,
+              stack_);
     for (const auto& rb : raw) {
       // A blob cut by the window edge (not the image edge) lies beyond the gate; skip it.
       const bool at_image_edge = (roi.x == 0 && rb.x0 == 0) || (roi.y == 0 && rb.y0 == 0) ||
@@ -653,8 +657,10 @@ void MarkerTracker::Step(const cv::Mat& frame, int k, double t_s) {
       auto c = RefineCentroid(gray_roi_, rb.sx / rb.area, rb.sy / rb.area, hw, bright_, sigma_, r + 2.5);
       if (!c) continue;
       const auto res = CalcShapeResidual(gray_roi_, *c, r, contrast_[i], bright_);
-      if (res.holes + res.spill + std::max(0, res.odd_ring - tracks_[i].odd_ring) > options_.max_shape_residual_px)
-        continue;  // partly covered, or something touching it
+      // The odd-ring test applies to object markers only: they sit on a flat face, while a finger
+      // marker's ring crosses the skin's edge, which turns with the segment.
+      const int odd = tracks_[i].object ? std::max(0, res.odd_ring - tracks_[i].odd_ring) : 0;
+      if (res.holes + res.spill + odd > options_.max_shape_residual_px) continue;  // partly covered or touched
       c->x_px += roi.x;
       c->y_px += roi.y;
       cands.push_back({*c, sx, sy});
@@ -683,6 +689,7 @@ void MarkerTracker::Step(const cv::Mat& frame, int k, double t_s) {
     }
     tr.x = b.x_px;
     tr.y = b.y_px;
+    tr.background = b.background;
     tr.last_frame = k;
     tr.missing = 0;
     markers_.frame.push_back(k);

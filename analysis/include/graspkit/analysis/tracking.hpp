@@ -149,6 +149,8 @@ class MarkerTracker {
     int last_frame = 0, missing = 0;
     double area = 0;
     int odd_ring = 0;  ///< first-frame ShapeResidual::odd_ring (e.g. the object's edge nearby)
+    bool object = false;  ///< an object marker (else a finger marker)
+    double background = 0;  ///< local background of the last detection (polarity-corrected)
   };
   void Initialize(const cv::Mat& gray, int k, double t_s);
   void Step(const cv::Mat& frame, int k, double t_s);
