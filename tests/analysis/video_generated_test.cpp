@@ -1,0 +1,154 @@
+// Video analysis on a study from the generator (datasets/study_generator.hpp) against its truth:
+// truth_markers.csv, truth_leds.csv and truth.yaml (read here by the test only; analysis never
+// reads truth). GRASPKIT_VIDEO_STUDY=<folder> runs the same checks on any generated study.
+#include <gtest/gtest.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+#include "graspkit/analysis/kinematics.hpp"
+#include "graspkit/analysis/study_io.hpp"
+#include "graspkit/analysis/video_trial.hpp"
+#include "graspkit/datasets/study_generator.hpp"
+#include "graspkit/models/file_io.hpp"
+
+namespace graspkit::analysis {
+namespace {
+namespace fs = std::filesystem;
+
+struct TruthRow {
+  double x, y;
+  bool visible;
+};
+
+std::map<std::pair<int, std::string>, TruthRow> ReadTruthMarkers(const fs::path& csv) {
+  std::map<std::pair<int, std::string>, TruthRow> out;
+  const std::string text = ReadFile(csv);
+  std::size_t pos = text.find('\n') + 1;
+  while (pos < text.size()) {
+    const std::size_t end = text.find('\n', pos);
+    const std::string line = text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    pos = end == std::string::npos ? text.size() : end + 1;
+    if (line.empty()) continue;
+    std::vector<std::string> c;
+    std::size_t s = 0;
+    for (std::size_t e; (e = line.find(',', s)) != std::string::npos; s = e + 1) c.push_back(line.substr(s, e - s));
+    c.push_back(line.substr(s));
+    if (c.size() < 6 || c[3].empty()) continue;  // no true position (outside the view)
+    out[{std::stoi(c[0]), c[2]}] = {std::stod(c[3]), std::stod(c[4]), c[5] == "1"};
+  }
+  return out;
+}
+
+void CheckStudy(const fs::path& folder) {
+  const Study st = LoadStudy(folder);
+  ASSERT_FALSE(st.trials.empty());
+  for (const auto& t : st.trials) {
+    SCOPED_TRACE(t.id);
+    if (!t.video) continue;
+    const auto r = AnalyzeTrialVideo(st.spec, t);
+    // Markers: RMS ≤ 0.1 px, no identity swaps (> 2 px from the named marker's truth), every
+    // hidden frame missing, nothing reported that the truth does not have.
+    const auto truth = ReadTruthMarkers(t.folder / "truth_markers.csv");
+    double se = 0;
+    int n = 0, swaps = 0, hidden = 0, hidden_reported = 0;
+    std::map<std::pair<int, std::string>, std::pair<double, double>> got;
+    for (std::size_t i = 0; i < r.track.markers.frame.size(); ++i)
+      got[{r.track.markers.frame[i], r.track.markers.marker[i]}] = {r.track.markers.x_px[i], r.track.markers.y_px[i]};
+    for (const auto& [key, tr] : truth) {
+      const auto it = got.find(key);
+      if (!tr.visible) {
+        ++hidden;
+        if (it != got.end()) ++hidden_reported;
+        continue;
+      }
+      if (it == got.end()) continue;
+      const double e = std::hypot(it->second.first - tr.x, it->second.second - tr.y);
+      if (e > 2.0) {
+        ++swaps;
+        continue;
+      }
+      se += e * e;
+      ++n;
+    }
+    ASSERT_GT(n, 0);
+    EXPECT_LE(std::sqrt(se / n), 0.1);
+    EXPECT_EQ(swaps, 0);
+    EXPECT_LE(hidden_reported, std::max(1, hidden / 50)) << "of " << hidden << " hidden marker-frames";
+    // LEDs: every frame.
+    const auto tl = ReadLeds(t.folder / "truth_leds.csv");
+    std::map<std::pair<int, std::string>, int> led;
+    for (std::size_t i = 0; i < r.track.leds.frame.size(); ++i) led[{r.track.leds.frame[i], r.track.leds.led[i]}] = r.track.leds.on[i];
+    int wrong = 0;
+    for (std::size_t i = 0; i < tl.frame.size(); ++i)
+      if (led[{tl.frame[i], tl.led[i]}] != tl.on[i]) ++wrong;
+    EXPECT_EQ(wrong, 0);
+    // Events and displacement (truth.yaml).
+    const YAML::Node y = YAML::LoadFile((t.folder / "truth.yaml").string());
+    if (st.spec.experiment == "displacement" || st.spec.experiment == "contact_force") {
+      if (y["frame_contact_index"].IsScalar() && r.frame_contact_index) {
+        EXPECT_NEAR(*r.frame_contact_index, y["frame_contact_index"].as<int>(), 1);
+      }
+      if (y["frame_contact_thumb"].IsScalar() && r.frame_contact_thumb) {
+        EXPECT_NEAR(*r.frame_contact_thumb, y["frame_contact_thumb"].as<int>(), 1);
+      }
+      if (y["first_finger_video"].IsScalar()) {
+        EXPECT_EQ(r.first_finger_video, y["first_finger_video"].as<std::string>());
+      }
+      // Displacement against the truth markers at the true event frames, by the thesis's definition
+      // (mean over the object's top-face markers, Fig. 5.3). truth.yaml's disp_* are the base
+      // centre's horizontal motion at the exact event times; the top face also tilts and the LED
+      // frames lag the events by < 1 frame, so those differ by up to ~1 mm in fast lifts (reported,
+      // not asserted).
+      if (y["frame_contact_index"].IsScalar() && y["frame_contact_thumb"].IsScalar() && y["frame_liftoff"].IsScalar()) {
+        MarkerTable tm;
+        for (const auto& [key, tr] : truth) {
+          tm.frame.push_back(key.first);
+          tm.t_s.push_back(0);
+          tm.marker.push_back(key.second);
+          tm.x_px.push_back(tr.x);
+          tm.y_px.push_back(tr.y);
+          tm.quality.push_back(1);
+        }
+        const int fi = y["frame_contact_index"].as<int>(), ft = y["frame_contact_thumb"].as<int>();
+        const auto want = CalcObjectDisplacement(ToSeries(tm, r.frames), st.spec.object.markers, r.mm_per_px,
+                                                 std::min(fi, ft), std::max(fi, ft), y["frame_liftoff"].as<int>());
+        const std::pair<std::optional<double>, std::optional<double>> pairs[3] = {
+            {r.disp_first_mm, want.first_mm}, {r.disp_lift_mm, want.lift_mm}, {r.disp_total_mm, want.total_mm}};
+        for (const auto& [g, w] : pairs) {
+          ASSERT_TRUE(g && w);
+          EXPECT_NEAR(*g, *w, std::max(0.1, 0.05 * *w));
+        }
+      }
+    }
+  }
+}
+
+TEST(GeneratedStudy, DisplacementVideoAgainstTruth) {
+  const fs::path d = fs::temp_directory_path() / ("graspkit_video_gen_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  datasets::StudyGeneratorOptions o;
+  o.experiment = "displacement";
+  o.subjects = 1;
+  o.trials = 2;
+  o.seed = 3;
+  o.threads = 1;
+  o.progress = 0;
+  o.out = d;
+  datasets::GenerateStudy(o);
+  CheckStudy(d);
+  fs::remove_all(d);
+}
+
+TEST(GeneratedStudy, AnyStudyFromTheEnvironment) {
+  const char* p = std::getenv("GRASPKIT_VIDEO_STUDY");
+  if (!p) GTEST_SKIP() << "set GRASPKIT_VIDEO_STUDY to a generated study folder";
+  CheckStudy(p);
+}
+
+}  // namespace
+}  // namespace graspkit::analysis
