@@ -1,0 +1,98 @@
+#pragma once
+// Image costs for positioning by visual servoing (thesis §2.4.3 eq. 2.23, §4.2 eqs. 4.1, 4.2).
+// Every cost is a sum of squared residuals, F = ‖f‖² (eq. 2.11 up to the factor 1/2), so the
+// simplex (cost only) and Gauss–Newton (residual f) minimise the same function.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+namespace graspkit::control {
+
+/// Is the object brighter (white cup on black, teapot) or darker (screw, dots on white) than
+/// its background? Decided from the goal image: the background is the image border.
+enum class Polarity { kBrightObject, kDarkObject };
+
+/// Features of the object's image (eq. 4.1, Fig. 4.2), from an Otsu-thresholded mask by OpenCV.
+struct ImageFeatures {
+  bool found = false;      ///< something was segmented
+  double x_px = 0;         ///< centroid (first moments)
+  double y_px = 0;
+  double size_px = 0;      ///< area s (zeroth moment)
+  double form_factor = 1;  ///< l_long / l_short: longest / shortest distance centroid -> contour
+  double axis_rad = 0;     ///< principal-axis angle from the second moments (in-plane orientation)
+  /// Centroids of the separate blobs, largest first (the four-dot target of §2.4.3).
+  std::vector<Eigen::Vector2d> blobs;
+};
+
+ImageFeatures ExtractFeatures(const cv::Mat& grey, Polarity polarity);
+/// Polarity from the image border (the background) against the Otsu threshold.
+Polarity DetectPolarity(const cv::Mat& grey);
+
+enum class CostKind {
+  kCentering,     ///< eq. 2.23: (x − W/2)² + (y − H/2)²
+  kIllustrative,  ///< eq. 4.1 (+ optional in-plane orientation term, for elongated objects)
+  kSsd,           ///< eq. 4.2 on area-averaged images
+  kCombined,      ///< eq. 4.1 + eq. 4.2 ("Cmb", §4.2.5)
+  kDots,          ///< §2.4.3 6-DOF positioning: barycentre (x, y) + the 4 dot distances
+};
+/// "centering" | "illustrative" | "ssd" | "combined" | "dots"; throws InputError otherwise.
+CostKind ParseCostKind(std::string_view name);
+std::string CostKindName(CostKind kind);
+
+struct CostOptions {
+  CostKind kind = CostKind::kCombined;
+  /// Weights of eq. 4.1 (W1, W2 on pixels², W3 on the size ratio, W4 on the form factor) and the
+  /// orientation weight W5 (0 = eq. 4.1 as printed; used for the elongated screw).
+  double w1 = 1, w2 = 1, w3 = 2000, w4 = 2000, w5 = 0;
+  /// Weight of the SSD term: F_ssd = w_ssd · mean over pixels of ((P − P_ref)/255)² (eq. 4.2
+  /// divided by the pixel count, so the weight does not depend on the resolution).
+  double w_ssd = 2000;
+  /// SSD on the image area-averaged by this factor (4: 320×240 -> 80×60): the averaging makes
+  /// the cost vary smoothly with sub-pixel motion of the edges, and keeps the residual short
+  /// enough for a Jacobian estimate in the hybrid scheme.
+  int ssd_downsample = 4;
+  /// §4.3.2: compare with references rotated off-line about the image centre (roll-invariant
+  /// SSD); 0 = off, else the number of rotated references over 360°.
+  int rotated_references = 0;
+  /// Weight of each blob-distance residual of kDots (pixels).
+  double w_dots = 1;
+
+  /// Throws InputError naming the bad field.
+  void Validate() const;
+};
+
+/// A cost bound to one goal image (the "view at the right position", §4.2.2).
+class ImageCost {
+ public:
+  ImageCost(const CostOptions& options, const cv::Mat& goal_image);
+
+  struct Value {
+    double cost = 0;
+    Eigen::VectorXd residual;
+    ImageFeatures features;
+  };
+  /// Cost of an image. An image where the object is lost gets a large finite cost (the simplex
+  /// must be able to rank it) built from the same residuals (features at the image corner).
+  Value Evaluate(const cv::Mat& image) const;
+  /// The same without the centroid terms: used for frames taken while the centering loop is not
+  /// yet correcting them (Si/Mi samples, §4.3.1).
+  Value EvaluateUncentered(const cv::Mat& image) const;
+
+  int residual_size() const;
+  const ImageFeatures& goal_features() const { return goal_; }
+  const CostOptions& options() const { return options_; }
+  Polarity polarity() const { return polarity_; }
+
+ private:
+  Value EvaluateImpl(const cv::Mat& image, bool with_centroid) const;
+  CostOptions options_;
+  Polarity polarity_;
+  ImageFeatures goal_;
+  int width_ = 0, height_ = 0;
+  std::vector<cv::Mat> references_;  ///< area-averaged goal, rotated copies when asked (CV_32F)
+};
+
+}  // namespace graspkit::control

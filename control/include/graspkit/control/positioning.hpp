@@ -1,0 +1,105 @@
+#pragma once
+// Uncalibrated, model-less positioning by simplex visual servoing (thesis ch. 3–4).
+//
+// The optimizer (graspkit/control/optim) proposes the next pose in the search variables; one
+// request is one robot move; the cost of eq. 2.23/4.1/4.2 is measured from the image at the end
+// of the move and, for the modified simplex, from the images taken along the move (its line
+// search, §3.3.1). Strategies (Table 4.2 names):
+//   S  classical (Nelder–Mead) simplex          M  modified simplex (§3.3.1)
+//   Si / Mi  the same with the image-based centering loop (§4.3.1)
+//   GN Gauss–Newton with an on-line (RLS) Jacobian estimate alone (ch. 2, eqs. 2.18, 2.21–2.22)
+//   H / Hi  modified simplex switching to Gauss–Newton near the optimum (§4.4.1), without / with centering
+// Every variant restarts out of a local minimum (§4.4.3) through optim's RestartOptions.
+// Variables: joints (a subset; §4.3.2 "joint space") or the camera orientation (pitch, yaw)
+// through the robot's Cartesian interface, with translations held by the centering loop
+// (§4.3.2 "Cartesian space"; roll handled by off-line rotated references in the cost).
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "graspkit/control/image_cost.hpp"
+#include "graspkit/control/optim/optimizer.hpp"
+#include "graspkit/control/robot.hpp"
+
+namespace graspkit::control {
+
+enum class VariableSpace { kJoints, kCameraPose };
+
+struct Strategy {
+  optim::Method method = optim::Method::kModifiedSimplex;
+  bool centering = false;
+  std::string name = "M";
+};
+/// "S", "M", "Si", "Mi", "GN", "H", "Hi"; throws InputError otherwise.
+Strategy ParseStrategy(std::string_view name);
+
+/// The image-based centering loop (§4.3.1): a proportional law on the centroid error (and, in
+/// camera-pose space, on the size error) through an image Jacobian estimated from the robot's
+/// own motion (two or three probing moves, then Broyden updates, eq. 2.20) — no model needed.
+struct CenteringOptions {
+  double gain = 0.8;          ///< fraction of the estimated correction applied per servo step
+  int max_steps = 3;          ///< servo steps after each optimizer move
+  double tolerance_px = 0.75; ///< centred when the centroid is this close to its goal
+  double probe_rad = 0.03;    ///< joint probe for the initial Jacobian
+  double probe_m = 0.01;      ///< camera translation probe (camera-pose space)
+  double max_step_rad = 0.15; ///< longest servo correction per joint
+  double max_step_m = 0.05;   ///< longest servo translation
+};
+
+struct PositionerOptions {
+  Strategy strategy;
+  VariableSpace space = VariableSpace::kJoints;
+  std::vector<int> simplex_joints = {0, 1, 2};    ///< joint space: the search variables
+  std::vector<int> centering_joints = {4, 5};     ///< joint space: driven by the centering loop
+  CenteringOptions centering;
+  /// Initial simplex edge per variable [rad] (joints, or pitch/yaw in camera-pose space).
+  double initial_step_rad = 0.08;
+  /// Budget of robot moves: optimizer moves + servo steps + probes + the final move.
+  int max_moves = 150;
+  /// Commands stay this far inside the joint limits (the controller never commands past them).
+  double limit_margin_rad = 0.01;
+  /// §4.3.1: convergence when the spread of the vertex costs (3.10) falls below this fraction
+  /// of the cost at the start pose (the thesis: 0.25 % of the mean starting cost).
+  double tolerance_fraction = 0.0025;
+  /// §4.4.3: a converged simplex still above this fraction of the starting mean cost restarts.
+  double restart_fraction = 0.01;
+  int max_restarts = 3;
+  /// Feed the images taken along a move to the optimizer (the modified simplex's line search).
+  bool use_samples = true;
+  /// Use every k-th frame taken along a move as a sample (1 = all).
+  int sample_stride = 2;
+  /// Gauss–Newton / hybrid Jacobian estimator settings and the rest (method is overwritten).
+  optim::Options optimizer;
+
+  void Validate() const;  ///< throws InputError naming the field
+};
+
+struct MoveRecord {
+  int move = 0;          ///< 1, 2, ... (physical robot moves)
+  std::string kind;      ///< "optimizer", "servo", "probe", "final"
+  double cost = 0;       ///< at the end of the move
+  JointVector joints;    ///< measured at the end of the move
+};
+
+struct PositionerResult {
+  optim::Summary summary;
+  std::vector<MoveRecord> moves;
+  int robot_moves = 0;       ///< all physical moves
+  int optimizer_moves = 0;   ///< of which requested by the optimizer
+  int servo_moves = 0;       ///< of which centering steps and probes
+  double final_cost = 0;
+  JointVector final_joints = JointVector::Zero();
+  bool stopped_by_supervisor = false;
+  std::string message;
+};
+
+/// Called after every move with the measured joints; returning true ends the run (used by the
+/// caller for the hand-off to the grasp stage).
+using StopHook = std::function<bool(const JointVector&)>;
+
+/// Runs one positioning from wherever the robot is. The robot ends at the best pose found.
+PositionerResult RunPositioner(Robot& robot, const ImageCost& cost, const PositionerOptions& options,
+                               const StopHook& stop = {});
+
+}  // namespace graspkit::control

@@ -1,0 +1,257 @@
+#include "graspkit/control/image_cost.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <opencv2/imgproc.hpp>
+
+#include "graspkit/models/error.hpp"
+
+namespace graspkit::control {
+namespace {
+
+cv::Mat ObjectMask(const cv::Mat& grey, Polarity polarity) {
+  cv::Mat mask;
+  const int type = (polarity == Polarity::kBrightObject ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV) | cv::THRESH_OTSU;
+  cv::threshold(grey, mask, 0, 255, type);
+  return mask;
+}
+
+double BorderMean(const cv::Mat& grey) {
+  double sum = 0;
+  int n = 0;
+  for (int x = 0; x < grey.cols; ++x) {
+    sum += grey.at<std::uint8_t>(0, x) + grey.at<std::uint8_t>(grey.rows - 1, x);
+    n += 2;
+  }
+  for (int y = 0; y < grey.rows; ++y) {
+    sum += grey.at<std::uint8_t>(y, 0) + grey.at<std::uint8_t>(y, grey.cols - 1);
+    n += 2;
+  }
+  return sum / n;
+}
+
+cv::Mat AreaAverage(const cv::Mat& grey, int factor) {
+  cv::Mat f, small;
+  grey.convertTo(f, CV_32F, 1.0 / 255.0);
+  if (factor <= 1) return f;
+  cv::resize(f, small, cv::Size(grey.cols / factor, grey.rows / factor), 0, 0, cv::INTER_AREA);
+  return small;
+}
+
+double WrapHalfTurn(double a) {
+  // Orientation of an axis is defined modulo pi.
+  const double pi = std::numbers::pi;
+  a = std::fmod(a, pi);
+  if (a > pi / 2) a -= pi;
+  if (a <= -pi / 2) a += pi;
+  return a;
+}
+
+}  // namespace
+
+Polarity DetectPolarity(const cv::Mat& grey) {
+  cv::Mat dummy;
+  const double thr = cv::threshold(grey, dummy, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  return BorderMean(grey) < thr ? Polarity::kBrightObject : Polarity::kDarkObject;
+}
+
+ImageFeatures ExtractFeatures(const cv::Mat& grey, Polarity polarity) {
+  ImageFeatures f;
+  // A uniform image (object out of view) has no meaningful Otsu split.
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(grey, &lo, &hi);
+  if (hi - lo < 20) return f;
+  const cv::Mat mask = ObjectMask(grey, polarity);
+  const cv::Moments m = cv::moments(mask, true);
+  const double total = static_cast<double>(grey.rows) * grey.cols;
+  if (m.m00 < 4 || m.m00 > 0.9 * total) return f;
+  f.found = true;
+  f.x_px = m.m10 / m.m00;
+  f.y_px = m.m01 / m.m00;
+  f.size_px = m.m00;
+  f.axis_rad = 0.5 * std::atan2(2 * m.mu11, m.mu20 - m.mu02);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  std::vector<std::pair<double, Eigen::Vector2d>> blobs;
+  std::size_t largest = 0;
+  double largest_area = -1;
+  for (std::size_t i = 0; i < contours.size(); ++i) {
+    const cv::Moments bm = cv::moments(contours[i]);
+    const double area = std::abs(bm.m00);
+    if (area > largest_area) {
+      largest_area = area;
+      largest = i;
+    }
+    if (area > 1) blobs.emplace_back(area, Eigen::Vector2d(bm.m10 / bm.m00, bm.m01 / bm.m00));
+  }
+  std::sort(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& b : blobs) f.blobs.push_back(b.second);
+  if (!contours.empty()) {
+    double lmax = 0, lmin = 1e300;
+    for (const cv::Point& p : contours[largest]) {
+      const double d = std::hypot(p.x - f.x_px, p.y - f.y_px);
+      lmax = std::max(lmax, d);
+      lmin = std::min(lmin, d);
+    }
+    f.form_factor = lmax / std::max(lmin, 0.5);
+  }
+  return f;
+}
+
+CostKind ParseCostKind(std::string_view name) {
+  if (name == "centering") return CostKind::kCentering;
+  if (name == "illustrative" || name == "ill") return CostKind::kIllustrative;
+  if (name == "ssd") return CostKind::kSsd;
+  if (name == "combined" || name == "cmb") return CostKind::kCombined;
+  if (name == "dots") return CostKind::kDots;
+  throw InputError("cost", 0, "cost", "unknown cost '" + std::string(name) +
+                                         "' (expected centering, illustrative, ssd, combined, dots)");
+}
+
+std::string CostKindName(CostKind kind) {
+  switch (kind) {
+    case CostKind::kCentering: return "centering";
+    case CostKind::kIllustrative: return "illustrative";
+    case CostKind::kSsd: return "ssd";
+    case CostKind::kCombined: return "combined";
+    case CostKind::kDots: return "dots";
+  }
+  return "?";
+}
+
+void CostOptions::Validate() const {
+  auto nonneg = [](double v, const char* name) {
+    if (!(v >= 0) || !std::isfinite(v)) throw InputError("cost options", 0, name, "must be finite and >= 0");
+  };
+  nonneg(w1, "w1");
+  nonneg(w2, "w2");
+  nonneg(w3, "w3");
+  nonneg(w4, "w4");
+  nonneg(w5, "w5");
+  nonneg(w_ssd, "w_ssd");
+  nonneg(w_dots, "w_dots");
+  if (ssd_downsample < 1 || ssd_downsample > 16) throw InputError("cost options", 0, "ssd_downsample", "must be in 1..16");
+  if (rotated_references < 0 || rotated_references > 720)
+    throw InputError("cost options", 0, "rotated_references", "must be in 0..720");
+}
+
+ImageCost::ImageCost(const CostOptions& options, const cv::Mat& goal) : options_(options) {
+  options_.Validate();
+  if (goal.empty() || goal.type() != CV_8UC1) throw InputError("goal image", "must be a non-empty 8-bit grey image");
+  width_ = goal.cols;
+  height_ = goal.rows;
+  polarity_ = DetectPolarity(goal);
+  goal_ = ExtractFeatures(goal, polarity_);
+  if (!goal_.found) throw InputError("goal image", "the object is not visible in the goal image");
+  if (options_.kind == CostKind::kDots && goal_.blobs.size() != 4)
+    throw InputError("goal image", "the dots cost needs exactly 4 blobs in the goal image, found " +
+                                       std::to_string(goal_.blobs.size()));
+  const bool ssd = options_.kind == CostKind::kSsd || options_.kind == CostKind::kCombined;
+  if (ssd) {
+    const int n = std::max(1, options_.rotated_references);
+    const double bg = BorderMean(goal);
+    for (int k = 0; k < n; ++k) {
+      cv::Mat rotated = goal;
+      if (k > 0) {
+        // Off-line rotated references (§4.3.2): the goal view rolled about the image centre.
+        const cv::Mat rot = cv::getRotationMatrix2D(cv::Point2f(width_ / 2.0f, height_ / 2.0f), 360.0 * k / n, 1.0);
+        cv::warpAffine(goal, rotated, rot, goal.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(bg));
+      }
+      references_.push_back(AreaAverage(rotated, options_.ssd_downsample));
+    }
+  }
+}
+
+int ImageCost::residual_size() const {
+  const int ssd = references_.empty() ? 0 : references_.front().rows * references_.front().cols;
+  switch (options_.kind) {
+    case CostKind::kCentering: return 2;
+    case CostKind::kIllustrative: return 5;
+    case CostKind::kSsd: return ssd;
+    case CostKind::kCombined: return 5 + ssd;
+    case CostKind::kDots: return 6;
+  }
+  return 0;
+}
+
+ImageCost::Value ImageCost::Evaluate(const cv::Mat& image) const { return EvaluateImpl(image, true); }
+ImageCost::Value ImageCost::EvaluateUncentered(const cv::Mat& image) const { return EvaluateImpl(image, false); }
+
+ImageCost::Value ImageCost::EvaluateImpl(const cv::Mat& image, bool with_centroid) const {
+  Value v;
+  v.features = ExtractFeatures(image, polarity_);
+  ImageFeatures f = v.features;
+  if (!f.found) {  // lost: rank it as "object at the corner, of zero size, very elongated"
+    f.x_px = 0;
+    f.y_px = 0;
+    f.size_px = 0;
+    f.form_factor = 2 * goal_.form_factor + 1;
+    f.axis_rad = goal_.axis_rad + std::numbers::pi / 2;
+    f.blobs.clear();
+  }
+  v.residual.resize(residual_size());
+  int r = 0;
+  const double c = with_centroid ? 1.0 : 0.0;
+  switch (options_.kind) {
+    case CostKind::kCentering:
+      v.residual[r++] = c * std::sqrt(options_.w1) * (f.x_px - width_ / 2.0);
+      v.residual[r++] = c * std::sqrt(options_.w2) * (f.y_px - height_ / 2.0);
+      break;
+    case CostKind::kIllustrative:
+    case CostKind::kCombined:
+      // eq. 4.1, with the goal view's own centroid and form factor as the desired values (the
+      // thesis's W/2, H/2 and 1 are those of its cylinder goal view).
+      v.residual[r++] = c * std::sqrt(options_.w1) * (f.x_px - goal_.x_px);
+      v.residual[r++] = c * std::sqrt(options_.w2) * (f.y_px - goal_.y_px);
+      v.residual[r++] = std::sqrt(options_.w3) * (f.size_px / goal_.size_px - 1.0);
+      v.residual[r++] = std::sqrt(options_.w4) * (f.form_factor / goal_.form_factor - 1.0);
+      v.residual[r++] = std::sqrt(options_.w5) * WrapHalfTurn(f.axis_rad - goal_.axis_rad);
+      break;
+    case CostKind::kSsd: break;
+    case CostKind::kDots: {
+      // §2.4.3: barycentre of the dots and the distances barycentre -> dot, sorted (dots carry
+      // no identity); a lost dot counts as a distance of 0.
+      Eigen::Vector2d bary = Eigen::Vector2d::Zero(), gbary = Eigen::Vector2d::Zero();
+      for (const auto& b : goal_.blobs) gbary += b / 4.0;
+      const std::size_t nb = std::min<std::size_t>(4, f.blobs.size());
+      for (std::size_t i = 0; i < nb; ++i) bary += f.blobs[i] / static_cast<double>(nb);
+      if (nb == 0) bary.setZero();
+      std::vector<double> d(4, 0.0), gd;
+      for (std::size_t i = 0; i < nb; ++i) d[i] = (f.blobs[i] - bary).norm();
+      for (const auto& b : goal_.blobs) gd.push_back((b - gbary).norm());
+      std::sort(d.begin(), d.end());
+      std::sort(gd.begin(), gd.end());
+      v.residual[r++] = c * std::sqrt(options_.w1) * (bary.x() - gbary.x());
+      v.residual[r++] = c * std::sqrt(options_.w2) * (bary.y() - gbary.y());
+      for (int i = 0; i < 4; ++i) v.residual[r++] = std::sqrt(options_.w_dots) * (d[static_cast<std::size_t>(i)] - gd[static_cast<std::size_t>(i)]);
+      break;
+    }
+  }
+  if (!references_.empty()) {
+    const cv::Mat cur = AreaAverage(image, options_.ssd_downsample);
+    const int n = cur.rows * cur.cols;
+    const double scale = std::sqrt(options_.w_ssd / n);
+    // Best of the (rotated) references.
+    std::size_t best = 0;
+    double best_ssd = 1e300;
+    for (std::size_t k = 0; k < references_.size(); ++k) {
+      const double ssd = cv::norm(cur, references_[k], cv::NORM_L2SQR);
+      if (ssd < best_ssd) {
+        best_ssd = ssd;
+        best = k;
+      }
+    }
+    const cv::Mat& ref = references_[best];
+    for (int y = 0; y < cur.rows; ++y) {
+      const float* a = cur.ptr<float>(y);
+      const float* b = ref.ptr<float>(y);
+      for (int x = 0; x < cur.cols; ++x) v.residual[r++] = scale * (a[x] - b[x]);
+    }
+  }
+  v.cost = v.residual.squaredNorm();
+  return v;
+}
+
+}  // namespace graspkit::control

@@ -1,0 +1,338 @@
+#include "graspkit/control/positioning.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+
+#include "graspkit/models/error.hpp"
+
+namespace graspkit::control {
+
+Strategy ParseStrategy(std::string_view name) {
+  using optim::Method;
+  if (name == "S") return {Method::kNelderMead, false, "S"};
+  if (name == "M") return {Method::kModifiedSimplex, false, "M"};
+  if (name == "Si") return {Method::kNelderMead, true, "Si"};
+  if (name == "Mi") return {Method::kModifiedSimplex, true, "Mi"};
+  if (name == "GN") return {Method::kGaussNewton, false, "GN"};
+  if (name == "H") return {Method::kHybrid, false, "H"};
+  if (name == "Hi") return {Method::kHybrid, true, "Hi"};
+  throw InputError("method", 0, "method", "unknown strategy '" + std::string(name) + "' (expected S, M, Si, Mi, GN, H, Hi)");
+}
+
+void PositionerOptions::Validate() const {
+  auto bad = [](const char* field, const std::string& what) { throw InputError("positioning", 0, field, what); };
+  if (space == VariableSpace::kJoints) {
+    if (simplex_joints.empty()) bad("simplex_joints", "needs at least one joint");
+    for (int j : simplex_joints)
+      if (j < 0 || j > 5) bad("simplex_joints", "joint indices are 0..5");
+    for (int j : centering_joints) {
+      if (j < 0 || j > 5) bad("centering_joints", "joint indices are 0..5");
+      if (std::find(simplex_joints.begin(), simplex_joints.end(), j) != simplex_joints.end())
+        bad("centering_joints", "a joint cannot be both searched and servoed");
+    }
+    if (strategy.centering && centering_joints.size() != 2) bad("centering_joints", "the centering loop needs 2 joints");
+  }
+  if (!(initial_step_rad > 0 && initial_step_rad < 1)) bad("initial_step_rad", "must be in (0, 1)");
+  if (max_moves < 1) bad("max_moves", "must be >= 1");
+  if (!(centering.gain > 0 && centering.gain <= 1.5)) bad("centering_gain", "must be in (0, 1.5]");
+  if (centering.max_steps < 0) bad("centering.max_steps", "must be >= 0");
+  if (!(tolerance_fraction >= 0)) bad("tolerance_fraction", "must be >= 0");
+  if (!(restart_fraction >= 0)) bad("restart_fraction", "must be >= 0");
+  if (max_restarts < 0) bad("max_restarts", "must be >= 0");
+  if (sample_stride < 1) bad("sample_stride", "must be >= 1");
+  if (!(limit_margin_rad >= 0)) bad("limit_margin_rad", "must be >= 0");
+}
+
+namespace {
+
+using optim::Vector;
+
+/// One positioning run: the robot, the image cost, the centering servo and the bookkeeping.
+class Session {
+ public:
+  Session(Robot& robot, const ImageCost& cost, const PositionerOptions& o, const StopHook& stop)
+      : robot_(robot), cost_(cost), o_(o), stop_(stop) {
+    const JointLimits lim = robot.limits();
+    lower_ = lim.lower_rad.array() + o.limit_margin_rad;
+    upper_ = lim.upper_rad.array() - o.limit_margin_rad;
+    q_ = robot.MeasuredJoints().cwiseMax(lower_).cwiseMin(upper_);
+    image_ = robot.Capture();
+    value_ = cost.Evaluate(image_);
+  }
+
+  bool BudgetLeft() const { return result_.robot_moves < o_.max_moves && !result_.stopped_by_supervisor; }
+
+  /// Commands a joint move (clamped strictly inside the limits: never beyond them).
+  bool MoveJoints(const JointVector& target_in, const char* kind, std::vector<RobotFrame>* frames_out = nullptr) {
+    if (!BudgetLeft()) return false;
+    const JointVector target = target_in.cwiseMax(lower_).cwiseMin(upper_);
+    std::vector<RobotFrame> frames = robot_.MoveJoints(target);
+    Record(frames, kind);
+    if (frames_out) *frames_out = std::move(frames);
+    return true;
+  }
+
+  bool MoveCamera(const CameraIncrement& inc, const char* kind, std::vector<RobotFrame>* frames_out = nullptr) {
+    if (!BudgetLeft()) return false;
+    std::vector<RobotFrame> frames;
+    if (!robot_.MoveCamera(inc, frames)) return false;
+    // The Cartesian controller of the robot may reach a joint limit; the robot refuses those, so
+    // any accepted move is within the limits.
+    Record(frames, kind);
+    if (frames_out) *frames_out = std::move(frames);
+    return true;
+  }
+
+  // ---- the centering loop (§4.3.1) ----------------------------------------------------------
+
+  /// Servo error: centroid minus its goal (px); in camera-pose space also the size error, as the
+  /// difference of sqrt(size) (px), held by the translation along the optical axis.
+  Eigen::VectorXd ServoError(const ImageFeatures& f) const {
+    const ImageFeatures& g = cost_.goal_features();
+    const bool cart = o_.space == VariableSpace::kCameraPose;
+    Eigen::VectorXd e(cart ? 3 : 2);
+    e[0] = f.x_px - g.x_px;
+    e[1] = f.y_px - g.y_px;
+    if (cart) e[2] = std::sqrt(f.size_px) - std::sqrt(g.size_px);
+    return e;
+  }
+
+  Eigen::VectorXd ServoCommand(const Eigen::VectorXd& du) {
+    if (o_.space == VariableSpace::kCameraPose) {
+      CameraIncrement inc = CameraIncrement::Zero();
+      Eigen::Vector3d t = du.head<3>();
+      if (t.norm() > o_.centering.max_step_m) t *= o_.centering.max_step_m / t.norm();
+      inc.head<3>() = t;
+      if (!MoveCamera(inc, "servo")) return Eigen::VectorXd::Zero(3);
+      return t;
+    }
+    JointVector q = q_;
+    Eigen::VectorXd applied(2);
+    for (int k = 0; k < 2; ++k) {
+      const int j = o_.centering_joints[static_cast<std::size_t>(k)];
+      const double d = std::clamp(du[k], -o_.centering.max_step_rad, o_.centering.max_step_rad);
+      q[j] = std::clamp(q_[j] + d, lower_[j], upper_[j]);
+      applied[k] = q[j] - q_[j];
+    }
+    if (!MoveJoints(q, "servo")) return Eigen::VectorXd::Zero(2);
+    return applied;
+  }
+
+  /// Initial image Jacobian of the servo by one probing move per servo variable.
+  void ProbeServoJacobian() {
+    const int m = o_.space == VariableSpace::kCameraPose ? 3 : 2;
+    servo_j_ = Eigen::MatrixXd::Zero(m, m);
+    for (int k = 0; k < m; ++k) {
+      const ImageFeatures before = value_.features;
+      Eigen::VectorXd du = Eigen::VectorXd::Zero(m);
+      du[k] = m == 3 ? o_.centering.probe_m : o_.centering.probe_rad;
+      // Probe away from a nearby limit.
+      if (m == 2) {
+        const int j = o_.centering_joints[static_cast<std::size_t>(k)];
+        if (q_[j] + du[k] > upper_[j]) du[k] = -du[k];
+      }
+      const Eigen::VectorXd applied = ServoCommand(du);
+      if (applied.norm() == 0) continue;
+      if (before.found && value_.features.found)
+        servo_j_.col(k) = (ServoError(value_.features) - ServoError(before)) / applied[k];
+    }
+    servo_ready_ = servo_j_.fullPivLu().rank() == m;
+  }
+
+  void Center() {
+    if (!o_.strategy.centering) return;
+    if (!servo_ready_) ProbeServoJacobian();
+    if (!servo_ready_) return;
+    for (int step = 0; step < o_.centering.max_steps && BudgetLeft(); ++step) {
+      if (!value_.features.found) return;
+      const Eigen::VectorXd e0 = ServoError(value_.features);
+      if (e0.head<2>().norm() <= o_.centering.tolerance_px && (e0.size() == 2 || std::abs(e0[2]) <= 0.25)) return;
+      const Eigen::VectorXd du = -o_.centering.gain * servo_j_.fullPivLu().solve(e0);
+      const Eigen::VectorXd applied = ServoCommand(du);
+      if (applied.norm() == 0 || !value_.features.found) return;
+      // Broyden update (eq. 2.20 with a large gain) of the servo Jacobian from this step.
+      const Eigen::VectorXd de = ServoError(value_.features) - e0;
+      servo_j_ += (de - servo_j_ * applied) * applied.transpose() / applied.squaredNorm();
+    }
+  }
+
+  // ---- search variables -----------------------------------------------------------------------
+
+  Vector Variables() const {
+    if (o_.space == VariableSpace::kCameraPose) return orientation_;
+    Vector x(static_cast<Eigen::Index>(o_.simplex_joints.size()));
+    for (std::size_t i = 0; i < o_.simplex_joints.size(); ++i) x[static_cast<Eigen::Index>(i)] = q_[o_.simplex_joints[i]];
+    return x;
+  }
+
+  /// Camera-pose space: orientation (pitch about the camera x axis, yaw about y) relative to the
+  /// start, R(x) = Ry(yaw) Rx(pitch); the controller composes its own commands (no model).
+  static Eigen::Matrix3d Orientation(const Vector& x) {
+    return (Eigen::AngleAxisd(x[1], Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(x[0], Eigen::Vector3d::UnitX()))
+        .toRotationMatrix();
+  }
+
+  /// Moves to the search point x; returns the frames taken along the move.
+  bool MoveToVariables(const Vector& x, const char* kind, std::vector<RobotFrame>& frames) {
+    if (o_.space == VariableSpace::kCameraPose) {
+      const Eigen::Matrix3d delta = rotation_.transpose() * Orientation(x);
+      const Eigen::AngleAxisd aa(delta);
+      CameraIncrement inc = CameraIncrement::Zero();
+      inc.tail<3>() = aa.angle() * aa.axis();
+      if (!MoveCamera(inc, kind, &frames)) return false;
+      rotation_ = Orientation(x);
+      orientation_ = x;
+      return true;
+    }
+    JointVector q = q_;
+    for (std::size_t i = 0; i < o_.simplex_joints.size(); ++i) q[o_.simplex_joints[i]] = x[static_cast<Eigen::Index>(i)];
+    return MoveJoints(q, kind, &frames);
+  }
+
+  void Run() {
+    const bool cart = o_.space == VariableSpace::kCameraPose;
+    const int n = cart ? 2 : static_cast<int>(o_.simplex_joints.size());
+    orientation_ = Vector::Zero(2);
+    rotation_ = Eigen::Matrix3d::Identity();
+    Center();
+
+    optim::Problem problem;
+    if (cart) {
+      problem.lower = Vector::Constant(2, -1.2);
+      problem.upper = Vector::Constant(2, 1.2);
+    } else {
+      problem.lower.resize(n);
+      problem.upper.resize(n);
+      for (int i = 0; i < n; ++i) {
+        const int j = o_.simplex_joints[static_cast<std::size_t>(i)];
+        problem.lower[i] = lower_[j];
+        problem.upper[i] = upper_[j];
+      }
+    }
+    const bool needs_residual = o_.strategy.method == optim::Method::kGaussNewton || o_.strategy.method == optim::Method::kHybrid;
+    if (needs_residual) problem.residual_size = cost_.residual_size();
+
+    optim::Options opts = o_.optimizer;
+    opts.method = o_.strategy.method;
+    opts.hybrid.simplex = optim::Method::kModifiedSimplex;
+    const double start_cost = std::max(value_.cost, 1e-12);
+    opts.stopping.cost_spread = o_.tolerance_fraction * start_cost;
+    opts.stopping.x_spread = std::min(opts.stopping.x_spread, 1e-5);
+    opts.stopping.max_robot_moves = o_.max_moves;
+    opts.restart.max_restarts = o_.max_restarts;
+    opts.restart.cost_fraction = o_.restart_fraction;
+    opts.simplex.initial_step = Vector::Constant(n, o_.initial_step_rad);
+    opts.record_trace = true;
+
+    const Vector x0 = Variables().cwiseMax(problem.lower).cwiseMin(problem.upper);
+    optim::Optimizer opt(problem, x0, opts);
+    while (!opt.Done() && BudgetLeft()) {
+      const optim::Request& rq = opt.Ask();
+      optim::Evaluation ev;
+      std::vector<RobotFrame> frames;
+      const Vector here = Variables();
+      if ((rq.target - here).norm() > 1e-12) {
+        if (!MoveToVariables(rq.target, "optimizer", frames)) {
+          if (!BudgetLeft()) break;
+          // Unreachable through the Cartesian interface: rank it as bad without moving.
+          ev.cost = 10 * std::max(start_cost, value_.cost);
+          if (needs_residual) ev.residual = Vector::Constant(problem.residual_size, std::sqrt(ev.cost / problem.residual_size));
+          opt.Tell(ev);
+          continue;
+        }
+        ++result_.optimizer_moves;
+        const bool sample_ok = o_.use_samples && (rq.wants_samples || needs_residual) &&
+                               !(o_.strategy.centering && (cost_.options().kind == CostKind::kSsd ||
+                                                           cost_.options().kind == CostKind::kCombined));
+        if (sample_ok && frames.size() > 1) {
+          for (std::size_t k = 0; k + 1 < frames.size(); k += static_cast<std::size_t>(o_.sample_stride)) {
+            optim::Sample s;
+            if (cart) {
+              const double t = static_cast<double>(k + 1) / static_cast<double>(frames.size());
+              s.x = here + t * (rq.target - here);
+            } else {
+              s.x.resize(n);
+              for (int i = 0; i < n; ++i) s.x[i] = frames[k].joints[o_.simplex_joints[static_cast<std::size_t>(i)]];
+            }
+            // Frames taken before the centering loop corrects them: their centroid error is
+            // left out (§4.3.1 keeps the object centred; the search ranks the rest).
+            const ImageCost::Value v =
+                o_.strategy.centering ? cost_.EvaluateUncentered(frames[k].image) : cost_.Evaluate(frames[k].image);
+            s.cost = v.cost;
+            if (needs_residual) s.residual = v.residual;
+            ev.samples.push_back(std::move(s));
+          }
+        }
+        Center();
+      }
+      ev.cost = value_.cost;
+      if (needs_residual) ev.residual = value_.residual;
+      opt.Tell(ev);
+    }
+    result_.summary = opt.summary();
+    // End at the best point found (one more move when the search stopped elsewhere).
+    if (result_.summary.best_x.size() == n && (result_.summary.best_x - Variables()).norm() > 1e-9 &&
+        result_.summary.best_cost < value_.cost && !result_.stopped_by_supervisor) {
+      std::vector<RobotFrame> frames;
+      const int budget = o_.max_moves;
+      o_.max_moves = budget + 1 + o_.centering.max_steps;  // the final move is always allowed
+      if (MoveToVariables(result_.summary.best_x, "final", frames)) Center();
+      o_.max_moves = budget;
+    }
+    result_.final_cost = value_.cost;
+    result_.final_joints = q_;
+    if (result_.stopped_by_supervisor) {
+      result_.message = "stopped at the hand-off tolerance";
+    } else if (!result_.summary.message.empty()) {
+      result_.message = result_.summary.message;
+    } else {
+      result_.message = std::string(optim::TerminationName(result_.summary.termination));
+    }
+  }
+
+  PositionerResult Take() { return std::move(result_); }
+
+ private:
+  void Record(const std::vector<RobotFrame>& frames, const char* kind) {
+    ++result_.robot_moves;
+    const std::string k = kind;
+    if (k == "servo" || k == "probe") ++result_.servo_moves;
+    if (!frames.empty()) {
+      image_ = frames.back().image;
+      q_ = frames.back().joints;
+    } else {
+      image_ = robot_.Capture();
+      q_ = robot_.MeasuredJoints();
+    }
+    value_ = cost_.Evaluate(image_);
+    result_.moves.push_back({result_.robot_moves, k, value_.cost, q_});
+    if (stop_ && stop_(q_)) result_.stopped_by_supervisor = true;
+  }
+
+  Robot& robot_;
+  const ImageCost& cost_;
+  PositionerOptions o_;
+  StopHook stop_;
+  JointVector lower_, upper_, q_;
+  cv::Mat image_;
+  ImageCost::Value value_;
+  Eigen::MatrixXd servo_j_;
+  bool servo_ready_ = false;
+  Vector orientation_;
+  Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();
+  PositionerResult result_;
+};
+
+}  // namespace
+
+PositionerResult RunPositioner(Robot& robot, const ImageCost& cost, const PositionerOptions& options, const StopHook& stop) {
+  options.Validate();
+  Session s(robot, cost, options, stop);
+  s.Run();
+  return s.Take();
+}
+
+}  // namespace graspkit::control
