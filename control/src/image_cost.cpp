@@ -52,9 +52,9 @@ double WrapHalfTurn(double a) {
 }  // namespace
 
 Polarity DetectPolarity(const cv::Mat& grey) {
-  cv::Mat dummy;
-  const double thr = cv::threshold(grey, dummy, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
-  return BorderMean(grey) < thr ? Polarity::kBrightObject : Polarity::kDarkObject;
+  // The object raises the mean above the border's (the background) when it is brighter. (Otsu's
+  // threshold is no good here: on a two-level image it equals the lower level.)
+  return BorderMean(grey) < cv::mean(grey)[0] ? Polarity::kBrightObject : Polarity::kDarkObject;
 }
 
 ImageFeatures ExtractFeatures(const cv::Mat& grey, Polarity polarity) {

@@ -1,0 +1,330 @@
+#include "graspkit/world/servo/tasks.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+#include <random>
+
+#include "graspkit/models/error.hpp"
+#include "graspkit/models/yaml_io.hpp"
+#include "graspkit/world/servo/sim_robot.hpp"
+#include "graspkit/world/sim_arm.hpp"
+
+namespace graspkit::world {
+namespace {
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+
+/// Where every task puts its object on the table (in reach of the Table 4.3 views).
+Eigen::Isometry3d ObjectPose(TargetKind kind) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(0.30, -0.10, 0.0);
+  // The screw lies at 25 deg to the base's x axis, so its image orientation is informative.
+  if (kind == TargetKind::kScrew) t.linear() = Eigen::AngleAxisd(25 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+
+double ObjectHeight(TargetKind kind) {
+  switch (kind) {
+    case TargetKind::kCup: return 0.11;
+    case TargetKind::kScrew: return 0.021;
+    case TargetKind::kFourDots: return 0.001;
+    case TargetKind::kTeapot: return 0.142;
+  }
+  return 0;
+}
+
+/// Camera looking straight down (optical axis -z world), image x along world +x.
+Eigen::Matrix3d LookDown() {
+  Eigen::Matrix3d r;
+  r << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  return r;
+}
+
+double Uniform(std::mt19937_64& rng) { return (static_cast<double>(rng() >> 11) + 0.5) * (1.0 / 9007199254740992.0); }
+
+bool SolveFromSeeds(const ArmModel& arm, const Eigen::Isometry3d& goal, Joints& q, const std::array<bool, 6>& free,
+                    bool roll_free) {
+  std::vector<Joints> seeds = {q};
+  for (const Joints& s : Table43Starts()) seeds.push_back(s);
+  for (const Joints& s : seeds) {
+    Joints t = s;
+    if (!free[3]) t[3] = q[3];
+    if (SolveCameraIk(arm, goal, t, free, 400, roll_free)) {
+      q = t;
+      return true;
+    }
+  }
+  return false;
+}
+}  // namespace
+
+Task ParseTask(std::string_view name) {
+  if (name == "center2") return Task::kCenter2;
+  if (name == "center6") return Task::kCenter6;
+  if (name == "position6") return Task::kPosition6;
+  if (name == "approach5") return Task::kApproach5;
+  if (name == "goals24") return Task::kGoals24;
+  throw InputError("task", 0, "task", "unknown task '" + std::string(name) +
+                                         "' (expected center2, center6, position6, approach5, goals24)");
+}
+
+std::string TaskName(Task task) {
+  switch (task) {
+    case Task::kCenter2: return "center2";
+    case Task::kCenter6: return "center6";
+    case Task::kPosition6: return "position6";
+    case Task::kApproach5: return "approach5";
+    case Task::kGoals24: return "goals24";
+  }
+  return "?";
+}
+
+const std::array<Joints, 4>& Table43Starts() {
+  static const std::array<Joints, 4> starts = [] {
+    std::array<Joints, 4> s;
+    s[0] << -0.2085, 0.4945, 1.4900, 0.0, -0.2257, 0.2993;
+    s[1] << -0.1163, 0.8548, 1.1452, 0.0, -0.0835, 0.4465;
+    s[2] << 0.6638, 0.7770, 1.0119, 0.0, 0.1019, -0.4206;
+    s[3] << 0.1509, 0.1155, 1.0804, 0.0, -0.2640, 0.5537;
+    return s;
+  }();
+  return starts;
+}
+
+TaskSetup MakeTask(const TaskOptions& o) {
+  TaskSetup s;
+  s.task = o.task;
+  s.arm = MakePuma560();
+  const TargetKind default_target[] = {TargetKind::kCup, TargetKind::kCup, TargetKind::kFourDots, TargetKind::kScrew,
+                                       TargetKind::kTeapot};
+  s.target = o.target.empty() ? default_target[static_cast<int>(o.task)] : ParseTargetKind(o.target);
+  s.world_T_object = ObjectPose(s.target);
+  const Eigen::Vector3d obj = s.world_T_object.translation();
+  const int max_index = o.task == Task::kGoals24 ? 23 : 3;
+  if (o.index < 0 || o.index > max_index)
+    throw InputError("task", 0, "index", "must be in 0.." + std::to_string(max_index) + " for " + TaskName(o.task));
+
+  control::PositionerOptions& p = s.positioner;
+  control::CostOptions& c = s.cost;
+  const bool goals = o.task == Task::kGoals24;
+  s.start = Table43Starts()[static_cast<std::size_t>(goals ? 0 : o.index)];
+  if (o.start_jitter_rad > 0) {
+    std::mt19937_64 rng(o.seed);
+    for (int j = 0; j < 6; ++j)
+      if (j != 3) s.start[j] += o.start_jitter_rad * (2 * Uniform(rng) - 1);
+  }
+
+  Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
+  goal.linear() = LookDown();
+  goal.translation() = obj + Eigen::Vector3d(0, 0, ObjectHeight(s.target) + 0.40);
+  switch (o.task) {
+    case Task::kCenter2:
+    case Task::kCenter6:
+      s.centering_only = true;
+      c.kind = control::CostKind::kCentering;
+      p.simplex_joints = o.task == Task::kCenter2 ? std::vector<int>{4, 5} : std::vector<int>{0, 1, 2, 3, 4, 5};
+      p.centering_joints.clear();
+      p.initial_step_rad = 0.05;
+      p.max_moves = 150;
+      s.goal_joints = s.start;
+      s.goal_camera = CalcCameraPose(s.arm, s.start);
+      break;
+    case Task::kPosition6: {
+      c.kind = control::CostKind::kDots;
+      p.simplex_joints = {0, 1, 2, 3, 4, 5};
+      p.centering_joints.clear();
+      p.initial_step_rad = 0.05;
+      p.max_moves = 250;
+      Joints q = s.start;
+      if (!SolveFromSeeds(s.arm, goal, q, {true, true, true, true, true, true}, false))
+        throw InputError("task", 0, "goal", "position6 goal pose is out of reach");
+      s.goal_joints = q;
+      break;
+    }
+    case Task::kApproach5: {
+      // §4.5: joints 1–3 searched, 5–6 centre the image, joint 4 held at 0.
+      c.kind = control::CostKind::kCombined;
+      c.w5 = s.target == TargetKind::kScrew ? 2000 : 0;  // the screw's image orientation
+      s.roll_free = s.target == TargetKind::kCup;
+      p.simplex_joints = {0, 1, 2};
+      p.centering_joints = {4, 5};
+      p.initial_step_rad = 0.08;
+      p.max_moves = 150;
+      Joints q = s.start;
+      q[3] = 0;
+      if (!SolveFromSeeds(s.arm, goal, q, {true, true, true, false, true, true}, true))
+        throw InputError("task", 0, "goal", "approach5 goal pose is out of reach with joint 4 at 0");
+      s.goal_joints = q;
+      break;
+    }
+    case Task::kGoals24: {
+      // Start just above the teapot (pitch = pi/2 below the horizon, yaw = 0); goal k looks at
+      // the same centre from a tilt of 10/20/30 deg toward one of 8 directions, with a roll the
+      // rotated references must absorb.
+      s.roll_free = true;
+      c.kind = control::CostKind::kSsd;
+      c.rotated_references = 90;
+      Joints q0 = s.start;
+      if (!SolveFromSeeds(s.arm, goal, q0, {true, true, true, true, true, true}, false))
+        throw InputError("task", 0, "start", "goals24 start pose is out of reach");
+      s.start = q0;
+      const Eigen::Vector3d centre = obj + Eigen::Vector3d(0, 0, 0.07);
+      const double dist = (goal.translation() - centre).norm();
+      const double tilt = (10.0 + 10.0 * (o.index / 8)) * kDeg;
+      const double dir = 45.0 * kDeg * (o.index % 8);
+      std::mt19937_64 rng(1000 + static_cast<std::uint64_t>(o.index));
+      const double roll = (2 * Uniform(rng) - 1) * 20 * kDeg;
+      Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
+      g.linear() = goal.linear() * Eigen::AngleAxisd(dir, Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-dir + roll, Eigen::Vector3d::UnitZ());
+      g.translation() = centre - dist * g.linear().col(2);
+      goal = g;
+      Joints q = q0;
+      if (o.joint_space) {
+        p.space = control::VariableSpace::kJoints;
+        p.simplex_joints = {0, 1, 2};
+        p.centering_joints = {4, 5};
+        p.initial_step_rad = 0.08;
+        if (!SolveFromSeeds(s.arm, goal, q, {true, true, true, false, true, true}, true))
+          throw InputError("task", 0, "goal", "goals24 goal " + std::to_string(o.index) + " is out of reach");
+      } else {
+        p.space = control::VariableSpace::kCameraPose;
+        p.initial_step_rad = 0.15;
+        if (!SolveFromSeeds(s.arm, goal, q, {true, true, true, true, true, true}, true))
+          throw InputError("task", 0, "goal", "goals24 goal " + std::to_string(o.index) + " is out of reach");
+      }
+      p.max_moves = 60;
+      s.goal_joints = q;
+      break;
+    }
+  }
+  if (!s.centering_only) s.goal_camera = CalcCameraPose(s.arm, s.goal_joints);
+  // The goal image: the view the controller is taught (§4.2.2), rendered at the goal pose.
+  SimulatedArm arm(s.arm, s.intrinsics, MakeTargetScene(s.target, s.world_T_object), s.goal_joints);
+  s.goal_image = arm.Capture();
+  return s;
+}
+
+control::PositionerOptions MakePositionerOptions(const TaskSetup& setup, const PositioningSettings& st) {
+  control::PositionerOptions p = setup.positioner;
+  p.optimizer = st.optimizer;
+  p.strategy = control::ParseStrategy(st.method);
+  if (p.space == control::VariableSpace::kJoints && !p.strategy.centering && setup.task == Task::kApproach5) {
+    // Without the centering loop (S, M, GN, H) joints 5–6 join the search (5 variables).
+    p.simplex_joints = {0, 1, 2, 4, 5};
+  }
+  if (!p.strategy.centering) p.centering_joints.clear();
+  if (!p.strategy.centering && setup.task != Task::kApproach5 && p.space == control::VariableSpace::kJoints &&
+      setup.task == Task::kGoals24) {
+    p.simplex_joints = {0, 1, 2, 4, 5};
+  }
+  if (st.max_moves > 0) p.max_moves = st.max_moves;
+  if (const char* e = std::getenv("GK_SERVO")) p.centering.max_steps = std::atoi(e);
+  if (const char* e = std::getenv("GK_STEP")) p.initial_step_rad = std::atof(e);
+  if (st.centering_gain > 0) p.centering.gain = st.centering_gain;
+  if (st.initial_step_rad > 0) p.initial_step_rad = st.initial_step_rad;
+  if (st.tolerance_fraction >= 0) p.tolerance_fraction = st.tolerance_fraction;
+  if (st.max_restarts >= 0) p.max_restarts = st.max_restarts;
+  return p;
+}
+
+PositioningSettings LoadPositioningSettings(const std::string& file) {
+  PositioningSettings st;
+  const YAML::Node root = LoadYamlFile(file);
+  const YAML::Node pos = root["positioning"];
+  if (!pos) throw InputError(file, 0, "positioning", "missing section");
+  st.centering_gain = GetOr<double>(pos, "centering_gain", file, 0.0);
+  st.max_moves = GetOr<int>(pos, "max_moves", file, 0);
+  st.handoff_tolerance_mm = GetOr<double>(pos, "handoff_tolerance_mm", file, 0.0);
+  if (st.centering_gain < 0 || st.centering_gain > 1.5)
+    throw InputError(file, static_cast<std::size_t>(pos["centering_gain"].Mark().line + 1), "positioning.centering_gain", "must be in (0, 1.5]");
+  if (st.max_moves < 0) throw InputError(file, static_cast<std::size_t>(pos["max_moves"].Mark().line + 1), "positioning.max_moves", "must be >= 1");
+  if (st.handoff_tolerance_mm < 0)
+    throw InputError(file, static_cast<std::size_t>(pos["handoff_tolerance_mm"].Mark().line + 1), "positioning.handoff_tolerance_mm", "must be >= 0");
+  if (const YAML::Node sx = pos["simplex"]; sx && sx.IsMap()) {
+    if (sx["method"]) st.method = Get<std::string>(sx, "method", file);
+    st.initial_step_rad = GetOr<double>(sx, "initial_step_rad", file, 0.0);
+    st.tolerance_fraction = GetOr<double>(sx, "tolerance_fraction", file, -1.0);
+    st.max_restarts = GetOr<int>(sx, "max_restarts", file, -1);
+    st.optimizer.restart.cost_fraction = GetOr<double>(sx, "restart_fraction", file, st.optimizer.restart.cost_fraction);
+    auto& k = st.optimizer.simplex.coefficients;
+    k.reflection = GetOr<double>(sx, "reflection", file, k.reflection);
+    k.expansion = GetOr<double>(sx, "expansion", file, k.expansion);
+    k.contraction = GetOr<double>(sx, "contraction", file, k.contraction);
+    k.shrink = GetOr<double>(sx, "shrink", file, k.shrink);
+    try {
+      control::ParseStrategy(st.method);
+    } catch (const InputError&) {
+      throw InputError(file, static_cast<std::size_t>(sx["method"].Mark().line + 1), "positioning.simplex.method",
+                       "unknown strategy '" + st.method + "' (expected S, M, Si, Mi, GN, H, Hi)");
+    }
+  }
+  return st;
+}
+
+PositioningResult RunPositioning(const TaskSetup& setup, const PositioningSettings& st, const SuccessTolerance& tol) {
+  PositioningResult r;
+  r.task = TaskName(setup.task);
+  r.method = st.method;
+  SimulatedArm arm(setup.arm, setup.intrinsics, MakeTargetScene(setup.target, setup.world_T_object), setup.start);
+  SimRobot robot(arm);
+  const control::ImageCost cost(setup.cost, setup.goal_image);
+  const control::PositionerOptions popt = MakePositionerOptions(setup, st);
+  const Eigen::Isometry3d goal_flange = CalcFlangePose(setup.arm, setup.goal_joints);
+
+  auto errors = [&](const Joints& q) {
+    const Eigen::Isometry3d cam = CalcCameraPose(setup.arm, q);
+    const PoseError e = CalcPoseError(cam, setup.goal_camera);
+    const double ang = setup.roll_free ? CalcAxisAngle(cam, setup.goal_camera) : e.angle_rad;
+    return std::pair<double, double>(e.position_m * 1000, ang / kDeg);
+  };
+  r.start_cost = cost.Evaluate(arm.Capture()).cost;
+  int move = 0;
+  const control::StopHook hook = [&](const control::JointVector& q) {
+    ++move;
+    const auto [mm, deg] = errors(q);
+    r.position_error_trace_mm.push_back(mm);
+    r.angle_error_trace_deg.push_back(deg);
+    if (st.handoff_tolerance_mm > 0 && !setup.centering_only && mm <= st.handoff_tolerance_mm) {
+      if (r.handoff_move < 0) r.handoff_move = move;
+      return true;
+    }
+    return false;
+  };
+  r.controller = control::RunPositioner(robot, cost, popt, hook);
+  const control::PositionerResult& c = r.controller;
+  r.moves = c.moves;
+  r.robot_moves = c.robot_moves;
+  r.optimizer_moves = c.optimizer_moves;
+  r.servo_moves = c.servo_moves;
+  r.iterations = c.summary.iterations;
+  r.restarts = c.summary.restarts;
+  r.final_cost = c.final_cost;
+  r.limit_violations = arm.limit_violations();
+  const auto [mm, deg] = errors(arm.joints());
+  r.position_error_mm = mm;
+  r.angle_error_deg = deg;
+  const control::ImageFeatures f = control::ExtractFeatures(arm.Capture(), cost.polarity());
+  r.centroid_error_px = f.found ? std::hypot(f.x_px - setup.intrinsics.width / 2.0, f.y_px - setup.intrinsics.height / 2.0) : 1e9;
+  const Eigen::Isometry3d flange = CalcFlangePose(setup.arm, arm.joints());
+  const Eigen::Vector3d obj = setup.world_T_object.translation();
+  r.object_offset_mm = ((flange.inverse() * obj) - (goal_flange.inverse() * obj)) * 1000;
+  if (setup.centering_only) {
+    r.success = r.centroid_error_px <= 2.0;
+  } else {
+    r.success = (mm <= tol.mm && deg <= tol.deg) || c.stopped_by_supervisor;
+  }
+  r.status = r.limit_violations > 0 ? "joint limit commanded" : (r.success ? "ok" : "not converged: " + c.message);
+  return r;
+}
+
+PositioningResult RunPositioning(Task task, const Joints& start, const PositioningSettings& settings) {
+  TaskOptions o;
+  o.task = task;
+  TaskSetup s = MakeTask(o);
+  if (task != Task::kGoals24) s.start = start;
+  return RunPositioning(s, settings);
+}
+
+}  // namespace graspkit::world
