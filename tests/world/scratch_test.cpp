@@ -1,3 +1,4 @@
+#include "graspkit/control/image_cost.hpp"
 #include <opencv2/imgcodecs.hpp>
 #include <gtest/gtest.h>
 #include <iostream>
@@ -6,11 +7,12 @@ using namespace graspkit::world;
 TEST(Scratch, Run) {
   const char* t = std::getenv("T"); const char* m = std::getenv("M"); const char* i = std::getenv("I");
   TaskOptions o; o.task = ParseTask(t ? t : "approach5"); o.index = i ? std::atoi(i) : 0;
-  if (const char* tg = std::getenv("TG")) o.target = tg;
+  if (const char* tg = std::getenv("TG")) o.target = tg; o.camera_space = std::getenv("CAM") != nullptr;
   TaskSetup s = MakeTask(o);
   cv::imwrite("/tmp/pos/run_goal.png", s.goal_image);
   if (const char* gj = std::getenv("GJ")) { double j = std::atof(gj); s.start = s.goal_joints; s.start[0] += j; s.start[1] -= j; s.start[2] += j; s.start[4] += j*0.5; }
-  PositioningSettings st; st.method = m ? m : "Mi";
+  if (const char* ck = std::getenv("CK")) s.cost.kind = graspkit::control::ParseCostKind(ck);
+  PositioningSettings st; if (const char* mm = std::getenv("MM")) st.max_moves = std::atoi(mm); if (const char* tl = std::getenv("TOL")) st.tolerance_fraction = std::atof(tl); st.method = m ? m : "Mi";
   auto r = RunPositioning(s, st);
   std::cout << r.task << " " << r.method << " status " << r.status << " mm " << r.position_error_mm << " deg " << r.angle_error_deg << " px " << r.centroid_error_px
             << " moves " << r.robot_moves << " opt " << r.optimizer_moves << " servo " << r.servo_moves << " it " << r.iterations << " rs " << r.restarts << " cost " << r.start_cost << " -> " << r.final_cost << " viol " << r.limit_violations << " msg " << r.controller.message << "\n";

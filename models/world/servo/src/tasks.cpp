@@ -50,7 +50,7 @@ bool SolveFromSeeds(const ArmModel& arm, const Eigen::Isometry3d& goal, Joints& 
   for (const Joints& s : seeds) {
     Joints t = s;
     if (!free[3]) t[3] = q[3];
-    if (SolveCameraIk(arm, goal, t, free, 400, roll_free)) {
+    if (SolveCameraIk(arm, goal, t, free, 3000, roll_free)) {
       q = t;
       return true;
     }
@@ -137,7 +137,9 @@ TaskSetup MakeTask(const TaskOptions& o) {
       p.initial_step_rad = 0.05;
       p.max_moves = 250;
       Joints q = s.start;
-      if (!SolveFromSeeds(s.arm, goal, q, {true, true, true, true, true, true}, false))
+      // Looking straight down from 40 cm; the roll is whatever the arm reaches first (the
+      // goal is then the full 6-DOF pose of that solution).
+      if (!SolveFromSeeds(s.arm, goal, q, {true, true, true, true, true, true}, true))
         throw InputError("task", 0, "goal", "position6 goal pose is out of reach");
       s.goal_joints = q;
       break;
@@ -151,6 +153,10 @@ TaskSetup MakeTask(const TaskOptions& o) {
       p.centering_joints = {4, 5};
       p.initial_step_rad = 0.08;
       p.max_moves = 150;
+      if (o.camera_space) {
+        p.space = control::VariableSpace::kCameraPose;
+        p.initial_step_rad = 0.1;
+      }
       Joints q = s.start;
       q[3] = 0;
       if (!SolveFromSeeds(s.arm, goal, q, {true, true, true, false, true, true}, true))
@@ -166,34 +172,43 @@ TaskSetup MakeTask(const TaskOptions& o) {
       c.kind = control::CostKind::kSsd;
       c.rotated_references = 90;
       Joints q0 = s.start;
-      if (!SolveFromSeeds(s.arm, goal, q0, {true, true, true, true, true, true}, false))
+      if (!SolveFromSeeds(s.arm, goal, q0, {true, true, true, false, true, true}, true))
         throw InputError("task", 0, "start", "goals24 start pose is out of reach");
       s.start = q0;
+      goal = CalcCameraPose(s.arm, q0);  // the start view; goals are defined relative to it
       const Eigen::Vector3d centre = obj + Eigen::Vector3d(0, 0, 0.07);
       const double dist = (goal.translation() - centre).norm();
       const double tilt = (10.0 + 10.0 * (o.index / 8)) * kDeg;
-      const double dir = 45.0 * kDeg * (o.index % 8);
       std::mt19937_64 rng(1000 + static_cast<std::uint64_t>(o.index));
       const double roll = (2 * Uniform(rng) - 1) * 20 * kDeg;
-      Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
-      g.linear() = goal.linear() * Eigen::AngleAxisd(dir, Eigen::Vector3d::UnitZ()) *
-                   Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-dir + roll, Eigen::Vector3d::UnitZ());
-      g.translation() = centre - dist * g.linear().col(2);
-      goal = g;
-      Joints q = q0;
-      if (o.joint_space) {
+      if (!o.camera_space) {
         p.space = control::VariableSpace::kJoints;
         p.simplex_joints = {0, 1, 2};
         p.centering_joints = {4, 5};
         p.initial_step_rad = 0.08;
-        if (!SolveFromSeeds(s.arm, goal, q, {true, true, true, false, true, true}, true))
-          throw InputError("task", 0, "goal", "goals24 goal " + std::to_string(o.index) + " is out of reach");
       } else {
         p.space = control::VariableSpace::kCameraPose;
         p.initial_step_rad = 0.15;
-        if (!SolveFromSeeds(s.arm, goal, q, {true, true, true, true, true, true}, true))
-          throw InputError("task", 0, "goal", "goals24 goal " + std::to_string(o.index) + " is out of reach");
       }
+      // The 8 tilt directions are 45 deg apart; where the arm cannot reach one within its limits
+      // the direction is shifted by up to +-90 deg (the goal list stays 24 long and reachable).
+      bool reached = false;
+      Joints q = q0;
+      for (double shift : {0.0, 10.0, -10.0, 20.0, -20.0, 30.0, -30.0, 40.0, -40.0, 60.0, -60.0, 90.0, -90.0}) {
+        const double dir = (45.0 * (o.index % 8) + shift) * kDeg;
+        Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
+        g.linear() = goal.linear() * Eigen::AngleAxisd(dir, Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-dir + roll, Eigen::Vector3d::UnitZ());
+        g.translation() = centre - dist * g.linear().col(2);
+        q = q0;
+        const std::array<bool, 6> free = o.camera_space ? std::array<bool, 6>{true, true, true, true, true, true}
+                                                        : std::array<bool, 6>{true, true, true, false, true, true};
+        if (SolveFromSeeds(s.arm, g, q, free, true)) {
+          reached = true;
+          break;
+        }
+      }
+      if (!reached) throw InputError("task", 0, "goal", "goals24 goal " + std::to_string(o.index) + " is out of reach");
       p.max_moves = 60;
       s.goal_joints = q;
       break;
@@ -215,6 +230,8 @@ control::PositionerOptions MakePositionerOptions(const TaskSetup& setup, const P
     p.simplex_joints = {0, 1, 2, 4, 5};
   }
   if (!p.strategy.centering) p.centering_joints.clear();
+  if (p.space == control::VariableSpace::kCameraPose && !p.strategy.centering)
+    throw InputError("method", 0, "method", "the camera-pose variables need the centering loop (Si, Mi, Hi)");
   if (!p.strategy.centering && setup.task != Task::kApproach5 && p.space == control::VariableSpace::kJoints &&
       setup.task == Task::kGoals24) {
     p.simplex_joints = {0, 1, 2, 4, 5};

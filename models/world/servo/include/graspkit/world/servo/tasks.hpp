@@ -58,8 +58,9 @@ struct TaskOptions {
   std::string target;
   /// Table 4.3 start (0..3) for center*/position6/approach5; goal index (0..23) for goals24.
   int index = 0;
-  /// goals24 only: search joints 1–3 (+ centering 5–6) instead of the camera pose (Fig. 4.14).
-  bool joint_space = false;
+  /// Camera-pose variables (§4.3.2 "Cartesian space": pitch/yaw searched, translations servoed)
+  /// instead of joints 1–3 (+ centering 5–6). goals24 defaults to true (Fig. 4.13; false = Fig. 4.14).
+  bool camera_space = false;
   /// Start-pose perturbation (rad, uniform per joint, seeded) for repeated runs (Tables 4.1/4.2).
   double start_jitter_rad = 0;
   std::uint64_t seed = 1;
