@@ -191,10 +191,10 @@ TaskSetup MakeTask(const TaskOptions& o) {
         p.initial_step_rad = 0.15;
       }
       // The 8 tilt directions are 45 deg apart; where the arm cannot reach one within its limits
-      // the direction is shifted by up to +-90 deg (the goal list stays 24 long and reachable).
+      // the direction is shifted by up to 180 deg (the goal list stays 24 long and reachable).
       bool reached = false;
       Joints q = q0;
-      for (double shift : {0.0, 10.0, -10.0, 20.0, -20.0, 30.0, -30.0, 40.0, -40.0, 60.0, -60.0, 90.0, -90.0}) {
+      for (double shift : {0.0, 10.0, -10.0, 20.0, -20.0, 30.0, -30.0, 40.0, -40.0, 60.0, -60.0, 90.0, -90.0, 135.0, -135.0, 180.0}) {
         const double dir = (45.0 * (o.index % 8) + shift) * kDeg;
         Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
         g.linear() = goal.linear() * Eigen::AngleAxisd(dir, Eigen::Vector3d::UnitZ()) *
@@ -286,7 +286,14 @@ PositioningResult RunPositioning(const TaskSetup& setup, const PositioningSettin
   r.method = st.method;
   SimulatedArm arm(setup.arm, setup.intrinsics, MakeTargetScene(setup.target, setup.world_T_object), setup.start);
   SimRobot robot(arm);
-  const control::ImageCost cost(setup.cost, setup.goal_image);
+  control::CostOptions cost_options = setup.cost;
+  if (!st.cost.empty()) {
+    cost_options.kind = control::ParseCostKind(st.cost);
+    if (cost_options.kind == control::CostKind::kDots || cost_options.kind == control::CostKind::kCentering)
+      if (cost_options.kind != setup.cost.kind)
+        throw InputError("position", 0, "cost", "the " + st.cost + " cost only fits its own task");
+  }
+  const control::ImageCost cost(cost_options, setup.goal_image);
   const control::PositionerOptions popt = MakePositionerOptions(setup, st);
   const Eigen::Isometry3d goal_flange = CalcFlangePose(setup.arm, setup.goal_joints);
 
@@ -323,6 +330,8 @@ PositioningResult RunPositioning(const TaskSetup& setup, const PositioningSettin
   r.position_error_mm = mm;
   r.angle_error_deg = deg;
   const control::ImageFeatures f = control::ExtractFeatures(arm.Capture(), cost.polarity());
+  r.final_size_error_percent = f.found ? 100 * std::abs(f.size_px / cost.goal_features().size_px - 1) : 100;
+  r.final_form_factor = f.found ? f.form_factor : 0;
   r.centroid_error_px = f.found ? std::hypot(f.x_px - setup.intrinsics.width / 2.0, f.y_px - setup.intrinsics.height / 2.0) : 1e9;
   const Eigen::Isometry3d flange = CalcFlangePose(setup.arm, arm.joints());
   const Eigen::Vector3d obj = setup.world_T_object.translation();

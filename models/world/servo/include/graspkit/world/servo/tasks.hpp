@@ -100,6 +100,8 @@ struct PositioningResult {
   double position_error_mm = 0;  ///< camera position vs the goal pose
   double angle_error_deg = 0;    ///< rotation angle (optical-axis angle for roll-free tasks)
   double centroid_error_px = 0;  ///< centering tasks
+  double final_size_error_percent = 0;  ///< |s/S − 1| of the final image, % (Table 4.2)
+  double final_form_factor = 0;         ///< l_long/l_short of the final image (Table 4.2)
   /// Object position relative to the gripper (flange) now minus at the goal, in the flange frame
   /// [mm]: the initial offset of the grasp stage.
   Eigen::Vector3d object_offset_mm = Eigen::Vector3d::Zero();

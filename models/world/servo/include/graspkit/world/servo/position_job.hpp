@@ -1,0 +1,65 @@
+#pragma once
+// `grasp position`: one task (from each requested start) or one of the thesis's experiments
+// rerun, with per-run traces and a summary table written to an output folder.
+//
+// Files written to `out`:
+//   summary.csv     one row per run: label,task,method,cost,target,space,start,status,success,
+//                   position_error_mm,angle_error_deg,centroid_error_px,robot_moves,
+//                   optimizer_moves,servo_moves,iterations,restarts,start_cost,final_cost,
+//                   limit_violations,handoff_move,object_dx_mm,object_dy_mm,object_dz_mm
+//   runs/<label>.csv one row per robot move: move,kind,cost,position_error_mm,angle_error_deg,q1_rad..q6_rad
+//   <experiment>.csv (with --experiment) experiment,row,column,metric,thesis,ours,note — our
+//                   number beside the thesis's (thesis empty where it gives none).
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "graspkit/world/servo/tasks.hpp"
+
+namespace graspkit::world {
+
+struct PositionJob {
+  std::string task;        ///< center2 | center6 | position6 | approach5 | goals24 (when no experiment)
+  std::string experiment;  ///< "" | table3.1 | table4.1 | table4.2 | goals24
+  std::string method = "Mi";
+  std::string cost;        ///< "" = the task's default
+  std::string target;      ///< "" = the task's default
+  std::string space;       ///< "" (task default) | joints | camera
+  std::vector<int> starts; ///< Table 4.3 starts 1..4 / goals 1..24 (1-based); empty = all
+  std::string gains;       ///< gains.yaml to read the positioning section from ("" = none)
+  std::filesystem::path out;
+  int runs = 0;            ///< repetitions for table4.1/table4.2 (0 = thesis: 11 / 5)
+  bool quick = false;      ///< fewer runs (tests)
+  int max_moves = 0;       ///< override the budget (0 = task/experiment default)
+  std::uint64_t seed = 1;
+};
+
+struct RunRow {
+  std::string label;
+  TaskOptions task;
+  PositioningSettings settings;
+  PositioningResult result;
+  std::string error;  ///< a run that could not be set up (the batch goes on)
+};
+
+struct ExperimentRow {
+  std::string row, column, metric;
+  double thesis = std::numeric_limits<double>::quiet_NaN();
+  double ours = std::numeric_limits<double>::quiet_NaN();
+  std::string note;
+};
+
+struct PositionJobResult {
+  std::vector<RunRow> runs;
+  std::vector<ExperimentRow> table;
+  int failed = 0;  ///< runs that did not succeed (or could not run)
+  std::vector<std::filesystem::path> files;
+};
+
+/// Validates the job (InputError on a bad name), runs it (in parallel over runs, each run
+/// deterministic), writes the files above.
+PositionJobResult RunPositionJob(const PositionJob& job);
+
+}  // namespace graspkit::world
