@@ -1,0 +1,101 @@
+// `grasp position`: positioning by simplex visual servoing in the simulated world (thesis ch. 2–4).
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "command.hpp"
+#include "graspkit/reports/figure.hpp"
+#include "graspkit/world/servo/position_job.hpp"
+
+namespace graspkit::cli {
+namespace {
+
+/// Figures: cost per move for every run (Fig. 4.17/4.18; log10 because the cost falls by decades)
+/// and, for the 24-goal test, the pose error per goal (Fig. 4.13/4.14).
+void WriteFigures(const world::PositionJob& job, const world::PositionJobResult& r) {
+  if (r.runs.empty()) return;
+  const bool goals = job.experiment == "goals24" || (job.experiment.empty() && job.task == "goals24");
+  if (!goals) {
+    reports::Figure fig("Cost per robot move (cf. Fig. 4.17/4.18)", "robot move", "log10 cost");
+    int shown = 0;
+    for (const auto& run : r.runs) {
+      if (!run.error.empty() || run.result.moves.empty() || shown >= 12) continue;
+      std::vector<double> x, y;
+      for (const auto& m : run.result.moves) {
+        x.push_back(m.move);
+        y.push_back(std::log10(std::max(m.cost, 1e-12)));
+      }
+      fig.AddLine(x, y, run.label);
+      ++shown;
+    }
+    if (!fig.empty()) fig.Save(job.out / "cost_per_move");
+  } else {
+    for (const char* what : {"position", "angle"}) {
+      const bool pos = std::string(what) == "position";
+      reports::Figure fig(pos ? "Position error per goal (cf. Fig. 4.13/4.14)" : "Optical-axis angle error per goal",
+                          "goal", pos ? "position error [mm]" : "angle error [deg]");
+      std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> series;
+      for (const auto& run : r.runs) {
+        if (!run.error.empty()) continue;
+        auto& s = series[run.task.camera_space ? "Cartesian space" : "joint space"];
+        s.first.push_back(run.task.index + 1);
+        s.second.push_back(pos ? run.result.position_error_mm : run.result.angle_error_deg);
+      }
+      for (auto& [name, s] : series) fig.Add({s.first, s.second, {}, name, -1, false, true});
+      if (!fig.empty()) fig.Save(job.out / (pos ? "pose_error_position_per_goal" : "pose_error_angle_per_goal"));
+    }
+  }
+}
+
+void setup_position(CLI::App& app) {
+  auto job = std::make_shared<world::PositionJob>();
+  auto out = std::make_shared<std::string>();
+  auto* sub = app.add_subcommand("position", "Uncalibrated positioning by simplex visual servoing (simulated arm)");
+  sub->add_option("--task", job->task, "center2 | center6 | position6 | approach5 | goals24");
+  sub->add_option("--experiment", job->experiment, "Rerun a thesis experiment: table3.1 | table4.1 | table4.2 | goals24");
+  sub->add_option("--method", job->method, "S | M | Si | Mi | GN | H | Hi (default Mi)");
+  sub->add_option("--cost", job->cost, "centering | illustrative | ssd | combined | dots (default: the task's)");
+  sub->add_option("--target", job->target, "cup | screw | four_dots | teapot (default: the task's)");
+  sub->add_option("--space", job->space, "joints | camera (default: joints; camera for goals24)");
+  sub->add_option("--start", job->starts, "Table 4.3 start(s) 1..4, or goal(s) 1..24 (default: all)");
+  sub->add_option("--gains", job->gains, "gains.yaml whose positioning section to use")->check(CLI::ExistingFile);
+  sub->add_option("--runs", job->runs, "Repetitions for table4.1/table4.2 (default 11/5, as in the thesis)");
+  sub->add_option("--max-moves", job->max_moves, "Robot-move budget per run (default: the task's)");
+  sub->add_option("--seed", job->seed, "Seed of the start perturbations");
+  sub->add_flag("--quick", job->quick, "Fewer runs and moves (smoke test)");
+  sub->add_option("--out", *out, "Output folder")->required();
+  sub->callback([job, out] {
+    if (job->task.empty() == job->experiment.empty()) {
+      std::cerr << "position: give exactly one of --task or --experiment\n";
+      SetExitCode(kExitUsage);
+      return;
+    }
+    job->out = *out;
+    const world::PositionJobResult r = world::RunPositionJob(*job);
+    WriteFigures(*job, r);
+    std::printf("%-40s %-8s %10s %9s %7s %s\n", "run", "method", "error_mm", "error_deg", "moves", "status");
+    for (const auto& run : r.runs) {
+      if (!run.error.empty()) {
+        std::printf("%-40s %-8s %10s %9s %7s %s\n", run.label.c_str(), run.settings.method.c_str(), "-", "-", "-", run.error.c_str());
+        continue;
+      }
+      const auto& p = run.result;
+      std::printf("%-40s %-8s %10.2f %9.2f %7d %s\n", run.label.c_str(), run.settings.method.c_str(), p.position_error_mm,
+                  p.angle_error_deg, p.robot_moves, p.status.c_str());
+    }
+    if (!job->experiment.empty()) {
+      std::printf("\n%-34s %-28s %-36s %10s %10s\n", "row", "column", "metric", "thesis", "ours");
+      for (const auto& e : r.table)
+        std::printf("%-34s %-28s %-36s %10.4g %10.4g\n", e.row.c_str(), e.column.c_str(), e.metric.c_str(), e.thesis, e.ours);
+    }
+    std::cout << r.runs.size() - static_cast<std::size_t>(r.failed) << "/" << r.runs.size() << " runs succeeded -> "
+              << job->out.string() << "\n";
+    if (r.failed > 0) SetExitCode(kExitTrialsFailed);
+  });
+}
+
+}  // namespace
+GRASP_COMMAND(position, setup_position);
+}  // namespace graspkit::cli
