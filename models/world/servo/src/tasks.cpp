@@ -127,6 +127,10 @@ TaskSetup MakeTask(const TaskOptions& o) {
       p.centering_joints.clear();
       p.initial_step_rad = 0.05;
       p.max_moves = 150;
+      // The centroid is known to the pixel: converge to ~0.1 px^2 rather than 0.25 % of the
+      // starting cost (which would stop several pixels off), restart above 1 px^2.
+      p.tolerance_fraction = 1e-5;
+      p.restart_fraction = 1e-4;
       s.goal_joints = s.start;
       s.goal_camera = CalcCameraPose(s.arm, s.start);
       break;
@@ -243,6 +247,8 @@ control::PositionerOptions MakePositionerOptions(const TaskSetup& setup, const P
   if (st.initial_step_rad > 0) p.initial_step_rad = st.initial_step_rad;
   if (st.tolerance_fraction >= 0) p.tolerance_fraction = st.tolerance_fraction;
   if (st.max_restarts >= 0) p.max_restarts = st.max_restarts;
+  if (st.optimizer.restart.cost_fraction != control::optim::RestartOptions{}.cost_fraction)
+    p.restart_fraction = st.optimizer.restart.cost_fraction;
   return p;
 }
 

@@ -1,0 +1,183 @@
+// Positioning in the simulated world (thesis ch. 2–4): centering converges, the 5-DOF approach
+// makes progress from every Table 4.3 start, joint limits are never commanded beyond, the image
+// features match closed forms, and the experiments write our numbers beside the thesis's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include <opencv2/imgproc.hpp>
+
+#include "graspkit/control/image_cost.hpp"
+#include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
+#include "graspkit/world/sim_arm.hpp"
+#include "graspkit/world/servo/position_job.hpp"
+#include "graspkit/world/servo/tasks.hpp"
+
+namespace graspkit::world {
+namespace {
+
+TEST(Features, DiscAndEllipseMatchClosedForms) {
+  cv::Mat img(240, 320, CV_8UC1, cv::Scalar(10));
+  cv::circle(img, cv::Point(100, 80), 30, cv::Scalar(220), cv::FILLED);
+  const auto f = control::ExtractFeatures(img, control::DetectPolarity(img));
+  ASSERT_TRUE(f.found);
+  EXPECT_NEAR(f.x_px, 100, 0.05);
+  EXPECT_NEAR(f.y_px, 80, 0.05);
+  EXPECT_NEAR(f.size_px, std::numbers::pi * 30 * 30, 0.03 * std::numbers::pi * 900);  // pixelised disc
+  EXPECT_NEAR(f.form_factor, 1.0, 0.08);
+  cv::Mat e(240, 320, CV_8UC1, cv::Scalar(230));
+  cv::ellipse(e, cv::Point(160, 120), cv::Size(60, 20), 30.0, 0, 360, cv::Scalar(15), cv::FILLED);
+  const auto g = control::ExtractFeatures(e, control::DetectPolarity(e));
+  ASSERT_TRUE(g.found);
+  EXPECT_EQ(control::DetectPolarity(e), control::Polarity::kDarkObject);
+  EXPECT_NEAR(g.form_factor, 3.0, 0.2);                         // l_long / l_short = a / b
+  EXPECT_NEAR(g.axis_rad, 30.0 * std::numbers::pi / 180, 0.02);  // principal axis
+}
+
+TEST(Cost, IsZeroAtTheGoalAndGrowsAway) {
+  TaskOptions o;
+  o.task = Task::kApproach5;
+  o.target = "cup";
+  const TaskSetup s = MakeTask(o);
+  for (auto kind : {control::CostKind::kIllustrative, control::CostKind::kSsd, control::CostKind::kCombined}) {
+    control::CostOptions c = s.cost;
+    c.kind = kind;
+    const control::ImageCost cost(c, s.goal_image);
+    EXPECT_NEAR(cost.Evaluate(s.goal_image).cost, 0.0, 1e-12);
+    SimulatedArm arm(s.arm, s.intrinsics, MakeTargetScene(s.target, s.world_T_object), s.goal_joints);
+    Joints q = s.goal_joints;
+    q[1] += 0.05;
+    EXPECT_GT(cost.Evaluate(arm.RenderAt(q)).cost, 1e-3);
+    EXPECT_EQ(cost.Evaluate(s.goal_image).residual.size(), cost.residual_size());
+  }
+}
+
+TEST(Positioning, CentersWithTwoJointsFromEveryTable43Start) {
+  for (int i = 0; i < 4; ++i) {
+    TaskOptions o;
+    o.task = Task::kCenter2;
+    o.index = i;
+    PositioningSettings st;
+    st.method = "M";
+    const PositioningResult r = RunPositioning(MakeTask(o), st);
+    EXPECT_LE(r.centroid_error_px, 2.0) << "start " << i + 1 << ": " << r.status;
+    EXPECT_TRUE(r.success) << r.status;
+    EXPECT_EQ(r.limit_violations, 0);
+    EXPECT_LE(r.robot_moves, 80);
+  }
+}
+
+TEST(Positioning, ApproachMakesProgressFromEveryTable43Start) {
+  // Honest bound, not the 2 mm target (see README): the cost falls by at least half from
+  // every start, and the best strategy (Gauss–Newton with RLS here, or Mi in camera-pose space)
+  // ends within 60 mm of the goal from at least 3 of the 4 starts.
+  int close = 0;
+  for (int i = 0; i < 4; ++i) {
+    TaskOptions o;
+    o.task = Task::kApproach5;
+    o.target = "cup";
+    o.index = i;
+    const TaskSetup s = MakeTask(o);
+    PositioningSettings mi;
+    mi.method = "Mi";
+    const PositioningResult a = RunPositioning(s, mi);
+    EXPECT_EQ(a.limit_violations, 0);
+    EXPECT_LT(a.final_cost, 0.5 * a.start_cost) << "start " << i + 1;
+    PositioningSettings gn;
+    gn.method = "GN";
+    const PositioningResult b = RunPositioning(s, gn);
+    o.camera_space = true;
+    const PositioningResult c = RunPositioning(MakeTask(o), mi);
+    EXPECT_EQ(b.limit_violations + c.limit_violations, 0);
+    if (std::min(b.position_error_mm, c.position_error_mm) <= 60) ++close;
+  }
+  EXPECT_GE(close, 3);
+}
+
+TEST(Positioning, NeverCommandsBeyondAJointLimit) {
+  // A start hard against the limits of joints 5 and 6 and a wide initial simplex: every
+  // commanded pose must stay inside (the world counts commands beyond a limit).
+  TaskOptions o;
+  o.task = Task::kCenter6;
+  TaskSetup s = MakeTask(o);
+  s.start[4] = s.arm.upper_rad[4] - 0.02;
+  s.start[5] = s.arm.lower_rad[5] + 0.02;
+  for (const char* m : {"S", "M", "GN", "H"}) {
+    PositioningSettings st;
+    st.method = m;
+    st.initial_step_rad = 0.5;
+    st.max_moves = 60;
+    const PositioningResult r = RunPositioning(s, st);
+    EXPECT_EQ(r.limit_violations, 0) << m;
+    for (const auto& mv : r.moves)
+      for (int j = 0; j < 6; ++j) {
+        EXPECT_GE(mv.joints[j], s.arm.lower_rad[j]) << m;
+        EXPECT_LE(mv.joints[j], s.arm.upper_rad[j]) << m;
+      }
+  }
+}
+
+TEST(Positioning, HandoffStopsWithinTolerance) {
+  TaskOptions o;
+  o.task = Task::kApproach5;
+  o.target = "cup";
+  o.index = 0;
+  PositioningSettings st;
+  st.method = "GN";
+  st.handoff_tolerance_mm = 100;
+  const PositioningResult r = RunPositioning(MakeTask(o), st);
+  ASSERT_GT(r.handoff_move, 0) << r.status;
+  EXPECT_LE(r.position_error_mm, 100);
+  EXPECT_EQ(r.robot_moves, r.handoff_move);
+}
+
+TEST(Experiments, Table31QuickWritesThesisBesideOurs) {
+  const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out" / "position_table31";
+  std::filesystem::remove_all(dir);
+  PositionJob job;
+  job.experiment = "table3.1";
+  job.quick = true;
+  job.out = dir;
+  const PositionJobResult r = RunPositionJob(job);
+  ASSERT_EQ(r.runs.size(), 9u);
+  const std::string csv = ReadFile(dir / "table3.1.csv");
+  EXPECT_NE(csv.find("experiment,row,column,metric,thesis,ours,note"), std::string::npos);
+  EXPECT_NE(csv.find("classical Simplex 2DOF centering,S,iterations (robot moves),26,"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / "summary.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "runs" / "table3.1_center2_M.csv"));
+  // 2-DOF centering (Table 3.1's first rows): the modified simplex centres to within 2 px; the
+  // classical one at least removes 95 % of the cost (it may stall a few pixels off, see README).
+  for (const auto& run : r.runs) {
+    if (run.task.task != Task::kCenter2) continue;
+    if (run.settings.method == "M") EXPECT_LE(run.result.centroid_error_px, 2.0) << run.label;
+    if (run.settings.method == "S") EXPECT_LT(run.result.final_cost, 0.05 * run.result.start_cost) << run.label;
+  }
+}
+
+TEST(Settings, GainsSectionIsReadWithFileAndLineInErrors) {
+  const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out";
+  std::filesystem::create_directories(dir);
+  WriteFileAtomic(dir / "gains_ok.yaml",
+                  "format: grasp-gains/1\npositioning:\n  centering_gain: 0.6\n  max_moves: 40\n  handoff_tolerance_mm: 10\n"
+                  "  simplex: {method: Si, initial_step_rad: 0.1, max_restarts: 2}\n");
+  const PositioningSettings s = LoadPositioningSettings((dir / "gains_ok.yaml").string());
+  EXPECT_EQ(s.method, "Si");
+  EXPECT_DOUBLE_EQ(s.centering_gain, 0.6);
+  EXPECT_EQ(s.max_moves, 40);
+  EXPECT_DOUBLE_EQ(s.handoff_tolerance_mm, 10);
+  EXPECT_EQ(s.max_restarts, 2);
+  WriteFileAtomic(dir / "gains_bad.yaml", "format: grasp-gains/1\npositioning:\n  centering_gain: 7\n");
+  try {
+    LoadPositioningSettings((dir / "gains_bad.yaml").string());
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gains_bad.yaml:3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("centering_gain"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace graspkit::world
