@@ -152,8 +152,12 @@ TEST(Experiments, Table31QuickWritesThesisBesideOurs) {
   // classical one at least removes 95 % of the cost (it may stall a few pixels off, see README).
   for (const auto& run : r.runs) {
     if (run.task.task != Task::kCenter2) continue;
-    if (run.settings.method == "M") EXPECT_LE(run.result.centroid_error_px, 2.0) << run.label;
-    if (run.settings.method == "S") EXPECT_LT(run.result.final_cost, 0.05 * run.result.start_cost) << run.label;
+    if (run.settings.method == "M") {
+      EXPECT_LE(run.result.centroid_error_px, 2.0) << run.label;
+    }
+    if (run.settings.method == "S") {
+      EXPECT_LT(run.result.final_cost, 0.05 * run.result.start_cost) << run.label;
+    }
   }
 }
 
