@@ -143,7 +143,8 @@ void Table41(const PositionJob& job, PositionJobResult& out) {
       TaskOptions t = BaseTask(job, Task::kApproach5);
       t.target = job.target.empty() ? "cup" : job.target;
       t.index = 0;
-      t.start_jitter_rad = 0.05;
+      t.near_start = true;
+      t.start_jitter_rad = 0.03;
       t.seed = job.seed + static_cast<std::uint64_t>(k);
       runs.push_back(MakeRun("table4.1_" + std::string(cols[c]) + "_run" + std::to_string(k + 1), t, s));
     }
@@ -185,7 +186,8 @@ void Table42(const PositionJob& job, PositionJobResult& out) {
       TaskOptions t = BaseTask(job, Task::kApproach5);
       t.target = job.target.empty() ? "cup" : job.target;
       t.index = 0;
-      t.start_jitter_rad = n > 1 ? 0.05 : 0.0;
+      t.near_start = true;
+      t.start_jitter_rad = n > 1 ? 0.03 : 0.0;
       t.seed = job.seed + static_cast<std::uint64_t>(k);
       runs.push_back(MakeRun("table4.2_" + std::string(methods[m]) + "_run" + std::to_string(k + 1), t, s));
     }

@@ -166,6 +166,14 @@ TaskSetup MakeTask(const TaskOptions& o) {
       if (!SolveFromSeeds(s.arm, goal, q, {true, true, true, false, true, true}, true))
         throw InputError("task", 0, "goal", "approach5 goal pose is out of reach with joint 4 at 0");
       s.goal_joints = q;
+      if (o.near_start) {
+        s.start = q + (Joints() << 0.12, -0.10, 0.10, 0.0, 0.06, 0.0).finished();
+        if (o.start_jitter_rad > 0) {
+          std::mt19937_64 rng(o.seed);
+          for (int j = 0; j < 6; ++j)
+            if (j != 3) s.start[j] += o.start_jitter_rad * (2 * Uniform(rng) - 1);
+        }
+      }
       break;
     }
     case Task::kGoals24: {

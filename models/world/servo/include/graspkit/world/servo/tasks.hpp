@@ -61,6 +61,10 @@ struct TaskOptions {
   /// Camera-pose variables (§4.3.2 "Cartesian space": pitch/yaw searched, translations servoed)
   /// instead of joints 1–3 (+ centering 5–6). goals24 defaults to true (Fig. 4.13; false = Fig. 4.14).
   bool camera_space = false;
+  /// approach5: start from a Fig. 4.1(a)-like pose near the goal (the thesis's §4.2–4.3
+  /// simulations, Tables 4.1/4.2, start there, not from Table 4.3): the goal joints offset by
+  /// (0.12, -0.10, 0.10, 0, 0.06, 0) rad — about 10 cm and 10 deg away, object in view.
+  bool near_start = false;
   /// Start-pose perturbation (rad, uniform per joint, seeded) for repeated runs (Tables 4.1/4.2).
   double start_jitter_rad = 0;
   std::uint64_t seed = 1;
