@@ -221,7 +221,6 @@ void Goals24(const PositionJob& job, PositionJobResult& out) {
       if (job.quick && g % 6 != 0) continue;
       PositioningSettings s = BaseSettings(job);
       s.method = job.method.empty() ? "Mi" : job.method;
-      if (s.max_moves == 0) s.max_moves = 60;
       TaskOptions t = BaseTask(job, Task::kGoals24);
       t.camera_space = space == 0;
       t.index = g;

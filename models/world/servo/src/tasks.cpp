@@ -182,7 +182,8 @@ TaskSetup MakeTask(const TaskOptions& o) {
       // rotated references must absorb.
       s.roll_free = true;
       c.kind = control::CostKind::kSsd;
-      c.rotated_references = 90;
+      c.rotated_references = 360;  // 1 deg apart: a coarser roll grid leaves a residual floor that hides the tilt
+      c.ssd_downsample = 8;         // 40x30: keeps 360 comparisons per frame near 0.5 ms
       Joints q0 = s.start;
       if (!SolveFromSeeds(s.arm, goal, q0, {true, true, true, false, true, true}, true))
         throw InputError("task", 0, "start", "goals24 start pose is out of reach");
@@ -221,7 +222,9 @@ TaskSetup MakeTask(const TaskOptions& o) {
         }
       }
       if (!reached) throw InputError("task", 0, "goal", "goals24 goal " + std::to_string(o.index) + " is out of reach");
-      p.max_moves = 60;
+      // The thesis stops after 50 iterations; with up to three centering steps per search move
+      // that is ~150 robot moves.
+      p.max_moves = 150;
       s.goal_joints = q;
       break;
     }
