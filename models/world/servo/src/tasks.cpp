@@ -1,7 +1,6 @@
 #include "graspkit/world/servo/tasks.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 #include <random>
 
@@ -252,8 +251,6 @@ control::PositionerOptions MakePositionerOptions(const TaskSetup& setup, const P
     p.simplex_joints = {0, 1, 2, 4, 5};
   }
   if (st.max_moves > 0) p.max_moves = st.max_moves;
-  if (const char* e = std::getenv("GK_SERVO")) p.centering.max_steps = std::atoi(e);
-  if (const char* e = std::getenv("GK_STEP")) p.initial_step_rad = std::atof(e);
   if (st.centering_gain > 0) p.centering.gain = st.centering_gain;
   if (st.initial_step_rad > 0) p.initial_step_rad = st.initial_step_rad;
   if (st.tolerance_fraction >= 0) p.tolerance_fraction = st.tolerance_fraction;
