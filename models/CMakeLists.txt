@@ -9,3 +9,5 @@ if(GRASPKIT_SANITIZE)
   # malloc()-ed" in ceres::Covariance). ASan's malloc is 16-byte aligned like glibc's, so say so.
   target_compile_definitions(graspkit_models PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
+
+add_subdirectory(world)
