@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "graspkit/datasets/gripper_logs.hpp"
 #include "graspkit/datasets/study_generator.hpp"
 
 namespace graspkit::cli {
@@ -17,9 +18,13 @@ struct GenerateCli {
 
 void RunGenerate(GenerateCli& opt) {
   if (opt.study.experiment == "gripper") {
-    // Gripper logs are made by datasets::GenerateGripperLogs (datasets/gripper_logs.hpp).
-    std::cerr << "grasp generate: gripper logs: see datasets/gripper_logs.hpp\n";
-    SetExitCode(kExitUsage);
+    // Gripper logs (t_s,u_V,x_mm,f_N at 1 kHz) from the finger model, with truth.yaml.
+    datasets::GripperLogOptions g;
+    g.seed = opt.study.seed;
+    g.out = opt.out;
+    g.noise_scale = opt.study.noise_scale;
+    const auto files = datasets::GenerateGripperLogs(g);
+    std::printf("%s: %zu gripper files\n", opt.out.c_str(), files.size());
     return;
   }
   opt.study.out = opt.out;

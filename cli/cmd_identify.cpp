@@ -8,7 +8,7 @@
 
 #include "command.hpp"
 #include "graspkit/models/identify.hpp"
-#include "graspkit/reports/figure.hpp"
+#include "graspkit/reports/identify_figures.hpp"
 
 namespace graspkit::cli {
 namespace {
@@ -19,27 +19,6 @@ struct IdentifyCliOptions {
   std::string pad = "rubber";
   IdentifyCliOptions() { run.options.num_threads = 2; }
 };
-
-// Measured vs simulated, one figure per channel and log (the CSV is written by RunIdentify).
-void Plot(const models::LogFit& lf, const std::filesystem::path& dir, const std::string& suffix) {
-  const std::string stem = std::filesystem::path(lf.name).stem().string() + suffix;
-  std::vector<double> x, xs;
-  for (std::size_t k = 0; k < lf.x_m.size(); ++k) {
-    x.push_back(lf.x_m[k] * 1e3);
-    xs.push_back(lf.x_sim_m[k] * 1e3);
-  }
-  char title[160];
-  std::snprintf(title, sizeof title, "%s: position, fit %.2f %%", stem.c_str(), lf.x_percent);
-  reports::Figure fx(title, "time [s]", "carriage position x [mm]");
-  fx.AddLine(lf.t_s, x, "measured").AddLine(lf.t_s, xs, "simulated", -1, reports::LineStyle::kDashed);
-  fx.Save(dir / (stem + "_x"));
-  if (!lf.f_N.empty()) {
-    std::snprintf(title, sizeof title, "%s: gauge force, fit %.2f %%", stem.c_str(), lf.f_percent);
-    reports::Figure ff(title, "time [s]", "finger force f [N]");
-    ff.AddLine(lf.t_s, lf.f_N, "measured").AddLine(lf.t_s, lf.f_sim_N, "simulated", -1, reports::LineStyle::kDashed);
-    ff.Save(dir / (stem + "_f"));
-  }
-}
 
 void setup_identify(CLI::App& app) {
   auto opt = std::make_shared<IdentifyCliOptions>();
@@ -73,10 +52,7 @@ void setup_identify(CLI::App& app) {
       a = b + 1;
     }
     const models::IdentifyResult r = models::RunIdentify(run);
-    if (!run.plot_dir.empty()) {
-      for (const auto& lf : r.fitting) Plot(lf, run.plot_dir, "_fit");
-      for (const auto& lf : r.validation) Plot(lf, run.plot_dir, "_validation");
-    }
+    if (!run.plot_dir.empty()) reports::WriteIdentifyFigures(r, run.plot_dir);
     std::printf("%-16s %14s %12s %9s\n", "parameter", "value", "std", "rel std");
     for (const auto& e : r.estimates)
       if (e.fitted) std::printf("%-16s %14.6g %12.3g %8.3f%%\n", e.name.c_str(), e.value, e.std, 100 * e.std / e.value);

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "graspkit/analysis/human_targets.hpp"
 #include "graspkit/control/tune_run.hpp"
 #include "graspkit/models/file_io.hpp"
 
@@ -30,7 +31,9 @@ void setup_tune(CLI::App& app) {
   sub->add_option("--seed", r->seed, "seed of the scenario set and the optimizer")->capture_default_str();
   sub->add_option("--jobs", r->options.jobs, "threads over scenarios (0 = all cores)")->capture_default_str();
   sub->callback([r] {
-    const control::TuneRun run = control::RunTune(*r);
+    control::TuneRequest rq = *r;
+    if (!rq.human.empty()) rq.human_hold_N = analysis::ReadHumanFirstContactForceN(rq.human, &rq.human_source);
+    const control::TuneRun run = control::RunTune(rq);
     const auto& t = run.result;
     std::cout << "first-contact threshold/hold " << FormatNumber(run.hold_N) << " N (" << run.hold_source << ")\n"
               << "tuning set (" << run.scenarios << " scenarios): cost " << FormatNumber(t.initial.cost) << " -> "

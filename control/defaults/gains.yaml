@@ -31,8 +31,7 @@ grip:
   tolerance: 0.1        # |f - target| <= 10 % counts as gripped ...
   settle_s: 0.1         # ... on both fingers for 0.1 s
 positioning:            # read by the positioning module (simplex visual servoing, ch. 3-4)
-  centering_gain: 0.5
-  simplex: {method: modified_simplex, initial_step_mm: 5, reflection: 1, expansion: 2,
-            contraction: 0.5, shrink: 0.5, tolerance: 0.001, max_iterations: 200}
+  centering_gain: 0.8
+  simplex: {method: Mi, reflection: 1, expansion: 2, contraction: 0.5, shrink: 0.5}
   max_moves: 100
   handoff_tolerance_mm: 10   # §6.3.1: positioning leaves up to 10 mm

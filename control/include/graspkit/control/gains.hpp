@@ -74,11 +74,12 @@ struct GripGains {
 
 /// Read by the positioning helper (simplex visual servoing, ch. 3–4); kept generic here.
 struct PositioningGains {
-  double centering_gain = 0.5;          ///< image-centering loop gain (hybrid "Mi", §4.3.1)
-  std::map<std::string, std::string> simplex = {  ///< optimizer settings as scalars (text)
-      {"method", "modified_simplex"}, {"initial_step_mm", "5"}, {"reflection", "1"},
-      {"expansion", "2"},             {"contraction", "0.5"},   {"shrink", "0.5"},
-      {"tolerance", "0.001"},         {"max_iterations", "200"}};
+  double centering_gain = 0.8;          ///< image-centering loop gain (hybrid "Mi", §4.3.1)
+  /// Optimizer settings as scalars (text), as the positioning module reads them
+  /// (world::LoadPositioningSettings): method S | M | Si | Mi | GN | H | Hi and the simplex
+  /// coefficients (eqs. 3.2–3.9, with γ the expansion and β the contraction).
+  std::map<std::string, std::string> simplex = {
+      {"method", "Mi"}, {"reflection", "1"}, {"expansion", "2"}, {"contraction", "0.5"}, {"shrink", "0.5"}};
   int max_moves = 100;                  ///< arm moves before giving up
   double handoff_tolerance_mm = 10.0;   ///< residual error handed to the grasp (thesis §6.3.1: up to 10 mm)
 };

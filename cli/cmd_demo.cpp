@@ -1,0 +1,30 @@
+// `grasp demo`: the whole chain on the shipped data (README "Quick start", first command).
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "command.hpp"
+#include "graspkit/reports/demo.hpp"
+
+namespace graspkit::cli {
+namespace {
+
+void setup_demo(CLI::App& app) {
+  auto o = std::make_shared<reports::DemoOptions>();
+  auto* sub = app.add_subcommand("demo", "Run the whole chain on the shipped data: analyse -> identify -> tune -> "
+                                         "position -> grasp, with one HTML report");
+  sub->add_option("--out", o->out, "Results folder")->capture_default_str();
+  sub->add_option("--data", o->data, "The shipped datasets/ folder (default: the source tree's)")->check(CLI::ExistingDirectory);
+  sub->add_option("--budget", o->tune_budget, "Tuning evaluations")->capture_default_str()->check(CLI::Range(21, 100000));
+  sub->add_option("--scenarios", o->tune_scenarios, "Tuning (and held-out) scenarios")->capture_default_str()->check(CLI::Range(1, 1000));
+  sub->add_option("--start", o->start, "Table 4.3 start pose of the positioning")->capture_default_str()->check(CLI::Range(1, 4));
+  sub->add_option("--jobs", o->jobs, "Threads (0 = all cores)")->capture_default_str();
+  sub->callback([o] {
+    const reports::DemoResult r = reports::RunDemo(*o);
+    for (const auto& s : r.stages) std::cout << s.name << ": " << s.summary << " (" << s.seconds << " s)\n";
+    std::cout << "demo finished in " << r.seconds << " s; open " << r.page.string() << "\n";
+  });
+}
+
+}  // namespace
+GRASP_COMMAND(demo, setup_demo);
+}  // namespace graspkit::cli
