@@ -238,6 +238,13 @@ TaskSetup MakeTask(const TaskOptions& o) {
 control::PositionerOptions MakePositionerOptions(const TaskSetup& setup, const PositioningSettings& st) {
   control::PositionerOptions p = setup.positioner;
   p.optimizer = st.optimizer;
+  // The thesis's initial simplex (vertices one step from X_1 along each axis, §3.2.1): the
+  // greedy NLopt-style construction walks the arm along each joint in turn before the simplex
+  // starts, which on the approach task leaves it far from the goal.
+  p.optimizer.simplex.greedy_initial_simplex = false;
+  // And the thesis's literal order of the modified simplex's scan (§3.3.1: move to X_h, scan
+  // through X_os), which is what the positioning was developed and measured with.
+  p.optimizer.modified.scan_from_reflection = false;
   p.strategy = control::ParseStrategy(st.method);
   if (p.space == control::VariableSpace::kJoints && !p.strategy.centering && setup.task == Task::kApproach5) {
     // Without the centering loop (S, M, GN, H) joints 5–6 join the search (5 variables).
