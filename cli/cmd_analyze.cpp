@@ -6,9 +6,11 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include "command.hpp"
 #include "graspkit/analysis/analyze.hpp"
+#include "graspkit/reports/trial_figures.hpp"
 
 namespace graspkit::cli {
 namespace {
@@ -18,17 +20,35 @@ struct AnalyzeCliOptions {
   analysis::AnalyzeOptions lib;
   double lowpass_hz = 0;
   int lowpass_order = 0;
+  std::string shard;
+  bool no_report = false;
+  bool no_video = false;
 };
+
+// "I/N" -> (I, N).
+std::pair<int, int> ParseShard(const std::string& s) {
+  const auto slash = s.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument(s);
+    return {std::stoi(s.substr(0, slash)), std::stoi(s.substr(slash + 1))};
+  } catch (const std::exception&) {
+    throw CLI::ValidationError("--shard", "expected I/N (e.g. 0/4), got '" + s + "'");
+  }
+}
 
 void setup_analyze(CLI::App& app) {
   auto o = std::make_shared<AnalyzeCliOptions>();
   auto& f = o->lib.force;
-  auto* sub = app.add_subcommand("analyze", "Analyse a study's force logs: contact events, first finger, "
-                                            "first-contact force, patterns I/II/III, lift-off; write the tables");
+  auto* sub = app.add_subcommand("analyze", "Analyse a study: force events (contact, first finger, first-contact "
+                                            "force, patterns I/II/III, lift-off), video (displacement, finger "
+                                            "motion); write the tables, figures and index.html");
   sub->add_option("STUDY", o->study, "Study folder (holding study.yaml); never written to")->required();
   sub->add_option("--out", o->out, "Output folder for trials.csv, first_finger_counts.csv, patterns.csv, "
                                    "first_force.csv")->required();
   sub->add_option("--jobs", o->lib.jobs, "Worker threads (0 = all cores)")->capture_default_str();
+  sub->add_option("--shard", o->shard, "Analyse only trials i with i % N == I (I/N, 0-based), for job arrays; join with `grasp merge`");
+  sub->add_flag("--no-report", o->no_report, "Write the tables only (no figures, no index.html)");
+  sub->add_flag("--no-video", o->no_video, "Ignore videos and markers.csv (force analysis only)");
   sub->add_option("--group-by", o->lib.group_by, "Condition keys for first_finger_counts.csv")->capture_default_str();
   sub->add_option("--lowpass-hz", o->lowpass_hz, "Override study.yaml forces.lowpass_hz");
   sub->add_option("--lowpass-order", o->lowpass_order, "Override study.yaml forces.lowpass_order");
@@ -53,8 +73,11 @@ void setup_analyze(CLI::App& app) {
   sub->callback([o] {
     if (o->lowpass_hz > 0) o->lib.force.lowpass_hz = o->lowpass_hz;
     if (o->lowpass_order > 0) o->lib.force.lowpass_order = o->lowpass_order;
+    if (!o->shard.empty()) std::tie(o->lib.shard_index, o->lib.shard_count) = ParseShard(o->shard);
+    o->lib.use_video = !o->no_video;
     const analysis::StudyResult r = analysis::AnalyzeStudy(o->study, o->lib);
     analysis::WriteStudyTables(r, o->out);
+    if (!o->no_report) reports::WriteAnalysisReport(r, o->out);
     std::map<std::string, int> notes;
     for (const auto& t : r.trials) {
       if (!t.ok()) std::cerr << "grasp: trial " << t.trial << ": " << t.status << "\n";

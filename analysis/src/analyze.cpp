@@ -4,20 +4,26 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <charconv>
 #include <exception>
 #include <system_error>
 
+#include "graspkit/analysis/csv.hpp"
 #include "graspkit/analysis/filter.hpp"
 #include "graspkit/analysis/study_io.hpp"
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
 #include "graspkit/models/progress.hpp"
+#include "graspkit/models/yaml_io.hpp"
 
 namespace graspkit::analysis {
 
 void AnalyzeOptions::Validate() const {
   force.Validate();
   if (jobs < 0) throw InputError("options", 0, "jobs", "must be >= 0 (0 = all cores), got " + std::to_string(jobs));
+  if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
+    throw InputError("options", 0, "shard", "expected I/N with 0 <= I < N, got " + std::to_string(shard_index) + "/" +
+                                                std::to_string(shard_count));
 }
 
 namespace {
@@ -36,23 +42,53 @@ TrialResult AnalyzeTrial(const StudySpec& study, const TrialSpec& trial, const A
   r.subject = trial.subject;
   r.condition = trial.condition;
   try {
-    if (!trial.forces_csv) {
+    if (trial.forces_csv) {
+      if (!study.forces) throw InputError((study.folder / "study.yaml").string(), 0, "forces", "missing; needed to read forces.csv");
+      const ForceLog log = ReadForceLog(study, trial);
+      const ForceEvents ev = AnalyzeForces(log, *study.forces, options.force);
+      if (ev.index.contact) r.t_contact_index_s = ev.index.t_s;
+      if (ev.thumb.contact) r.t_contact_thumb_s = ev.thumb.t_s;
+      r.first_finger = ev.first_finger;
+      r.pattern = ev.pattern;
+      r.t_liftoff_s = ev.t_liftoff_s;
+      r.first_force_mean_N = ev.first_force_mean_N;
+      r.first_force_sd_N = ev.first_force_sd_N;
+      r.first_force_samples = ev.first_force_samples;
+      r.notes = ev.notes;
+      if (!ev.failure.empty()) r.status = OneLine(log.file + ": " + ev.failure);
+    } else {
       r.notes.push_back("no forces.csv: force events do not apply");
-      return r;
     }
-    if (!study.forces) throw InputError((study.folder / "study.yaml").string(), 0, "forces", "missing; needed to read forces.csv");
-    const ForceLog log = ReadForceLog(study, trial);
-    const ForceEvents ev = AnalyzeForces(log, *study.forces, options.force);
-    if (ev.index.contact) r.t_contact_index_s = ev.index.t_s;
-    if (ev.thumb.contact) r.t_contact_thumb_s = ev.thumb.t_s;
-    r.first_finger = ev.first_finger;
-    r.pattern = ev.pattern;
-    r.t_liftoff_s = ev.t_liftoff_s;
-    r.first_force_mean_N = ev.first_force_mean_N;
-    r.first_force_sd_N = ev.first_force_sd_N;
-    r.first_force_samples = ev.first_force_samples;
-    r.notes = ev.notes;
-    if (!ev.failure.empty()) r.status = OneLine(log.file + ": " + ev.failure);
+    if (options.use_video && (trial.video || trial.markers_csv)) {
+      const VideoTrialResult v = AnalyzeTrialVideo(study, trial, options.video);
+      if (v.status != "ok") {
+        if (r.ok()) r.status = OneLine(v.status);
+      } else {
+        r.first_finger_video = v.first_finger_video;
+        r.t_contact_index_video_s = v.t_contact_index_video_s;
+        r.t_contact_thumb_video_s = v.t_contact_thumb_video_s;
+        r.disp_first_mm = v.disp_first_mm;
+        r.disp_lift_mm = v.disp_lift_mm;
+        r.disp_total_mm = v.disp_total_mm;
+        r.ratio_index = v.ratio_index;
+        if (v.theta_range_deg)
+          for (std::size_t k = 0; k < 5; ++k) r.theta_range_deg[k] = (*v.theta_range_deg)[k];
+        r.video_gaps_used = v.gaps_used;
+        if (trial.forces_csv) {
+          const VideoForceAlignment a = AlignVideoToForces(v, r.t_contact_index_s, r.t_contact_thumb_s);
+          r.video_force_offset_s = a.offset_s;
+        } else {
+          // FORMATS.md: without forces, first finger and contact instants come from the video.
+          r.first_finger = v.first_finger_video;
+          r.t_contact_index_s = v.t_contact_index_video_s;
+          r.t_contact_thumb_s = v.t_contact_thumb_video_s;
+          r.t_liftoff_s = v.t_liftoff_video_s;
+          r.notes.erase(std::remove(r.notes.begin(), r.notes.end(), std::string("no forces.csv: force events do not apply")),
+                        r.notes.end());
+          r.notes.push_back("no forces.csv: contact instants from the video LEDs");
+        }
+      }
+    }
   } catch (const std::exception& e) {
     r.status = OneLine(e.what());
   }
@@ -61,7 +97,13 @@ TrialResult AnalyzeTrial(const StudySpec& study, const TrialSpec& trial, const A
 
 StudyResult AnalyzeStudy(const std::filesystem::path& study_dir, const AnalyzeOptions& options) {
   options.Validate();
-  const Study study = LoadStudy(study_dir);
+  Study study = LoadStudy(study_dir);
+  if (options.shard_count > 1) {
+    std::vector<TrialSpec> mine;
+    for (std::size_t i = 0; i < study.trials.size(); ++i)
+      if (static_cast<int>(i % static_cast<std::size_t>(options.shard_count)) == options.shard_index) mine.push_back(study.trials[i]);
+    study.trials = std::move(mine);
+  }
   const std::string study_yaml = (study_dir / "study.yaml").string();
   if (study.spec.forces && (options.force.lowpass_hz || options.force.lowpass_order)) {
     // A study-wide setting: refuse it once, with the study's rate, rather than in every trial.
@@ -73,6 +115,9 @@ StudyResult AnalyzeStudy(const std::filesystem::path& study_dir, const AnalyzeOp
   out.study_dir = study_dir;
   out.name = study.spec.name;
   out.experiment = study.spec.experiment;
+  out.object_mass_g = study.spec.object.mass_g;
+  out.shard_index = options.shard_index;
+  out.shard_count = options.shard_count;
   for (const auto& t : study.trials)
     for (const auto& [k, v] : t.condition)
       if (std::find(out.condition_keys.begin(), out.condition_keys.end(), k) == out.condition_keys.end())
@@ -140,7 +185,8 @@ std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const 
       "trial", "subject", "status", "first_finger", "pattern", "t_contact_index_s", "t_contact_thumb_s",
       "t_liftoff_s", "first_force_mean_N", "first_force_sd_N", "disp_first_mm", "disp_lift_mm", "disp_total_mm",
       "ratio_index", "theta1_range_deg", "theta2_range_deg", "theta3_range_deg", "theta4_range_deg",
-      "theta5_range_deg", "first_finger_video", "t_contact_index_video_s", "t_contact_thumb_video_s", "notes"};
+      "theta5_range_deg", "first_finger_video", "t_contact_index_video_s", "t_contact_thumb_video_s",
+      "video_force_offset_s", "video_gaps_used", "first_force_samples", "notes"};
   auto key_column = [&](const std::string& k) {
     return std::find(fixed.begin(), fixed.end(), k) != fixed.end() ? "condition_" + k : k;
   };
@@ -165,6 +211,8 @@ std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const 
     trials.Add(t.first_finger_video);
     Opt(trials, t.t_contact_index_video_s);
     Opt(trials, t.t_contact_thumb_video_s);
+    Opt(trials, t.video_force_offset_s);
+    trials.Add(t.video_gaps_used ? 1 : 0).Add(t.first_force_samples);
     trials.Add(Joined(t.notes));
   }
   written.push_back(out_dir / "trials.csv");
@@ -191,7 +239,158 @@ std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const 
   for (const auto& s : PoolFirstForce(r)) force.Row().Add(s.subject).Add(s.finger).Add(s.mean_N).Add(s.sd_N).Add(s.n);
   written.push_back(out_dir / "first_force.csv");
   force.WriteAtomic(written.back());
+
+  // displacement.csv (Table 5.2, Fig. 5.3): subject × mass × speed, when any trial has one.
+  bool any_disp = false;
+  for (const auto& t : r.trials) any_disp = any_disp || t.disp_first_mm || t.disp_lift_mm || t.disp_total_mm;
+  if (any_disp) {
+    Study st;
+    st.spec.object.mass_g = r.object_mass_g;
+    std::vector<VideoTrialResult> v;
+    for (const auto& t : r.trials) {
+      TrialSpec ts;
+      ts.id = t.trial;
+      ts.subject = t.subject;
+      ts.condition = t.condition;
+      st.trials.push_back(ts);
+      VideoTrialResult x;
+      x.trial = t.trial;
+      x.subject = t.subject;
+      x.status = t.status;
+      x.disp_first_mm = t.disp_first_mm;
+      x.disp_lift_mm = t.disp_lift_mm;
+      x.disp_total_mm = t.disp_total_mm;
+      v.push_back(std::move(x));
+    }
+    written.push_back(out_dir / "displacement.csv");
+    WriteDisplacementCsv(written.back(), st, v);
+  }
+
+  // run.yaml: what these results are of, for `grasp report` and `grasp merge`.
+  YAML::Emitter y;
+  y << YAML::BeginMap << YAML::Key << "format" << YAML::Value << "grasp-results/1";
+  y << YAML::Key << "study" << YAML::Value << r.study_dir.string();
+  y << YAML::Key << "name" << YAML::Value << r.name;
+  y << YAML::Key << "experiment" << YAML::Value << r.experiment;
+  y << YAML::Key << "object_mass_g" << YAML::Value << FormatNumber(r.object_mass_g);
+  y << YAML::Key << "group_by" << YAML::Value << YAML::Flow << r.group_by;
+  y << YAML::Key << "shard" << YAML::Value << (std::to_string(r.shard_index) + "/" + std::to_string(r.shard_count));
+  y << YAML::EndMap;
+  written.push_back(out_dir / "run.yaml");
+  WriteYamlAtomic(written.back(), y);
   return written;
+}
+
+}  // namespace graspkit::analysis
+
+namespace graspkit::analysis {
+
+StudyResult ReadTrialsCsv(const std::filesystem::path& trials_csv) {
+  const std::string file = trials_csv.string();
+  // Read the header first to learn the condition columns (between subject and status).
+  CsvOptions probe;
+  probe.min_rows = 0;
+  probe.columns = {{"trial", CsvKind::kText}, {"subject", CsvKind::kText}, {"status", CsvKind::kText}};
+  const CsvTable head = ReadCsv(trials_csv, probe);
+  const auto status_at = std::find(head.header.begin(), head.header.end(), "status");
+  if (head.header.size() < 3 || head.header[0] != "trial" || head.header[1] != "subject" || status_at == head.header.end())
+    throw InputError(file, 1, "header", "expected trial,subject,<condition keys>,status,... as `grasp analyze` writes");
+  const std::vector<std::string> cond_cols(head.header.begin() + 2, status_at);
+  CsvOptions o;
+  o.min_rows = 0;
+  for (const auto& h : head.header) o.columns.push_back({h, CsvKind::kText});
+  const CsvTable t = ReadCsv(trials_csv, o);
+  auto col = [&](const std::string& name) -> const std::vector<std::string>* {
+    for (std::size_t i = 0; i < t.header.size(); ++i)
+      if (o.columns[i].name == name) return &t.texts[i];
+    return nullptr;
+  };
+  auto num = [&](const std::string& name, std::size_t r, std::optional<double>& dst) {
+    const auto* c = col(name);
+    if (!c || (*c)[r].empty()) return;
+    double v = 0;
+    const std::string& s = (*c)[r];
+    const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (res.ec != std::errc() || res.ptr != s.data() + s.size())
+      throw InputError(file, CsvTable::LineOfRow(r), name, "expected a number, got '" + s + "'");
+    dst = v;
+  };
+  auto text = [&](const std::string& name, std::size_t r) { const auto* c = col(name); return c ? (*c)[r] : std::string(); };
+  StudyResult out;
+  for (const auto& c : cond_cols) out.condition_keys.push_back(c.rfind("condition_", 0) == 0 ? c.substr(10) : c);
+  for (std::size_t r = 0; r < t.rows; ++r) {
+    TrialResult x;
+    x.trial = text("trial", r);
+    x.subject = text("subject", r);
+    for (std::size_t k = 0; k < cond_cols.size(); ++k) {
+      const std::string v = text(cond_cols[k], r);
+      if (!v.empty()) x.condition.emplace_back(out.condition_keys[k], v);
+    }
+    x.status = text("status", r);
+    x.first_finger = text("first_finger", r);
+    x.pattern = text("pattern", r);
+    num("t_contact_index_s", r, x.t_contact_index_s);
+    num("t_contact_thumb_s", r, x.t_contact_thumb_s);
+    num("t_liftoff_s", r, x.t_liftoff_s);
+    num("first_force_mean_N", r, x.first_force_mean_N);
+    num("first_force_sd_N", r, x.first_force_sd_N);
+    num("disp_first_mm", r, x.disp_first_mm);
+    num("disp_lift_mm", r, x.disp_lift_mm);
+    num("disp_total_mm", r, x.disp_total_mm);
+    num("ratio_index", r, x.ratio_index);
+    for (int k = 0; k < 5; ++k) num("theta" + std::to_string(k + 1) + "_range_deg", r, x.theta_range_deg[static_cast<std::size_t>(k)]);
+    x.first_finger_video = text("first_finger_video", r);
+    num("t_contact_index_video_s", r, x.t_contact_index_video_s);
+    num("t_contact_thumb_video_s", r, x.t_contact_thumb_video_s);
+    num("video_force_offset_s", r, x.video_force_offset_s);
+    x.video_gaps_used = text("video_gaps_used", r) == "1";
+    std::optional<double> n;
+    num("first_force_samples", r, n);
+    x.first_force_samples = n ? static_cast<std::size_t>(*n) : 0;
+    const std::string notes = text("notes", r);
+    for (std::size_t a = 0; a < notes.size();) {
+      std::size_t b = notes.find("; ", a);
+      if (b == std::string::npos) b = notes.size();
+      x.notes.push_back(notes.substr(a, b - a));
+      a = b + 2;
+    }
+    out.trials.push_back(std::move(x));
+  }
+  return out;
+}
+
+StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs) {
+  if (dirs.empty()) throw InputError("grasp merge", "no shard folders given");
+  StudyResult out;
+  std::vector<std::string> seen_shards;
+  for (std::size_t k = 0; k < dirs.size(); ++k) {
+    const auto run_yaml = dirs[k] / "run.yaml";
+    const YAML::Node run = LoadYamlFile(run_yaml);
+    const std::string study = Get<std::string>(run, "study", run_yaml.string());
+    StudyResult part = ReadTrialsCsv(dirs[k] / "trials.csv");
+    if (k == 0) {
+      out.study_dir = study;
+      out.name = Get<std::string>(run, "name", run_yaml.string());
+      out.experiment = Get<std::string>(run, "experiment", run_yaml.string());
+      out.object_mass_g = std::stod(Get<std::string>(run, "object_mass_g", run_yaml.string()));
+      if (const YAML::Node g = run["group_by"])
+        for (const auto& v : g) out.group_by.push_back(v.as<std::string>());
+    } else if (study != out.study_dir.string()) {
+      throw InputError(run_yaml.string(), 0, "study", "shard of '" + study + "', the first shard is of '" + out.study_dir.string() + "'");
+    }
+    const std::string shard = GetOr<std::string>(run, "shard", run_yaml.string(), "0/1");
+    if (std::find(seen_shards.begin(), seen_shards.end(), shard) != seen_shards.end())
+      throw InputError(run_yaml.string(), 0, "shard", "shard " + shard + " given twice");
+    seen_shards.push_back(shard);
+    for (const auto& key : part.condition_keys)
+      if (std::find(out.condition_keys.begin(), out.condition_keys.end(), key) == out.condition_keys.end()) out.condition_keys.push_back(key);
+    for (auto& t : part.trials) out.trials.push_back(std::move(t));
+  }
+  std::sort(out.trials.begin(), out.trials.end(), [](const TrialResult& a, const TrialResult& b) { return a.trial < b.trial; });
+  for (std::size_t i = 1; i < out.trials.size(); ++i)
+    if (out.trials[i].trial == out.trials[i - 1].trial)
+      throw InputError((dirs.front() / "trials.csv").string(), 0, "trial", "trial '" + out.trials[i].trial + "' is in two shards");
+  return out;
 }
 
 }  // namespace graspkit::analysis

@@ -19,6 +19,7 @@
 #include "graspkit/reports/html.hpp"
 #include "graspkit/reports/identify_figures.hpp"
 #include "graspkit/reports/study_report.hpp"
+#include "graspkit/reports/trial_figures.hpp"
 #include "graspkit/world/servo/tasks.hpp"
 
 #ifndef GRASPKIT_DEFAULT_DATA_DIR
@@ -68,9 +69,7 @@ DemoResult RunDemo(const DemoOptions& o) {
   const analysis::StudyResult human = analysis::AnalyzeStudy(study, ao);
   const fs::path adir = o.out / "analysis";
   analysis::WriteStudyTables(human, adir);
-  ReportExtras extras;
-  extras.title = "Human analysis: " + human.name;
-  const ReportSummary rs = WriteStudyReport(adir, extras);
+  const ReportSummary rs = WriteAnalysisReport(human, adir);
   const double hold = analysis::HumanFirstContactForceN(human);
   res.stages.push_back({"human analysis", std::to_string(human.trials.size() - human.failed()) + "/" +
                                               std::to_string(human.trials.size()) + " trials ok; first-contact force " +

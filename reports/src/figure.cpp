@@ -302,6 +302,7 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
     }
   }
 
+  int vline_index = 0;
   auto draw_ref = [&](const Marker& m, bool vertical) {
     const int col = Cmap0Index(m.color);
     pls->col0(col);
@@ -310,7 +311,9 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
     if (vertical) {
       pls->join(m.x, y_lo, m.x, y_hi);
       pls->lsty(1);
-      pls->ptex(m.x + 0.006 * (x_hi - x_lo), y_hi - 0.05 * (y_hi - y_lo), 1.0, 0.0, 0.0, m.label.c_str());
+      // Successive labels step down so that close event lines (t0, t2) stay readable.
+      const double y_text = y_hi - (0.05 + 0.06 * (vline_index++ % 4)) * (y_hi - y_lo);
+      pls->ptex(m.x + 0.006 * (x_hi - x_lo), y_text, 1.0, 0.0, 0.0, m.label.c_str());
     } else {
       pls->join(x_lo, m.x, x_hi, m.x);
       pls->lsty(1);

@@ -8,11 +8,18 @@
 #include "graspkit/analysis/force_events.hpp"
 #include "graspkit/analysis/results.hpp"
 #include "graspkit/analysis/study.hpp"
+#include "graspkit/analysis/video_trial.hpp"
 
 namespace graspkit::analysis {
 
 struct AnalyzeOptions {
   ForceAnalysisOptions force;
+  /// Video / markers.csv analysis (thesis §5.2, §5.4) for trials that have a video or markers.
+  VideoAnalysisOptions video;
+  bool use_video = true;
+  /// Analyse only every shard_count-th trial (in trial-id order) starting at shard_index, so a
+  /// cluster job array can split a study; `grasp merge` joins the shards.
+  int shard_index = 0, shard_count = 1;
   /// Worker threads; 0 = all cores (TBB's default).
   int jobs = 0;
   /// Condition keys for first_finger_counts.csv (Table 5.1 is subject × speed); keys no trial
@@ -30,8 +37,16 @@ TrialResult AnalyzeTrial(const StudySpec& study, const TrialSpec& trial, const A
 /// whole (unreadable study.yaml, bad options, a cut-off override ≥ Nyquist).
 StudyResult AnalyzeStudy(const std::filesystem::path& study_dir, const AnalyzeOptions& options);
 
-/// Writes trials.csv, first_finger_counts.csv, patterns.csv and first_force.csv into out_dir
+/// Writes trials.csv, first_finger_counts.csv, patterns.csv, first_force.csv, displacement.csv
+/// (when any trial has a displacement) and run.yaml (the study and shard) into out_dir
 /// (created; each file atomically). Refuses an out_dir inside the study folder. Returns the paths.
 std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& result, const std::filesystem::path& out_dir);
+
+/// Reads a trials.csv written by WriteStudyTables back into results (for `grasp merge`).
+/// Condition keys are the columns between `subject` and `status`.
+StudyResult ReadTrialsCsv(const std::filesystem::path& trials_csv);
+/// Joins shard result folders (each with trials.csv and run.yaml) into one StudyResult, trials
+/// sorted by id; refuses shards of different studies and duplicate trials.
+StudyResult MergeShards(const std::vector<std::filesystem::path>& shard_dirs);
 
 }  // namespace graspkit::analysis

@@ -28,6 +28,9 @@ struct TrialResult {
   std::array<std::optional<double>, 5> theta_range_deg{};
   std::string first_finger_video;
   std::optional<double> t_contact_index_video_s, t_contact_thumb_video_s;
+  /// Video clock vs force clock from the contacts both saw: mean of (t_force − t_video).
+  std::optional<double> video_force_offset_s;
+  bool video_gaps_used = false;  ///< a reported video value used an interpolated marker position
   std::vector<std::string> notes;  ///< what does not apply to this trial and why
   bool ok() const { return status == "ok"; }
   /// Value of a condition key, "" if the trial does not have it.
@@ -37,9 +40,11 @@ struct TrialResult {
 struct StudyResult {
   std::filesystem::path study_dir;
   std::string name, experiment;
+  double object_mass_g = 0;                 ///< study.yaml object.mass_g (displacement.csv default)
   std::vector<std::string> condition_keys;  ///< union over trials, first-appearance order
   std::vector<std::string> group_by;        ///< condition keys used for first_finger_counts.csv
   std::vector<TrialResult> trials;          ///< sorted by trial id
+  int shard_index = 0, shard_count = 1;     ///< which part of the study these trials are
   std::size_t failed() const;
 };
 

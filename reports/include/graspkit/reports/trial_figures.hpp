@@ -1,0 +1,27 @@
+#pragma once
+// Per-trial figures of a force study, from the raw recordings (the summary figures come from
+// trials.csv, study_report.hpp):
+//   forces_<trial>    index, thumb and load-cell sum with t0 (first contact), t2 (second contact)
+//                     and t_u (lift-off) marked (thesis Fig. 5.8/5.9), one per pattern example
+//   dfdt_patterns     dF/dt of the first finger from its contact, one example per pattern
+//                     (Fig. 5.11)
+#include <filesystem>
+#include <vector>
+
+#include "graspkit/analysis/results.hpp"
+#include "graspkit/reports/study_report.hpp"
+
+namespace graspkit::reports {
+
+/// Writes under results_dir/figures; returns them for the page (section "Contact force").
+/// Trials whose recordings cannot be read are skipped (their status already says why).
+std::vector<ReportFigure> WriteTrialFigures(const analysis::StudyResult& result, const std::filesystem::path& results_dir);
+
+}  // namespace graspkit::reports
+
+namespace graspkit::reports {
+/// The figures of WriteTrialFigures plus the study report (summary figures, tables, index.html),
+/// with the study, shard and trial counts as the page's inputs. What `grasp analyze`, `grasp
+/// merge` and `grasp demo` call after writing the tables.
+ReportSummary WriteAnalysisReport(const analysis::StudyResult& result, const std::filesystem::path& results_dir);
+}  // namespace graspkit::reports
