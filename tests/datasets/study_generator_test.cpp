@@ -385,15 +385,23 @@ TEST(ShippedSamples, UnderThirtyMegabytes) {
   EXPECT_LT(bytes, 30u * 1000 * 1000);
 }
 
-TEST(GenerateCli, GripperIsLeftToItsGeneratorAndStudyRuns) {
+TEST(GenerateCli, GripperLogsEqualTheShippedOnesAndStudyRuns) {
   const fs::path out = TempDir("cli");
   const std::string exe = GRASPKIT_GRASP_EXE;
-  const int rc_gripper = std::system((exe + " generate --experiment gripper --out " + out.string() + " 2>/dev/null").c_str());
-  EXPECT_EQ(WEXITSTATUS(rc_gripper), 2);
-  const int rc = std::system((exe + " generate --experiment finger_motion --subjects 1 --trials 1 --no-video --out " + out.string() +
-                              " > /dev/null").c_str());
+  const fs::path grip = out / "gripper";
+  const int rc_gripper =
+      std::system((exe + " generate --experiment gripper --seed 1 --out " + grip.string() + " > /dev/null").c_str());
+  EXPECT_EQ(WEXITSTATUS(rc_gripper), 0);
+  for (const char* f : {"chirp.csv", "prbs.csv", "steps.csv", "approach.csv", "validate.csv", "truth.yaml"}) {
+    std::ifstream a(grip / f, std::ios::binary), b(fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "gripper" / f, std::ios::binary);
+    const std::string x((std::istreambuf_iterator<char>(a)), {}), y((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_FALSE(x.empty()) << f;
+    EXPECT_EQ(x, y) << f << " differs from the shipped datasets/gripper/" << f;
+  }
+  const int rc = std::system((exe + " generate --experiment finger_motion --subjects 1 --trials 1 --no-video --out " +
+                              (out / "study").string() + " > /dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 0);
-  EXPECT_TRUE(fs::exists(out / "S1-01" / "truth.yaml"));
+  EXPECT_TRUE(fs::exists(out / "study" / "S1-01" / "truth.yaml"));
   const int rc_bad = std::system((exe + " generate --experiment nope --out " + out.string() + " 2>/dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(rc_bad), 2);
   fs::remove_all(out);

@@ -1,0 +1,142 @@
+// Golden tests of the real `grasp` binary on the shipped samples (issue #11, #9): every file
+// listed is produced, PNGs decode at the expected size, SVGs are XML documents, every file the
+// page references exists, the page's tables carry the CSV cells, and merging shards equals the
+// unsharded run byte for byte.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <regex>
+#include <string>
+
+#include "graspkit/reports/html.hpp"
+
+namespace fs = std::filesystem;
+using graspkit::reports::HtmlEscape;
+using graspkit::reports::ReadCsvText;
+
+namespace {
+
+int RunGrasp(const std::string& args) {
+  const std::string cmd = std::string(GRASPKIT_GRASP_EXE) + " " + args + " > /dev/null 2>&1";
+  return WEXITSTATUS(std::system(cmd.c_str()));
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+fs::path Temp(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("graspkit_golden_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+// Checks the page and every figure it references; returns the number of PNGs.
+int CheckPage(const fs::path& dir) {
+  const std::string html = Slurp(dir / "index.html");
+  EXPECT_NE(html.find("<!DOCTYPE html>"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find("http://"), std::string::npos);
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  int pngs = 0;
+  const std::regex ref(R"re((?:src|href)="([^"]+)")re");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it) {
+    const fs::path p = dir / (*it)[1].str();
+    EXPECT_TRUE(fs::exists(p)) << p;
+    if (p.extension() == ".png") {
+      const cv::Mat img = cv::imread(p.string());
+      EXPECT_FALSE(img.empty()) << p;
+      EXPECT_GE(img.cols, 640) << p;
+      EXPECT_GE(img.rows, 400) << p;
+      ++pngs;
+    } else if (p.extension() == ".svg") {
+      const std::string svg = Slurp(p);
+      EXPECT_NE(svg.find("<svg"), std::string::npos) << p;
+      EXPECT_NE(svg.rfind("</svg>"), std::string::npos) << p;
+    }
+  }
+  return pngs;
+}
+
+void CheckTablesInPage(const fs::path& dir) {
+  const std::string html = Slurp(dir / "index.html");
+  for (const char* name : {"trials.csv", "first_finger_counts.csv", "patterns.csv", "first_force.csv", "displacement.csv"}) {
+    if (!fs::exists(dir / name)) continue;
+    const auto t = ReadCsvText(dir / name);
+    for (const auto& h : t.header) EXPECT_NE(html.find("<th>" + HtmlEscape(h) + "</th>"), std::string::npos) << name << " " << h;
+    for (const auto& row : t.rows)
+      for (const auto& cell : row) EXPECT_NE(html.find("<td>" + HtmlEscape(cell) + "</td>"), std::string::npos) << name << " " << cell;
+  }
+}
+
+}  // namespace
+
+TEST(GraspAnalyzeGolden, EveryShippedSampleGivesItsFilesFiguresAndPage) {
+  const fs::path data = fs::path(GRASPKIT_SOURCE_DIR) / "datasets";
+  struct Case {
+    const char* study;
+    std::vector<const char*> files;
+    int min_pngs;
+  };
+  const std::vector<Case> cases = {
+      {"contact_force", {"trials.csv", "first_finger_counts.csv", "patterns.csv", "first_force.csv", "displacement.csv", "run.yaml",
+                         "figures/first_force.png", "figures/dfdt_patterns.png", "figures/first_finger.png"}, 8},
+      {"displacement", {"trials.csv", "displacement.csv", "figures/displacement.png", "figures/displacement_phase.png"}, 3},
+      {"finger_motion", {"trials.csv", "figures/finger_ratio.png", "figures/theta_ranges.png"}, 2},
+  };
+  for (const auto& c : cases) {
+    const fs::path out = Temp(c.study);
+    ASSERT_EQ(RunGrasp("analyze " + (data / c.study).string() + " --out " + out.string()), 0) << c.study;
+    for (const char* f : c.files) EXPECT_TRUE(fs::exists(out / f)) << c.study << ": " << f;
+    EXPECT_GE(CheckPage(out), c.min_pngs) << c.study;
+    CheckTablesInPage(out);
+    // Nothing half-written: no temporary files left.
+    for (const auto& e : fs::recursive_directory_iterator(out))
+      EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+    // The study's folder is never written into.
+    for (const auto& e : fs::directory_iterator(data / c.study)) EXPECT_NE(e.path().filename(), "index.html");
+    fs::remove_all(out);
+  }
+}
+
+TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
+  const fs::path study = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "contact_force";
+  const fs::path all = Temp("all"), s0 = Temp("s0"), s1 = Temp("s1"), merged = Temp("merged");
+  ASSERT_EQ(RunGrasp("analyze " + study.string() + " --no-report --out " + all.string()), 0);
+  ASSERT_EQ(RunGrasp("analyze " + study.string() + " --no-report --shard 0/2 --out " + s0.string()), 0);
+  ASSERT_EQ(RunGrasp("analyze " + study.string() + " --no-report --shard 1/2 --out " + s1.string()), 0);
+  EXPECT_LT(ReadCsvText(s0 / "trials.csv").rows.size(), ReadCsvText(all / "trials.csv").rows.size());
+  ASSERT_EQ(RunGrasp("merge " + s0.string() + " " + s1.string() + " --out " + merged.string()), 0);
+  for (const char* f : {"trials.csv", "first_finger_counts.csv", "patterns.csv", "first_force.csv", "displacement.csv"})
+    EXPECT_EQ(Slurp(all / f), Slurp(merged / f)) << f;
+  EXPECT_TRUE(fs::exists(merged / "index.html"));
+  // The same shard twice is refused (exit 3), and a bad shard spec is a usage error (exit 2).
+  EXPECT_EQ(RunGrasp("merge " + s0.string() + " " + s0.string() + " --out " + Temp("dup").string()), 3);
+  EXPECT_EQ(RunGrasp("analyze " + study.string() + " --shard 2/2 --out " + Temp("bad").string()), 3);
+  EXPECT_EQ(RunGrasp("analyze " + study.string() + " --shard x --out " + Temp("bad2").string()), 2);
+  for (const auto& d : {all, s0, s1, merged}) fs::remove_all(d);
+}
+
+// Issue #9: `grasp demo` with no data arguments runs the chain on the shipped data and its page
+// opens (every reference resolves).
+TEST(GraspDemoGolden, RunsTheChainAndWritesOnePage) {
+  const fs::path out = Temp("demo");
+#ifdef GRASPKIT_SANITIZED
+  ASSERT_EQ(RunGrasp("demo --budget 21 --scenarios 2 --out " + out.string()), 0);
+#else
+  ASSERT_EQ(RunGrasp("demo --out " + out.string()), 0);
+#endif
+  for (const char* f : {"index.html", "analysis/index.html", "finger_model.yaml", "gains.yaml", "grasp/metrics.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_GE(CheckPage(out), 5);
+  const std::string html = Slurp(out / "index.html");
+  for (const char* stage : {"1. Human grasping analysis", "2. Finger identification", "3. Gain tuning",
+                            "4. Positioning by simplex visual servoing", "5. Grasp simulation"})
+    EXPECT_NE(html.find(stage), std::string::npos) << stage;
+  fs::remove_all(out);
+}
