@@ -447,12 +447,12 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
   // ---- Stage 1: multiple shooting ------------------------------------------------------------
   const std::size_t seg_len = std::max<std::size_t>(10, static_cast<std::size_t>(std::lround(options.segment_s / dt)));
   std::vector<std::vector<std::array<double, kZ>>> zseg(logs.size());
-  std::array<double, kZ> dummy{};
+  std::array<double, kZ> no_next_segment{};
   {
     ceres::Problem pb;
     add_theta(pb, false);
-    pb.AddParameterBlock(dummy.data(), kZ);
-    pb.SetParameterBlockConstant(dummy.data());
+    pb.AddParameterBlock(no_next_segment.data(), kZ);
+    pb.SetParameterBlockConstant(no_next_segment.data());
     for (std::size_t l = 0; l < logs.size(); ++l) {
       const std::size_t n = logs[l].size();
       const std::size_t nseg = std::max<std::size_t>(1, n / seg_len);
@@ -462,7 +462,7 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
         const std::size_t k0 = s * seg_len, k1 = s + 1 < nseg ? (s + 1) * seg_len : n;
         auto* f = new SegmentResidual{&su, &data[l], k0, k1 - k0, s + 1 < nseg, 1.0 / sig_x, 1.0 / sig_f};
         pb.AddResidualBlock(MakeCost(f, options.numeric_diff), nullptr, theta.data(), zseg[l][s].data(),
-                            s + 1 < nseg ? zseg[l][s + 1].data() : dummy.data(), &walls[l]);
+                            s + 1 < nseg ? zseg[l][s + 1].data() : no_next_segment.data(), &walls[l]);
       }
       if (!data[l].contact) pb.SetParameterBlockConstant(&walls[l]);
     }
@@ -540,15 +540,15 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
     }
     ss = std::make_unique<ceres::Problem>();
     add_theta(*ss, false);
-    ss->AddParameterBlock(dummy.data(), kZ);
-    ss->SetParameterBlockConstant(dummy.data());
+    ss->AddParameterBlock(no_next_segment.data(), kZ);
+    ss->SetParameterBlockConstant(no_next_segment.data());
     nuisance_blocks.clear();
     n_data = 0;
     free_z = 0;
     for (std::size_t l = 0; l < logs.size(); ++l) {
       auto* f = new SegmentResidual{&su, &data[l], 0, logs[l].size(), false, 1.0 / sig_x, 1.0 / sig_f};
       n_data += static_cast<std::size_t>(f->NumResiduals() - kZ);
-      ss->AddResidualBlock(MakeCost(f, options.numeric_diff), nullptr, theta.data(), z0[l].data(), dummy.data(),
+      ss->AddResidualBlock(MakeCost(f, options.numeric_diff), nullptr, theta.data(), z0[l].data(), no_next_segment.data(),
                            &walls[l]);
       nuisance_blocks.push_back(z0[l].data());
       // A log that starts free of contact barely sees its initial current, beam deflection and
@@ -775,8 +775,8 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
     std::vector<double> vwall(validation.size(), 1e6);
     ceres::Problem pb;
     add_theta(pb, true);
-    pb.AddParameterBlock(dummy.data(), kZ);
-    pb.SetParameterBlockConstant(dummy.data());
+    pb.AddParameterBlock(no_next_segment.data(), kZ);
+    pb.SetParameterBlockConstant(no_next_segment.data());
     for (std::size_t l = 0; l < validation.size(); ++l) {
       vdata[l].log = &validation[l];
       vdata[l].rw_x.assign(validation[l].size(), 1.0);
@@ -786,7 +786,7 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
       if (vdata[l].contact) vwall[l] = GuessWallMm(validation[l], first, res.params);
       vz[l] = GuessZ(validation[l], 0, res.params);
       auto* f = new SegmentResidual{&su, &vdata[l], 0, validation[l].size(), false, 1.0 / sig_x, 1.0 / sig_f};
-      pb.AddResidualBlock(MakeCost(f, false), nullptr, theta.data(), vz[l].data(), dummy.data(), &vwall[l]);
+      pb.AddResidualBlock(MakeCost(f, false), nullptr, theta.data(), vz[l].data(), no_next_segment.data(), &vwall[l]);
       if (!vdata[l].contact) pb.SetParameterBlockConstant(&vwall[l]);
     }
     ceres::Solver::Options so3 = so;
