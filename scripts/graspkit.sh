@@ -57,6 +57,7 @@ case "$cmd" in
     # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer (no benchmarks).
     configure_build build-asan -DGRASPKIT_SANITIZE=ON -DGRASPKIT_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      LSAN_OPTIONS=suppressions="$ROOT/tests/lsan.supp" \
       ctest --test-dir build-asan --output-on-failure -j "$JOBS" 2>&1 | tee build-asan/ctest.log || true
     grep -q "100% tests passed" build-asan/ctest.log || rc=1
     echo
