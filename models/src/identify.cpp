@@ -227,26 +227,6 @@ double GuessWallMm(const GripperLog& log, std::size_t first, const FingerParams&
 struct Channels {
   std::vector<double> x, f;
 };
-Channels Simulate(const Setup& su, const double* th, const LogData& ld, const double* z0, double wall_mm) {
-  FingerParams p = su.prior;
-  const FingerRhsParams<double> rp = MakeRhs(su, th);
-  p.R_ohm = rp.R;
-  p.L_H = rp.L;
-  p.k_t_Nm_per_A = rp.k_t;
-  p.J_kgm2 = rp.J;
-  p.c_N_s_per_m = rp.c;
-  p.F_c_N = rp.F_c;
-  p.F_s_N = rp.F_s;
-  p.k_f_N_per_m = rp.k_f;
-  p.c_f_N_s_per_m = rp.c_f;
-  p.m_tip_kg = rp.m_tip;
-  std::array<double, kZ> s0;
-  ZToState(z0, s0.data());
-  const FingerTrajectory tr = SimulateFinger(p, ld.log->u_V, ld.log->dt_s, s0,
-                                             ld.contact ? wall_mm * 1e-3 : kNoWall, su.substeps);
-  return {tr.x_m, tr.f_N};
-}
-
 FingerParams ParamsFromTheta(const Setup& su, const double* th) {
   FingerParams p = su.prior;
   const FingerRhsParams<double> rp = MakeRhs(su, th);
@@ -261,6 +241,15 @@ FingerParams ParamsFromTheta(const Setup& su, const double* th) {
   p.c_f_N_s_per_m = rp.c_f;
   p.m_tip_kg = rp.m_tip;
   return p;
+}
+
+Channels Simulate(const Setup& su, const double* th, const LogData& ld, const double* z0, double wall_mm) {
+  const FingerParams p = ParamsFromTheta(su, th);
+  std::array<double, kZ> s0;
+  ZToState(z0, s0.data());
+  const FingerTrajectory tr = SimulateFinger(p, ld.log->u_V, ld.log->dt_s, s0,
+                                             ld.contact ? wall_mm * 1e-3 : kNoWall, su.substeps);
+  return {tr.x_m, tr.f_N};
 }
 
 std::string JoinNames(const std::vector<GripperLog>& logs) {

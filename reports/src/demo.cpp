@@ -170,9 +170,9 @@ DemoResult RunDemo(const DemoOptions& o) {
   sc.name = "demo";
   const double residual = pos.object_offset_mm.x();
   const double tol = g.positioning.handoff_tolerance_mm;
-  const double limit = std::min(tol, std::min(sc.d1_mm, sc.d2_mm) - 1.0);
   sc.d1_mm = sc.d2_mm = 0.5 * (sc.d1_mm + sc.d2_mm);
-  sc.offset_mm = std::clamp(residual, -std::min(limit, sc.d1_mm - 1.0), std::min(limit, sc.d2_mm - 1.0));
+  const double limit = std::min(tol, sc.d1_mm - 1.0);  // a finger must start outside the object
+  sc.offset_mm = std::clamp(residual, -limit, limit);
   control::SimOptions so;
   const control::SimResult grasp = control::SimulateGrasp(control::MakeGraspModel(id.ToModelFile()), g, sc, so);
   const fs::path gdir = o.out / "grasp";
