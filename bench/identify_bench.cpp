@@ -47,28 +47,38 @@ void Fit(benchmark::State& state, bool numeric) {
 
 void BM_IdentifyAutoDiff(benchmark::State& s) { Fit(s, false); }
 void BM_IdentifyNumericDiffBaseline(benchmark::State& s) { Fit(s, true); }
-BENCHMARK(BM_IdentifyAutoDiff)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK(BM_IdentifyNumericDiffBaseline)->Unit(benchmark::kSecond)->Iterations(1);
+// CPU time is that of the whole process (both Ceres threads): on a shared machine it is the
+// steadier measure of the work; the wall time is what the target (≤ 2 s on 2 cores) is about.
+BENCHMARK(BM_IdentifyAutoDiff)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_IdentifyNumericDiffBaseline)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
 
-// Prints the ratio of the two fits' wall times after the table.
+// Prints the ratios of the two fits' wall and CPU times after the table.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& r : runs) {
-      if (r.benchmark_name().find("AutoDiff") != std::string::npos) auto_s_ = r.GetAdjustedRealTime();
-      if (r.benchmark_name().find("NumericDiff") != std::string::npos) numeric_s_ = r.GetAdjustedRealTime();
+      if (r.benchmark_name().find("AutoDiff") != std::string::npos) {
+        auto_s_ = r.GetAdjustedRealTime();
+        auto_cpu_ = r.GetAdjustedCPUTime();
+      }
+      if (r.benchmark_name().find("NumericDiff") != std::string::npos) {
+        numeric_s_ = r.GetAdjustedRealTime();
+        numeric_cpu_ = r.GetAdjustedCPUTime();
+      }
     }
     ConsoleReporter::ReportRuns(runs);
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
     if (auto_s_ > 0 && numeric_s_ > 0)
-      std::printf("identify 20 s @ 1 kHz: Jet %.2f s, numeric differences %.2f s, ratio %.1fx\n", auto_s_, numeric_s_,
-                  numeric_s_ / auto_s_);
+      std::printf(
+          "identify 20 s @ 1 kHz: wall Jet %.2f s, numeric differences %.2f s, ratio %.1fx (target <= 2 s, >= 5x);"
+          " CPU Jet %.2f s, numeric %.2f s, ratio %.1fx\n",
+          auto_s_, numeric_s_, numeric_s_ / auto_s_, auto_cpu_, numeric_cpu_, numeric_cpu_ / auto_cpu_);
   }
 
  private:
-  double auto_s_ = 0, numeric_s_ = 0;
+  double auto_s_ = 0, numeric_s_ = 0, auto_cpu_ = 0, numeric_cpu_ = 0;
 };
 }  // namespace
 

@@ -1,3 +1,8 @@
+// Jet arithmetic (ceres::Jet = value + Eigen fixed-size derivative vector) calls Eigen's assignment
+// loops, which GCC leaves out of line at EIGEN_STRONG_INLINE = `inline`: a function call per Jet
+// operation. Forcing them inline in this file (before any Eigen header) is measured in
+// bench/identify_bench.
+#define EIGEN_STRONG_INLINE __attribute__((always_inline)) inline
 #include "graspkit/models/identify.hpp"
 
 #include <ceres/ceres.h>
@@ -133,31 +138,76 @@ struct SegmentResidual {
   }
 };
 
+// Forward-mode derivatives of a segment with ceres::Jet, seeded here instead of through
+// ceres::AutoDiffCostFunction so that the Jet width can be chosen: 14 (θ, z_k) for a log without
+// an obstacle, whose wall block is constant, and 16 (θ, z_k, wall, one idle lane) with one.
+// Eigen vectorizes a fixed-size Jet's derivative part only when its length is a multiple of the
+// SIMD packet (2 doubles with SSE2); the 15 of AutoDiffCostFunction<…, 9, 5, 1> is not, and ran
+// scalar. The idle lane costs less than the scalar code it avoids (bench/identify_bench).
+template <int N>
+bool EvaluateSegmentJets(const SegmentResidual& f, double const* const* params, double* residuals,
+                         double** jacobians) {
+  using J = ceres::Jet<double, N>;
+  constexpr bool kWithWall = N >= kTheta + kZ + 1;
+  J th[kTheta], z0[kZ], wall[1];
+  for (int i = 0; i < kTheta; ++i) th[i] = J(params[0][i], i);
+  for (int i = 0; i < kZ; ++i) z0[i] = J(params[1][i], kTheta + i);
+  wall[0] = kWithWall ? J(params[3][0], kTheta + kZ) : J(params[3][0]);
+  const int nres = f.NumResiduals();
+  thread_local std::vector<J> r;
+  r.assign(static_cast<std::size_t>(nres), J());
+  if (!f(th, z0, wall, r.data())) return false;
+  double* jt = jacobians ? jacobians[0] : nullptr;
+  double* jz = jacobians ? jacobians[1] : nullptr;
+  double* jw = jacobians ? jacobians[3] : nullptr;
+  for (int i = 0; i < nres; ++i) {
+    const J& ri = r[static_cast<std::size_t>(i)];
+    residuals[i] = ri.a;
+    if (jt)
+      for (int j = 0; j < kTheta; ++j) jt[i * kTheta + j] = ri.v[j];
+    if (jz)
+      for (int j = 0; j < kZ; ++j) jz[i * kZ + j] = ri.v[kTheta + j];
+    if (jw) jw[i] = kWithWall ? ri.v[kTheta + kZ] : 0.0;
+  }
+  return true;
+}
+
 // The segment cost over (θ, z_k, z_k+1, wall): the simulation is differentiated (Jets or, for the
 // benchmark baseline, central differences) only with respect to (θ, z_k, wall); the continuity
 // defect w·(z_end − z_k+1) is linear in z_k+1, so that block's Jacobian is written directly and
-// stays out of the Jet (15 instead of 20 dual numbers).
+// stays out of the Jet.
 class SegmentCost : public ceres::CostFunction {
  public:
   SegmentCost(SegmentResidual* f, bool numeric) : f_(*f) {
     const int nres = f->NumResiduals();
     if (numeric)
-      inner_.reset(new ceres::NumericDiffCostFunction<SegmentResidual, ceres::CENTRAL, ceres::DYNAMIC, kTheta, kZ, 1>(
+      numeric_.reset(new ceres::NumericDiffCostFunction<SegmentResidual, ceres::CENTRAL, ceres::DYNAMIC, kTheta, kZ, 1>(
           f, ceres::TAKE_OWNERSHIP, nres));
     else
-      inner_.reset(new ceres::AutoDiffCostFunction<SegmentResidual, ceres::DYNAMIC, kTheta, kZ, 1>(f, nres));
+      delete f;
     set_num_residuals(nres);
     *mutable_parameter_block_sizes() = {kTheta, kZ, kZ, 1};
   }
   bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
-    const double* inner_params[3] = {params[0], params[1], params[3]};
-    double* inner_jac[3] = {nullptr, nullptr, nullptr};
-    if (jacobians) {
-      inner_jac[0] = jacobians[0];
-      inner_jac[1] = jacobians[1];
-      inner_jac[2] = jacobians[3];
+    if (numeric_) {
+      const double* inner_params[3] = {params[0], params[1], params[3]};
+      double* inner_jac[3] = {nullptr, nullptr, nullptr};
+      if (jacobians) {
+        inner_jac[0] = jacobians[0];
+        inner_jac[1] = jacobians[1];
+        inner_jac[2] = jacobians[3];
+      }
+      if (!numeric_->Evaluate(inner_params, residuals, jacobians ? inner_jac : nullptr)) return false;
+    } else if (!jacobians) {
+      double th[kTheta], z0[kZ], wall = params[3][0];
+      std::copy(params[0], params[0] + kTheta, th);
+      std::copy(params[1], params[1] + kZ, z0);
+      if (!f_(th, z0, &wall, residuals)) return false;
+    } else if (f_.ld->contact) {
+      if (!EvaluateSegmentJets<kTheta + kZ + 2>(f_, params, residuals, jacobians)) return false;
+    } else if (!EvaluateSegmentJets<kTheta + kZ>(f_, params, residuals, jacobians)) {
+      return false;
     }
-    if (!inner_->Evaluate(inner_params, residuals, jacobians ? inner_jac : nullptr)) return false;
     const int nd = f_.NumData();
     if (f_.has_next)
       for (int i = 0; i < kZ; ++i) residuals[nd + i] -= f_.ContinuityWeight(i) * params[2][i];
@@ -170,8 +220,8 @@ class SegmentCost : public ceres::CostFunction {
   }
 
  private:
-  SegmentResidual f_;  // a copy of the sizes and weights; inner_ owns the functor
-  std::unique_ptr<ceres::CostFunction> inner_;
+  SegmentResidual f_;  // a copy of the sizes and weights; numeric_ owns the baseline's functor
+  std::unique_ptr<ceres::CostFunction> numeric_;
 };
 
 ceres::CostFunction* MakeCost(SegmentResidual* f, bool numeric) { return new SegmentCost(f, numeric); }
