@@ -865,14 +865,17 @@ IdentifyResult RunIdentify(const IdentifyRun& run) {
   for (const auto& p : run.validate) val.push_back(ReadGripperLog(p));
   IdentifyResult res = IdentifyFinger(logs, opt, val);
   FingerModelFile m = res.ToModelFile();
-  std::string names;
-  for (const auto& p : run.logs) names += (names.empty() ? "" : " ") + p.string();
-  m.provenance["logs"] = names;
-  if (!run.validate.empty()) {
-    std::string v;
-    for (const auto& p : run.validate) v += (v.empty() ? "" : " ") + p.string();
-    m.provenance["validation"] = v;
-  }
+  // append() rather than `s += a + b`: GCC 12 emits a false -Wrestrict on the latter.
+  auto join = [](const std::vector<std::filesystem::path>& paths) {
+    std::string s;
+    for (const auto& p : paths) {
+      if (!s.empty()) s.push_back(' ');
+      s.append(p.string());
+    }
+    return s;
+  };
+  m.provenance["logs"] = join(run.logs);
+  if (!run.validate.empty()) m.provenance["validation"] = join(run.validate);
   if (!run.prior_model.empty()) m.provenance["prior"] = run.prior_model.string();
   m.provenance["method"] = "multiple-shooting + single-shooting simulation error, RK4 x" +
                            std::to_string(opt.substeps) + ", loss " + opt.loss;

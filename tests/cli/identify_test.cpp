@@ -9,18 +9,12 @@
 #include <fstream>
 #include <string>
 
+#include "run_grasp.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
-std::string RunIdentifyCli(const std::string& args, int* rc) {
-  const std::string cmd = std::string(GRASPKIT_GRASP_EXE) + " identify " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  *rc = WEXITSTATUS(pclose(p));
-  return out;
-}
+std::string RunIdentifyCli(const std::string& args, int* rc) { return graspkit::test::RunGrasp("identify " + args, rc); }
 const std::string kData = std::string(GRASPKIT_SOURCE_DIR) + "/datasets/gripper/";
 fs::path Tmp() {
   const fs::path d = fs::temp_directory_path() / ("cli_identify_" + std::to_string(::getpid()));

@@ -8,19 +8,12 @@
 #include <filesystem>
 #include <string>
 
+#include "run_grasp.hpp"
+
 namespace {
 
 // Runs grasp from the source dir so paths in messages are the relative ones a user would type.
-std::string RunGrasp(const std::string& args, int* rc) {
-  const std::string cmd = std::string("cd '") + GRASPKIT_SOURCE_DIR + "' && '" + GRASPKIT_GRASP_EXE + "' " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int st = pclose(p);
-  *rc = WEXITSTATUS(st);
-  return out;
-}
+std::string RunGrasp(const std::string& args, int* rc) { return graspkit::test::RunGrasp(args, rc, GRASPKIT_SOURCE_DIR); }
 
 TEST(GraspValidate, GoodStudyPrintsOneSummaryLineAndExitsZero) {
   int rc = -1;

@@ -3,20 +3,11 @@
 #include <array>
 #include <cstdio>
 #include <string>
+
+#include "run_grasp.hpp"
 #include <sys/wait.h>
 
-namespace {
-std::string RunGrasp(const std::string& args, int* rc) {
-  std::string cmd = std::string(GRASPKIT_GRASP_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int st = pclose(p);
-  *rc = WEXITSTATUS(st);
-  return out;
-}
-}  // namespace
+using graspkit::test::RunGrasp;
 
 TEST(GraspCli, VersionNamesLibraries) {
   int rc = -1;

@@ -1,0 +1,26 @@
+// Runs the real `grasp` binary for the golden CLI tests.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace graspkit::test {
+
+/// Runs `grasp ARGS` (from folder `cwd` when given, so messages show the relative paths a user
+/// would type) and returns what it printed on stdout and stderr; *rc gets the exit code.
+inline std::string RunGrasp(const std::string& args, int* rc, const std::string& cwd = "") {
+  std::string cmd = cwd.empty() ? std::string() : "cd '" + cwd + "' && ";
+  cmd += std::string("'") + GRASPKIT_GRASP_EXE + "' " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int st = p ? pclose(p) : -1;
+  *rc = st >= 0 && WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return out;
+}
+
+}  // namespace graspkit::test
