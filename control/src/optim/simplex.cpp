@@ -25,6 +25,20 @@ double CalcScaledExtent(const Simplex& s, int best, const Vector& step) {
   return e;
 }
 
+/// Variables at which every vertex sits on the same bound (the simplex lies in that face).
+std::vector<int> CalcFaceVariables(const Simplex& s, const Problem& p) {
+  std::vector<int> face;
+  for (int j = 0; j < static_cast<int>(s.x[0].size()); ++j) {
+    bool lo = p.lower.size() != 0, hi = p.upper.size() != 0;
+    for (const auto& x : s.x) {
+      lo = lo && x[j] == p.lower[j];
+      hi = hi && x[j] == p.upper[j];
+    }
+    if (lo || hi) face.push_back(j);
+  }
+  return face;
+}
+
 void Replace(Simplex& s, int i, const Vector& x, double f, const Vector& r) {
   s.x[i] = x;
   s.f[i] = f;
@@ -115,19 +129,34 @@ Task NelderMeadIteration(Driver& d, Simplex& s, const SimplexCoefficients& co, c
 }
 
 /// Best measured point of `m` better than `f_limit` and at least `min_dist` from `c`, or null.
+/// `overall` (if given) keeps the best point of `m` regardless of the distance.
 const Sample* BestOnSegment(const MoveResult& m, const Vector& c, double min_dist, double f_limit,
-                            const Sample* best) {
+                            const Sample* best, const Sample** overall = nullptr) {
   for (const auto& p : m.seen) {
+    if (overall && (!*overall || p.cost < (*overall)->cost)) *overall = &p;
     if ((p.x - c).norm() < min_dist) continue;
     if (p.cost < f_limit && (!best || p.cost < best->cost)) best = &p;
   }
   return best;
 }
 
+/// Reduction 3.19 around `center` (a vertex of `s` or a measured point that replaces vertex
+/// `h`): every other vertex moves halfway toward it, one move each.
+Task Reduce(Driver& d, Simplex& s, int keep, const Vector& center) {
+  for (int i = 0; i < s.size(); ++i) {  // eq. 3.19
+    if (i == keep) continue;
+    auto xi = d.MakeFeasible(0.5 * (s.x[i] + center), center);
+    const Vector v = xi ? *xi : center;
+    const MoveResult mi = co_await d.Move(v, MoveKind::kProbe);
+    Replace(s, i, v, mi.cost, mi.residual);
+  }
+}
+
 /// One iteration of the modified simplex (§3.3.1): the best point X_m seen along the reflection
 /// segment (samples included) replaces X_h; if X_h itself is the best of the segment, reduction
 /// 3.19 halves every vertex toward X_l. No contraction step (the scan covers it). See
-/// ModifiedSimplexOptions for the two traversal orders.
+/// ModifiedSimplexOptions for the two traversal orders, and reduce_toward_segment_best for a
+/// segment minimum that lies next to the centroid.
 Task ModifiedSimplexIteration(Driver& d, Simplex& s, const SimplexCoefficients& co,
                               const ModifiedSimplexOptions& mo, const std::vector<int>& order) {
   const int l = order.front(), h = order.back(), sec = order[order.size() - 2];
@@ -136,12 +165,14 @@ Task ModifiedSimplexIteration(Driver& d, Simplex& s, const SimplexCoefficients& 
   const double fh = s.f[h];
   const double min_dist = mo.centroid_exclusion * (xh - c).norm();
   const Sample* best = nullptr;
+  const Sample* overall = nullptr;  // best point of the scanned segment, centroid zone included
   MoveResult first, second;
+  Sample at_r;
   if (mo.scan_from_reflection) {
     const auto r = d.MakeFeasible(c + co.reflection * (c - xh), c);
     const Vector xr = r ? *r : c;
     first = co_await d.Move(xr, MoveKind::kProbe);
-    const Sample at_r{xr, first.cost, first.residual};
+    at_r = Sample{xr, first.cost, first.residual};
     if (first.cost < s.f[l]) {
       // Going well: scan on to the expansion point; keep the best of X_r and the scan.
       const auto e = d.MakeFeasible(c + co.expansion * co.reflection * (c - xh), c);
@@ -151,11 +182,7 @@ Task ModifiedSimplexIteration(Driver& d, Simplex& s, const SimplexCoefficients& 
       best = &at_r;
     } else {
       second = co_await d.Move(xh, MoveKind::kScan, /*wants_samples=*/true);  // back along the segment
-      best = BestOnSegment(second, c, min_dist, fh, first.cost < fh ? &at_r : nullptr);
-    }
-    if (best) {
-      Replace(s, h, best->x, best->cost, best->residual);
-      co_return;
+      best = BestOnSegment(second, c, min_dist, fh, first.cost < fh ? &at_r : nullptr, &overall);
     }
   } else {
     const auto end = d.MakeFeasible(c + mo.scan_extent * (c - xh), c);
@@ -165,20 +192,29 @@ Task ModifiedSimplexIteration(Driver& d, Simplex& s, const SimplexCoefficients& 
       co_await d.Move(xh, MoveKind::kTransfer);
     }
     first = co_await d.Move(xend, MoveKind::kScan, /*wants_samples=*/true);
-    best = BestOnSegment(first, c, min_dist, fh, nullptr);
-    if (best) {
-      Replace(s, h, best->x, best->cost, best->residual);
-      co_return;
-    }
+    best = BestOnSegment(first, c, min_dist, fh, nullptr, &overall);
+  }
+  // The segment's minimum lies in the centroid zone and beats every vertex: the simplex straddles
+  // the minimum and is too large around it. Taking that point X_b in place of X_h would flatten
+  // the simplex (X_b lies almost in the face opposite X_h). Instead X_b takes the place of the
+  // second-worst vertex X_s and reduction 3.19 is done toward X_b rather than X_l: the other n
+  // vertices, X_h included, move halfway to X_b (the same n moves as 3.19). The result is not
+  // flat, since X_b is far from the face opposite X_s.
+  if (mo.reduce_toward_segment_best && overall && overall->cost < s.f[l] && (overall->x - c).norm() < min_dist &&
+      !best && s.size() > 2) {
+    const Sample xb = *overall;
+    Replace(s, sec, xb.x, xb.cost, xb.residual);
+    Task reduce = Reduce(d, s, sec, xb.x);
+    co_await reduce;
+    co_return;
+  }
+  if (best) {
+    Replace(s, h, best->x, best->cost, best->residual);
+    co_return;
   }
   const Vector xl = s.x[l];
-  for (int i = 0; i < s.size(); ++i) {  // eq. 3.19
-    if (i == l) continue;
-    auto xi = d.MakeFeasible(0.5 * (s.x[i] + xl), xl);
-    const Vector v = xi ? *xi : xl;
-    const MoveResult mi = co_await d.Move(v, MoveKind::kProbe);
-    Replace(s, i, v, mi.cost, mi.residual);
-  }
+  Task reduce = Reduce(d, s, l, xl);
+  co_await reduce;
 }
 
 /// Stopping rules 3.10 / 3.11 and the §4.4.3 restart decision shared by the simplex and the
@@ -257,9 +293,59 @@ Task RunSimplexFamily(Driver& d) {
   // iterations is rebuilt.
   double simplex_best = std::numeric_limits<double>::infinity();
   int since_improvement = 0;
+  // ModifiedSimplexOptions::bound_faces: the simplex works inside an active bound face with one
+  // vertex per face dimension + 1; `face_extent` is its scaled extent when it entered the face.
+  const bool faces = variant == Method::kModifiedSimplex && o.modified.bound_faces;
+  double face_extent = 0;
   while (true) {
+    if (faces && s.size() > 2) {
+      const int free_dims = n - static_cast<int>(CalcFaceVariables(s, d.problem()).size());
+      if (s.size() > free_dims + 1) {
+        // Every vertex sits on the same bound(s): n + 1 points in a lower-dimensional face are a
+        // flat simplex whose extra vertices only slow the reflections down. Keep the best
+        // free_dims + 1 (the worst ones go; no move).
+        const std::vector<int> by_cost = CalcOrder(s);
+        face_extent = std::max(face_extent, CalcScaledExtent(s, by_cost.front(), step0));
+        Simplex kept;
+        for (int k = 0; k < std::max(free_dims + 1, 2); ++k) {
+          kept.x.push_back(s.x[by_cost[k]]);
+          kept.f.push_back(s.f[by_cost[k]]);
+          kept.r.push_back(s.r[by_cost[k]]);
+        }
+        s = std::move(kept);
+      }
+    }
     const std::vector<int> order = CalcOrder(s);
     const int l = order.front();
+    if (faces && s.size() < n + 1 &&
+        (CalcCostSpread(s) <= o.stopping.cost_spread || CalcXSpread(s) <= o.stopping.x_spread)) {
+      // Converged inside a bound face. Before stopping, check that the optimum really is on the
+      // bound: one probe per face variable, moved off the bound into the box by the extent the
+      // simplex had when it entered the face. A better probe rejoins the simplex (full dimension
+      // again), else the run has converged.
+      const std::vector<int> face = CalcFaceVariables(s, d.problem());
+      bool improved = false;
+      for (int j : face) {
+        if (static_cast<int>(s.size()) >= n + 1) break;
+        Vector v = s.x[l];
+        const double inward = (v[j] == Upper(d.problem(), j) ? -1.0 : 1.0) * step0[j] * std::max(face_extent, 1e-6);
+        v[j] += inward;
+        const auto feasible = d.MakeFeasible(v, s.x[l]);
+        if (!feasible || (*feasible - s.x[l]).norm() == 0) continue;
+        const MoveResult m = co_await d.Move(*feasible, MoveKind::kProbe);
+        s.x.push_back(*feasible);
+        s.f.push_back(m.cost);
+        s.r.push_back(m.residual);
+        improved = improved || m.cost < s.f[l];
+      }
+      if (!improved) {
+        d.Finish(CalcCostSpread(s) <= o.stopping.cost_spread ? TerminationType::kCostSpread : TerminationType::kSimplexSize,
+                 "converged in a bound face (eqs. 3.10/3.11); probes off the bound did not improve");
+        co_return;
+      }
+      face_extent = 0;
+      continue;
+    }
     if (s.f[l] < simplex_best) {
       simplex_best = s.f[l];
       since_improvement = 0;

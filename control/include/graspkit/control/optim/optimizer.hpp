@@ -199,6 +199,18 @@ struct ModifiedSimplexOptions {
   /// opposite X_h (it then converges inside that face, off the optimum). 0.5 = the Nelder–Mead
   /// contraction β, the closest a Nelder–Mead vertex gets to the centroid.
   double centroid_exclusion = 0.5;
+  /// When the best point X_b of the scanned segment lies in that centroid zone and beats every
+  /// vertex, X_b replaces X_h and reduction 3.19 is done toward X_b rather than toward X_l: the
+  /// simplex straddles the minimum, and the camera has already seen a better centre for it (the
+  /// same n moves as 3.19). false = ignore such points (X_m from outside the zone, or 3.19
+  /// toward X_l).
+  bool reduce_toward_segment_best = true;
+  /// Joint limits as an active set: once every vertex sits on the same bound of some variables,
+  /// the simplex keeps only its best (free variables + 1) vertices and works inside that face.
+  /// When it converges there, one probe per face variable is moved off the bound (by the extent
+  /// the simplex had when it entered the face); a better probe brings the simplex back to full
+  /// dimension, else the run has converged. false = the n + 1 vertices stay (a flat simplex).
+  bool bound_faces = true;
 };
 
 enum class JacobianEstimator {
