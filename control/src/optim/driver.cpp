@@ -69,21 +69,19 @@ void Driver::Finish(TerminationType type, std::string message) {
   summary_.message = std::move(message);
 }
 
-void Driver::FeedEstimator(const Vector& x, const Vector& r) {
-  if (!estimator_ || r.size() == 0) return;
+bool Driver::FeedEstimator(const Vector& x, const Vector& r, double min_dz) {
+  if (!estimator_ || r.size() == 0) return false;
   if (have_last_) {
     const Vector dz = (x - last_x_).cwiseQuotient(scale_);
-    if (dz.norm() > 0) {
-      const double e = estimator_->Update(dz, r - last_r_);
-      if (std::isfinite(e)) {
-        prediction_errors_.push_back(e);
-        while (prediction_errors_.size() > 256) prediction_errors_.pop_front();
-      }
-    }
+    // A displacement much shorter than the move would turn measurement noise into a large
+    // secant slope (eq. 2.20 divides by ‖ΔΘ‖²): such samples wait for a longer baseline.
+    if (dz.norm() == 0 || dz.norm() < min_dz) return false;
+    estimator_->Update(dz, r - last_r_);
   }
   last_x_ = x;
   last_r_ = r;
   have_last_ = true;
+  return true;
 }
 
 void Driver::Tell(const Evaluation& ev) {
@@ -125,9 +123,24 @@ void Driver::Tell(const Evaluation& ev) {
   reply_.best_cost = ev.cost;
   reply_.best_residual = ev.residual;
   reply_.seen.clear();
+  // §4.4.1 "well estimated": how well the estimate predicted this whole move, start -> target
+  // (before it learns from the move). One error per move, so a window of them covers as many
+  // directions as moves (the samples of one move all lie along one direction).
+  double move_dz = 0;
+  if (estimator_ && m > 0 && have_last_) {
+    const Vector dz = (request_.target - last_x_).cwiseQuotient(scale_);
+    move_dz = dz.norm();
+    if (move_dz > 0) {
+      const Vector df = ev.residual - last_r_;
+      const double e = (df - estimator_->jacobian().transpose() * dz).norm() / std::max(df.norm(), 1e-300);
+      prediction_errors_.push_back(e);
+      while (prediction_errors_.size() > 256) prediction_errors_.pop_front();
+    }
+  }
+  const double min_dz = problem_.residual_size > 0 ? options_.gauss_newton.jacobian.min_update_fraction * move_dz : 0.0;
   for (const auto& [t, s] : ordered) {
     if (m == 0 || s->residual.size() == m) reply_.seen.push_back(*s);
-    FeedEstimator(s->x, s->residual);
+    FeedEstimator(s->x, s->residual, min_dz);
     if (s->cost < summary_.best_cost) {
       summary_.best_cost = s->cost;
       summary_.best_x = s->x;
@@ -140,7 +153,7 @@ void Driver::Tell(const Evaluation& ev) {
     }
   }
   reply_.seen.push_back(Sample{request_.target, ev.cost, ev.residual});
-  FeedEstimator(request_.target, ev.residual);
+  FeedEstimator(request_.target, ev.residual, 0.0);
   robot_ = request_.target;
 
   if (reply_.best_cost < summary_.best_cost) {

@@ -133,7 +133,8 @@ class Driver {
 
   /// Feeds the estimator with each consecutive pair of visited points (null = off).
   void set_estimator(JacobianEstimate* estimator) { estimator_ = estimator; }
-  /// Relative prediction errors of the most recent estimator updates (newest last).
+  /// Relative errors with which the estimate predicted the residual change of each of the most
+  /// recent moves, start -> target, before learning from it (newest last).
   const std::deque<double>& prediction_errors() const { return prediction_errors_; }
   void ClearPredictionErrors() { prediction_errors_.clear(); }
 
@@ -157,7 +158,9 @@ class Driver {
 
  private:
   friend struct MoveAwaiter;
-  void FeedEstimator(const Vector& x, const Vector& r);
+  /// Updates the estimate with the displacement from the last fed point (skipped, and the point
+  /// not taken as the new base, when shorter than min_dz in scaled units). True if fed.
+  bool FeedEstimator(const Vector& x, const Vector& r, double min_dz);
 
   Problem problem_;
   Options options_;
@@ -206,11 +209,23 @@ double CalcDegeneracy(const Simplex& s, int best, const Problem& problem);
 std::vector<int> CalcOrder(const Simplex& s);
 /// Centroid of all vertices except `skip` (eq. 3.3); skip = -1 for all.
 Vector CalcCentroid(const Simplex& s, int skip);
-/// Runs `d.Move` for a point after building it with Gauss–Newton phase bookkeeping etc.
-/// standalone: re-probe on failure; else (hybrid) return with fell_back = true. A short step
-/// ends the run as converged when fx <= converged_below (hybrid) or right after a probe.
+enum class GaussNewtonOutcome {
+  kDone,         ///< the run ended (Driver::Done)
+  kFellBack,     ///< hybrid: steps kept failing after progress; x, fx, rx = the best point
+  kTrialFailed,  ///< hybrid: the very first step missed its predicted decrease (one move spent)
+};
+/// Gauss–Newton steps (eq. 2.18) from x. standalone: re-probe on failure; else (hybrid) return
+/// kFellBack after HybridOptions::fallback_after rejections, or kTrialFailed when the first
+/// step achieved less than trial_ratio of the decrease ‖r‖² − ‖r + J^T Δ‖² its model predicted
+/// (trial_ratio <= 0: no trial test). A short step ends the run as converged when
+/// fx <= converged_below (hybrid) or right after a probe.
+/// `last_accepted` (if given) receives the scaled length of each accepted step.
 Task GaussNewtonPhase(Driver& d, JacobianEstimate& estimate, Vector& x, double& fx, Vector& rx,
-                      bool standalone, double converged_below, bool& fell_back);
+                      bool standalone, double converged_below, GaussNewtonOutcome& outcome,
+                      double trial_ratio = 0.0, double* last_accepted = nullptr);
+/// Direction of eq. 2.18 in scaled variables (J as JacobianEstimate::jacobian()), with the
+/// variables that sit on a bound and would step out of the box held fixed (active set).
+Vector CalcBoundedGaussNewtonStep(const Problem& p, const Matrix& jacobian, const Vector& x, const Vector& r);
 /// Forward-difference Jacobian in scaled variables from n probing moves of step h_j·s_j.
 Task ProbeJacobian(Driver& d, JacobianEstimate& estimate, const Vector& x, const Vector& rx, double h);
 

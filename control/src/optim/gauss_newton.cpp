@@ -1,6 +1,8 @@
 // Gauss–Newton with an on-line Jacobian estimate (thesis §2.4.2, eq. 2.18) as ask/tell coroutines.
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "driver.hpp"
 
@@ -30,12 +32,46 @@ Task ProbeJacobian(Driver& d, JacobianEstimate& estimate, const Vector& x, const
   estimate.Set(j);
 }
 
+Vector CalcBoundedGaussNewtonStep(const Problem& p, const Matrix& jacobian, const Vector& x, const Vector& r) {
+  const int n = static_cast<int>(x.size());
+  auto solve = [&](const std::vector<int>& free) {
+    Matrix jf(static_cast<Eigen::Index>(free.size()), jacobian.cols());
+    for (std::size_t k = 0; k < free.size(); ++k) jf.row(static_cast<Eigen::Index>(k)) = jacobian.row(free[k]);
+    const Vector step = jf.transpose().completeOrthogonalDecomposition().solve(-r);
+    Vector dz = Vector::Zero(n);
+    for (std::size_t k = 0; k < free.size(); ++k) dz[free[k]] = step[static_cast<Eigen::Index>(k)];
+    return dz;
+  };
+  std::vector<int> free(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) free[static_cast<std::size_t>(j)] = j;
+  Vector dz = solve(free);
+  if (p.lower.size() == 0 && p.upper.size() == 0) return dz;
+  // Active set: a variable on a bound whose step points out of the box is held there and the
+  // step is solved again over the others. Clamping the unconstrained step instead would keep the
+  // part of it that was computed to compensate the held variable's motion.
+  for (int round = 0; round < n; ++round) {
+    std::vector<int> still;
+    for (int j : free) {
+      const bool out = (p.lower.size() && x[j] <= p.lower[j] && dz[j] < 0) ||
+                       (p.upper.size() && x[j] >= p.upper[j] && dz[j] > 0);
+      if (!out) still.push_back(j);
+    }
+    if (still.size() == free.size()) break;
+    free = std::move(still);
+    if (free.empty()) return Vector::Zero(n);
+    dz = solve(free);
+  }
+  return dz;
+}
+
 Task GaussNewtonPhase(Driver& d, JacobianEstimate& estimate, Vector& x, double& fx, Vector& rx, bool standalone,
-                      double converged_below, bool& fell_back) {
+                      double converged_below, GaussNewtonOutcome& outcome, double trial_ratio,
+                      double* last_accepted) {
   const Options& o = d.options();
   const auto& g = o.gauss_newton;
   d.set_phase(Phase::kGaussNewton);
-  fell_back = false;
+  outcome = GaussNewtonOutcome::kDone;
+  bool trial = !standalone && trial_ratio > 0;  // the next step is the hybrid's trial step
   double alpha = g.step;
   int rejections = 0;
   double last_step = 1.0;  // scaled length of the last accepted step
@@ -46,7 +82,7 @@ Task GaussNewtonPhase(Driver& d, JacobianEstimate& estimate, Vector& x, double& 
       co_return;
     }
     // eq. 2.18: Θ_{k+1} = Θ_k − α_k (J J^T)^{-1} J f, in scaled variables, with a step bound.
-    Vector dz = estimate.CalcGaussNewtonStep(rx);
+    Vector dz = CalcBoundedGaussNewtonStep(d.problem(), estimate.jacobian(), x, rx);
     const double nz = dz.norm();
     if (nz > g.max_step) dz *= g.max_step / nz;
     const Vector full = x + dz.cwiseProduct(d.scale());
@@ -59,9 +95,20 @@ Task GaussNewtonPhase(Driver& d, JacobianEstimate& estimate, Vector& x, double& 
     bool accepted = false;
     if (!short_step && target && (*target - x).norm() > 0) {
       ++d.summary().iterations;
+      // The decrease the linear model (2.19) predicts for this step: ‖r‖² − ‖r + J^T Δ‖².
+      const Vector dzs = (*target - x).cwiseQuotient(d.scale());
+      const double predicted = fx - (rx + estimate.jacobian().transpose() * dzs).squaredNorm();
       const MoveResult m = co_await d.Move(*target, MoveKind::kProbe);
+      if (trial) {
+        trial = false;
+        if (!(predicted > 0) || fx - m.cost < trial_ratio * predicted) {
+          outcome = GaussNewtonOutcome::kTrialFailed;
+          co_return;
+        }
+      }
       if (m.cost < fx) {
         last_step = ((*target - x).cwiseQuotient(d.scale())).norm();
+        if (last_accepted) *last_accepted = last_step;
         x = *target;
         fx = m.cost;
         rx = m.residual;
@@ -75,7 +122,7 @@ Task GaussNewtonPhase(Driver& d, JacobianEstimate& estimate, Vector& x, double& 
     alpha *= 0.5;
     if (!short_step && ++rejections < (standalone ? g.reprobe_after : o.hybrid.fallback_after)) continue;
     if (!standalone) {
-      fell_back = true;
+      outcome = GaussNewtonOutcome::kFellBack;
       co_return;
     }
     // The estimate is wrong here: re-estimate by probing, with moves as small as the progress.
@@ -108,8 +155,8 @@ Task RunGaussNewton(Driver& d) {
     Task probe = ProbeJacobian(d, estimate, x, rx, 1.0);
     co_await probe;
   }
-  bool fell_back = false;
-  Task gn = GaussNewtonPhase(d, estimate, x, fx, rx, /*standalone=*/true, 0.0, fell_back);
+  GaussNewtonOutcome outcome = GaussNewtonOutcome::kDone;
+  Task gn = GaussNewtonPhase(d, estimate, x, fx, rx, /*standalone=*/true, 0.0, outcome);
   co_await gn;
   d.set_estimator(nullptr);
 }

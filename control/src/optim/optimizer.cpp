@@ -163,6 +163,8 @@ void Options::Validate(const Problem& problem, const Eigen::Ref<const Vector>& x
   if (!(j.rls_beta >= 0)) Bad("gauss_newton.jacobian.rls_beta", "β must be >= 0");
   if (!(j.rls_delta >= 0)) Bad("gauss_newton.jacobian.rls_delta", "δ must be >= 0");
   if (!(j.rls_initial_p > 0)) Bad("gauss_newton.jacobian.rls_initial_p", "must be > 0");
+  if (!(j.min_update_fraction >= 0 && j.min_update_fraction <= 1))
+    Bad("gauss_newton.jacobian.min_update_fraction", "must be in [0, 1]");
   if (!(gauss_newton.step > 0 && gauss_newton.step <= 1)) Bad("gauss_newton.step", "α_k must be in (0, 1]");
   if (!(gauss_newton.max_step > 0)) Bad("gauss_newton.max_step", "must be > 0");
   if (gauss_newton.reprobe_after < 1) Bad("gauss_newton.reprobe_after", "must be >= 1");
@@ -174,6 +176,8 @@ void Options::Validate(const Problem& problem, const Eigen::Ref<const Vector>& x
   if (!(hybrid.switch_size_fraction >= 0)) Bad("hybrid.switch_size_fraction", "must be >= 0");
   if (hybrid.window < 0) Bad("hybrid.window", "must be >= 0");
   if (hybrid.fallback_after < 1) Bad("hybrid.fallback_after", "must be >= 1");
+  if (!(hybrid.switch_step_ratio >= 0)) Bad("hybrid.switch_step_ratio", "must be >= 0");
+  if (!(hybrid.trial_ratio >= 0 && hybrid.trial_ratio < 1)) Bad("hybrid.trial_ratio", "must be in [0, 1)");
 }
 
 bool Summary::converged() const {

@@ -129,19 +129,16 @@ Task NelderMeadIteration(Driver& d, Simplex& s, const SimplexCoefficients& co, c
 }
 
 /// Best measured point of `m` better than `f_limit` and at least `min_dist` from `c`, or null.
-/// `overall` (if given) keeps the best point of `m` regardless of the distance.
 const Sample* BestOnSegment(const MoveResult& m, const Vector& c, double min_dist, double f_limit,
-                            const Sample* best, const Sample** overall = nullptr) {
+                            const Sample* best) {
   for (const auto& p : m.seen) {
-    if (overall && (!*overall || p.cost < (*overall)->cost)) *overall = &p;
     if ((p.x - c).norm() < min_dist) continue;
     if (p.cost < f_limit && (!best || p.cost < best->cost)) best = &p;
   }
   return best;
 }
 
-/// Reduction 3.19 around `center` (a vertex of `s` or a measured point that replaces vertex
-/// `h`): every other vertex moves halfway toward it, one move each.
+/// Reduction 3.19 around vertex `keep`: every other vertex moves halfway toward it, one move each.
 Task Reduce(Driver& d, Simplex& s, int keep, const Vector& center) {
   for (int i = 0; i < s.size(); ++i) {  // eq. 3.19
     if (i == keep) continue;
@@ -155,8 +152,7 @@ Task Reduce(Driver& d, Simplex& s, int keep, const Vector& center) {
 /// One iteration of the modified simplex (§3.3.1): the best point X_m seen along the reflection
 /// segment (samples included) replaces X_h; if X_h itself is the best of the segment, reduction
 /// 3.19 halves every vertex toward X_l. No contraction step (the scan covers it). See
-/// ModifiedSimplexOptions for the two traversal orders, and reduce_toward_segment_best for a
-/// segment minimum that lies next to the centroid.
+/// ModifiedSimplexOptions for the two traversal orders.
 Task ModifiedSimplexIteration(Driver& d, Simplex& s, const SimplexCoefficients& co,
                               const ModifiedSimplexOptions& mo, const std::vector<int>& order) {
   const int l = order.front(), h = order.back(), sec = order[order.size() - 2];
@@ -165,7 +161,6 @@ Task ModifiedSimplexIteration(Driver& d, Simplex& s, const SimplexCoefficients& 
   const double fh = s.f[h];
   const double min_dist = mo.centroid_exclusion * (xh - c).norm();
   const Sample* best = nullptr;
-  const Sample* overall = nullptr;  // best point of the scanned segment, centroid zone included
   MoveResult first, second;
   Sample at_r;
   if (mo.scan_from_reflection) {
@@ -182,7 +177,7 @@ Task ModifiedSimplexIteration(Driver& d, Simplex& s, const SimplexCoefficients& 
       best = &at_r;
     } else {
       second = co_await d.Move(xh, MoveKind::kScan, /*wants_samples=*/true);  // back along the segment
-      best = BestOnSegment(second, c, min_dist, fh, first.cost < fh ? &at_r : nullptr, &overall);
+      best = BestOnSegment(second, c, min_dist, fh, first.cost < fh ? &at_r : nullptr);
     }
   } else {
     const auto end = d.MakeFeasible(c + mo.scan_extent * (c - xh), c);
@@ -192,21 +187,7 @@ Task ModifiedSimplexIteration(Driver& d, Simplex& s, const SimplexCoefficients& 
       co_await d.Move(xh, MoveKind::kTransfer);
     }
     first = co_await d.Move(xend, MoveKind::kScan, /*wants_samples=*/true);
-    best = BestOnSegment(first, c, min_dist, fh, nullptr, &overall);
-  }
-  // The segment's minimum lies in the centroid zone and beats every vertex: the simplex straddles
-  // the minimum and is too large around it. Taking that point X_b in place of X_h would flatten
-  // the simplex (X_b lies almost in the face opposite X_h). Instead X_b takes the place of the
-  // second-worst vertex X_s and reduction 3.19 is done toward X_b rather than X_l: the other n
-  // vertices, X_h included, move halfway to X_b (the same n moves as 3.19). The result is not
-  // flat, since X_b is far from the face opposite X_s.
-  if (mo.reduce_toward_segment_best && overall && overall->cost < s.f[l] && (overall->x - c).norm() < min_dist &&
-      !best && s.size() > 2) {
-    const Sample xb = *overall;
-    Replace(s, sec, xb.x, xb.cost, xb.residual);
-    Task reduce = Reduce(d, s, sec, xb.x);
-    co_await reduce;
-    co_return;
+    best = BestOnSegment(first, c, min_dist, fh, nullptr);
   }
   if (best) {
     Replace(s, h, best->x, best->cost, best->residual);
@@ -259,6 +240,19 @@ bool ReadyToSwitch(const Driver& d, const JacobianEstimate& est, int window, dou
   return std::all_of(e.end() - window, e.end(), [&](double v) { return v <= tolerance; });
 }
 
+/// HybridOptions::switch_step_ratio: the Gauss–Newton step from X_l (projected onto the bounds)
+/// stays within ratio × the simplex's extent, i.e. the model's minimum lies near the simplex.
+/// Does not assume the optimal cost is 0 (the cost rule does).
+bool StepIsLocal(const Driver& d, const JacobianEstimate& est, const Simplex& s, int l, const Vector& step0,
+                 double ratio) {
+  if (!(ratio > 0) || s.r[l].size() == 0) return false;
+  const Vector dz = CalcBoundedGaussNewtonStep(d.problem(), est.jacobian(), s.x[l], s.r[l]);
+  if (!dz.allFinite()) return false;
+  const Vector target = d.problem().Project(s.x[l] + dz.cwiseProduct(d.scale()));
+  const double step = (target - s.x[l]).cwiseQuotient(step0).cwiseAbs().maxCoeff();
+  return step <= ratio * CalcScaledExtent(s, l, step0);
+}
+
 }  // namespace
 
 Task RunSimplexFamily(Driver& d) {
@@ -276,6 +270,7 @@ Task RunSimplexFamily(Driver& d) {
   }
   const int window = o.hybrid.window > 0 ? o.hybrid.window : n + 1;
   int fallbacks = 0;  // after max_restarts of them the hybrid goes on as a plain simplex
+  int failed_trials = 0;  // Gauss–Newton trials in a row that failed (HybridOptions::trial_ratio)
 
   const MoveResult m0 = co_await d.Move(d.x0(), MoveKind::kProbe);
   Simplex s;
@@ -373,26 +368,43 @@ Task RunSimplexFamily(Driver& d) {
       d.Finish(TerminationType::kStagnation, "no decrease of the best cost over the stagnation window");
       co_return;
     }
-    if (hybrid && fallbacks < o.restart.max_restarts &&
-        (s.f[l] <= switch_below || CalcXSpread(s) <= switch_size) &&
-        ReadyToSwitch(d, *est, window, o.hybrid.switch_prediction_error)) {
+    // §4.4.1: switch once the estimate predicted each of the last `need` moves well and the
+    // simplex is near an optimum. `need` doubles with every Gauss–Newton trial that failed, so
+    // on a cost Gauss–Newton cannot model (non-differentiable, noisy) trials become rare.
+    const int need = window << std::min(failed_trials, 8);
+    if (hybrid && fallbacks < o.restart.max_restarts && ReadyToSwitch(d, *est, need, o.hybrid.switch_prediction_error) &&
+        (s.f[l] <= switch_below || CalcXSpread(s) <= switch_size ||
+         StepIsLocal(d, *est, s, l, step0, o.hybrid.switch_step_ratio))) {
       if (d.summary().switch_move < 0) d.summary().switch_move = d.summary().robot_moves;
       Vector x = s.x[l];
       double fx = s.f[l];
       Vector rx = s.r[l];
-      bool fell_back = false;
+      GaussNewtonOutcome outcome = GaussNewtonOutcome::kDone;
+      double gn_step = INFINITY;  // scaled length of the last accepted Gauss–Newton step
       {
-        Task gn = GaussNewtonPhase(d, *est, x, fx, rx, /*standalone=*/false, restart_threshold, fell_back);
+        Task gn = GaussNewtonPhase(d, *est, x, fx, rx, /*standalone=*/false, restart_threshold, outcome,
+                                   o.hybrid.trial_ratio, &gn_step);
         co_await gn;
       }
       if (d.Done()) co_return;
       d.set_phase(Phase::kSimplex);
       d.ClearPredictionErrors();
+      if (outcome == GaussNewtonOutcome::kTrialFailed) {
+        // The first step did not deliver the decrease its model predicted: hand back to the
+        // simplex as it was (it is still valid; the trial cost one move).
+        ++failed_trials;
+        ++d.summary().handbacks;
+        continue;
+      }
+      failed_trials = 0;
       ++d.summary().restarts;
       ++fallbacks;
       d.ResetStagnation();
-      // Back to the simplex around the best point, as large as the simplex was when it switched.
-      const Vector step = step0 * std::max(CalcScaledExtent(s, l, step0), 1e-6);
+      // Back to the simplex around the best point, as large as the simplex was when it switched
+      // or, if smaller, as ten times the last accepted Gauss–Newton step (the scale at which
+      // the progress stopped: a simplex of the old size would start the convergence again).
+      const double size = std::min(CalcScaledExtent(s, l, step0), 10.0 * gn_step);
+      const Vector step = step0 * std::max(size, 1e-6);
       Simplex fresh;
       Task build = BuildSimplex(d, x, fx, rx, step, fresh);
       co_await build;

@@ -199,12 +199,6 @@ struct ModifiedSimplexOptions {
   /// opposite X_h (it then converges inside that face, off the optimum). 0.5 = the Nelder–Mead
   /// contraction β, the closest a Nelder–Mead vertex gets to the centroid.
   double centroid_exclusion = 0.5;
-  /// When the best point X_b of the scanned segment lies in that centroid zone and beats every
-  /// vertex, X_b replaces X_h and reduction 3.19 is done toward X_b rather than toward X_l: the
-  /// simplex straddles the minimum, and the camera has already seen a better centre for it (the
-  /// same n moves as 3.19). false = ignore such points (X_m from outside the zone, or 3.19
-  /// toward X_l).
-  bool reduce_toward_segment_best = true;
   /// Joint limits as an active set: once every vertex sits on the same bound of some variables,
   /// the simplex keeps only its best (free variables + 1) vertices and works inside that face.
   /// When it converges there, one probe per face variable is moved off the bound (by the extent
@@ -232,6 +226,10 @@ struct JacobianOptions {
   double rls_beta = 0.001;       ///< β
   double rls_delta = 0.001;      ///< δ
   double rls_initial_p = 10.0;
+  /// A sample along a move updates the estimate only once it is at least this fraction of the
+  /// move's length away from the last point used (the move's target always updates it): with
+  /// noisy measurements, a secant over a short baseline is mostly noise.
+  double min_update_fraction = 0.25;
 };
 
 struct GaussNewtonOptions {
@@ -252,10 +250,11 @@ struct GaussNewtonOptions {
 struct HybridOptions {
   /// The simplex that runs first: kNelderMead or kModifiedSimplex.
   Method simplex = Method::kModifiedSimplex;
-  /// Switch to Gauss–Newton once the last `window` Jacobian updates (window = 0: n + 1) each
-  /// predicted the measured residual change to within this relative error:
-  /// ‖Δf − J^T ΔΘ‖ / ‖Δf‖ <= switch_prediction_error.
-  double switch_prediction_error = 0.05;
+  /// Switch to Gauss–Newton once the estimate predicted the residual change of each of the last
+  /// `window` moves (window = 0: n + 1; start -> target, before learning from that move) to
+  /// within this relative error: ‖Δf − J^T ΔΘ‖ / ‖Δf‖ <= switch_prediction_error. Loose
+  /// enough for a few % measurement noise; the trial step (trial_ratio) guards the switch.
+  double switch_prediction_error = 0.25;
   int window = 0;
   /// ... and once the simplex is near an optimum: its best cost below switch_cost_fraction × the
   /// mean cost of the first simplex (1 %, the thesis's "converged" level of §4.3; Gauss–Newton converges to the nearest local minimum, so
@@ -270,6 +269,16 @@ struct HybridOptions {
   /// (< x_spread) with a cost still above the restart threshold. After
   /// RestartOptions::max_restarts fallbacks the run goes on as a plain simplex.
   int fallback_after = 4;
+  /// Third "near an optimum" rule: the Gauss–Newton step from the best vertex (projected onto
+  /// the bounds) is at most switch_step_ratio × the simplex's extent, i.e. the model's minimum
+  /// lies next to the simplex. Needs no known optimal cost (on-bound optima, f* > 0). 0 = off.
+  double switch_step_ratio = 5.0;
+  /// The first Gauss–Newton step after a switch is a trial: when it achieves less than this
+  /// fraction of the decrease ‖f‖² − ‖f + J^T ΔΘ‖² that the linear model (2.19) predicted, the
+  /// model is wrong here (non-differentiable or noisy cost): the hybrid hands back to the
+  /// simplex as it was, at the cost of that one move, and the next switch needs twice as many
+  /// well-predicted moves. 0 = no trial (only fallback_after rejections hand back).
+  double trial_ratio = 0.25;
 };
 
 struct Options {
@@ -326,6 +335,7 @@ struct Summary {
   int iterations = 0;            ///< simplex iterations / Gauss–Newton steps
   int restarts = 0;              ///< §4.4.3 restarts, collapse restarts, re-probes, fallbacks
   std::int64_t switch_move = -1; ///< hybrid: the move at which Gauss–Newton took over, else -1
+  int handbacks = 0;             ///< hybrid: failed Gauss–Newton trial steps (HybridOptions::trial_ratio)
   Vector best_x;
   double best_cost = std::numeric_limits<double>::infinity();
   std::vector<TraceEntry> trace;
