@@ -222,7 +222,7 @@ enum class GaussNewtonOutcome {
 /// `last_accepted` (if given) receives the scaled length of each accepted step.
 Task GaussNewtonPhase(Driver& d, JacobianEstimate& estimate, Vector& x, double& fx, Vector& rx,
                       bool standalone, double converged_below, GaussNewtonOutcome& outcome,
-                      double trial_ratio = 0.0, double* last_accepted = nullptr);
+                      double trial_ratio = 0.0, double* last_accepted = nullptr, double first_max_step = 0.0);
 /// Direction of eq. 2.18 in scaled variables (J as JacobianEstimate::jacobian()), with the
 /// variables that sit on a bound and would step out of the box held fixed (active set).
 Vector CalcBoundedGaussNewtonStep(const Problem& p, const Matrix& jacobian, const Vector& x, const Vector& r);

@@ -66,13 +66,16 @@ Vector CalcBoundedGaussNewtonStep(const Problem& p, const Matrix& jacobian, cons
 
 Task GaussNewtonPhase(Driver& d, JacobianEstimate& estimate, Vector& x, double& fx, Vector& rx, bool standalone,
                       double converged_below, GaussNewtonOutcome& outcome, double trial_ratio,
-                      double* last_accepted) {
+                      double* last_accepted, double first_max_step) {
   const Options& o = d.options();
   const auto& g = o.gauss_newton;
   d.set_phase(Phase::kGaussNewton);
   outcome = GaussNewtonOutcome::kDone;
   bool trial = !standalone && trial_ratio > 0;  // the next step is the hybrid's trial step
   double alpha = g.step;
+  // Trust region: the first step stays where the estimate was validated; it may double with
+  // every accepted step, up to GaussNewtonOptions::max_step.
+  double max_step = first_max_step > 0 ? std::min(first_max_step, g.max_step) : g.max_step;
   int rejections = 0;
   double last_step = 1.0;  // scaled length of the last accepted step
   bool fresh = standalone;  // the estimate comes straight from a probe
@@ -84,7 +87,7 @@ Task GaussNewtonPhase(Driver& d, JacobianEstimate& estimate, Vector& x, double& 
     // eq. 2.18: Θ_{k+1} = Θ_k − α_k (J J^T)^{-1} J f, in scaled variables, with a step bound.
     Vector dz = CalcBoundedGaussNewtonStep(d.problem(), estimate.jacobian(), x, rx);
     const double nz = dz.norm();
-    if (nz > g.max_step) dz *= g.max_step / nz;
+    if (nz > max_step) dz *= max_step / nz;
     const Vector full = x + dz.cwiseProduct(d.scale());
     bool short_step = (d.problem().Project(full) - x).norm() <= o.stopping.x_spread;
     if (short_step && (fresh || (!standalone && fx <= converged_below))) {
@@ -109,6 +112,7 @@ Task GaussNewtonPhase(Driver& d, JacobianEstimate& estimate, Vector& x, double& 
       if (m.cost < fx) {
         last_step = ((*target - x).cwiseQuotient(d.scale())).norm();
         if (last_accepted) *last_accepted = last_step;
+        max_step = std::min(g.max_step, 2.0 * max_step);
         x = *target;
         fx = m.cost;
         rx = m.residual;

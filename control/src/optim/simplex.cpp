@@ -245,6 +245,7 @@ bool ReadyToSwitch(const Driver& d, const JacobianEstimate& est, int window, dou
 /// Does not assume the optimal cost is 0 (the cost rule does).
 bool StepIsLocal(const Driver& d, const JacobianEstimate& est, const Simplex& s, int l, const Vector& step0,
                  double ratio) {
+  if (std::isinf(ratio)) return true;
   if (!(ratio > 0) || s.r[l].size() == 0) return false;
   const Vector dz = CalcBoundedGaussNewtonStep(d.problem(), est.jacobian(), s.x[l], s.r[l]);
   if (!dz.allFinite()) return false;
@@ -383,7 +384,8 @@ Task RunSimplexFamily(Driver& d) {
       double gn_step = INFINITY;  // scaled length of the last accepted Gauss–Newton step
       {
         Task gn = GaussNewtonPhase(d, *est, x, fx, rx, /*standalone=*/false, restart_threshold, outcome,
-                                   o.hybrid.trial_ratio, &gn_step);
+                                   o.hybrid.trial_ratio, &gn_step,
+                                   o.hybrid.trust_ratio * CalcScaledExtent(s, l, step0));
         co_await gn;
       }
       if (d.Done()) co_return;

@@ -271,14 +271,21 @@ struct HybridOptions {
   int fallback_after = 4;
   /// Third "near an optimum" rule: the Gauss–Newton step from the best vertex (projected onto
   /// the bounds) is at most switch_step_ratio × the simplex's extent, i.e. the model's minimum
-  /// lies next to the simplex. Needs no known optimal cost (on-bound optima, f* > 0). 0 = off.
-  double switch_step_ratio = 5.0;
+  /// lies next to the simplex (needs no known optimal cost). Default inf: this rule always
+  /// holds, so the switch waits only for the predictions; the trust region (trust_ratio) and the
+  /// trial step keep a switch far from the optimum harmless. A finite value (with the cost and
+  /// size rules above) holds the switch back until the simplex is near an optimum.
+  double switch_step_ratio = std::numeric_limits<double>::infinity();
   /// The first Gauss–Newton step after a switch is a trial: when it achieves less than this
   /// fraction of the decrease ‖f‖² − ‖f + J^T ΔΘ‖² that the linear model (2.19) predicted, the
   /// model is wrong here (non-differentiable or noisy cost): the hybrid hands back to the
   /// simplex as it was, at the cost of that one move, and the next switch needs twice as many
   /// well-predicted moves. 0 = no trial (only fallback_after rejections hand back).
   double trial_ratio = 0.25;
+  /// Trust region of the first Gauss–Newton step: at most trust_ratio × the simplex's extent
+  /// (scaled variables), where the estimate was checked; doubles after each accepted step up to
+  /// GaussNewtonOptions::max_step. 0 = only max_step.
+  double trust_ratio = 1.0;
 };
 
 struct Options {
