@@ -186,6 +186,18 @@ TEST(Optimizer, ValidateNamesTheField) {
   Problem bounded = MakeBoundedOptimum().problem;
   EXPECT_THROW(Optimizer(bounded, Vector::Constant(3, 2.0), Options{}), InputError);  // x0 outside
   EXPECT_THROW(ParseMethod("simplex"), InputError);
+  Options h;
+  h.method = Method::kHybrid;
+  h.hybrid.trial_ratio = 1.0;
+  try {
+    Optimizer opt(p.problem, p.x0, h);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("hybrid.trial_ratio"), std::string::npos) << e.what();
+  }
+  Options j;
+  j.gauss_newton.jacobian.min_update_fraction = -0.1;
+  EXPECT_THROW(Optimizer(p.problem, p.x0, j), InputError);
   EXPECT_EQ(ParseMethod("box-complex"), Method::kBoxComplex);
 }
 
@@ -241,6 +253,97 @@ TEST(Optimizer, HybridSwitchesToGaussNewtonAndBeatsTheSimplexNearTheOptimum) {
   bool saw_gn = false;
   for (const auto& t : h.trace) saw_gn = saw_gn || t.phase == Phase::kGaussNewton;
   EXPECT_TRUE(saw_gn);
+}
+
+/// Evaluations spent from the first best cost <= f* + near to the first <= f* + tol (-1 if never).
+std::int64_t NearOptimumEvaluations(const Summary& s, double f_star, double near = 1e-2, double tol = kTolerance) {
+  const std::int64_t a = s.EvaluationsToReach(f_star + near), b = s.EvaluationsToReach(f_star + tol);
+  return a >= 0 && b >= 0 ? b - a : -1;
+}
+
+TEST(Optimizer, ModifiedSimplexWorksInsideTheActiveBoundFace) {
+  // The optimum of on-bound-3d lies on x_0 = 1. Once every vertex sits there the simplex keeps
+  // 3 vertices (a triangle in the face); it must need fewer robot moves than Nelder–Mead, and
+  // without a target it must stop converged after the probe off the bound, at the optimum.
+  const StandardProblem p = MakeBoundedOptimum();
+  std::vector<Vector> evaluated;
+  const Summary ms = RunCase(p, {Method::kModifiedSimplex, 20}, &evaluated);
+  const Summary nm = RunCase(p, {Method::kNelderMead, 0}, nullptr);
+  EXPECT_EQ(ms.termination, TerminationType::kTargetCost);
+  EXPECT_LT(ms.MovesToReach(p.f_star + kTolerance), nm.MovesToReach(p.f_star + kTolerance));
+  for (const Vector& x : evaluated) ASSERT_TRUE(p.problem.IsFeasible(x)) << x.transpose();
+
+  Options o;
+  o.method = Method::kModifiedSimplex;
+  const Summary full = MinimizeResidual(p.residual, p.x0, o, p.problem, SegmentSampling{20, false});
+  EXPECT_TRUE(full.converged()) << full.message;
+  EXPECT_NE(full.message.find("bound face"), std::string::npos) << full.message;
+  EXPECT_NEAR(full.best_cost, p.f_star, 1e-8);
+  EXPECT_DOUBLE_EQ(full.best_x[0], 1.0);
+  // The probe off the bound was requested: the last move leaves x_0 = 1 into the box.
+  ASSERT_FALSE(full.trace.empty());
+  EXPECT_LT(full.trace.back().x[0], 1.0);
+
+  // Off: the n + 1 vertices stay (the old, flat simplex) and it still converges to the optimum.
+  o.modified.bound_faces = false;
+  o.stopping.target_cost = p.f_star + kTolerance;
+  const Summary flat = MinimizeResidual(p.residual, p.x0, o, p.problem, SegmentSampling{20, false});
+  EXPECT_EQ(flat.termination, TerminationType::kTargetCost);
+}
+
+TEST(Optimizer, BoundFaceProbeRejoinsWhenTheOptimumIsInside) {
+  // The optimum (0.98, 0.2) is just inside x_0 <= 1; a start on the bound with steps that keep
+  // the first vertices there makes the simplex enter the face, and the probe off the bound
+  // (or the reflections before) must bring it back to the interior optimum.
+  Problem pr;
+  pr.lower = Vector::Constant(2, -1.0);
+  pr.upper = Vector::Constant(2, 1.0);
+  const Vector c = (Vector(2) << 0.98, 0.2).finished();
+  Options o;
+  o.method = Method::kModifiedSimplex;
+  o.stopping.target_cost = 1e-10;
+  const Vector x0 = (Vector(2) << 1.0, -0.5).finished();
+  const Summary s = Minimize([&](const Vector& x) { return (x - c).squaredNorm(); }, x0, o, pr,
+                             SegmentSampling{20, false});
+  EXPECT_EQ(s.termination, TerminationType::kTargetCost) << s.message;
+  EXPECT_NEAR(s.best_x[0], 0.98, 1e-4);
+}
+
+TEST(Optimizer, HybridHandsBackToTheSimplexWhenGaussNewtonFails) {
+  // ‖x‖₁ (√|x_i| residuals, no derivative at 0): with the switch forced (any prediction error
+  // passes), the trial steps fail and hand back to the simplex, each costing one move; the run
+  // still reaches the tolerance and costs no more than a few moves over the plain simplex.
+  const StandardProblem p = MakeL1();
+  const Summary ms = RunCase(p, {Method::kModifiedSimplex, 20}, nullptr);
+  Options o;
+  o.hybrid.switch_prediction_error = 1e9;
+  const Summary h = RunCase(p, {Method::kHybrid, 20}, nullptr, o);
+  EXPECT_EQ(h.termination, TerminationType::kTargetCost) << h.message;
+  EXPECT_GT(h.handbacks, 0);
+  EXPECT_LE(h.robot_moves, ms.robot_moves + 5);
+  // With the default switch rule the estimate never predicts √|x| well enough: the hybrid is
+  // exactly its simplex (never worse).
+  const Summary d = RunCase(p, {Method::kHybrid, 20}, nullptr);
+  EXPECT_EQ(d.switch_move, -1);
+  EXPECT_EQ(d.evaluations, ms.evaluations);
+}
+
+TEST(Optimizer, HybridBeatsBothSimplexesNearTheOptimumOnNoisyAndBoundedProblems) {
+  // Near the optimum = from f − f* <= 1e-2 to <= 1e-6 in the same run (as bench/optim_bench).
+  // Noisy: 5 % multiplicative noise; the Jacobian estimate skips short sample baselines.
+  // Bounded: the Gauss–Newton step holds x_0 on its bound (active set).
+  for (const StandardProblem& q : {MakeNoisySphere(), MakeBoundedOptimum(), MakeRosenbrock(6)}) {
+    const Summary nm = RunCase(q.name.rfind("noisy", 0) == 0 ? MakeNoisySphere() : q, {Method::kNelderMead, 0}, nullptr);
+    const Summary ms = RunCase(q.name.rfind("noisy", 0) == 0 ? MakeNoisySphere() : q, {Method::kModifiedSimplex, 20}, nullptr);
+    const Summary h = RunCase(q.name.rfind("noisy", 0) == 0 ? MakeNoisySphere() : q, {Method::kHybrid, 20}, nullptr);
+    SCOPED_TRACE(q.name);
+    EXPECT_EQ(h.termination, TerminationType::kTargetCost) << h.message;
+    EXPECT_GE(h.switch_move, 0);
+    const std::int64_t hn = NearOptimumEvaluations(h, q.f_star);
+    ASSERT_GE(hn, 0);
+    EXPECT_LT(hn, NearOptimumEvaluations(nm, q.f_star));
+    EXPECT_LT(hn, NearOptimumEvaluations(ms, q.f_star));
+  }
 }
 
 TEST(Optimizer, GaoHanCoefficientsAndVariants) {

@@ -290,9 +290,8 @@ Task RunSimplexFamily(Driver& d) {
   double simplex_best = std::numeric_limits<double>::infinity();
   int since_improvement = 0;
   // ModifiedSimplexOptions::bound_faces: the simplex works inside an active bound face with one
-  // vertex per face dimension + 1; `face_extent` is its scaled extent when it entered the face.
+  // vertex per face dimension + 1.
   const bool faces = variant == Method::kModifiedSimplex && o.modified.bound_faces;
-  double face_extent = 0;
   while (true) {
     if (faces && s.size() > 2) {
       const int free_dims = n - static_cast<int>(CalcFaceVariables(s, d.problem()).size());
@@ -301,7 +300,6 @@ Task RunSimplexFamily(Driver& d) {
         // flat simplex whose extra vertices only slow the reflections down. Keep the best
         // free_dims + 1 (the worst ones go; no move).
         const std::vector<int> by_cost = CalcOrder(s);
-        face_extent = std::max(face_extent, CalcScaledExtent(s, by_cost.front(), step0));
         Simplex kept;
         for (int k = 0; k < std::max(free_dims + 1, 2); ++k) {
           kept.x.push_back(s.x[by_cost[k]]);
@@ -316,15 +314,19 @@ Task RunSimplexFamily(Driver& d) {
     if (faces && s.size() < n + 1 &&
         (CalcCostSpread(s) <= o.stopping.cost_spread || CalcXSpread(s) <= o.stopping.x_spread)) {
       // Converged inside a bound face. Before stopping, check that the optimum really is on the
-      // bound: one probe per face variable, moved off the bound into the box by the extent the
-      // simplex had when it entered the face. A better probe rejoins the simplex (full dimension
-      // again), else the run has converged.
+      // bound (the sign of the derivative across it): one probe per face variable, moved off the
+      // bound into the box. A better probe rejoins the simplex (full dimension again), else the
+      // run has converged.
       const std::vector<int> face = CalcFaceVariables(s, d.problem());
+      // Ten times the converged simplex's extent: small enough that the first-order term
+      // decides (an optimum just inside the bound is not stepped over), large enough to be
+      // measurable.
+      const double probe = std::max(10.0 * CalcScaledExtent(s, l, step0), 1e-9);
       bool improved = false;
       for (int j : face) {
         if (static_cast<int>(s.size()) >= n + 1) break;
         Vector v = s.x[l];
-        const double inward = (v[j] == Upper(d.problem(), j) ? -1.0 : 1.0) * step0[j] * std::max(face_extent, 1e-6);
+        const double inward = (v[j] == Upper(d.problem(), j) ? -1.0 : 1.0) * step0[j] * probe;
         v[j] += inward;
         const auto feasible = d.MakeFeasible(v, s.x[l]);
         if (!feasible || (*feasible - s.x[l]).norm() == 0) continue;
@@ -339,7 +341,6 @@ Task RunSimplexFamily(Driver& d) {
                  "converged in a bound face (eqs. 3.10/3.11); probes off the bound did not improve");
         co_return;
       }
-      face_extent = 0;
       continue;
     }
     if (s.f[l] < simplex_best) {

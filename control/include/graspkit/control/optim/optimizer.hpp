@@ -201,9 +201,9 @@ struct ModifiedSimplexOptions {
   double centroid_exclusion = 0.5;
   /// Joint limits as an active set: once every vertex sits on the same bound of some variables,
   /// the simplex keeps only its best (free variables + 1) vertices and works inside that face.
-  /// When it converges there, one probe per face variable is moved off the bound (by the extent
-  /// the simplex had when it entered the face); a better probe brings the simplex back to full
-  /// dimension, else the run has converged. false = the n + 1 vertices stay (a flat simplex).
+  /// When it converges there, one probe per face variable is moved off the bound (by 10 × the
+  /// converged extent); a better probe brings the simplex back to full dimension, else the run
+  /// has converged. false = the n + 1 vertices stay (a flat simplex).
   bool bound_faces = true;
 };
 
