@@ -178,6 +178,7 @@ void Options::Validate(const Problem& problem, const Eigen::Ref<const Vector>& x
   if (hybrid.fallback_after < 1) Bad("hybrid.fallback_after", "must be >= 1");
   if (!(hybrid.switch_step_ratio >= 0)) Bad("hybrid.switch_step_ratio", "must be >= 0");
   if (!(hybrid.trial_ratio >= 0 && hybrid.trial_ratio < 1)) Bad("hybrid.trial_ratio", "must be in [0, 1)");
+  if (!(hybrid.trust_ratio >= 0)) Bad("hybrid.trust_ratio", "must be >= 0");
 }
 
 bool Summary::converged() const {

@@ -256,7 +256,8 @@ struct HybridOptions {
   /// enough for a few % measurement noise; the trial step (trial_ratio) guards the switch.
   double switch_prediction_error = 0.25;
   int window = 0;
-  /// ... and once the simplex is near an optimum: its best cost below switch_cost_fraction × the
+  /// ... and once the simplex is near an optimum by one of three rules (the third,
+  /// switch_step_ratio, always holds by default): its best cost below switch_cost_fraction × the
   /// mean cost of the first simplex (1 %, the thesis's "converged" level of §4.3; Gauss–Newton converges to the nearest local minimum, so
   /// switching while still far away can land in a worse one, e.g. the f ≈ 3.97 minimum of the
   /// 6-D Rosenbrock function).
@@ -265,7 +266,8 @@ struct HybridOptions {
   /// spread), which does not assume the optimal cost is 0.
   double switch_size_fraction = 0.2;
   /// Return to the simplex (a restart around the best point, of the size the simplex had when
-  /// it switched) after this many rejected Gauss–Newton steps in a row, or a short step
+  /// it switched or 10 × the last accepted Gauss–Newton step if smaller) after this many
+  /// rejected Gauss–Newton steps in a row (after the trial step passed), or a short step
   /// (< x_spread) with a cost still above the restart threshold. After
   /// RestartOptions::max_restarts fallbacks the run goes on as a plain simplex.
   int fallback_after = 4;
