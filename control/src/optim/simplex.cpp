@@ -25,6 +25,20 @@ double CalcScaledExtent(const Simplex& s, int best, const Vector& step) {
   return e;
 }
 
+/// Variables at which every vertex sits on the same bound (the simplex lies in that face).
+std::vector<int> CalcFaceVariables(const Simplex& s, const Problem& p) {
+  std::vector<int> face;
+  for (int j = 0; j < static_cast<int>(s.x[0].size()); ++j) {
+    bool lo = p.lower.size() != 0, hi = p.upper.size() != 0;
+    for (const auto& x : s.x) {
+      lo = lo && x[j] == p.lower[j];
+      hi = hi && x[j] == p.upper[j];
+    }
+    if (lo || hi) face.push_back(j);
+  }
+  return face;
+}
+
 void Replace(Simplex& s, int i, const Vector& x, double f, const Vector& r) {
   s.x[i] = x;
   s.f[i] = f;
@@ -124,6 +138,17 @@ const Sample* BestOnSegment(const MoveResult& m, const Vector& c, double min_dis
   return best;
 }
 
+/// Reduction 3.19 around vertex `keep`: every other vertex moves halfway toward it, one move each.
+Task Reduce(Driver& d, Simplex& s, int keep, const Vector& center) {
+  for (int i = 0; i < s.size(); ++i) {  // eq. 3.19
+    if (i == keep) continue;
+    auto xi = d.MakeFeasible(0.5 * (s.x[i] + center), center);
+    const Vector v = xi ? *xi : center;
+    const MoveResult mi = co_await d.Move(v, MoveKind::kProbe);
+    Replace(s, i, v, mi.cost, mi.residual);
+  }
+}
+
 /// One iteration of the modified simplex (§3.3.1): the best point X_m seen along the reflection
 /// segment (samples included) replaces X_h; if X_h itself is the best of the segment, reduction
 /// 3.19 halves every vertex toward X_l. No contraction step (the scan covers it). See
@@ -137,11 +162,12 @@ Task ModifiedSimplexIteration(Driver& d, Simplex& s, const SimplexCoefficients& 
   const double min_dist = mo.centroid_exclusion * (xh - c).norm();
   const Sample* best = nullptr;
   MoveResult first, second;
+  Sample at_r;
   if (mo.scan_from_reflection) {
     const auto r = d.MakeFeasible(c + co.reflection * (c - xh), c);
     const Vector xr = r ? *r : c;
     first = co_await d.Move(xr, MoveKind::kProbe);
-    const Sample at_r{xr, first.cost, first.residual};
+    at_r = Sample{xr, first.cost, first.residual};
     if (first.cost < s.f[l]) {
       // Going well: scan on to the expansion point; keep the best of X_r and the scan.
       const auto e = d.MakeFeasible(c + co.expansion * co.reflection * (c - xh), c);
@@ -153,10 +179,6 @@ Task ModifiedSimplexIteration(Driver& d, Simplex& s, const SimplexCoefficients& 
       second = co_await d.Move(xh, MoveKind::kScan, /*wants_samples=*/true);  // back along the segment
       best = BestOnSegment(second, c, min_dist, fh, first.cost < fh ? &at_r : nullptr);
     }
-    if (best) {
-      Replace(s, h, best->x, best->cost, best->residual);
-      co_return;
-    }
   } else {
     const auto end = d.MakeFeasible(c + mo.scan_extent * (c - xh), c);
     const Vector xend = end ? *end : c;
@@ -166,19 +188,14 @@ Task ModifiedSimplexIteration(Driver& d, Simplex& s, const SimplexCoefficients& 
     }
     first = co_await d.Move(xend, MoveKind::kScan, /*wants_samples=*/true);
     best = BestOnSegment(first, c, min_dist, fh, nullptr);
-    if (best) {
-      Replace(s, h, best->x, best->cost, best->residual);
-      co_return;
-    }
+  }
+  if (best) {
+    Replace(s, h, best->x, best->cost, best->residual);
+    co_return;
   }
   const Vector xl = s.x[l];
-  for (int i = 0; i < s.size(); ++i) {  // eq. 3.19
-    if (i == l) continue;
-    auto xi = d.MakeFeasible(0.5 * (s.x[i] + xl), xl);
-    const Vector v = xi ? *xi : xl;
-    const MoveResult mi = co_await d.Move(v, MoveKind::kProbe);
-    Replace(s, i, v, mi.cost, mi.residual);
-  }
+  Task reduce = Reduce(d, s, l, xl);
+  co_await reduce;
 }
 
 /// Stopping rules 3.10 / 3.11 and the §4.4.3 restart decision shared by the simplex and the
@@ -223,6 +240,20 @@ bool ReadyToSwitch(const Driver& d, const JacobianEstimate& est, int window, dou
   return std::all_of(e.end() - window, e.end(), [&](double v) { return v <= tolerance; });
 }
 
+/// HybridOptions::switch_step_ratio: the Gauss–Newton step from X_l (projected onto the bounds)
+/// stays within ratio × the simplex's extent, i.e. the model's minimum lies near the simplex.
+/// Does not assume the optimal cost is 0 (the cost rule does).
+bool StepIsLocal(const Driver& d, const JacobianEstimate& est, const Simplex& s, int l, const Vector& step0,
+                 double ratio) {
+  if (std::isinf(ratio)) return true;
+  if (!(ratio > 0) || s.r[l].size() == 0) return false;
+  const Vector dz = CalcBoundedGaussNewtonStep(d.problem(), est.jacobian(), s.x[l], s.r[l]);
+  if (!dz.allFinite()) return false;
+  const Vector target = d.problem().Project(s.x[l] + dz.cwiseProduct(d.scale()));
+  const double step = (target - s.x[l]).cwiseQuotient(step0).cwiseAbs().maxCoeff();
+  return step <= ratio * CalcScaledExtent(s, l, step0);
+}
+
 }  // namespace
 
 Task RunSimplexFamily(Driver& d) {
@@ -240,6 +271,7 @@ Task RunSimplexFamily(Driver& d) {
   }
   const int window = o.hybrid.window > 0 ? o.hybrid.window : n + 1;
   int fallbacks = 0;  // after max_restarts of them the hybrid goes on as a plain simplex
+  int failed_trials = 0;  // Gauss–Newton trials in a row that failed (HybridOptions::trial_ratio)
 
   const MoveResult m0 = co_await d.Move(d.x0(), MoveKind::kProbe);
   Simplex s;
@@ -257,9 +289,60 @@ Task RunSimplexFamily(Driver& d) {
   // iterations is rebuilt.
   double simplex_best = std::numeric_limits<double>::infinity();
   int since_improvement = 0;
+  // ModifiedSimplexOptions::bound_faces: the simplex works inside an active bound face with one
+  // vertex per face dimension + 1.
+  const bool faces = variant == Method::kModifiedSimplex && o.modified.bound_faces;
   while (true) {
+    if (faces && s.size() > 2) {
+      const int free_dims = n - static_cast<int>(CalcFaceVariables(s, d.problem()).size());
+      if (s.size() > free_dims + 1) {
+        // Every vertex sits on the same bound(s): n + 1 points in a lower-dimensional face are a
+        // flat simplex whose extra vertices only slow the reflections down. Keep the best
+        // free_dims + 1 (the worst ones go; no move).
+        const std::vector<int> by_cost = CalcOrder(s);
+        Simplex kept;
+        for (int k = 0; k < std::max(free_dims + 1, 2); ++k) {
+          kept.x.push_back(s.x[by_cost[k]]);
+          kept.f.push_back(s.f[by_cost[k]]);
+          kept.r.push_back(s.r[by_cost[k]]);
+        }
+        s = std::move(kept);
+      }
+    }
     const std::vector<int> order = CalcOrder(s);
     const int l = order.front();
+    if (faces && s.size() < n + 1 &&
+        (CalcCostSpread(s) <= o.stopping.cost_spread || CalcXSpread(s) <= o.stopping.x_spread)) {
+      // Converged inside a bound face. Before stopping, check that the optimum really is on the
+      // bound (the sign of the derivative across it): one probe per face variable, moved off the
+      // bound into the box. A better probe rejoins the simplex (full dimension again), else the
+      // run has converged.
+      const std::vector<int> face = CalcFaceVariables(s, d.problem());
+      // Ten times the converged simplex's extent: small enough that the first-order term
+      // decides (an optimum just inside the bound is not stepped over), large enough to be
+      // measurable.
+      const double probe = std::max(10.0 * CalcScaledExtent(s, l, step0), 1e-9);
+      bool improved = false;
+      for (int j : face) {
+        if (static_cast<int>(s.size()) >= n + 1) break;
+        Vector v = s.x[l];
+        const double inward = (v[j] == Upper(d.problem(), j) ? -1.0 : 1.0) * step0[j] * probe;
+        v[j] += inward;
+        const auto feasible = d.MakeFeasible(v, s.x[l]);
+        if (!feasible || (*feasible - s.x[l]).norm() == 0) continue;
+        const MoveResult m = co_await d.Move(*feasible, MoveKind::kProbe);
+        s.x.push_back(*feasible);
+        s.f.push_back(m.cost);
+        s.r.push_back(m.residual);
+        improved = improved || m.cost < s.f[l];
+      }
+      if (!improved) {
+        d.Finish(CalcCostSpread(s) <= o.stopping.cost_spread ? TerminationType::kCostSpread : TerminationType::kSimplexSize,
+                 "converged in a bound face (eqs. 3.10/3.11); probes off the bound did not improve");
+        co_return;
+      }
+      continue;
+    }
     if (s.f[l] < simplex_best) {
       simplex_best = s.f[l];
       since_improvement = 0;
@@ -287,26 +370,44 @@ Task RunSimplexFamily(Driver& d) {
       d.Finish(TerminationType::kStagnation, "no decrease of the best cost over the stagnation window");
       co_return;
     }
-    if (hybrid && fallbacks < o.restart.max_restarts &&
-        (s.f[l] <= switch_below || CalcXSpread(s) <= switch_size) &&
-        ReadyToSwitch(d, *est, window, o.hybrid.switch_prediction_error)) {
+    // §4.4.1: switch once the estimate predicted each of the last `need` moves well and the
+    // simplex is near an optimum. `need` doubles with every Gauss–Newton trial that failed, so
+    // on a cost Gauss–Newton cannot model (non-differentiable, noisy) trials become rare.
+    const int need = window << std::min(failed_trials, 8);
+    if (hybrid && fallbacks < o.restart.max_restarts && ReadyToSwitch(d, *est, need, o.hybrid.switch_prediction_error) &&
+        (s.f[l] <= switch_below || CalcXSpread(s) <= switch_size ||
+         StepIsLocal(d, *est, s, l, step0, o.hybrid.switch_step_ratio))) {
       if (d.summary().switch_move < 0) d.summary().switch_move = d.summary().robot_moves;
       Vector x = s.x[l];
       double fx = s.f[l];
       Vector rx = s.r[l];
-      bool fell_back = false;
+      GaussNewtonOutcome outcome = GaussNewtonOutcome::kDone;
+      double gn_step = INFINITY;  // scaled length of the last accepted Gauss–Newton step
       {
-        Task gn = GaussNewtonPhase(d, *est, x, fx, rx, /*standalone=*/false, restart_threshold, fell_back);
+        Task gn = GaussNewtonPhase(d, *est, x, fx, rx, /*standalone=*/false, restart_threshold, outcome,
+                                   o.hybrid.trial_ratio, &gn_step,
+                                   o.hybrid.trust_ratio * CalcScaledExtent(s, l, step0));
         co_await gn;
       }
       if (d.Done()) co_return;
       d.set_phase(Phase::kSimplex);
       d.ClearPredictionErrors();
+      if (outcome == GaussNewtonOutcome::kTrialFailed) {
+        // The first step did not deliver the decrease its model predicted: hand back to the
+        // simplex as it was (it is still valid; the trial cost one move).
+        ++failed_trials;
+        ++d.summary().handbacks;
+        continue;
+      }
+      failed_trials = 0;
       ++d.summary().restarts;
       ++fallbacks;
       d.ResetStagnation();
-      // Back to the simplex around the best point, as large as the simplex was when it switched.
-      const Vector step = step0 * std::max(CalcScaledExtent(s, l, step0), 1e-6);
+      // Back to the simplex around the best point, as large as the simplex was when it switched
+      // or, if smaller, as ten times the last accepted Gauss–Newton step (the scale at which
+      // the progress stopped: a simplex of the old size would start the convergence again).
+      const double size = std::min(CalcScaledExtent(s, l, step0), 10.0 * gn_step);
+      const Vector step = step0 * std::max(size, 1e-6);
       Simplex fresh;
       Task build = BuildSimplex(d, x, fx, rx, step, fresh);
       co_await build;

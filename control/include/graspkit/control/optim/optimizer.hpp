@@ -199,6 +199,12 @@ struct ModifiedSimplexOptions {
   /// opposite X_h (it then converges inside that face, off the optimum). 0.5 = the Nelder–Mead
   /// contraction β, the closest a Nelder–Mead vertex gets to the centroid.
   double centroid_exclusion = 0.5;
+  /// Joint limits as an active set: once every vertex sits on the same bound of some variables,
+  /// the simplex keeps only its best (free variables + 1) vertices and works inside that face.
+  /// When it converges there, one probe per face variable is moved off the bound (by 10 × the
+  /// converged extent); a better probe brings the simplex back to full dimension, else the run
+  /// has converged. false = the n + 1 vertices stay (a flat simplex).
+  bool bound_faces = true;
 };
 
 enum class JacobianEstimator {
@@ -220,6 +226,10 @@ struct JacobianOptions {
   double rls_beta = 0.001;       ///< β
   double rls_delta = 0.001;      ///< δ
   double rls_initial_p = 10.0;
+  /// A sample along a move updates the estimate only once it is at least this fraction of the
+  /// move's length away from the last point used (the move's target always updates it): with
+  /// noisy measurements, a secant over a short baseline is mostly noise.
+  double min_update_fraction = 0.25;
 };
 
 struct GaussNewtonOptions {
@@ -240,12 +250,14 @@ struct GaussNewtonOptions {
 struct HybridOptions {
   /// The simplex that runs first: kNelderMead or kModifiedSimplex.
   Method simplex = Method::kModifiedSimplex;
-  /// Switch to Gauss–Newton once the last `window` Jacobian updates (window = 0: n + 1) each
-  /// predicted the measured residual change to within this relative error:
-  /// ‖Δf − J^T ΔΘ‖ / ‖Δf‖ <= switch_prediction_error.
-  double switch_prediction_error = 0.05;
+  /// Switch to Gauss–Newton once the estimate predicted the residual change of each of the last
+  /// `window` moves (window = 0: n + 1; start -> target, before learning from that move) to
+  /// within this relative error: ‖Δf − J^T ΔΘ‖ / ‖Δf‖ <= switch_prediction_error. Loose
+  /// enough for a few % measurement noise; the trial step (trial_ratio) guards the switch.
+  double switch_prediction_error = 0.25;
   int window = 0;
-  /// ... and once the simplex is near an optimum: its best cost below switch_cost_fraction × the
+  /// ... and once the simplex is near an optimum by one of three rules (the third,
+  /// switch_step_ratio, always holds by default): its best cost below switch_cost_fraction × the
   /// mean cost of the first simplex (1 %, the thesis's "converged" level of §4.3; Gauss–Newton converges to the nearest local minimum, so
   /// switching while still far away can land in a worse one, e.g. the f ≈ 3.97 minimum of the
   /// 6-D Rosenbrock function).
@@ -254,10 +266,28 @@ struct HybridOptions {
   /// spread), which does not assume the optimal cost is 0.
   double switch_size_fraction = 0.2;
   /// Return to the simplex (a restart around the best point, of the size the simplex had when
-  /// it switched) after this many rejected Gauss–Newton steps in a row, or a short step
+  /// it switched or 10 × the last accepted Gauss–Newton step if smaller) after this many
+  /// rejected Gauss–Newton steps in a row (after the trial step passed), or a short step
   /// (< x_spread) with a cost still above the restart threshold. After
   /// RestartOptions::max_restarts fallbacks the run goes on as a plain simplex.
   int fallback_after = 4;
+  /// Third "near an optimum" rule: the Gauss–Newton step from the best vertex (projected onto
+  /// the bounds) is at most switch_step_ratio × the simplex's extent, i.e. the model's minimum
+  /// lies next to the simplex (needs no known optimal cost). Default inf: this rule always
+  /// holds, so the switch waits only for the predictions; the trust region (trust_ratio) and the
+  /// trial step keep a switch far from the optimum harmless. A finite value (with the cost and
+  /// size rules above) holds the switch back until the simplex is near an optimum.
+  double switch_step_ratio = std::numeric_limits<double>::infinity();
+  /// The first Gauss–Newton step after a switch is a trial: when it achieves less than this
+  /// fraction of the decrease ‖f‖² − ‖f + J^T ΔΘ‖² that the linear model (2.19) predicted, the
+  /// model is wrong here (non-differentiable or noisy cost): the hybrid hands back to the
+  /// simplex as it was, at the cost of that one move, and the next switch needs twice as many
+  /// well-predicted moves. 0 = no trial (only fallback_after rejections hand back).
+  double trial_ratio = 0.25;
+  /// Trust region of the first Gauss–Newton step: at most trust_ratio × the simplex's extent
+  /// (scaled variables), where the estimate was checked; doubles after each accepted step up to
+  /// GaussNewtonOptions::max_step. 0 = only max_step.
+  double trust_ratio = 1.0;
 };
 
 struct Options {
@@ -314,6 +344,7 @@ struct Summary {
   int iterations = 0;            ///< simplex iterations / Gauss–Newton steps
   int restarts = 0;              ///< §4.4.3 restarts, collapse restarts, re-probes, fallbacks
   std::int64_t switch_move = -1; ///< hybrid: the move at which Gauss–Newton took over, else -1
+  int handbacks = 0;             ///< hybrid: failed Gauss–Newton trial steps (HybridOptions::trial_ratio)
   Vector best_x;
   double best_cost = std::numeric_limits<double>::infinity();
   std::vector<TraceEntry> trace;
