@@ -137,6 +137,21 @@ Figure& Figure::SetSize(int width_px, int height_px) {
   return *this;
 }
 
+Figure& Figure::SetEqualAspect(bool on) {
+  equal_aspect_ = on;
+  return *this;
+}
+
+Figure& Figure::SetIntegerY(bool on) {
+  integer_y_ = on;
+  return *this;
+}
+
+Figure& Figure::AddText(double x, double y, std::string text, int color) {
+  texts_.push_back({x, y, std::move(text), color});
+  return *this;
+}
+
 Figure& Figure::SetBars(std::vector<std::string> categories, std::vector<std::string> groups,
                         std::vector<std::vector<double>> values, std::vector<std::vector<double>> errors) {
   categories_ = std::move(categories);
@@ -178,6 +193,10 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
   }
   for (const auto& v : vlines_) xr.Add(v.x);
   for (const auto& h : hlines_) yr.Add(h.x);  // Marker::x holds the y value of a horizontal line
+  for (const auto& t : texts_) {
+    xr.Add(t.x);
+    yr.Add(t.y);
+  }
   const bool bar_mode = !bars_.empty();
   if (bar_mode) {
     xr.Add(-0.5);
@@ -185,8 +204,9 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
     yr.Add(0.0);
     for (std::size_t gi = 0; gi < bars_.size(); ++gi)
       for (std::size_t c = 0; c < bars_[gi].size(); ++c) {
-        const double e = gi < bar_err_.size() && c < bar_err_[gi].size() ? bar_err_[gi][c] : 0.0;
+        const double e = gi < bar_err_.size() && c < bar_err_[gi].size() && std::isfinite(bar_err_[gi][c]) ? bar_err_[gi][c] : 0.0;
         yr.Add(bars_[gi][c] + e);
+        yr.Add(bars_[gi][c] - e);  // negative bars (signed angle changes) must fit too
       }
   } else if (!categories_.empty()) {
     xr.Add(-0.5);
@@ -194,32 +214,64 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
   }
   if (!bar_mode && categories_.empty()) xr.Pad(0.02);
   yr.Pad(bar_mode ? 0.0 : 0.06);
-  bool has_legend = bar_mode;
-  for (const auto& s : series_) has_legend = has_legend || !s.label.empty();
-  // Head-room so the legend (top right) does not hide data: more for taller legends.
-  if (has_legend) yr.hi += (bar_mode ? 0.12 * static_cast<double>(std::max<std::size_t>(bars_.size(), 1)) : 0.15) * (yr.hi - yr.lo);
-  const double x_lo = x_fixed_ ? x_lo_ : xr.lo, x_hi = x_fixed_ ? x_hi_ : xr.hi;
-  const double y_lo = y_fixed_ ? y_lo_ : yr.lo, y_hi = y_fixed_ ? y_hi_ : yr.hi;
+  std::size_t legend_entries = bar_mode ? bars_.size() : 0;
+  for (const auto& s : series_) legend_entries += s.label.empty() ? 0 : 1;
+  // Head-room so the legend (top right) does not hide data: one legend line takes ~7 % of the
+  // plot's height at the default size and font, so reserve that per entry plus a margin.
+  if (legend_entries > 0) yr.hi += (0.12 * static_cast<double>(legend_entries) + 0.04) * (yr.hi - yr.lo);
+  double x_lo = x_fixed_ ? x_lo_ : xr.lo, x_hi = x_fixed_ ? x_hi_ : xr.hi;
+  double y_lo = y_fixed_ ? y_lo_ : yr.lo, y_hi = y_fixed_ ? y_hi_ : yr.hi;
+  bool two_line_categories = false;
+  for (const auto& c : categories_) two_line_categories = two_line_categories || c.find('\n') != std::string::npos;
+  const double vp_x0 = 0.11, vp_x1 = 0.97, vp_y0 = categories_.empty() ? 0.12 : two_line_categories ? 0.19 : 0.16, vp_y1 = 0.91;
+  if (equal_aspect_) {
+    // mm per pixel the same on both axes: widen the range that is too small, about its centre.
+    const double w_px = (vp_x1 - vp_x0) * width_px_, h_px = (vp_y1 - vp_y0) * height_px_;
+    const double sx = (x_hi - x_lo) / w_px, sy = (y_hi - y_lo) / h_px;
+    if (sx > sy) {
+      const double c = 0.5 * (y_lo + y_hi), half = 0.5 * sx * h_px;
+      y_lo = c - half;
+      y_hi = c + half;
+    } else {
+      const double c = 0.5 * (x_lo + x_hi), half = 0.5 * sy * w_px;
+      x_lo = c - half;
+      x_hi = c + half;
+    }
+  }
 
   pls->adv(0);
-  pls->vpor(0.11, 0.97, categories_.empty() ? 0.12 : 0.16, 0.91);
+  pls->vpor(vp_x0, vp_x1, vp_y0, vp_y1);
   pls->wind(x_lo, x_hi, y_lo, y_hi);
   const bool cat_axis = !categories_.empty();
   // Light grid first, then the black frame, ticks and numbers on top of it.
   pls->col0(kGridColor);
   pls->width(0.8);
-  pls->box(cat_axis ? "" : "g", 0, 0, "g", 0, 0);
-  pls->col0(1);
-  pls->width(1.0);
-  pls->box(cat_axis ? "bc" : "bcnst", 0, 0, "bcnstv", 0, 0);
-  if (cat_axis) {
-    for (std::size_t c = 0; c < categories_.size(); ++c) {
-      const double pos = (static_cast<double>(c) + 0.5) / static_cast<double>(categories_.size());
-      pls->mtex("b", 1.5, (static_cast<double>(c) - x_lo) / (x_hi - x_lo), 0.5, categories_[c].c_str());
-      (void)pos;
+  // Integer y ticks: a step of 1, 2, 5, 10... giving at most ~8 ticks.
+  double y_tick = 0;
+  if (integer_y_) {
+    const double span = y_hi - y_lo;
+    for (double step : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0}) {
+      y_tick = step;
+      if (span / step <= 8) break;
     }
   }
-  pls->lab(x_label_.c_str(), y_label_.c_str(), title_.c_str());
+  const PLINT y_sub = integer_y_ && y_tick <= 1 ? 1 : 0;
+  pls->box(cat_axis ? "" : "g", 0, 0, "g", y_tick, y_sub);
+  pls->col0(1);
+  pls->width(1.0);
+  pls->box(cat_axis ? "bc" : "bcnst", 0, 0, "bcnstv", y_tick, y_sub);
+  if (cat_axis) {
+    for (std::size_t c = 0; c < categories_.size(); ++c) {
+      const double pos = (static_cast<double>(c) - x_lo) / (x_hi - x_lo);
+      const std::string& name = categories_[c];
+      const std::size_t nl = name.find('\n');
+      pls->mtex("b", 1.5, pos, 0.5, name.substr(0, nl).c_str());
+      if (nl != std::string::npos) pls->mtex("b", 2.7, pos, 0.5, name.substr(nl + 1).c_str());
+    }
+  }
+  // The x label goes below two-line category names.
+  pls->lab("", y_label_.c_str(), title_.c_str());
+  pls->mtex("b", two_line_categories ? 4.2 : 3.2, 0.5, 0.5, x_label_.c_str());
 
   std::vector<std::string> legend_text;
   std::vector<PLINT> opt, line_colors, line_styles, sym_colors, sym_numbers, box_colors, box_patterns;
@@ -270,7 +322,11 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
     pls->width(s.width);
     pls->lsty(s.style == LineStyle::kSolid ? 1 : s.style == LineStyle::kDashed ? 3 : 2);
     if (s.line && n > 1) pls->line(n, s.x.data(), s.y.data());
-    if (s.points && n > 0) pls->string(n, s.x.data(), s.y.data(), "\u25CF");  // filled circle (UTF-8; cairo and svg render it)
+    if (s.points && n > 0) {
+      if (s.point_scale != 1.0) pls->schr(0, 1.15 * s.point_scale);
+      pls->string(n, s.x.data(), s.y.data(), "\u25CF");  // filled circle (UTF-8; cairo and svg render it)
+      if (s.point_scale != 1.0) pls->schr(0, 1.15);
+    }
     if (!s.y_err.empty()) {
       std::vector<double> lo(static_cast<std::size_t>(n)), hi(static_cast<std::size_t>(n));
       for (PLINT i = 0; i < n; ++i) {
@@ -292,7 +348,7 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
       line_styles.push_back(s.style == LineStyle::kSolid ? 1 : s.style == LineStyle::kDashed ? 3 : 2);
       line_widths.push_back(s.width);
       sym_colors.push_back(col);
-      sym_scales.push_back(1.0);
+      sym_scales.push_back(std::clamp(s.point_scale, 0.5, 1.0));
       sym_numbers.push_back(1);
       symbols.push_back("\u25CF");
       box_colors.push_back(col);
@@ -322,6 +378,10 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
   };
   for (const auto& v : vlines_) draw_ref(v, true);
   for (const auto& h : hlines_) draw_ref(h, false);
+  for (const auto& t : texts_) {
+    pls->col0(t.color < 0 ? 1 : Cmap0Index(t.color));
+    pls->ptex(t.x, t.y, 1.0, 0.0, 0.0, t.text.c_str());
+  }
 
   if (!legend_text.empty()) {
     std::vector<const char*> text;

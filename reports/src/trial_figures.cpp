@@ -5,7 +5,9 @@
 #include <map>
 
 #include "graspkit/analysis/filter.hpp"
+#include "graspkit/analysis/kinematics.hpp"
 #include "graspkit/analysis/study_io.hpp"
+#include "graspkit/analysis/video_trial.hpp"
 #include "graspkit/reports/figure.hpp"
 
 namespace graspkit::reports {
@@ -33,7 +35,131 @@ Traces Filtered(const analysis::StudySpec& spec, const analysis::TrialSpec& tria
   return tr;
 }
 
+std::string ConditionText(const analysis::TrialResult& t) {
+  std::string c;
+  for (const auto& [k, v] : t.condition) {
+    if (!c.empty()) c += ", ";
+    c += k == "mass_g" ? v + " g" : v;
+  }
+  return c;
+}
+
 }  // namespace
+
+std::optional<ReportFigure> WriteMarkerTrajectoryFigure(const analysis::StudySpec& spec, const analysis::TrialSpec& trial,
+                                                        const analysis::TrialResult& t, const fs::path& results_dir) {
+  if (!spec.camera || spec.object.markers.empty() || (!trial.video && !trial.markers_csv)) return std::nullopt;
+  // The same tracking `grasp analyze` ran (default options), so the phases match trials.csv's
+  // video instants; only the example trials are tracked again.
+  const analysis::VideoTrialResult v = analysis::AnalyzeTrialVideo(spec, trial);
+  if (v.status != "ok" || v.mm_per_px <= 0 || (!v.frame_contact_index && !v.frame_contact_thumb)) return std::nullopt;
+  const int f1 = std::min(v.frame_contact_index.value_or(1 << 30), v.frame_contact_thumb.value_or(1 << 30));
+  const int f2 = v.frame_contact_index && v.frame_contact_thumb ? std::max(*v.frame_contact_index, *v.frame_contact_thumb) : f1;
+  const int fu = v.frame_liftoff.value_or(1 << 30);
+  // Raw tracked rows (no gap filling: a hidden marker shows as a gap, never a made-up position).
+  const analysis::MarkerSeries series = analysis::ToSeries(v.track.markers, v.track.frames);
+  // Rest positions: mean over the frames before the first contact (as the displacement of
+  // analysis::CalcObjectDisplacement), origin = the object's rest centre.
+  std::map<std::string, cv::Point2d> rest;
+  cv::Point2d centre(0, 0);
+  for (const auto& m : spec.object.markers) {
+    const auto it = series.xy.find(m);
+    if (it == series.xy.end()) continue;
+    cv::Point2d sum(0, 0);
+    int n = 0;
+    for (int k = std::max(0, f1 - 5); k < std::min(f1, series.n_frames); ++k)
+      if (std::isfinite(it->second[static_cast<std::size_t>(k)].x)) {
+        sum += it->second[static_cast<std::size_t>(k)];
+        ++n;
+      }
+    for (int k = 0; n == 0 && k < series.n_frames; ++k)  // contact at frame 0: first sighting
+      if (std::isfinite(it->second[static_cast<std::size_t>(k)].x)) {
+        sum = it->second[static_cast<std::size_t>(k)];
+        n = 1;
+      }
+    if (n == 0) continue;
+    rest[m] = sum / n;
+    centre += rest[m];
+  }
+  if (rest.empty()) return std::nullopt;
+  centre /= static_cast<double>(rest.size());
+  const double s = v.mm_per_px;
+  // Image rows grow downwards; the plot's y grows upwards (as seen from the camera above).
+  auto to_mm = [&](const cv::Point2d& p) { return cv::Point2d((p.x - centre.x) * s, -(p.y - centre.y) * s); };
+
+  // Phases (thesis Fig. 5.4: start red, one fingertip blue, both green; plus the lift after t_u).
+  struct Phase {
+    const char* label;
+    int color;
+    LineStyle style;
+  };
+  const Phase phases[4] = {{"before contact", 1, LineStyle::kSolid},
+                           {"first contact t#d1#u..t#d2#u (one finger)", 0, LineStyle::kSolid},
+                           {"grip t#d2#u..t#du#u (both fingers)", 2, LineStyle::kSolid},
+                           {"lift after t#du#u", 6, LineStyle::kDashed}};
+  auto phase_of = [&](int k) { return k < f1 ? 0 : k < f2 ? 1 : k < fu ? 2 : 3; };
+  Figure fig("Object markers of trial " + t.trial + " (" + t.subject + (t.condition.empty() ? "" : ", " + ConditionText(t)) +
+                 ", " + (t.first_finger.empty() ? v.first_finger_video : t.first_finger) + " first)",
+             "x [mm] (image right)", "y [mm] (image up)");
+  fig.SetEqualAspect().SetSize(900, 680);
+  // Legend entries first, in phase order (empty series: they draw nothing).
+  for (int p = 0; p < 4; ++p) {
+    Series key;
+    key.label = phases[p].label;
+    key.color = phases[p].color;
+    key.style = phases[p].style;
+    key.points = p < 3;
+    key.point_scale = 0.45;
+    key.width = p < 3 ? 1.5 : 2.0;
+    fig.Add(std::move(key));
+  }
+  for (const auto& [m, r0] : rest) {
+    const auto& xy = series.xy.at(m);
+    // One polyline per phase and visible run; a phase's line runs on to the next phase's first
+    // sample so that the path stays connected across phase changes.
+    // Lift drawn first, so the small early-phase motions stay on top of it.
+    for (int p = 3; p >= 0; --p) {
+      std::vector<double> x, y;
+      auto flush = [&] {
+        if (x.empty()) return;
+        Series ser;
+        ser.x = std::move(x);
+        ser.y = std::move(y);
+        ser.color = phases[p].color;
+        ser.style = phases[p].style;
+        ser.points = p < 3;  // the lift as a dashed path only: it is large and would hide the rest
+        ser.point_scale = 0.45;
+        ser.width = p < 3 ? 1.5 : 2.0;
+        fig.Add(std::move(ser));
+        x.clear();
+        y.clear();
+      };
+      for (int k = 0; k < series.n_frames; ++k) {
+        const auto& q = xy[static_cast<std::size_t>(k)];
+        const bool in = phase_of(k) == p || (k > 0 && phase_of(k - 1) == p && phase_of(k) == p + 1);
+        if (!in || !std::isfinite(q.x)) {
+          flush();
+          continue;
+        }
+        const cv::Point2d mm = to_mm(q);
+        x.push_back(mm.x);
+        y.push_back(mm.y);
+      }
+      flush();
+    }
+    const cv::Point2d at = to_mm(r0);
+    fig.AddText(at.x + 1.5, at.y + 1.5, m);
+  }
+  if (fig.empty()) return std::nullopt;
+  const std::string stem = "markers_" + t.trial;
+  fig.Save(results_dir / "figures" / stem);
+  return ReportFigure{"figures/" + stem + ".png",
+                      "Object marker trajectories of trial " + t.trial + " (" + (t.first_finger.empty() ? v.first_finger_video : t.first_finger) +
+                          " first), seen from the camera above, coloured by phase: before contact, first-contact phase t1..t2 "
+                          "(one finger touches), grip t2..t_u (both fingers, until lift-off), lift after t_u; origin = the "
+                          "object's centre at rest (cf. thesis Fig. 5.4)",
+                      "Object displacement"};
+}
 
 std::vector<ReportFigure> WriteTrialFigures(const analysis::StudyResult& r, const fs::path& results_dir) {
   std::vector<ReportFigure> out;
@@ -44,11 +170,31 @@ std::vector<ReportFigure> WriteTrialFigures(const analysis::StudyResult& r, cons
   } catch (const std::exception&) {
     return out;
   }
+  // Fig. 5.4: one marker-trajectory example per first finger (index, thumb, both), from the
+  // first ok trial with each; a trial whose video no longer tracks is skipped for the next.
+  if (spec.camera && !spec.object.markers.empty()) {
+    for (const std::string finger : {"index", "thumb", "both"}) {
+      int tries = 0;
+      for (const auto& t : r.trials) {
+        if (!t.ok() || t.first_finger != finger || !t.disp_total_mm || tries >= 3) continue;
+        ++tries;
+        try {
+          const auto fig = WriteMarkerTrajectoryFigure(spec, analysis::ReadTrial(r.study_dir / t.trial), t, results_dir);
+          if (fig) {
+            out.push_back(*fig);
+            break;
+          }
+        } catch (const std::exception&) {
+          continue;
+        }
+      }
+    }
+  }
   if (!spec.forces) return out;
   std::map<std::string, const analysis::TrialResult*> example;  // first ok trial per pattern
   for (const auto& t : r.trials)
     if (t.ok() && !t.pattern.empty() && !example.count(t.pattern)) example[t.pattern] = &t;
-  Figure dfdt("dF/dt of the first finger after its contact, one trial per pattern", "time from first contact t1 [s]",
+  Figure dfdt("dF/dt of the first finger after its contact, one trial per pattern", "time from first contact t#d1#u [s]",
               "dF/dt [N/s]");
   int color = 0;
   for (const auto& [pattern, t] : example) {
@@ -64,13 +210,15 @@ std::vector<ReportFigure> WriteTrialFigures(const analysis::StudyResult& r, cons
     if (!tr.table.empty()) f.AddLine(tr.t, tr.table, "load cells (sum)", -1, LineStyle::kDashed);
     const double ti = t->t_contact_index_s.value_or(NAN), tt = t->t_contact_thumb_s.value_or(NAN);
     const double t1 = std::fmin(ti, tt), t2 = std::fmax(ti, tt);
-    if (std::isfinite(t1)) f.AddVLine(t1, "t0");
-    if (std::isfinite(t2) && t2 > t1) f.AddVLine(t2, "t2");
-    if (t->t_liftoff_s) f.AddVLine(*t->t_liftoff_s, "t_u");
+    // Thesis notation (Fig. 5.8/5.9): t1 first contact, t2 the other finger's contact, t_u lift-off.
+    if (std::isfinite(t1)) f.AddVLine(t1, "t#d1#u");
+    if (std::isfinite(t2) && t2 > t1) f.AddVLine(t2, "t#d2#u");
+    if (t->t_liftoff_s) f.AddVLine(*t->t_liftoff_s, "t#du#u");
     const std::string stem = "forces_" + t->trial;
     f.Save(results_dir / "figures" / stem);
     out.push_back({"figures/" + stem + ".png",
-                   "Force trajectories of trial " + t->trial + " with t0, t2 and t_u (cf. thesis Fig. 5.8/5.9)",
+                   "Force trajectories of trial " + t->trial + " (zero-phase filtered as analysed) with t1 = first contact, "
+                   "t2 = the other finger's contact and t_u = lift-off from the table (cf. thesis Fig. 5.8/5.9)",
                    "Contact force"});
     // dF/dt of the first finger from t1 to t2 (+ a little), by central differences of the
     // zero-phase-filtered force.

@@ -22,6 +22,7 @@ struct Series {
   bool points = false;        ///< draw a symbol at each point
   LineStyle style = LineStyle::kSolid;
   double width = 2.0;
+  double point_scale = 1.0;   ///< symbol size relative to the default
 };
 
 struct Marker {
@@ -46,9 +47,16 @@ class Figure {
   Figure& AddHLine(double y, std::string label, int color = -1);
   Figure& SetXRange(double lo, double hi);
   Figure& SetYRange(double lo, double hi);
-  /// Category names for integer x positions 0..n-1 (drawn under the axis instead of numbers).
+  /// Category names for integer x positions 0..n-1 (drawn under the axis instead of numbers);
+  /// a '\n' in a name splits it over two lines (long condition names side by side).
   Figure& SetXCategories(std::vector<std::string> names);
   Figure& SetSize(int width_px, int height_px);
+  /// Same scale on both axes (x–y plots of positions): the smaller range is widened to fit.
+  Figure& SetEqualAspect(bool on = true);
+  /// Integer tick step on the y axis (counts of trials): no "1.5 trials".
+  Figure& SetIntegerY(bool on = true);
+  /// Text at data coordinates (x, y), left-aligned (e.g. marker ids at their start positions).
+  Figure& AddText(double x, double y, std::string text, int color = -1);
 
   /// Writes `<stem>.png` and `<stem>.svg`; returns both paths. Throws std::runtime_error if the
   /// figure has no data or PLplot fails.
@@ -66,6 +74,13 @@ class Figure {
   std::string title_, x_label_, y_label_;
   std::vector<Series> series_;
   std::vector<Marker> vlines_, hlines_;
+  struct Text {
+    double x = 0, y = 0;
+    std::string text;
+    int color = -1;
+  };
+  std::vector<Text> texts_;
+  bool equal_aspect_ = false, integer_y_ = false;
   std::vector<std::string> categories_;
   std::vector<std::string> bar_groups_;
   std::vector<std::vector<double>> bars_, bar_err_;

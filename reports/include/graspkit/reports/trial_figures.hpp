@@ -5,15 +5,27 @@
 //                     and t_u (lift-off) marked (thesis Fig. 5.8/5.9), one per pattern example
 //   dfdt_patterns     dF/dt of the first finger from its contact, one example per pattern
 //                     (Fig. 5.11)
+//   markers_<trial>   object marker trajectories (x–y, mm) coloured by phase: before contact,
+//                     first contact t1..t2, grip t2..t_u, lift (Fig. 5.4), one per first finger
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "graspkit/analysis/results.hpp"
+#include "graspkit/analysis/study.hpp"
 #include "graspkit/reports/study_report.hpp"
 
 namespace graspkit::reports {
 
-/// Writes under results_dir/figures; returns them for the page (section "Contact force").
+/// Fig. 5.4 for one trial with a video (or markers.csv + leds.csv): tracks it again with the
+/// default options and writes figures/markers_<trial>.png|svg. nullopt when the study has no
+/// object markers or the trial has no contact in its LEDs. Throws InputError for bad input.
+std::optional<ReportFigure> WriteMarkerTrajectoryFigure(const analysis::StudySpec& spec, const analysis::TrialSpec& trial,
+                                                        const analysis::TrialResult& result,
+                                                        const std::filesystem::path& results_dir);
+
+/// Writes under results_dir/figures; returns them for the page (sections "Object displacement"
+/// and "Contact force").
 /// Trials whose recordings cannot be read are skipped (their status already says why).
 std::vector<ReportFigure> WriteTrialFigures(const analysis::StudyResult& result, const std::filesystem::path& results_dir);
 
