@@ -35,24 +35,36 @@ Traces Filtered(const analysis::StudySpec& spec, const analysis::TrialSpec& tria
   return tr;
 }
 
+struct Range2 {
+  double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
+  void Add(const cv::Point2d& p) {
+    x_lo = std::min(x_lo, p.x);
+    x_hi = std::max(x_hi, p.x);
+    y_lo = std::min(y_lo, p.y);
+    y_hi = std::max(y_hi, p.y);
+  }
+  double Span() const { return x_lo <= x_hi ? std::max({x_hi - x_lo, y_hi - y_lo, 1e-3}) : 1.0; }
+};
+
 std::string ConditionText(const analysis::TrialResult& t) {
   std::string c;
   for (const auto& [k, v] : t.condition) {
     if (!c.empty()) c += ", ";
-    c += k == "mass_g" ? v + " g" : v;
+    // "30 g", "fast"; other keys keep their name ("designated thumb" is not "thumb first").
+    c += k == "mass_g" ? v + " g" : k == "speed" ? v : k + " " + v;
   }
   return c;
 }
 
 }  // namespace
 
-std::optional<ReportFigure> WriteMarkerTrajectoryFigure(const analysis::StudySpec& spec, const analysis::TrialSpec& trial,
-                                                        const analysis::TrialResult& t, const fs::path& results_dir) {
-  if (!spec.camera || spec.object.markers.empty() || (!trial.video && !trial.markers_csv)) return std::nullopt;
+std::vector<ReportFigure> WriteMarkerTrajectoryFigures(const analysis::StudySpec& spec, const analysis::TrialSpec& trial,
+                                                       const analysis::TrialResult& t, const fs::path& results_dir) {
+  if (!spec.camera || spec.object.markers.empty() || (!trial.video && !trial.markers_csv)) return {};
   // The same tracking `grasp analyze` ran (default options), so the phases match trials.csv's
   // video instants; only the example trials are tracked again.
   const analysis::VideoTrialResult v = analysis::AnalyzeTrialVideo(spec, trial);
-  if (v.status != "ok" || v.mm_per_px <= 0 || (!v.frame_contact_index && !v.frame_contact_thumb)) return std::nullopt;
+  if (v.status != "ok" || v.mm_per_px <= 0 || (!v.frame_contact_index && !v.frame_contact_thumb)) return {};
   const int f1 = std::min(v.frame_contact_index.value_or(1 << 30), v.frame_contact_thumb.value_or(1 << 30));
   const int f2 = v.frame_contact_index && v.frame_contact_thumb ? std::max(*v.frame_contact_index, *v.frame_contact_thumb) : f1;
   const int fu = v.frame_liftoff.value_or(1 << 30);
@@ -81,7 +93,7 @@ std::optional<ReportFigure> WriteMarkerTrajectoryFigure(const analysis::StudySpe
     rest[m] = sum / n;
     centre += rest[m];
   }
-  if (rest.empty()) return std::nullopt;
+  if (rest.empty()) return {};
   centre /= static_cast<double>(rest.size());
   const double s = v.mm_per_px;
   // Image rows grow downwards; the plot's y grows upwards (as seen from the camera above).
@@ -98,67 +110,105 @@ std::optional<ReportFigure> WriteMarkerTrajectoryFigure(const analysis::StudySpe
                            {"grip t#d2#u..t#du#u (both fingers)", 2, LineStyle::kSolid},
                            {"lift after t#du#u", 6, LineStyle::kDashed}};
   auto phase_of = [&](int k) { return k < f1 ? 0 : k < f2 ? 1 : k < fu ? 2 : 3; };
-  Figure fig("Object markers of trial " + t.trial + " (" + t.subject + (t.condition.empty() ? "" : ", " + ConditionText(t)) +
-                 ", " + (t.first_finger.empty() ? v.first_finger_video : t.first_finger) + " first)",
-             "x [mm] (image right)", "y [mm] (image up)");
-  fig.SetEqualAspect().SetSize(900, 680);
-  // Legend entries first, in phase order (empty series: they draw nothing).
-  for (int p = 0; p < 4; ++p) {
-    Series key;
-    key.label = phases[p].label;
-    key.color = phases[p].color;
-    key.style = phases[p].style;
-    key.points = p < 3;
-    key.point_scale = 0.45;
-    key.width = p < 3 ? 1.5 : 2.0;
-    fig.Add(std::move(key));
-  }
-  for (const auto& [m, r0] : rest) {
-    const auto& xy = series.xy.at(m);
-    // One polyline per phase and visible run; a phase's line runs on to the next phase's first
-    // sample so that the path stays connected across phase changes.
-    // Lift drawn first, so the small early-phase motions stay on top of it.
-    for (int p = 3; p >= 0; --p) {
-      std::vector<double> x, y;
-      auto flush = [&] {
-        if (x.empty()) return;
-        Series ser;
-        ser.x = std::move(x);
-        ser.y = std::move(y);
-        ser.color = phases[p].color;
-        ser.style = phases[p].style;
-        ser.points = p < 3;  // the lift as a dashed path only: it is large and would hide the rest
-        ser.point_scale = 0.45;
-        ser.width = p < 3 ? 1.5 : 2.0;
-        fig.Add(std::move(ser));
-        x.clear();
-        y.clear();
-      };
-      for (int k = 0; k < series.n_frames; ++k) {
-        const auto& q = xy[static_cast<std::size_t>(k)];
-        const bool in = phase_of(k) == p || (k > 0 && phase_of(k - 1) == p && phase_of(k) == p + 1);
-        if (!in || !std::isfinite(q.x)) {
-          flush();
-          continue;
-        }
-        const cv::Point2d mm = to_mm(q);
-        x.push_back(mm.x);
-        y.push_back(mm.y);
-      }
-      flush();
+  const std::string finger = t.first_finger.empty() ? v.first_finger_video : t.first_finger;
+  const std::string first = finger == "both" ? "both fingers at once" : finger + " first";
+  const std::string who = t.trial + " (" + t.subject + (t.condition.empty() ? "" : ", " + ConditionText(t)) + ", " + first + ")";
+  // Two views: the markers where they are on the object (layout), and each marker's displacement
+  // from its own rest position (the few-mm motions of Fig. 5.4 are invisible at the layout's scale).
+  std::vector<ReportFigure> out;
+  for (const bool relative : {false, true}) {
+    Figure fig(relative ? "Marker displacement from rest, " + who : "Object markers, " + who,
+               relative ? "\u0394x [mm] (image right)" : "x [mm] (image right)",
+               relative ? "\u0394y [mm] (image up)" : "y [mm] (image up)");
+    fig.SetEqualAspect().SetSize(900, 680);
+    // The displacement view ends at lift-off (as disp_total_mm): in the air the markers also
+    // spread by perspective as the object rises towards the camera, which is not displacement.
+    const int n_phases = relative ? 3 : 4;
+    // Legend entries first, in phase order (empty series: they draw nothing).
+    for (int p = 0; p < n_phases; ++p) {
+      Series key;
+      key.label = phases[p].label;
+      key.color = phases[p].color;
+      key.style = phases[p].style;
+      key.points = p < 3;
+      key.point_scale = 0.45;
+      key.width = p < 3 ? 1.5 : 2.0;
+      fig.Add(std::move(key));
     }
-    const cv::Point2d at = to_mm(r0);
-    fig.AddText(at.x + 1.5, at.y + 1.5, m);
+    std::vector<std::pair<cv::Point2d, std::string>> labels;
+    Range2 extent;
+    for (const auto& [m, r0] : rest) {
+      const auto& xy = series.xy.at(m);
+      const cv::Point2d origin = relative ? to_mm(r0) : cv::Point2d(0, 0);
+      cv::Point2d label_at = to_mm(r0) - origin;  // layout: at rest; displacement: at lift-off
+      int label_phase = -1;
+      // One polyline per phase and visible run; a phase's line runs on to the next phase's first
+      // sample so that the path stays connected across phase changes. The lift is drawn first,
+      // so the small early-phase motions stay on top of it.
+      for (int p = n_phases - 1; p >= 0; --p) {
+        std::vector<double> x, y;
+        auto flush = [&] {
+          if (x.empty()) return;
+          Series ser;
+          ser.x = std::move(x);
+          ser.y = std::move(y);
+          ser.color = phases[p].color;
+          ser.style = phases[p].style;
+          ser.points = p < 3;  // the lift as a dashed path only: it would hide the rest
+          ser.point_scale = 0.45;
+          ser.width = p < 3 ? 1.5 : 2.0;
+          fig.Add(std::move(ser));
+          x.clear();
+          y.clear();
+        };
+        for (int k = 0; k < series.n_frames; ++k) {
+          const auto& q = xy[static_cast<std::size_t>(k)];
+          const bool in = phase_of(k) == p || (k > 0 && phase_of(k - 1) == p && phase_of(k) == p + 1);
+          if (!in || !std::isfinite(q.x)) {
+            flush();
+            continue;
+          }
+          const cv::Point2d mm = to_mm(q) - origin;
+          x.push_back(mm.x);
+          y.push_back(mm.y);
+          extent.Add(mm);
+          if (relative && p >= label_phase) {  // the last visible position before the lift
+            label_at = mm;
+            label_phase = p;
+          }
+        }
+        flush();
+      }
+      labels.emplace_back(label_at, m);
+    }
+    // Marker ids; ids that would print on top of each other (markers that moved alike) are
+    // joined into one label "o1,o2,...".
+    const double tol = 0.05 * extent.Span();
+    std::vector<bool> used(labels.size(), false);
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      if (used[i]) continue;
+      std::string text = labels[i].second;
+      for (std::size_t j = i + 1; j < labels.size(); ++j)
+        if (!used[j] && cv::norm(labels[j].first - labels[i].first) < tol) {
+          text += "," + labels[j].second;
+          used[j] = true;
+        }
+      fig.AddText(labels[i].first.x, labels[i].first.y, " " + text);
+    }
+    const std::string stem = std::string(relative ? "marker_disp_" : "markers_") + t.trial;
+    fig.Save(results_dir / "figures" / stem);
+    out.push_back(
+        {"figures/" + stem + ".png",
+         relative ? "Displacement of each object marker from its rest position, trial " + t.trial + " (" + first +
+                        ") until lift-off, same phases and colours; the ids sit at the markers' positions at "
+                        "lift-off (cf. thesis Fig. 5.4)"
+                  : "Object marker trajectories of trial " + t.trial + " (" + first +
+                        "), seen from the camera above, coloured by phase: before contact, first-contact phase "
+                        "t1..t2 (one finger touches), grip t2..t_u (both fingers, until lift-off), lift after t_u; origin "
+                        "= the object's centre at rest; a marker hidden by a finger has no points (cf. thesis Fig. 5.4)",
+         "Object displacement"});
   }
-  if (fig.empty()) return std::nullopt;
-  const std::string stem = "markers_" + t.trial;
-  fig.Save(results_dir / "figures" / stem);
-  return ReportFigure{"figures/" + stem + ".png",
-                      "Object marker trajectories of trial " + t.trial + " (" + (t.first_finger.empty() ? v.first_finger_video : t.first_finger) +
-                          " first), seen from the camera above, coloured by phase: before contact, first-contact phase t1..t2 "
-                          "(one finger touches), grip t2..t_u (both fingers, until lift-off), lift after t_u; origin = the "
-                          "object's centre at rest (cf. thesis Fig. 5.4)",
-                      "Object displacement"};
+  return out;
 }
 
 std::vector<ReportFigure> WriteTrialFigures(const analysis::StudyResult& r, const fs::path& results_dir) {
@@ -179,9 +229,9 @@ std::vector<ReportFigure> WriteTrialFigures(const analysis::StudyResult& r, cons
         if (!t.ok() || t.first_finger != finger || !t.disp_total_mm || tries >= 3) continue;
         ++tries;
         try {
-          const auto fig = WriteMarkerTrajectoryFigure(spec, analysis::ReadTrial(r.study_dir / t.trial), t, results_dir);
-          if (fig) {
-            out.push_back(*fig);
+          const auto figs = WriteMarkerTrajectoryFigures(spec, analysis::ReadTrial(r.study_dir / t.trial), t, results_dir);
+          if (!figs.empty()) {
+            out.insert(out.end(), figs.begin(), figs.end());
             break;
           }
         } catch (const std::exception&) {

@@ -6,9 +6,9 @@
 //   dfdt_patterns     dF/dt of the first finger from its contact, one example per pattern
 //                     (Fig. 5.11)
 //   markers_<trial>   object marker trajectories (x–y, mm) coloured by phase: before contact,
-//                     first contact t1..t2, grip t2..t_u, lift (Fig. 5.4), one per first finger
+//   marker_disp_<trial>  first contact t1..t2, grip t2..t_u, lift (Fig. 5.4), one trial per first
+//                     finger; positions on the object, and displacements from rest
 #include <filesystem>
-#include <optional>
 #include <vector>
 
 #include "graspkit/analysis/results.hpp"
@@ -18,11 +18,13 @@
 namespace graspkit::reports {
 
 /// Fig. 5.4 for one trial with a video (or markers.csv + leds.csv): tracks it again with the
-/// default options and writes figures/markers_<trial>.png|svg. nullopt when the study has no
-/// object markers or the trial has no contact in its LEDs. Throws InputError for bad input.
-std::optional<ReportFigure> WriteMarkerTrajectoryFigure(const analysis::StudySpec& spec, const analysis::TrialSpec& trial,
-                                                        const analysis::TrialResult& result,
-                                                        const std::filesystem::path& results_dir);
+/// default options and writes figures/markers_<trial> (positions on the object) and
+/// figures/marker_disp_<trial> (each marker's displacement from rest), PNG + SVG. Empty when the
+/// study has no object markers or the trial has no contact in its LEDs. Throws InputError for
+/// bad input.
+std::vector<ReportFigure> WriteMarkerTrajectoryFigures(const analysis::StudySpec& spec, const analysis::TrialSpec& trial,
+                                                       const analysis::TrialResult& result,
+                                                       const std::filesystem::path& results_dir);
 
 /// Writes under results_dir/figures; returns them for the page (sections "Object displacement"
 /// and "Contact force").
