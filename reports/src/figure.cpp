@@ -206,7 +206,7 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
       for (std::size_t c = 0; c < bars_[gi].size(); ++c) {
         const double e = gi < bar_err_.size() && c < bar_err_[gi].size() && std::isfinite(bar_err_[gi][c]) ? bar_err_[gi][c] : 0.0;
         yr.Add(bars_[gi][c] + e);
-        yr.Add(bars_[gi][c] - e);  // negative bars (signed angle changes) must fit too
+        if (bars_[gi][c] < 0) yr.Add(bars_[gi][c] - e);  // negative bars (signed angle changes) must fit too
       }
   } else if (!categories_.empty()) {
     xr.Add(-0.5);
@@ -214,6 +214,7 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
   }
   if (!bar_mode && categories_.empty()) xr.Pad(0.02);
   yr.Pad(bar_mode ? 0.0 : 0.06);
+  if (bar_mode && yr.lo < 0) yr.lo -= 0.04 * (yr.hi - yr.lo);  // negative bars do not touch the frame
   std::size_t legend_entries = bar_mode ? bars_.size() : 0;
   for (const auto& s : series_) legend_entries += s.label.empty() ? 0 : 1;
   // Head-room so the legend (top right) does not hide data: one legend line takes ~7 % of the
@@ -223,7 +224,7 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
   double y_lo = y_fixed_ ? y_lo_ : yr.lo, y_hi = y_fixed_ ? y_hi_ : yr.hi;
   bool two_line_categories = false;
   for (const auto& c : categories_) two_line_categories = two_line_categories || c.find('\n') != std::string::npos;
-  const double vp_x0 = 0.11, vp_x1 = 0.97, vp_y0 = categories_.empty() ? 0.12 : two_line_categories ? 0.19 : 0.16, vp_y1 = 0.91;
+  const double vp_x0 = 0.11, vp_x1 = 0.97, vp_y0 = categories_.empty() ? 0.12 : two_line_categories ? 0.2 : 0.16, vp_y1 = 0.91;
   if (equal_aspect_) {
     // mm per pixel the same on both axes: widen the range that is too small, about its centre.
     const double w_px = (vp_x1 - vp_x0) * width_px_, h_px = (vp_y1 - vp_y0) * height_px_;
@@ -266,12 +267,12 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
       const std::string& name = categories_[c];
       const std::size_t nl = name.find('\n');
       pls->mtex("b", 1.5, pos, 0.5, name.substr(0, nl).c_str());
-      if (nl != std::string::npos) pls->mtex("b", 2.7, pos, 0.5, name.substr(nl + 1).c_str());
+      if (nl != std::string::npos) pls->mtex("b", 2.9, pos, 0.5, name.substr(nl + 1).c_str());
     }
   }
   // The x label goes below two-line category names.
   pls->lab("", y_label_.c_str(), title_.c_str());
-  pls->mtex("b", two_line_categories ? 4.2 : 3.2, 0.5, 0.5, x_label_.c_str());
+  pls->mtex("b", two_line_categories ? 4.5 : 3.2, 0.5, 0.5, x_label_.c_str());
 
   std::vector<std::string> legend_text;
   std::vector<PLINT> opt, line_colors, line_styles, sym_colors, sym_numbers, box_colors, box_patterns;

@@ -135,7 +135,7 @@ void PatternFigures(const Trials& tr, Writer& w) {
     }
     if (total == 0) continue;
     Figure fig("dF/dt pattern occurrence, " + finger + " first", "subject", "trials");
-    fig.SetBars(subjects, {"I rising", "II both rising", "III flat/oscillating"}, counts);
+    fig.SetBars(subjects, {"I rising", "II both rising", "III flat/oscillating"}, counts).SetIntegerY();
     w.Save(fig, "patterns_" + finger, "Pattern occurrence per subject for " + finger +
                                           "-first trials (cf. thesis Fig. 5.12/5.13)", "Contact force");
   }
@@ -169,7 +169,7 @@ void FirstFingerFigure(const Trials& tr, Writer& w) {
   if (total == 0) return;
   Figure fig(by_speed ? "First finger to touch, per subject and speed" : "First finger to touch, per subject",
              by_speed ? "subject, speed" : "subject", "trials");
-  fig.SetBars(cats, {"index", "thumb", "both"}, counts);
+  fig.SetBars(cats, {"index", "thumb", "both"}, counts).SetIntegerY();
   w.Save(fig, "first_finger", "First finger per subject" + std::string(by_speed ? " and speed" : "") +
                                   " (cf. thesis Table 5.1)", "Contact force");
 }
@@ -180,15 +180,35 @@ void DisplacementFigures(const Trials& tr, Writer& w) {
   const std::string speed_col = tr.Has("speed") ? "speed" : "";
   const auto masses = mass_col.empty() ? std::vector<std::string>{""} : SortedUnique(tr, mass_col);
   const auto speeds = speed_col.empty() ? std::vector<std::string>{""} : SortedUnique(tr, speed_col);
-  auto collect = [&](const std::string& col, const std::string& m, const std::string& s) {
+  auto collect = [&](const std::string& col, const std::string& m, const std::string& s, const std::string& subject = "",
+                     const std::string& finger = "") {
     std::vector<double> v;
     for (std::size_t r = 0; r < tr.t.rows.size(); ++r)
-      if (tr.Ok(r) && (m.empty() || tr.Get(r, mass_col) == m) && (s.empty() || tr.Get(r, speed_col) == s))
+      if (tr.Ok(r) && (m.empty() || tr.Get(r, mass_col) == m) && (s.empty() || tr.Get(r, speed_col) == s) &&
+          (subject.empty() || tr.Get(r, "subject") == subject) && (finger.empty() || tr.Get(r, "first_finger") == finger))
         v.push_back(Num(tr.Get(r, col)));
     return Stats(v);
   };
-  // Fig. 5.3: total displacement by mass (categories) and speed (bar groups).
-  {
+  // One mass and no speed (the contact-force study): per subject instead, as the thesis's
+  // displacement table of §5.3 (one bar "all" says nothing).
+  const auto subjects = SortedUnique(tr, "subject");
+  if (masses.size() == 1 && speeds.size() == 1 && subjects.size() > 1) {
+    std::vector<double> v, e;
+    bool any = false;
+    for (const auto& sub : subjects) {
+      const MeanSd st = collect("disp_total_mm", masses[0], speeds[0], sub);
+      v.push_back(st.mean);
+      e.push_back(st.sd);
+      any = any || st.n > 0;
+    }
+    if (any) {
+      Figure fig("Object displacement per subject (mean \u00b1 SD)", "subject", "displacement [mm]");
+      fig.SetBars(subjects, {"before contact \u2192 lift-off"}, {v}, {e});
+      w.Save(fig, "displacement", "Object displacement from rest to lift-off per subject (cf. thesis Table 5.2 of \u00a75.3)",
+             "Object displacement");
+    }
+  } else {
+    // Fig. 5.3: total displacement by mass (categories) and speed (bar groups).
     std::vector<std::vector<double>> vals, errs;
     std::vector<std::string> groups;
     bool any = false;
@@ -212,28 +232,55 @@ void DisplacementFigures(const Trials& tr, Writer& w) {
       w.Save(fig, "displacement", "Object displacement by mass and speed (cf. thesis Fig. 5.3, Table 5.2)",
              "Object displacement");
     }
-  }
-  // Fig. 5.5: per phase.
-  {
+    // Fig. 5.5 per condition (several masses or speeds).
+    {
     std::vector<std::string> cats;
     std::vector<double> first, lift, first_e, lift_e;
-    bool any = false;
+    bool any_phase = false;
     for (const auto& m : masses)
       for (const auto& s : speeds) {
         const MeanSd a = collect("disp_first_mm", m, s), b = collect("disp_lift_mm", m, s);
         std::string c = m.empty() ? "" : m + " g";
-        if (!s.empty()) c += (c.empty() ? "" : " ") + s;
+        if (!s.empty()) c += (c.empty() ? "" : "\n") + s;  // two lines: 8 conditions side by side
         cats.push_back(c.empty() ? "all" : c);
         first.push_back(a.mean);
         first_e.push_back(a.sd);
         lift.push_back(b.mean);
         lift_e.push_back(b.sd);
-        any = any || a.n > 0 || b.n > 0;
+        any_phase = any_phase || a.n > 0 || b.n > 0;
       }
-    if (any) {
+    if (any_phase) {
       Figure fig("Object displacement per phase (mean \u00b1 SD)", "condition", "displacement [mm]");
-      fig.SetBars(cats, {"first-contact phase", "lift-up phase"}, {first, lift}, {first_e, lift_e});
-      w.Save(fig, "displacement_phase", "Displacement in the first-contact and lift-up phases (cf. thesis Fig. 5.5)",
+      fig.SetBars(cats, {"first-contact phase t#d1#u..t#d2#u", "lift-up phase t#d2#u..t#du#u"}, {first, lift}, {first_e, lift_e});
+      w.Save(fig, "displacement_phase", "Displacement in the first-contact phase (t1..t2, one finger on the object) and the "
+                                        "lift-up phase (t2 to lift-off t_u) per condition (cf. thesis Fig. 5.5)",
+             "Object displacement");
+    }
+    }
+  }
+  // Fig. 5.5 proper: the same two phases by the finger that touched first (thumb first left,
+  // index first right in the thesis).
+  {
+    std::vector<std::string> cats;
+    std::vector<double> first, lift, first_e, lift_e;
+    bool any = false;
+    for (const std::string finger : {"thumb", "index", "both"}) {
+      const MeanSd a = collect("disp_first_mm", "", "", "", finger), b = collect("disp_lift_mm", "", "", "", finger);
+      if (a.n == 0 && b.n == 0) continue;
+      cats.push_back(finger == "both" ? "both at once (n=" + std::to_string(std::max(a.n, b.n)) + ")"
+                                      : finger + " first (n=" + std::to_string(std::max(a.n, b.n)) + ")");
+      first.push_back(a.mean);
+      first_e.push_back(a.sd);
+      lift.push_back(b.mean);
+      lift_e.push_back(b.sd);
+      any = true;
+    }
+    if (any) {
+      Figure fig("Object displacement per phase by first finger (mean \u00b1 SD)", "first finger", "displacement [mm]");
+      fig.SetBars(cats, {"first-contact phase t#d1#u..t#d2#u", "lift-up phase t#d2#u..t#du#u"}, {first, lift}, {first_e, lift_e});
+      w.Save(fig, "displacement_phase_finger",
+             "Displacement in the first-contact and lift-up phases by the finger that touched first, all conditions "
+             "pooled (cf. thesis Fig. 5.5: thumb first left, index first right)",
              "Object displacement");
     }
   }
@@ -281,9 +328,13 @@ void FingerMotionFigures(const Trials& tr, Writer& w) {
     errs.push_back(e);
   }
   if (any && vals.size() == subjects.size() && !vals.empty() && vals[0].size() == 5) {
-    Figure fig("Joint-angle ranges during the squeeze (mean \u00b1 SD)", "segment angle", "range [deg]");
+    // theta*_range_deg is signed: θ(end) − θ(start) of the squeeze (analysis/kinematics.hpp).
+    Figure fig("Segment-angle change during the squeeze (mean \u00b1 SD)", "segment angle",
+               "\u03b8(end) \u2212 \u03b8(start) [deg]");
     fig.SetBars(cats, subjects, vals, errs);
-    w.Save(fig, "theta_ranges", "Ranges of the segment angles \u03b81..\u03b85 per subject (cf. thesis Fig. 5.20/5.21)",
+    fig.AddHLine(0.0, "");
+    w.Save(fig, "theta_ranges", "Change of the segment angles \u03b81..\u03b85 from the start to the end of the squeeze "
+                                "per subject, signed (trials.csv theta*_range_deg; cf. thesis Fig. 5.20/5.21)",
            "Finger motion");
   }
 }
@@ -309,6 +360,7 @@ ReportSummary WriteStudyReport(const fs::path& results_dir, const ReportExtras& 
   FingerMotionFigures(tr, w);
 
   std::vector<ReportFigure> figures = extras.figures;
+  summary.figures += extras.figures.size();  // every figure the page shows
   figures.insert(figures.end(), w.figures.begin(), w.figures.end());
 
   HtmlPage page(extras.title.empty() ? "graspkit study report" : extras.title);

@@ -49,8 +49,8 @@ TEST(StudyReport, WritesFiguresPageAndMatchingTables) {
   EXPECT_EQ(s.failed_trials, 1u);
   EXPECT_EQ(s.tables, 2u);
   // first_finger, first_force, patterns_index, patterns_thumb, displacement, displacement_phase,
-  // finger_ratio, theta_ranges.
-  EXPECT_EQ(s.figures, 8u);
+  // displacement_phase_finger, finger_ratio, theta_ranges.
+  EXPECT_EQ(s.figures, 9u);
   std::ifstream in(dir / "index.html");
   const std::string html((std::istreambuf_iterator<char>(in)), {});
   // Every referenced file exists; PNGs decode at the default size; SVGs are XML documents.
@@ -71,7 +71,7 @@ TEST(StudyReport, WritesFiguresPageAndMatchingTables) {
       EXPECT_NE(t.rfind("</svg>"), std::string::npos) << p;
     }
   }
-  EXPECT_EQ(refs, 16u);
+  EXPECT_EQ(refs, 18u);
   // The page's tables carry the CSV cells.
   const TextTable trials = ReadCsvText(dir / "trials.csv");
   for (const auto& row : trials.rows)

@@ -34,7 +34,7 @@ struct ReportExtras {
 
 struct ReportSummary {
   std::vector<std::filesystem::path> files;  ///< everything written (figures + index.html)
-  std::size_t figures = 0;
+  std::size_t figures = 0;  ///< figures the page shows (the caller's extras included)
   std::size_t tables = 0;
   std::size_t failed_trials = 0;
 };
