@@ -82,18 +82,36 @@ TEST(GraspAnalyzeGolden, EveryShippedSampleGivesItsFilesFiguresAndPage) {
     const char* study;
     std::vector<const char*> files;
     int min_pngs;
+    std::vector<const char*> marker_trials;  ///< Fig. 5.4 examples (first index-, thumb-, both-first trial)
   };
   const std::vector<Case> cases = {
       {"contact_force", {"trials.csv", "first_finger_counts.csv", "patterns.csv", "first_force.csv", "displacement.csv", "run.yaml",
-                         "figures/first_force.png", "figures/dfdt_patterns.png", "figures/first_finger.png"}, 8},
-      {"displacement", {"trials.csv", "displacement.csv", "figures/displacement.png", "figures/displacement_phase.png"}, 3},
-      {"finger_motion", {"trials.csv", "figures/finger_ratio.png", "figures/theta_ranges.png"}, 2},
+                         "figures/first_force.png", "figures/dfdt_patterns.png", "figures/first_finger.png",
+                         "figures/displacement_phase_finger.png"}, 14, {"S1-01", "S1-03", "S1-04"}},
+      {"displacement", {"trials.csv", "displacement.csv", "figures/displacement.png", "figures/displacement_phase.png",
+                        "figures/displacement_phase_finger.png"}, 10, {"S1-01", "S1-02", "S2-07"}},
+      {"finger_motion", {"trials.csv", "figures/finger_ratio.png", "figures/theta_ranges.png"}, 2, {}},
   };
   for (const auto& c : cases) {
     const fs::path out = Temp(c.study);
     ASSERT_EQ(RunGrasp("analyze " + (data / c.study).string() + " --out " + out.string()), 0) << c.study;
     for (const char* f : c.files) EXPECT_TRUE(fs::exists(out / f)) << c.study << ": " << f;
     EXPECT_GE(CheckPage(out), c.min_pngs) << c.study;
+    // Fig. 5.4: both views of each example, PNG (at the figure's 900 × 680) and SVG, on the page.
+    const std::string html = Slurp(out / "index.html");
+    for (const char* trial : c.marker_trials)
+      for (const std::string stem : {"markers_", "marker_disp_"}) {
+        const std::string png = "figures/" + stem + trial + ".png", svg = "figures/" + stem + trial + ".svg";
+        EXPECT_NE(html.find("src=\"" + png + "\""), std::string::npos) << c.study << ": " << png;
+        EXPECT_NE(html.find("href=\"" + svg + "\""), std::string::npos) << c.study << ": " << svg;
+        const cv::Mat img = cv::imread((out / png).string());
+        ASSERT_FALSE(img.empty()) << c.study << ": " << png;
+        EXPECT_EQ(img.cols, 900) << png;
+        EXPECT_EQ(img.rows, 680) << png;
+      }
+    if (!c.marker_trials.empty()) {
+      EXPECT_NE(html.find("cf. thesis Fig. 5.4"), std::string::npos) << c.study;
+    }
     CheckTablesInPage(out);
     // Nothing half-written: no temporary files left.
     for (const auto& e : fs::recursive_directory_iterator(out))
