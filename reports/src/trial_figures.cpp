@@ -111,13 +111,13 @@ std::vector<ReportFigure> WriteMarkerTrajectoryFigures(const analysis::StudySpec
                            {"lift after t#du#u", 6, LineStyle::kDashed}};
   auto phase_of = [&](int k) { return k < f1 ? 0 : k < f2 ? 1 : k < fu ? 2 : 3; };
   const std::string finger = t.first_finger.empty() ? v.first_finger_video : t.first_finger;
-  const std::string first = finger == "both" ? "both fingers at once" : finger + " first";
+  const std::string first = finger == "both" ? "both at once" : finger + " first";
   const std::string who = t.trial + " (" + t.subject + (t.condition.empty() ? "" : ", " + ConditionText(t)) + ", " + first + ")";
   // Two views: the markers where they are on the object (layout), and each marker's displacement
   // from its own rest position (the few-mm motions of Fig. 5.4 are invisible at the layout's scale).
   std::vector<ReportFigure> out;
   for (const bool relative : {false, true}) {
-    Figure fig(relative ? "Marker displacement from rest, " + who : "Object markers, " + who,
+    Figure fig(relative ? "Marker displacement, " + who : "Object markers, " + who,
                relative ? "\u0394x [mm] (image right)" : "x [mm] (image right)",
                relative ? "\u0394y [mm] (image up)" : "y [mm] (image up)");
     fig.SetEqualAspect().SetSize(900, 680);
@@ -125,7 +125,10 @@ std::vector<ReportFigure> WriteMarkerTrajectoryFigures(const analysis::StudySpec
     // spread by perspective as the object rises towards the camera, which is not displacement.
     const int n_phases = relative ? 3 : 4;
     // Legend entries first, in phase order (empty series: they draw nothing).
+    // A phase the trial does not have (both fingers at once: no one-finger phase) gets no entry.
+    const bool present[4] = {f1 > 0, f2 > f1, fu > f2, fu < series.n_frames};
     for (int p = 0; p < n_phases; ++p) {
+      if (!present[p]) continue;
       Series key;
       key.label = phases[p].label;
       key.color = phases[p].color;
