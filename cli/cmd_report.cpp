@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "graspkit/reports/study_report.hpp"
+#include "graspkit/reports/trial_figures.hpp"
 
 namespace graspkit::cli {
 namespace {
@@ -21,9 +21,7 @@ void setup_report(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   sub->add_option("--title", opt->title, "Page title (default: the study name)");
   sub->callback([opt] {
-    reports::ReportExtras extras;
-    extras.title = opt->title;
-    const auto s = reports::WriteStudyReport(opt->results_dir, extras);
+    const auto s = reports::WriteReportFromResults(opt->results_dir, opt->title);
     std::cout << "report: " << s.figures << " figures, " << s.tables << " tables, " << s.failed_trials
               << " failed trial(s) -> " << (std::filesystem::path(opt->results_dir) / "index.html").string() << "\n";
   });

@@ -4,10 +4,13 @@
 #include <cmath>
 #include <map>
 
+#include "graspkit/analysis/analyze.hpp"
 #include "graspkit/analysis/filter.hpp"
 #include "graspkit/analysis/kinematics.hpp"
 #include "graspkit/analysis/study_io.hpp"
 #include "graspkit/analysis/video_trial.hpp"
+#include "graspkit/models/error.hpp"
+#include "graspkit/models/yaml_io.hpp"
 #include "graspkit/reports/figure.hpp"
 
 namespace graspkit::reports {
@@ -298,13 +301,39 @@ std::vector<ReportFigure> WriteTrialFigures(const analysis::StudyResult& r, cons
 }  // namespace graspkit::reports
 
 namespace graspkit::reports {
-ReportSummary WriteAnalysisReport(const analysis::StudyResult& r, const std::filesystem::path& results_dir) {
+ReportSummary WriteAnalysisReport(const analysis::StudyResult& r, const std::filesystem::path& results_dir,
+                                  const std::string& title) {
   ReportExtras extras;
-  extras.title = "Study report: " + (r.name.empty() ? r.study_dir.filename().string() : r.name);
+  extras.title = !title.empty() ? title : "Study report: " + (r.name.empty() ? r.study_dir.filename().string() : r.name);
   extras.inputs = {{"study", r.study_dir.string()},
                    {"experiment", r.experiment},
                    {"shard", std::to_string(r.shard_index) + "/" + std::to_string(r.shard_count)}};
   extras.figures = WriteTrialFigures(r, results_dir);
   return WriteStudyReport(results_dir, extras);
+}
+}  // namespace graspkit::reports
+
+namespace graspkit::reports {
+ReportSummary WriteReportFromResults(const std::filesystem::path& results_dir, const std::string& title) {
+  const std::filesystem::path run_yaml = results_dir / "run.yaml";
+  if (!std::filesystem::exists(run_yaml) || !std::filesystem::exists(results_dir / "trials.csv")) {
+    ReportExtras extras;
+    extras.title = title;
+    return WriteStudyReport(results_dir, extras);  // tables from another tool: summary figures only
+  }
+  // The results as `grasp merge` reads them (one folder = one shard), so the per-trial figures
+  // can go back to the study's recordings named in run.yaml, when that folder is still there.
+  analysis::StudyResult r = analysis::MergeShards({results_dir});
+  const std::string shard = GetOr<std::string>(LoadYamlFile(run_yaml), "shard", run_yaml.string(), "0/1");
+  if (const auto slash = shard.find('/'); slash != std::string::npos) {
+    try {
+      r.shard_index = std::stoi(shard.substr(0, slash));
+      r.shard_count = std::stoi(shard.substr(slash + 1));
+    } catch (const std::exception&) {
+      throw InputError(run_yaml.string(), 0, "shard", "expected I/N, got '" + shard + "'");
+    }
+  }
+  ReportSummary s = WriteAnalysisReport(r, results_dir, title);
+  return s;
 }
 }  // namespace graspkit::reports

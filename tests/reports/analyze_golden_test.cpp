@@ -133,6 +133,13 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
   for (const char* f : {"trials.csv", "first_finger_counts.csv", "patterns.csv", "first_force.csv", "displacement.csv"})
     EXPECT_EQ(Slurp(all / f), Slurp(merged / f)) << f;
   EXPECT_TRUE(fs::exists(merged / "index.html"));
+  EXPECT_TRUE(fs::exists(merged / "figures" / "markers_S1-01.png"));  // per-trial figures from the study's recordings
+  // `grasp report` on a --no-report folder: run.yaml names the study, so the per-trial figures
+  // (forces, Fig. 5.4) are drawn too, not only the summary ones.
+  ASSERT_EQ(RunGrasp("report " + all.string()), 0);
+  for (const char* f : {"index.html", "figures/forces_S1-01.png", "figures/markers_S1-01.png", "figures/first_force.png"})
+    EXPECT_TRUE(fs::exists(all / f)) << f;
+  EXPECT_NE(Slurp(all / "index.html").find("figures/marker_disp_S1-01.png"), std::string::npos);
   // The same shard twice is refused (exit 3), and a bad shard spec is a usage error (exit 2).
   EXPECT_EQ(RunGrasp("merge " + s0.string() + " " + s0.string() + " --out " + Temp("dup").string()), 3);
   EXPECT_EQ(RunGrasp("analyze " + study.string() + " --shard 2/2 --out " + Temp("bad").string()), 3);

@@ -9,6 +9,7 @@
 //   marker_disp_<trial>  first contact t1..t2, grip t2..t_u, lift (Fig. 5.4), one trial per first
 //                     finger; positions on the object, and displacements from rest
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "graspkit/analysis/results.hpp"
@@ -37,5 +38,10 @@ namespace graspkit::reports {
 /// The figures of WriteTrialFigures plus the study report (summary figures, tables, index.html),
 /// with the study, shard and trial counts as the page's inputs. What `grasp analyze`, `grasp
 /// merge` and `grasp demo` call after writing the tables.
-ReportSummary WriteAnalysisReport(const analysis::StudyResult& result, const std::filesystem::path& results_dir);
+ReportSummary WriteAnalysisReport(const analysis::StudyResult& result, const std::filesystem::path& results_dir,
+                                  const std::string& title = "");
+/// `grasp report RESULTS_DIR`: with run.yaml (a `grasp analyze`/`merge` folder), the results are
+/// read back (analysis::MergeShards) and WriteAnalysisReport runs, so the per-trial figures come
+/// back too while the study folder run.yaml names still exists; without it, WriteStudyReport.
+ReportSummary WriteReportFromResults(const std::filesystem::path& results_dir, const std::string& title = "");
 }  // namespace graspkit::reports
