@@ -224,7 +224,7 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
   double y_lo = y_fixed_ ? y_lo_ : yr.lo, y_hi = y_fixed_ ? y_hi_ : yr.hi;
   bool two_line_categories = false;
   for (const auto& c : categories_) two_line_categories = two_line_categories || c.find('\n') != std::string::npos;
-  const double vp_x0 = 0.11, vp_x1 = 0.97, vp_y0 = categories_.empty() ? 0.12 : two_line_categories ? 0.2 : 0.16, vp_y1 = 0.91;
+  const double vp_x0 = 0.11, vp_x1 = 0.97, vp_y0 = categories_.empty() ? 0.13 : two_line_categories ? 0.2 : 0.16, vp_y1 = 0.91;
   if (equal_aspect_) {
     // mm per pixel the same on both axes: widen the range that is too small, about its centre.
     const double w_px = (vp_x1 - vp_x0) * width_px_, h_px = (vp_y1 - vp_y0) * height_px_;

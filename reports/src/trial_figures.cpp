@@ -292,7 +292,9 @@ std::vector<ReportFigure> WriteTrialFigures(const analysis::StudyResult& r, cons
   if (!dfdt.empty()) {
     dfdt.AddHLine(0.0, "");
     dfdt.Save(results_dir / "figures" / "dfdt_patterns");
-    out.push_back({"figures/dfdt_patterns.png", "Time derivative of the first finger's force, one example per pattern (cf. thesis Fig. 5.11)",
+    out.push_back({"figures/dfdt_patterns.png", "Time derivative of the first finger's force, one example per pattern, from 0.05 s before "
+                   "the first contact t1 to that trial's second contact t2 (t1 + 0.1 s when t2 follows within 0.05 s); the zero-phase filter "
+                   "starts the rise slightly before t1 (cf. thesis Fig. 5.11)",
                    "Contact force"});
   }
   return out;
