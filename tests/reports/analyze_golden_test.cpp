@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
-#include <regex>
+#include <vector>
 #include <string>
 
 #include "graspkit/reports/html.hpp"
@@ -36,6 +36,19 @@ fs::path Temp(const std::string& name) {
   return d;
 }
 
+// Every src="..." and href="..." of the page, in order (a plain scan: GCC 12's std::regex
+// trips -Wmaybe-uninitialized in the sanitizer build).
+std::vector<std::string> PageRefs(const std::string& html) {
+  std::vector<std::string> refs;
+  for (const std::string key : {"src=\"", "href=\""})
+    for (std::size_t p = html.find(key); p != std::string::npos; p = html.find(key, p + 1)) {
+      const std::size_t b = p + key.size(), e = html.find('"', b);
+      if (e == std::string::npos) break;
+      refs.push_back(html.substr(b, e - b));
+    }
+  return refs;
+}
+
 // Checks the page and every figure it references; returns the number of PNGs.
 int CheckPage(const fs::path& dir) {
   const std::string html = Slurp(dir / "index.html");
@@ -44,9 +57,8 @@ int CheckPage(const fs::path& dir) {
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
   int pngs = 0;
-  const std::regex ref(R"re((?:src|href)="([^"]+)")re");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it) {
-    const fs::path p = dir / (*it)[1].str();
+  for (const std::string& r : PageRefs(html)) {
+    const fs::path p = dir / r;
     EXPECT_TRUE(fs::exists(p)) << p;
     if (p.extension() == ".png") {
       const cv::Mat img = cv::imread(p.string());

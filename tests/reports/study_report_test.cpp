@@ -5,7 +5,7 @@
 
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
-#include <regex>
+#include <vector>
 
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
@@ -16,6 +16,19 @@ using namespace graspkit;
 using namespace graspkit::reports;
 
 namespace {
+// Every src="..." and href="..." of the page, in order (a plain scan: GCC 12's std::regex
+// trips -Wmaybe-uninitialized in the sanitizer build).
+std::vector<std::string> PageRefs(const std::string& html) {
+  std::vector<std::string> refs;
+  for (const std::string key : {"src=\"", "href=\""})
+    for (std::size_t p = html.find(key); p != std::string::npos; p = html.find(key, p + 1)) {
+      const std::size_t b = p + key.size(), e = html.find('"', b);
+      if (e == std::string::npos) break;
+      refs.push_back(html.substr(b, e - b));
+    }
+  return refs;
+}
+
 // A results folder as `grasp analyze` writes it (FORMATS.md columns), with known aggregates.
 fs::path MakeResults() {
   const fs::path dir = fs::temp_directory_path() / ("graspkit_report_" + std::to_string(::getpid()));
@@ -54,10 +67,10 @@ TEST(StudyReport, WritesFiguresPageAndMatchingTables) {
   std::ifstream in(dir / "index.html");
   const std::string html((std::istreambuf_iterator<char>(in)), {});
   // Every referenced file exists; PNGs decode at the default size; SVGs are XML documents.
-  std::regex ref(R"re((?:src|href)="([^"]+)")re");
   std::size_t refs = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it, ++refs) {
-    const fs::path p = dir / (*it)[1].str();
+  for (const std::string& r : PageRefs(html)) {
+    ++refs;
+    const fs::path p = dir / r;
     ASSERT_TRUE(fs::exists(p)) << p;
     if (p.extension() == ".png") {
       const cv::Mat img = cv::imread(p.string());
