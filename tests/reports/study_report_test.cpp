@@ -42,7 +42,9 @@ fs::path MakeResults() {
       for (const char* mass : {"30", "230"})
         for (int rep = 0; rep < 3; ++rep, ++k) {
           const bool idx = rep != 2;
-          w.Row().Add(std::string("t") + std::to_string(k)).Add(s).Add(speed).Add(mass).Add("ok")
+          std::string id = "t";  // not "t" + to_string(k): GCC 12's -Wrestrict false positive (PR 105329)
+          id += std::to_string(k);
+          w.Row().Add(id).Add(s).Add(speed).Add(mass).Add("ok")
               .Add(idx ? "index" : "thumb").Add(idx ? "I" : "III").Add(0.1 + 0.01 * rep)
               .Add(0.5 + rep).Add(1.0).Add(1.5 + rep).Add(0.8).Add(10.0).Add(20.0).Add(5.0).Add(8.0).Add(12.0);
         }
