@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
-#include <regex>
+#include <vector>
 #include <string>
 
 #include "graspkit/reports/html.hpp"
@@ -36,6 +36,19 @@ fs::path Temp(const std::string& name) {
   return d;
 }
 
+// Every src="..." and href="..." of the page, in order (a plain scan: GCC 12's std::regex
+// trips -Wmaybe-uninitialized in the sanitizer build).
+std::vector<std::string> PageRefs(const std::string& html) {
+  std::vector<std::string> refs;
+  for (const std::string key : {"src=\"", "href=\""})
+    for (std::size_t p = html.find(key); p != std::string::npos; p = html.find(key, p + 1)) {
+      const std::size_t b = p + key.size(), e = html.find('"', b);
+      if (e == std::string::npos) break;
+      refs.push_back(html.substr(b, e - b));
+    }
+  return refs;
+}
+
 // Checks the page and every figure it references; returns the number of PNGs.
 int CheckPage(const fs::path& dir) {
   const std::string html = Slurp(dir / "index.html");
@@ -44,9 +57,8 @@ int CheckPage(const fs::path& dir) {
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
   int pngs = 0;
-  const std::regex ref(R"re((?:src|href)="([^"]+)")re");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it) {
-    const fs::path p = dir / (*it)[1].str();
+  for (const std::string& r : PageRefs(html)) {
+    const fs::path p = dir / r;
     EXPECT_TRUE(fs::exists(p)) << p;
     if (p.extension() == ".png") {
       const cv::Mat img = cv::imread(p.string());
@@ -82,18 +94,36 @@ TEST(GraspAnalyzeGolden, EveryShippedSampleGivesItsFilesFiguresAndPage) {
     const char* study;
     std::vector<const char*> files;
     int min_pngs;
+    std::vector<const char*> marker_trials;  ///< Fig. 5.4 examples (first index-, thumb-, both-first trial)
   };
   const std::vector<Case> cases = {
       {"contact_force", {"trials.csv", "first_finger_counts.csv", "patterns.csv", "first_force.csv", "displacement.csv", "run.yaml",
-                         "figures/first_force.png", "figures/dfdt_patterns.png", "figures/first_finger.png"}, 8},
-      {"displacement", {"trials.csv", "displacement.csv", "figures/displacement.png", "figures/displacement_phase.png"}, 3},
-      {"finger_motion", {"trials.csv", "figures/finger_ratio.png", "figures/theta_ranges.png"}, 2},
+                         "figures/first_force.png", "figures/dfdt_patterns.png", "figures/first_finger.png",
+                         "figures/displacement_phase_finger.png"}, 14, {"S1-01", "S1-03", "S1-04"}},
+      {"displacement", {"trials.csv", "displacement.csv", "figures/displacement.png", "figures/displacement_phase.png",
+                        "figures/displacement_phase_finger.png"}, 10, {"S1-01", "S1-02", "S2-07"}},
+      {"finger_motion", {"trials.csv", "figures/finger_ratio.png", "figures/theta_ranges.png"}, 2, {}},
   };
   for (const auto& c : cases) {
     const fs::path out = Temp(c.study);
     ASSERT_EQ(RunGrasp("analyze " + (data / c.study).string() + " --out " + out.string()), 0) << c.study;
     for (const char* f : c.files) EXPECT_TRUE(fs::exists(out / f)) << c.study << ": " << f;
     EXPECT_GE(CheckPage(out), c.min_pngs) << c.study;
+    // Fig. 5.4: both views of each example, PNG (at the figure's 900 × 680) and SVG, on the page.
+    const std::string html = Slurp(out / "index.html");
+    for (const char* trial : c.marker_trials)
+      for (const std::string stem : {"markers_", "marker_disp_"}) {
+        const std::string png = "figures/" + stem + trial + ".png", svg = "figures/" + stem + trial + ".svg";
+        EXPECT_NE(html.find("src=\"" + png + "\""), std::string::npos) << c.study << ": " << png;
+        EXPECT_NE(html.find("href=\"" + svg + "\""), std::string::npos) << c.study << ": " << svg;
+        const cv::Mat img = cv::imread((out / png).string());
+        ASSERT_FALSE(img.empty()) << c.study << ": " << png;
+        EXPECT_EQ(img.cols, 900) << png;
+        EXPECT_EQ(img.rows, 680) << png;
+      }
+    if (!c.marker_trials.empty()) {
+      EXPECT_NE(html.find("cf. thesis Fig. 5.4"), std::string::npos) << c.study;
+    }
     CheckTablesInPage(out);
     // Nothing half-written: no temporary files left.
     for (const auto& e : fs::recursive_directory_iterator(out))
@@ -115,6 +145,13 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
   for (const char* f : {"trials.csv", "first_finger_counts.csv", "patterns.csv", "first_force.csv", "displacement.csv"})
     EXPECT_EQ(Slurp(all / f), Slurp(merged / f)) << f;
   EXPECT_TRUE(fs::exists(merged / "index.html"));
+  EXPECT_TRUE(fs::exists(merged / "figures" / "markers_S1-01.png"));  // per-trial figures from the study's recordings
+  // `grasp report` on a --no-report folder: run.yaml names the study, so the per-trial figures
+  // (forces, Fig. 5.4) are drawn too, not only the summary ones.
+  ASSERT_EQ(RunGrasp("report " + all.string()), 0);
+  for (const char* f : {"index.html", "figures/forces_S1-01.png", "figures/markers_S1-01.png", "figures/first_force.png"})
+    EXPECT_TRUE(fs::exists(all / f)) << f;
+  EXPECT_NE(Slurp(all / "index.html").find("figures/marker_disp_S1-01.png"), std::string::npos);
   // The same shard twice is refused (exit 3), and a bad shard spec is a usage error (exit 2).
   EXPECT_EQ(RunGrasp("merge " + s0.string() + " " + s0.string() + " --out " + Temp("dup").string()), 3);
   EXPECT_EQ(RunGrasp("analyze " + study.string() + " --shard 2/2 --out " + Temp("bad").string()), 3);

@@ -5,7 +5,7 @@
 
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
-#include <regex>
+#include <vector>
 
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
@@ -16,6 +16,19 @@ using namespace graspkit;
 using namespace graspkit::reports;
 
 namespace {
+// Every src="..." and href="..." of the page, in order (a plain scan: GCC 12's std::regex
+// trips -Wmaybe-uninitialized in the sanitizer build).
+std::vector<std::string> PageRefs(const std::string& html) {
+  std::vector<std::string> refs;
+  for (const std::string key : {"src=\"", "href=\""})
+    for (std::size_t p = html.find(key); p != std::string::npos; p = html.find(key, p + 1)) {
+      const std::size_t b = p + key.size(), e = html.find('"', b);
+      if (e == std::string::npos) break;
+      refs.push_back(html.substr(b, e - b));
+    }
+  return refs;
+}
+
 // A results folder as `grasp analyze` writes it (FORMATS.md columns), with known aggregates.
 fs::path MakeResults() {
   const fs::path dir = fs::temp_directory_path() / ("graspkit_report_" + std::to_string(::getpid()));
@@ -29,7 +42,9 @@ fs::path MakeResults() {
       for (const char* mass : {"30", "230"})
         for (int rep = 0; rep < 3; ++rep, ++k) {
           const bool idx = rep != 2;
-          w.Row().Add(std::string("t") + std::to_string(k)).Add(s).Add(speed).Add(mass).Add("ok")
+          std::string id = "t";  // not "t" + to_string(k): GCC 12's -Wrestrict false positive (PR 105329)
+          id += std::to_string(k);
+          w.Row().Add(id).Add(s).Add(speed).Add(mass).Add("ok")
               .Add(idx ? "index" : "thumb").Add(idx ? "I" : "III").Add(0.1 + 0.01 * rep)
               .Add(0.5 + rep).Add(1.0).Add(1.5 + rep).Add(0.8).Add(10.0).Add(20.0).Add(5.0).Add(8.0).Add(12.0);
         }
@@ -49,15 +64,15 @@ TEST(StudyReport, WritesFiguresPageAndMatchingTables) {
   EXPECT_EQ(s.failed_trials, 1u);
   EXPECT_EQ(s.tables, 2u);
   // first_finger, first_force, patterns_index, patterns_thumb, displacement, displacement_phase,
-  // finger_ratio, theta_ranges.
-  EXPECT_EQ(s.figures, 8u);
+  // displacement_phase_finger, finger_ratio, theta_ranges.
+  EXPECT_EQ(s.figures, 9u);
   std::ifstream in(dir / "index.html");
   const std::string html((std::istreambuf_iterator<char>(in)), {});
   // Every referenced file exists; PNGs decode at the default size; SVGs are XML documents.
-  std::regex ref(R"re((?:src|href)="([^"]+)")re");
   std::size_t refs = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it, ++refs) {
-    const fs::path p = dir / (*it)[1].str();
+  for (const std::string& r : PageRefs(html)) {
+    ++refs;
+    const fs::path p = dir / r;
     ASSERT_TRUE(fs::exists(p)) << p;
     if (p.extension() == ".png") {
       const cv::Mat img = cv::imread(p.string());
@@ -71,7 +86,7 @@ TEST(StudyReport, WritesFiguresPageAndMatchingTables) {
       EXPECT_NE(t.rfind("</svg>"), std::string::npos) << p;
     }
   }
-  EXPECT_EQ(refs, 16u);
+  EXPECT_EQ(refs, 18u);
   // The page's tables carry the CSV cells.
   const TextTable trials = ReadCsvText(dir / "trials.csv");
   for (const auto& row : trials.rows)
