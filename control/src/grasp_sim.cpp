@@ -3,8 +3,10 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
+#include <sundials/sundials_linearsolver.h>
 #include <sunmatrix/sunmatrix_dense.h>
+
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <chrono>
@@ -26,6 +28,7 @@ constexpr int kPhi = 10;           // gauge filter outputs φ1, φ2
 constexpr int kObjX = 12, kObjV = 13;
 constexpr int kRoots = 4;          // contact 1, contact 2, stick/slip, tipping
 constexpr double kGravity = 9.81;
+using Jet = ceres::Jet<double, kN>;
 
 // ---------------------------------------------------------------------------------------------
 // Plant: the continuous part, with the discrete modes that switch at root-found events.
@@ -41,35 +44,74 @@ struct Plant {
   double slip_dir = 0;           // ±1 while slipping
   bool tipped = false;
 
-  double Penetration(const double* s, int f) const {
+  // The finger equations on precomputed constants (no divisions per call), for doubles and for
+  // the Jets that give CVODE the exact Jacobian.
+  std::array<models::FingerRhsConstants<double>, 2> q;
+  std::array<models::FingerRhsConstants<Jet>, 2> qj;
+
+  void Prepare() {
+    for (int f = 0; f < 2; ++f) {
+      q[f] = models::FingerRhsConstants<double>::From(p[f]);
+      const auto& a = p[f];
+      const models::FingerRhsParams<Jet> pj{Jet(a.R), Jet(a.L), Jet(a.k_t), Jet(a.J), Jet(a.lead), Jet(a.m_carriage),
+                                            Jet(a.c), Jet(a.F_c), Jet(a.F_s), Jet(a.v_s), Jet(a.v_eps), Jet(a.k_f),
+                                            Jet(a.c_f), Jet(a.m_tip)};
+      qj[f] = models::FingerRhsConstants<Jet>::From(pj);
+    }
+  }
+
+  template <class T>
+  T Penetration(const T* s, int f) const {
     return f == 0 ? s[models::kY] - s[kObjX] - gap0[0] : s[5 + models::kY] + s[kObjX] - gap0[1];
   }
-  double PenetrationRate(const double* s, int f) const {
+  template <class T>
+  T PenetrationRate(const T* s, int f) const {
     return f == 0 ? s[models::kW] - s[kObjV] : s[5 + models::kW] + s[kObjV];
   }
-  double PadForce(const double* s, int f) const {
-    return models::CalcPadForce(pad[f].k_N_per_m_n, pad[f].n, pad[f].alpha_s_per_m, Penetration(s, f),
-                                PenetrationRate(s, f));
+  template <class T>
+  T PadForce(const T* s, int f) const {
+    return models::CalcPadForce<T, double>(T(pad[f].k_N_per_m_n), pad[f].n, T(pad[f].alpha_s_per_m), Penetration(s, f),
+                                           PenetrationRate(s, f));
   }
   double Gauge(const double* s, int f) const { return models::CalcGaugeForce(p[f], s + 5 * f); }
   double StaticLimit() const { return mu_s * mass * kGravity; }
   double TipLimit() const { return mass * kGravity * width / 2.0; }
 
-  /// Returns false if the state is not finite (the integrator then retries with a smaller step).
-  bool Rhs(const double* s, double* ds) const {
-    const double F1 = PadForce(s, 0), F2 = PadForce(s, 1);
-    models::CalcFingerDerivatives(p[0], s, u[0], F1, ds);
-    models::CalcFingerDerivatives(p[1], s + 5, u[1], F2, ds + 5);
-    for (int f = 0; f < 2; ++f) ds[kPhi + f] = (Gauge(s, f) - s[kPhi + f]) / tau_filter;
+  template <class T>
+  void Derivatives(const std::array<models::FingerRhsConstants<T>, 2>& c, const T* s, T* ds) const {
+    const T F1 = PadForce(s, 0), F2 = PadForce(s, 1);
+    models::CalcFingerDerivatives(c[0], s, T(u[0]), F1, ds);
+    models::CalcFingerDerivatives(c[1], s + 5, T(u[1]), F2, ds + 5);
+    for (int f = 0; f < 2; ++f) ds[kPhi + f] = (c[f].k_f * (s[5 * f + models::kX] - s[5 * f + models::kY]) - s[kPhi + f]) / tau_filter;
     if (sticking) {
-      ds[kObjX] = 0.0;
-      ds[kObjV] = 0.0;
+      ds[kObjX] = T(0.0);
+      ds[kObjV] = T(0.0);
     } else {
       ds[kObjX] = s[kObjV];
       ds[kObjV] = (F1 - F2 - slip_dir * mu_k * mass * kGravity) / mass;
     }
+  }
+
+  /// Returns false if the state is not finite (the integrator then retries with a smaller step).
+  bool Rhs(const double* s, double* ds) const {
+    Derivatives(q, s, ds);
     for (int k = 0; k < kN; ++k)
       if (!std::isfinite(ds[k])) return false;
+    return true;
+  }
+
+  /// Dense Jacobian ∂f/∂s (column-major, leading dimension kN) by forward-mode automatic
+  /// differentiation of the same equations: exact, and cheaper than kN difference quotients.
+  bool Jacobian(const double* s, double* jac_colmajor) const {
+    std::array<Jet, kN> sj, dj;
+    for (int k = 0; k < kN; ++k) sj[k] = Jet(s[k], k);
+    Derivatives(qj, sj.data(), dj.data());
+    for (int r = 0; r < kN; ++r)
+      for (int c = 0; c < kN; ++c) {
+        const double v = dj[r].v[c];
+        if (!std::isfinite(v)) return false;
+        jac_colmajor[c * kN + r] = v;
+      }
     return true;
   }
 
@@ -103,13 +145,166 @@ class Stepper {
   virtual void AddStats(SolverStats* st) = 0;
 };
 
+// Fixed-length (kN) versions of the serial N_Vector operations CVODE calls most. The library's
+// generic loops (run-time length, dispatch on special coefficients) took ~45 % of all
+// instructions for this 14-state system; these do the same arithmetic in the same order, with
+// the length known to the compiler. Installed on the template vector, they are inherited by
+// every clone CVODE makes.
+namespace fastvec {
+inline double* D(N_Vector v) { return NV_DATA_S(v); }
+void LinearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+  const double *xd = D(x), *yd = D(y);
+  double* zd = D(z);
+  for (int i = 0; i < kN; ++i) zd[i] = a * xd[i] + b * yd[i];
+}
+void Const(sunrealtype c, N_Vector z) { std::fill_n(D(z), kN, c); }
+void Prod(N_Vector x, N_Vector y, N_Vector z) {
+  for (int i = 0; i < kN; ++i) D(z)[i] = D(x)[i] * D(y)[i];
+}
+void Div(N_Vector x, N_Vector y, N_Vector z) {
+  for (int i = 0; i < kN; ++i) D(z)[i] = D(x)[i] / D(y)[i];
+}
+void Scale(sunrealtype c, N_Vector x, N_Vector z) {
+  for (int i = 0; i < kN; ++i) D(z)[i] = c * D(x)[i];
+}
+void Abs(N_Vector x, N_Vector z) {
+  for (int i = 0; i < kN; ++i) D(z)[i] = std::abs(D(x)[i]);
+}
+void Inv(N_Vector x, N_Vector z) {
+  for (int i = 0; i < kN; ++i) D(z)[i] = 1.0 / D(x)[i];
+}
+void AddConst(N_Vector x, sunrealtype b, N_Vector z) {
+  for (int i = 0; i < kN; ++i) D(z)[i] = D(x)[i] + b;
+}
+sunrealtype MaxNorm(N_Vector x) {
+  double m = 0.0;
+  for (int i = 0; i < kN; ++i) m = std::max(m, std::abs(D(x)[i]));
+  return m;
+}
+sunrealtype WSqrSum(N_Vector x, N_Vector w) {
+  double s = 0.0;
+  for (int i = 0; i < kN; ++i) {
+    const double p = D(x)[i] * D(w)[i];
+    s += p * p;
+  }
+  return s;
+}
+sunrealtype WrmsNorm(N_Vector x, N_Vector w) { return std::sqrt(WSqrSum(x, w) / kN); }
+int LinearCombination(int n, sunrealtype* c, N_Vector* x, N_Vector z) {
+  std::array<double, kN> acc;
+  for (int i = 0; i < kN; ++i) acc[i] = c[0] * D(x[0])[i];
+  for (int j = 1; j < n; ++j)
+    for (int i = 0; i < kN; ++i) acc[i] += c[j] * D(x[j])[i];
+  std::copy(acc.begin(), acc.end(), D(z));
+  return 0;
+}
+int ScaleAddMulti(int n, sunrealtype* a, N_Vector x, N_Vector* y, N_Vector* z) {
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < kN; ++i) D(z[j])[i] = a[j] * D(x)[i] + D(y[j])[i];
+  return 0;
+}
+// The two dense-matrix operations of every linear-solver setup (M = I − γJ from the saved J).
+int MatCopy(SUNMatrix a, SUNMatrix b) {
+  std::copy_n(SUNDenseMatrix_Data(a), kN * kN, SUNDenseMatrix_Data(b));
+  return 0;
+}
+int MatScaleAddI(sunrealtype c, SUNMatrix a) {
+  double* d = SUNDenseMatrix_Data(a);
+  for (int k = 0; k < kN * kN; ++k) d[k] *= c;
+  for (int k = 0; k < kN; ++k) d[k * kN + k] += 1.0;
+  return 0;
+}
+int MatZero(SUNMatrix a) {
+  std::fill_n(SUNDenseMatrix_Data(a), kN * kN, 0.0);
+  return 0;
+}
+void Install(SUNMatrix m) {
+  m->ops->copy = MatCopy;
+  m->ops->scaleaddi = MatScaleAddI;
+  m->ops->zero = MatZero;
+}
+void Install(N_Vector v) {
+  v->ops->nvlinearsum = LinearSum;
+  v->ops->nvconst = Const;
+  v->ops->nvprod = Prod;
+  v->ops->nvdiv = Div;
+  v->ops->nvscale = Scale;
+  v->ops->nvabs = Abs;
+  v->ops->nvinv = Inv;
+  v->ops->nvaddconst = AddConst;
+  v->ops->nvmaxnorm = MaxNorm;
+  v->ops->nvmaxnormlocal = MaxNorm;
+  v->ops->nvwrmsnorm = WrmsNorm;
+  v->ops->nvwsqrsumlocal = WSqrSum;
+  v->ops->nvlinearcombination = LinearCombination;
+  v->ops->nvscaleaddmulti = ScaleAddMulti;
+}
+}  // namespace fastvec
+
+// Dense direct linear solver for CVODE's Newton systems, on Eigen's fixed-size (14×14) LU with
+// partial pivoting. SUNDIALS' own dense solver (SUNLinSol_Dense) does the same algebra with
+// run-time-sized loops and dominated the run time (about 30 % of all instructions in its GETRF/GETRS).
+// The SUNLinearSolver is only glue: the factorization is Eigen's.
+struct EigenLuContent {
+  Eigen::PartialPivLU<Eigen::Matrix<double, kN, kN>> lu;
+  long last_flag = 0;
+};
+
+SUNLinearSolver NewEigenLuSolver(SUNContext ctx) {
+  SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
+  if (S == nullptr) return nullptr;
+  S->content = new EigenLuContent;
+  S->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+  S->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+  S->ops->initialize = [](SUNLinearSolver) { return static_cast<int>(SUNLS_SUCCESS); };
+  S->ops->setup = [](SUNLinearSolver ls, SUNMatrix A) {
+    auto* c = static_cast<EigenLuContent*>(ls->content);
+    c->lu.compute(Eigen::Map<const Eigen::Matrix<double, kN, kN>>(SUNDenseMatrix_Data(A)));
+    // A zero pivot: tell CVODE the setup failed recoverably (it then cuts the step), as the
+    // SUNDIALS dense solver does with the failing column.
+    const auto d = c->lu.matrixLU().diagonal();
+    for (int k = 0; k < kN; ++k)
+      if (!(std::abs(d[k]) > 0.0) || !std::isfinite(d[k])) return static_cast<int>(c->last_flag = k + 1);
+    c->last_flag = 0;
+    return static_cast<int>(SUNLS_SUCCESS);
+  };
+  S->ops->solve = [](SUNLinearSolver ls, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+    // Forward and back substitution with Eigen's factors (P A = L U), written out for the fixed
+    // size: Eigen's generic triangular solvers cost as much as the factorization here.
+    const auto* c = static_cast<const EigenLuContent*>(ls->content);
+    const auto& lu = c->lu.matrixLU();
+    const auto& perm = c->lu.permutationP().indices();
+    std::array<double, kN> z;
+    const double* bd = N_VGetArrayPointer(b);
+    for (int i = 0; i < kN; ++i) z[perm[i]] = bd[i];
+    for (int j = 0; j < kN; ++j)
+      for (int i = j + 1; i < kN; ++i) z[i] -= lu(i, j) * z[j];
+    for (int j = kN - 1; j >= 0; --j) {
+      z[j] /= lu(j, j);
+      for (int i = 0; i < j; ++i) z[i] -= lu(i, j) * z[j];
+    }
+    std::copy(z.begin(), z.end(), N_VGetArrayPointer(x));
+    return static_cast<int>(SUNLS_SUCCESS);
+  };
+  S->ops->lastflag = [](SUNLinearSolver ls) -> sunindextype { return static_cast<EigenLuContent*>(ls->content)->last_flag; };
+  S->ops->free = [](SUNLinearSolver ls) {
+    if (ls == nullptr) return static_cast<int>(SUNLS_SUCCESS);
+    delete static_cast<EigenLuContent*>(ls->content);
+    ls->content = nullptr;
+    SUNLinSolFreeEmpty(ls);
+    return static_cast<int>(SUNLS_SUCCESS);
+  };
+  return S;
+}
+
 // CVODE, BDF with a dense direct solver (the pads make the system stiff).
 class CvodeStepper final : public Stepper {
  public:
   CvodeStepper(Plant* plant, double rtol, const double* y0) : plant_(plant) {
     if (SUNContext_Create(nullptr, &ctx_) != 0) throw std::runtime_error("SUNContext_Create failed");
     y_ = N_VNew_Serial(kN, ctx_);
-    atol_ = N_VNew_Serial(kN, ctx_);
+    fastvec::Install(y_);
+    atol_ = N_VClone(y_);
     std::copy(y0, y0 + kN, N_VGetArrayPointer(y_));
     // Absolute tolerances = rtol × typical magnitudes: 0.1 A, 1 mm, 1 mm/s, 0.1 N.
     double* a = N_VGetArrayPointer(atol_);
@@ -124,8 +319,11 @@ class CvodeStepper final : public Stepper {
     Check(CVodeInit(mem_, &CvodeStepper::RhsFn, 0.0, y_), "CVodeInit");
     Check(CVodeSVtolerances(mem_, rtol, atol_), "CVodeSVtolerances");
     A_ = SUNDenseMatrix(kN, kN, ctx_);
-    ls_ = SUNLinSol_Dense(y_, A_, ctx_);
+    fastvec::Install(A_);
+    ls_ = NewEigenLuSolver(ctx_);
+    if (ls_ == nullptr) throw std::runtime_error("SUNLinSolNewEmpty failed");
     Check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
+    Check(CVodeSetJacFn(mem_, &CvodeStepper::JacFn), "CVodeSetJacFn");
     Check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
     Check(CVodeRootInit(mem_, kRoots, &CvodeStepper::RootFn), "CVodeRootInit");
     int dirs[kRoots];
@@ -244,6 +442,10 @@ class CvodeStepper final : public Stepper {
   static int RhsFn(sunrealtype, N_Vector y, N_Vector ydot, void* ud) {
     auto* self = static_cast<CvodeStepper*>(ud);
     return self->plant_->Rhs(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : 1;  // 1 = recoverable
+  }
+  static int JacFn(sunrealtype, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector) {
+    auto* self = static_cast<CvodeStepper*>(ud);
+    return self->plant_->Jacobian(N_VGetArrayPointer(y), SUNDenseMatrix_Data(J)) ? 0 : 1;  // 1 = recoverable
   }
   static int RootFn(sunrealtype, N_Vector y, sunrealtype* g, void* ud) {
     static_cast<CvodeStepper*>(ud)->plant_->Roots(N_VGetArrayPointer(y), g);
@@ -670,6 +872,7 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
   plant.h_c = sc.contact_height_mm * 1e-3;
   plant.gap0 = {sc.d1_effective_mm() * 1e-3, sc.d2_effective_mm() * 1e-3};
   plant.tau_filter = 1.0 / (2.0 * M_PI * sc.gauge_lowpass_hz);
+  plant.Prepare();
 
   std::array<double, kN> y{};
   std::unique_ptr<Stepper> stepper;
