@@ -485,7 +485,9 @@ class Rk4Stepper final : public Stepper {
     std::array<double, kN> y1;
     std::array<double, kRoots> g1;
     while (t_ < tout) {
-      const double hh = std::min(h_, tout - t_);
+      // Land on tout exactly when it is within round-off of a full step: t_ accumulates sums of
+      // h, and a sliver step of ~1e-19 s would cost four RHS evaluations for nothing.
+      const double hh = tout - t_ <= h_ * (1.0 + 1e-9) ? tout - t_ : h_;
       if (!RkStep(y_.data(), hh, y1.data())) {
         r.kind = Advance::kFailed;
         r.t = t_;
