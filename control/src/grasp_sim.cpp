@@ -794,9 +794,85 @@ models::FingerParams ApplyPad(models::FingerParams p, const std::string& pad) {
 
 std::string At(double t) { return "t = " + FormatNumber(std::round(t * 1e6) / 1e6) + " s"; }
 
+// The fingers of the plant: the model with the scenario's pads and finger 2's motor mismatch.
+std::array<models::FingerParams, 2> PlantFingers(const GraspModel& model, const Scenario& sc) {
+  std::array<models::FingerParams, 2> fp = {ApplyPad(model.fingers[0], sc.pad1), ApplyPad(model.fingers[1], sc.pad2)};
+  fp[1].k_t_Nm_per_A *= sc.k_t_scale;
+  fp[1].R_ohm *= sc.R_scale;
+  fp[1].F_c_N *= sc.friction_scale;
+  fp[1].F_s_N *= sc.friction_scale;
+  fp[1].c_N_s_per_m *= sc.friction_scale;
+  for (int i = 0; i < 2; ++i) {
+    try {
+      fp[i].Validate();
+    } catch (const std::invalid_argument& e) {
+      throw InputError("finger model " + std::to_string(i + 1), e.what());
+    }
+  }
+  return fp;
+}
+
+Plant MakePlant(const std::array<models::FingerParams, 2>& fp, const Scenario& sc) {
+  Plant plant;
+  for (int i = 0; i < 2; ++i) {
+    plant.p[i] = models::FingerRhsParams<double>::FromParams(fp[i]);
+    plant.pad[i] = fp[i].pad;
+  }
+  plant.mass = sc.mass_g * 1e-3;
+  plant.mu_s = sc.mu_static;
+  plant.mu_k = sc.mu_kinetic;
+  plant.width = sc.width_mm * 1e-3;
+  plant.h_c = sc.contact_height_mm * 1e-3;
+  plant.gap0 = {sc.d1_effective_mm() * 1e-3, sc.d2_effective_mm() * 1e-3};
+  plant.tau_filter = 1.0 / (2.0 * M_PI * sc.gauge_lowpass_hz);
+  plant.Prepare();
+  return plant;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
+
+double JacobianCheck(const GraspModel& model, const Scenario& sc) {
+  std::string why;
+  if (!sc.IsValid(&why)) throw InputError("scenario " + sc.name, why);
+  Plant plant = MakePlant(PlantFingers(model, sc), sc);
+  // Both pads pressed (0.2 and 0.1 mm), beams deflected, fingers and object moving, the object
+  // slipping; then the same with the object stuck and finger 2 free.
+  std::array<double, kN> s{};
+  s[models::kI] = 0.05, s[models::kY] = plant.gap0[0] + 2.1e-4, s[models::kX] = s[models::kY] + 1e-4;
+  s[models::kV] = 5e-3, s[models::kW] = 6e-3;
+  s[5 + models::kI] = -0.02, s[5 + models::kY] = plant.gap0[1] + 0.9e-4, s[5 + models::kX] = s[5 + models::kY] + 5e-5;
+  s[5 + models::kV] = 2e-3, s[5 + models::kW] = 1e-3;
+  s[kPhi] = 0.3, s[kPhi + 1] = 0.2, s[kObjX] = 1e-5, s[kObjV] = 1e-3;
+  plant.u = {2.0, -1.0};
+  double worst = 0.0;
+  for (int variant = 0; variant < 2; ++variant) {
+    plant.sticking = variant == 1;
+    plant.slip_dir = variant == 1 ? 0.0 : 1.0;
+    if (variant == 1) s[5 + models::kY] = plant.gap0[1] - 1e-3, s[kObjV] = 0.0;
+    std::array<double, kN * kN> jac{};
+    plant.Jacobian(s.data(), jac.data());
+    for (int r = 0; r < kN; ++r) {
+      std::array<double, kN> fd{};
+      double row_scale = 0.0;
+      for (int c = 0; c < kN; ++c) {
+        // Central difference, step relative to the state's size (positions ~mm, speeds ~mm/s).
+        const double h = 1e-6 * std::max(std::abs(s[c]), 1e-3);
+        std::array<double, kN> sp = s, sm = s, fp{}, fm{};
+        sp[c] += h;
+        sm[c] -= h;
+        plant.Rhs(sp.data(), fp.data());
+        plant.Rhs(sm.data(), fm.data());
+        fd[c] = (fp[r] - fm[r]) / (2 * h);
+        row_scale = std::max(row_scale, std::abs(jac[c * kN + r]));
+      }
+      if (row_scale == 0.0) continue;
+      for (int c = 0; c < kN; ++c) worst = std::max(worst, std::abs(jac[c * kN + r] - fd[c]) / row_scale);
+    }
+  }
+  return worst;
+}
 
 GraspModel MakeGraspModel(const models::FingerModelFile& finger1, const models::FingerModelFile* finger2) {
   GraspModel m;
@@ -848,33 +924,8 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
   if (!opt.IsValid(&why)) throw InputError("simulation options", why);
   const auto wall_start = std::chrono::steady_clock::now();
 
-  // Plant from the model and the scenario (pads, finger 2's motor mismatch).
-  std::array<models::FingerParams, 2> fp = {ApplyPad(model.fingers[0], sc.pad1), ApplyPad(model.fingers[1], sc.pad2)};
-  fp[1].k_t_Nm_per_A *= sc.k_t_scale;
-  fp[1].R_ohm *= sc.R_scale;
-  fp[1].F_c_N *= sc.friction_scale;
-  fp[1].F_s_N *= sc.friction_scale;
-  fp[1].c_N_s_per_m *= sc.friction_scale;
-  for (int i = 0; i < 2; ++i) {
-    try {
-      fp[i].Validate();
-    } catch (const std::invalid_argument& e) {
-      throw InputError("finger model " + std::to_string(i + 1), e.what());
-    }
-  }
-  Plant plant;
-  for (int i = 0; i < 2; ++i) {
-    plant.p[i] = models::FingerRhsParams<double>::FromParams(fp[i]);
-    plant.pad[i] = fp[i].pad;
-  }
-  plant.mass = sc.mass_g * 1e-3;
-  plant.mu_s = sc.mu_static;
-  plant.mu_k = sc.mu_kinetic;
-  plant.width = sc.width_mm * 1e-3;
-  plant.h_c = sc.contact_height_mm * 1e-3;
-  plant.gap0 = {sc.d1_effective_mm() * 1e-3, sc.d2_effective_mm() * 1e-3};
-  plant.tau_filter = 1.0 / (2.0 * M_PI * sc.gauge_lowpass_hz);
-  plant.Prepare();
+  const std::array<models::FingerParams, 2> fp = PlantFingers(model, sc);
+  Plant plant = MakePlant(fp, sc);
 
   std::array<double, kN> y{};
   std::unique_ptr<Stepper> stepper;

@@ -102,6 +102,24 @@ TEST(GraspSim, ResultsConvergeAsTolerancesTighten) {
   EXPECT_LT(err[2], 1e-7);  // contact instants to 0.1 µs at rtol 1e-8
 }
 
+// CVODE gets the exact Jacobian (forward-mode AD of the same equations): it must agree with
+// central differences (truncation + round-off ~1e-7 of the row scale), for every pad.
+TEST(GraspSim, JacobianMatchesCentralDifferences) {
+  for (const char* pad : {"rubber", "acrylic", "gel"}) {
+    Scenario s;
+    s.pad1 = s.pad2 = pad;
+    EXPECT_LT(JacobianCheck(DefaultModel(), s), 1e-6) << pad;
+  }
+}
+
+// With it, Newton converges without failures at about 1.3 iterations per step.
+TEST(GraspSim, NewtonConvergesWithTheExactJacobian) {
+  const SimResult r = SimulateGrasp(DefaultModel(), Gains{}, Scenario{}, Quiet());
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(r.stats.nonlinear_failures, 0);
+  EXPECT_LT(r.stats.rhs_evals, 1.6 * r.stats.steps);  // no difference-quotient RHS calls
+}
+
 TEST(GraspSim, EventTimesDoNotMoveWithTheOutputRate) {
   const GraspModel model = DefaultModel();
   std::vector<SimResult> runs;

@@ -143,4 +143,9 @@ struct SimResult {
 SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scenario& scenario,
                         const SimOptions& options = SimOptions{});
 
+/// Largest deviation of the plant's analytic Jacobian (forward-mode AD, what CVODE is given) from
+/// central differences, relative to each row's largest entry, at two representative states
+/// (both pads pressed with the object slipping; one finger free with the object stuck). For tests.
+double JacobianCheck(const GraspModel& model, const Scenario& scenario);
+
 }  // namespace graspkit::control
