@@ -297,7 +297,9 @@ SUNLinearSolver NewEigenLuSolver(SUNContext ctx) {
   return S;
 }
 
-// CVODE, BDF with a dense direct solver (the pads make the system stiff).
+// CVODE, BDF with a dense direct solver and the exact Jacobian. The plant is only mildly stiff:
+// at the steps the accuracy needs (~0.1–0.5 ms) γ‖J‖ is O(1) (armature 1.2e3 s⁻¹, tip/beam and
+// pad modes up to 2.6e3 rad/s), so most of the cost per step is CVODE's own bookkeeping.
 class CvodeStepper final : public Stepper {
  public:
   CvodeStepper(Plant* plant, double rtol, const double* y0) : plant_(plant) {

@@ -2,9 +2,11 @@
 // Two-finger grasp simulation (thesis §6.2–6.3): the continuous plant — two ball-screw fingers
 // (models/finger.hpp, each with its own parameters and pad), the strain gauges' analog 10 Hz
 // low-pass, and the object sliding on the table with Coulomb stick–slip — is integrated by CVODE
-// (BDF, dense direct linear solver). Pad contact, stick→slip, slip→stick and tipping are
-// root-found events followed by CVodeReInit; the controller is a zero-order hold at its period,
-// reached exactly through CVodeSetStopTime.
+// (BDF, dense direct linear solver, exact Jacobian by forward-mode AD). Pad contact, stick→slip,
+// slip→stick and tipping are root-found events followed by CVodeReInit; the controller is a
+// zero-order hold at its period, reached exactly through CVodeSetStopTime, and the BDF history is
+// restarted at every tick whose voltage changed (measured: letting the error control absorb the
+// jump in di/dt instead costs ~30 % more steps and fails at rtol 1e-8).
 //
 // Plant state (SI, 14 values): finger 1 [i, x, v, y, w], finger 2 [i, x, v, y, w] (each in its
 // own closing coordinate), gauge filter outputs φ1, φ2 [N], object displacement X and velocity V
@@ -54,11 +56,13 @@ enum class Integrator {
 struct SimOptions {
   Integrator integrator = Integrator::kCvodeBdf;
   /// CVODE relative tolerance; absolute tolerances are rtol × a typical scale per state
-  /// (0.1 A, 1 mm, 1 mm/s, 0.1 N). 1e-6 puts contact instants within ~2e-8 s of a tight
-  /// reference (~16 k steps per 3 s grasp); 1e-4 within ~1e-6 s at half the steps.
+  /// (0.1 A, 1 mm, 1 mm/s, 0.1 N). 1e-6 puts contact instants within ~2e-8 s and tips within
+  /// ~3e-6 mm of a tight reference (~16 k steps per 3 s grasp); 1e-4 within ~6e-7 s at half the steps.
   double rtol = 1e-6;
-  /// Step of the RK4 alternative. 0.2 ms is as accurate as CVODE at rtol 1e-6 on the default
-  /// grasp (bench/simulate_bench) and stable for all shipped pads (fastest mode ≈ 2.6e3 rad/s).
+  /// Step of the RK4 alternative. 0.25 ms already matches CVODE at rtol 1e-6 on the default grasp
+  /// (events and trajectories, bench/simulate_bench); 0.2 ms keeps a margin and is stable for all
+  /// shipped pads (fastest mode ≈ 2.6e3 rad/s). Steps are cut only at events, ticks, frames and
+  /// the 0.5 ms metrics grid (choose 0.5 ms / n to keep them whole).
   double rk4_step_s = 2e-4;
   double output_dt_s = 1e-3;     ///< time-series spacing (dense output, does not change the steps); 0 = none
   bool reinit_at_ticks = true;   ///< CVodeReInit at every controller tick (the ZOH input jumps there)
