@@ -605,7 +605,7 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
         ss->SetParameterBlockConstant(&walls[l]);
     }
     ceres::Solver::Options so2 = so;
-    so2.linear_solver_type = ceres::DENSE_QR;
+    so2.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;  // ~40 columns, well scaled (multipliers of the prior)
     // A polish from the multiple-shooting optimum: a relative cost change of 1e-7 moves the
     // estimates by ~1 % of their std.
     so2.max_num_iterations = std::min(options.max_iterations, 10);
