@@ -100,14 +100,38 @@ ImageFeatures ExtractFeatures(const cv::Mat& grey, Polarity polarity) {
   return f;
 }
 
+std::vector<Eigen::Vector2d> LabelBlobs(const std::vector<Eigen::Vector2d>& blobs) {
+  if (blobs.size() < 3) return {};
+  Eigen::Vector2d bary = Eigen::Vector2d::Zero();
+  for (const auto& b : blobs) bary += b / static_cast<double>(blobs.size());
+  std::size_t far = 0;
+  for (std::size_t i = 1; i < blobs.size(); ++i)
+    if ((blobs[i] - bary).norm() > (blobs[far] - bary).norm()) far = i;
+  const Eigen::Vector2d a = blobs[far] - bary;
+  const double a0 = std::atan2(a.y(), a.x());
+  std::vector<std::pair<double, Eigen::Vector2d>> order;
+  for (const auto& b : blobs) {
+    const Eigen::Vector2d d = b - bary;
+    double t = std::atan2(d.y(), d.x()) - a0;
+    while (t < 0) t += 2 * std::numbers::pi;
+    while (t >= 2 * std::numbers::pi) t -= 2 * std::numbers::pi;
+    order.emplace_back(t, b);
+  }
+  std::sort(order.begin(), order.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& o : order) out.push_back(o.second);
+  return out;
+}
+
 CostKind ParseCostKind(std::string_view name) {
   if (name == "centering") return CostKind::kCentering;
   if (name == "illustrative" || name == "ill") return CostKind::kIllustrative;
   if (name == "ssd") return CostKind::kSsd;
   if (name == "combined" || name == "cmb") return CostKind::kCombined;
   if (name == "dots") return CostKind::kDots;
+  if (name == "points") return CostKind::kPoints;
   throw InputError("cost", 0, "cost", "unknown cost '" + std::string(name) +
-                                         "' (expected centering, illustrative, ssd, combined, dots)");
+                                         "' (expected centering, illustrative, ssd, combined, dots, points)");
 }
 
 std::string CostKindName(CostKind kind) {
@@ -117,6 +141,7 @@ std::string CostKindName(CostKind kind) {
     case CostKind::kSsd: return "ssd";
     case CostKind::kCombined: return "combined";
     case CostKind::kDots: return "dots";
+    case CostKind::kPoints: return "points";
   }
   return "?";
 }
@@ -148,6 +173,12 @@ ImageCost::ImageCost(const CostOptions& options, const cv::Mat& goal) : options_
   if (options_.kind == CostKind::kDots && goal_.blobs.size() != 4)
     throw InputError("goal image", "the dots cost needs exactly 4 blobs in the goal image, found " +
                                        std::to_string(goal_.blobs.size()));
+  if (options_.kind == CostKind::kPoints) {
+    goal_points_ = LabelBlobs(goal_.blobs);
+    if (goal_points_.empty())
+      throw InputError("goal image", "the points cost needs at least 3 blobs in the goal image, found " +
+                                         std::to_string(goal_.blobs.size()));
+  }
   const bool ssd = options_.kind == CostKind::kSsd || options_.kind == CostKind::kCombined;
   if (ssd) {
     const int n = std::max(1, options_.rotated_references);
@@ -172,6 +203,7 @@ int ImageCost::residual_size() const {
     case CostKind::kSsd: return ssd;
     case CostKind::kCombined: return 5 + ssd;
     case CostKind::kDots: return 6;
+    case CostKind::kPoints: return 2 * static_cast<int>(goal_points_.size());
   }
   return 0;
 }
@@ -226,6 +258,21 @@ ImageCost::Value ImageCost::EvaluateImpl(const cv::Mat& image, bool with_centroi
       v.residual[r++] = c * std::sqrt(options_.w1) * (bary.x() - gbary.x());
       v.residual[r++] = c * std::sqrt(options_.w2) * (bary.y() - gbary.y());
       for (int i = 0; i < 4; ++i) v.residual[r++] = std::sqrt(options_.w_dots) * (d[static_cast<std::size_t>(i)] - gd[static_cast<std::size_t>(i)]);
+      break;
+    }
+    case CostKind::kPoints: {
+      // A view with another blob count (a dot out of view or merged) cannot be labelled: every
+      // point counts as sitting at the image corner, a large finite cost the search can rank.
+      std::vector<Eigen::Vector2d> p = f.blobs.size() == goal_points_.size() ? LabelBlobs(f.blobs) : std::vector<Eigen::Vector2d>{};
+      if (p.empty()) p.assign(goal_points_.size(), Eigen::Vector2d::Zero());
+      // The barycentre's share of the error is what the centering loop corrects.
+      Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+      if (!with_centroid)
+        for (std::size_t i = 0; i < p.size(); ++i) shift += (p[i] - goal_points_[i]) / static_cast<double>(p.size());
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        v.residual[r++] = std::sqrt(options_.w_dots) * (p[i].x() - goal_points_[i].x() - shift.x());
+        v.residual[r++] = std::sqrt(options_.w_dots) * (p[i].y() - goal_points_[i].y() - shift.y());
+      }
       break;
     }
   }

@@ -19,7 +19,10 @@ Strategy ParseStrategy(std::string_view name) {
   if (name == "GN") return {Method::kGaussNewton, false, "GN"};
   if (name == "H") return {Method::kHybrid, false, "H"};
   if (name == "Hi") return {Method::kHybrid, true, "Hi"};
-  throw InputError("method", 0, "method", "unknown strategy '" + std::string(name) + "' (expected S, M, Si, Mi, GN, H, Hi)");
+  if (name == "B") return {Method::kModifiedSimplex, false, "B", false, true};
+  if (name == "MB") return {Method::kModifiedSimplex, false, "MB", true, true};
+  throw InputError("method", 0, "method",
+                   "unknown strategy '" + std::string(name) + "' (expected S, M, Si, Mi, GN, H, Hi, B, MB)");
 }
 
 void PositionerOptions::Validate() const {
@@ -44,6 +47,17 @@ void PositionerOptions::Validate() const {
   if (max_restarts < 0) bad("max_restarts", "must be >= 0");
   if (sample_stride < 1) bad("sample_stride", "must be >= 1");
   if (!(limit_margin_rad >= 0)) bad("limit_margin_rad", "must be >= 0");
+  if (strategy.servo) {
+    if (space != VariableSpace::kJoints) bad("space", "the Broyden servo (B, MB) works in joint space");
+    if (strategy.centering) bad("method", "the Broyden servo (B, MB) runs without the centering loop");
+    if (!(servo.probe_rad > 0 && servo.probe_rad < 0.5)) bad("servo.probe_rad", "must be in (0, 0.5)");
+    if (!(servo.gain > 0 && servo.gain <= 1.5)) bad("servo.gain", "must be in (0, 1.5]");
+    if (!(servo.max_step_rad > 0)) bad("servo.max_step_rad", "must be > 0");
+    if (!(servo.damping >= 0)) bad("servo.damping", "must be >= 0");
+    if (!(servo.tolerance_px >= 0)) bad("servo.tolerance_px", "must be >= 0");
+    if (servo.reprobe_after < 1) bad("servo.reprobe_after", "must be >= 1");
+    if (!(servo.switch_cost_fraction > 0 && servo.switch_cost_fraction < 1)) bad("servo.switch_cost_fraction", "must be in (0, 1)");
+  }
 }
 
 namespace {
@@ -159,6 +173,120 @@ class Session {
     }
   }
 
+
+  // ---- the uncalibrated Gauss–Newton servo (strategies B, MB; ch. 2) ----------------------------
+
+  /// Sets the searched joints to x (the rest as they are) and moves there.
+  bool MoveSearched(const Eigen::VectorXd& x, const char* kind) {
+    JointVector q = q_;
+    for (std::size_t i = 0; i < o_.simplex_joints.size(); ++i) q[o_.simplex_joints[i]] = x[static_cast<Eigen::Index>(i)];
+    return MoveJoints(q, kind);
+  }
+
+  /// Forward-difference Jacobian ∂f/∂q of the residual from one probing move per searched joint
+  /// (away from a nearby limit). The robot is not brought back between probes: each column is
+  /// the secant at a slightly different pose, which Broyden's updates then refine.
+  bool ProbeJacobian(Eigen::MatrixXd& jac, double h) {
+    const int n = static_cast<int>(o_.simplex_joints.size());
+    jac = Eigen::MatrixXd::Zero(cost_.residual_size(), n);
+    for (int k = 0; k < n; ++k) {
+      const int j = o_.simplex_joints[static_cast<std::size_t>(k)];
+      const double d = q_[j] + h <= upper_[j] ? h : -h;
+      const Eigen::VectorXd f0 = value_.residual;
+      const double q0 = q_[j];
+      JointVector q = q_;
+      q[j] = std::clamp(q0 + d, lower_[j], upper_[j]);
+      if (!MoveJoints(q, "probe")) return false;
+      const double applied = q_[j] - q0;
+      if (std::abs(applied) < 1e-9) continue;
+      jac.col(k) = (value_.residual - f0) / applied;
+    }
+    return true;
+  }
+
+  Eigen::VectorXd Searched() const {
+    Eigen::VectorXd x(static_cast<Eigen::Index>(o_.simplex_joints.size()));
+    for (std::size_t i = 0; i < o_.simplex_joints.size(); ++i) x[static_cast<Eigen::Index>(i)] = q_[o_.simplex_joints[i]];
+    return x;
+  }
+
+  /// Eq. 2.18 with a Levenberg term and a trust region, Broyden's secant update (eq. 2.20 with a
+  /// large gain) after every move, a fresh probe after repeated failures. A step that loses the
+  /// features (the cost jumps) is undone and not used for the update.
+  void BroydenServo() {
+    const ServoOptions& so = o_.servo;
+    const int m = cost_.residual_size();
+    if (m == 0) return;
+    Eigen::MatrixXd jac;
+    if (!ProbeJacobian(jac, so.probe_rad)) return;
+    Eigen::VectorXd best_x = Searched();
+    double best_cost = value_.cost;
+    double probe_cost = value_.cost;  // the cost where the Jacobian was last probed
+    double radius = so.max_step_rad;
+    int failures = 0;
+    servo_message_ = "servo: move budget";
+    while (BudgetLeft()) {
+      const Eigen::VectorXd f = value_.residual;
+      const double cost = value_.cost;
+      if (std::sqrt(cost / m) <= so.tolerance_px) {
+        servo_message_ = "servo: residual below tolerance";
+        break;
+      }
+      const Eigen::MatrixXd jtj = jac.transpose() * jac;
+      const double mu = so.damping * std::max(jtj.diagonal().maxCoeff(), 1e-12);
+      Eigen::VectorXd dx = -so.gain * (jtj + mu * Eigen::MatrixXd::Identity(jtj.rows(), jtj.cols())).ldlt().solve(jac.transpose() * f);
+      if (!dx.allFinite()) dx.setZero();
+      if (dx.norm() > radius) dx *= radius / dx.norm();
+      if (dx.norm() < 1e-7) {
+        servo_message_ = "servo: step below 1e-7 rad";
+        break;
+      }
+      const Eigen::VectorXd x0 = Searched();
+      if (!MoveSearched(x0 + dx, "servo")) break;
+      const Eigen::VectorXd applied = Searched() - x0;
+      if (value_.cost > 4 * cost + 1e-9) {
+        // Features lost or a bad linearisation: back to where we were, smaller region.
+        radius *= 0.25;
+        ++failures;
+        if (!MoveSearched(x0, "servo")) break;
+      } else {
+        if (applied.squaredNorm() > 1e-14)
+          jac += (value_.residual - f - jac * applied) * applied.transpose() / applied.squaredNorm();
+        if (value_.cost < cost) {
+          radius = std::min(so.max_step_rad, 2 * radius);
+          failures = 0;
+        } else {
+          radius *= 0.5;
+          ++failures;
+        }
+      }
+      if (value_.cost < best_cost) {
+        best_cost = value_.cost;
+        best_x = Searched();
+      }
+      // Re-probe when the secant model has gone stale (repeated failures), or once the cost has
+      // fallen by `reprobe_drop` since the last probe: Broyden's updates only learn the Jacobian
+      // along the directions actually moved, and near the goal the weakly observable directions
+      // (the orbit about the object) need the full, local Jacobian.
+      if (failures >= so.reprobe_after || value_.cost < so.reprobe_drop * probe_cost) {
+        failures = 0;
+        // Probes scaled with the remaining error (the residual ~ distance), so that they stay in the
+        // region the next steps will cover.
+        const double h = std::clamp(std::sqrt(value_.cost / probe_cost) * so.probe_rad, so.min_probe_rad, so.probe_rad);
+        probe_cost = value_.cost;
+        if (!ProbeJacobian(jac, h)) break;
+        radius = so.max_step_rad;
+        ++result_.summary.restarts;
+      }
+    }
+    if (best_cost < value_.cost && !result_.stopped_by_supervisor) {
+      const int budget = o_.max_moves;
+      o_.max_moves = result_.robot_moves + 1;  // the final move is always allowed
+      MoveSearched(best_x, "final");
+      o_.max_moves = budget;
+    }
+  }
+
   // ---- search variables -----------------------------------------------------------------------
 
   Vector Variables() const {
@@ -197,6 +325,11 @@ class Session {
     const int n = cart ? 2 : static_cast<int>(o_.simplex_joints.size());
     orientation_ = Vector::Zero(2);
     rotation_ = Eigen::Matrix3d::Identity();
+    if (!o_.strategy.simplex) {
+      BroydenServo();
+      Finish(servo_message_);
+      return;
+    }
     Center();
 
     optim::Problem problem;
@@ -226,6 +359,8 @@ class Session {
     opts.restart.cost_fraction = o_.restart_fraction;
     opts.simplex.initial_step = Vector::Constant(n, o_.initial_step_rad);
     opts.record_trace = true;
+    // MB (§4.4.1): the simplex hands over once it has brought the cost low enough.
+    if (o_.strategy.servo) opts.stopping.target_cost = o_.servo.switch_cost_fraction * start_cost;
 
     const Vector x0 = Variables().cwiseMax(problem.lower).cwiseMin(problem.upper);
     optim::Optimizer opt(problem, x0, opts);
@@ -282,15 +417,19 @@ class Session {
       if (MoveToVariables(result_.summary.best_x, "final", frames)) Center();
       o_.max_moves = budget;
     }
+    std::string message = !result_.summary.message.empty() ? result_.summary.message
+                                                            : std::string(optim::TerminationName(result_.summary.termination));
+    if (o_.strategy.servo && BudgetLeft()) {
+      BroydenServo();
+      message += "; then " + servo_message_;
+    }
+    Finish(message);
+  }
+
+  void Finish(const std::string& message) {
     result_.final_cost = value_.cost;
     result_.final_joints = q_;
-    if (result_.stopped_by_supervisor) {
-      result_.message = "stopped at the hand-off tolerance";
-    } else if (!result_.summary.message.empty()) {
-      result_.message = result_.summary.message;
-    } else {
-      result_.message = std::string(optim::TerminationName(result_.summary.termination));
-    }
+    result_.message = result_.stopped_by_supervisor ? "stopped at the hand-off tolerance" : message;
   }
 
   PositionerResult Take() { return std::move(result_); }
@@ -321,6 +460,7 @@ class Session {
   ImageCost::Value value_;
   Eigen::MatrixXd servo_j_;
   bool servo_ready_ = false;
+  std::string servo_message_;
   Vector orientation_;
   Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();
   PositionerResult result_;

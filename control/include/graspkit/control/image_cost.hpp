@@ -28,6 +28,10 @@ struct ImageFeatures {
 };
 
 ImageFeatures ExtractFeatures(const cv::Mat& grey, Polarity polarity);
+/// Gives the blobs an identity that survives rotation, scaling and moderate perspective: the one
+/// farthest from their barycentre first, then the others counter-clockwise (image y down) from
+/// it. Empty when fewer than 3 blobs.
+std::vector<Eigen::Vector2d> LabelBlobs(const std::vector<Eigen::Vector2d>& blobs);
 /// Polarity from the image border (the background) against the Otsu threshold.
 Polarity DetectPolarity(const cv::Mat& grey);
 
@@ -37,8 +41,12 @@ enum class CostKind {
   kSsd,           ///< eq. 4.2 on area-averaged images
   kCombined,      ///< eq. 4.1 + eq. 4.2 ("Cmb", §4.2.5)
   kDots,          ///< §2.4.3 6-DOF positioning: barycentre (x, y) + the 4 dot distances
+  /// The image coordinates of every blob of the goal view, labelled without a model (see
+  /// LabelBlobs): the classical point-feature vector of image-based servoing (§2.4.3, 2N
+  /// residuals), well conditioned on all 6 DOF for the asymmetric four-dot target.
+  kPoints,
 };
-/// "centering" | "illustrative" | "ssd" | "combined" | "dots"; throws InputError otherwise.
+/// "centering" | "illustrative" | "ssd" | "combined" | "dots" | "points"; throws InputError otherwise.
 CostKind ParseCostKind(std::string_view name);
 std::string CostKindName(CostKind kind);
 
@@ -92,6 +100,7 @@ class ImageCost {
   Polarity polarity_;
   ImageFeatures goal_;
   int width_ = 0, height_ = 0;
+  std::vector<Eigen::Vector2d> goal_points_;  ///< labelled goal blobs (kPoints)
   std::vector<cv::Mat> references_;  ///< area-averaged goal, rotated copies when asked (CV_32F)
 };
 

@@ -9,6 +9,11 @@
 //   Si / Mi  the same with the image-based centering loop (§4.3.1)
 //   GN Gauss–Newton with an on-line (RLS) Jacobian estimate alone (ch. 2, eqs. 2.18, 2.21–2.22)
 //   H / Hi  modified simplex switching to Gauss–Newton near the optimum (§4.4.1), without / with centering
+//   B  the uncalibrated Gauss–Newton servo alone: eq. 2.18 on the cost's residual vector with the
+//      Jacobian probed once (n moves) and then Broyden-updated from every move (eq. 2.20), in a
+//      trust region — ch. 2's scheme run by the positioner itself (no optimizer object)
+//   MB modified simplex until it has converged or brought the cost below ServoOptions::
+//      switch_cost_fraction of the start, then B from its best vertex (§4.4.1's hybrid)
 // Every variant restarts out of a local minimum (§4.4.3) through optim's RestartOptions.
 // Variables: joints (a subset; §4.3.2 "joint space") or the camera orientation (pitch, yaw)
 // through the robot's Cartesian interface, with translations held by the centering loop
@@ -30,8 +35,10 @@ struct Strategy {
   optim::Method method = optim::Method::kModifiedSimplex;
   bool centering = false;
   std::string name = "M";
+  bool simplex = true;  ///< run the optimizer (false: B, the servo alone)
+  bool servo = false;   ///< finish with the Broyden Gauss–Newton servo (B, MB)
 };
-/// "S", "M", "Si", "Mi", "GN", "H", "Hi"; throws InputError otherwise.
+/// "S", "M", "Si", "Mi", "GN", "H", "Hi", "B", "MB"; throws InputError otherwise.
 Strategy ParseStrategy(std::string_view name);
 
 /// The image-based centering loop (§4.3.1): a proportional law on the centroid error (and, in
@@ -47,12 +54,28 @@ struct CenteringOptions {
   double max_step_m = 0.05;   ///< longest servo translation
 };
 
+/// The uncalibrated Gauss–Newton servo of strategies B and MB (ch. 2): Δq = −(JᵀJ + μI)⁻¹Jᵀf
+/// with J ≈ ∂f/∂q estimated from the robot's own moves — no kinematics, no intrinsics.
+struct ServoOptions {
+  double probe_rad = 0.03;      ///< joint probe of the initial Jacobian (one move per joint)
+  double gain = 1.0;            ///< α of eq. 2.18 (1 = the full Gauss–Newton step)
+  double max_step_rad = 0.25;   ///< trust radius (Euclidean over the searched joints) at most
+  double damping = 1e-8;        ///< μ relative to the largest eigenvalue of JᵀJ (Levenberg)
+  double tolerance_px = 0.01;   ///< stop when the residual's RMS is below this
+  int reprobe_after = 3;        ///< failed steps in a row before the Jacobian is probed again
+  double reprobe_drop = 0.01;   ///< ... or once the cost fell below this fraction of the cost at the last probe
+  double min_probe_rad = 0.005; ///< smallest re-probe
+  /// MB: hand over from the simplex once its best cost is below this fraction of the start cost.
+  double switch_cost_fraction = 0.05;
+};
+
 struct PositionerOptions {
   Strategy strategy;
   VariableSpace space = VariableSpace::kJoints;
   std::vector<int> simplex_joints = {0, 1, 2};    ///< joint space: the search variables
   std::vector<int> centering_joints = {4, 5};     ///< joint space: driven by the centering loop
   CenteringOptions centering;
+  ServoOptions servo;
   /// Initial simplex edge per variable [rad] (joints, or pitch/yaw in camera-pose space).
   double initial_step_rad = 0.08;
   /// Budget of robot moves: optimizer moves + servo steps + probes + the final move.

@@ -149,7 +149,9 @@ TaskSetup MakeTask(const TaskOptions& o) {
     }
     case Task::kApproach5: {
       // §4.5: joints 1–3 searched, 5–6 centre the image, joint 4 held at 0.
-      c.kind = control::CostKind::kCombined;
+      // The four-dot target's own features are its points (labelled, 8 residuals); the other
+      // objects use eq. 4.1 + 4.2.
+      c.kind = s.target == TargetKind::kFourDots ? control::CostKind::kPoints : control::CostKind::kCombined;
       c.w5 = s.target == TargetKind::kScrew ? 2000 : 0;  // the screw's image orientation
       s.roll_free = s.target == TargetKind::kCup;
       p.simplex_joints = {0, 1, 2};
