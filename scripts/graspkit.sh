@@ -13,7 +13,8 @@ JOBS=${JOBS:-$(nproc)}
 PACKAGES=(build-essential cmake ninja-build pkg-config git ccache
   libeigen3-dev libopencv-dev libceres-dev libsundials-dev libcli11-dev libyaml-cpp-dev
   nlohmann-json3-dev libplplot-dev plplot-driver-cairo libtbb-dev libnlopt-cxx-dev
-  libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-dev)
+  libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-dev
+  libvisp-core-dev libvisp-visual-features-dev libvisp-vs-dev)
 
 install_packages() {
   local missing=()

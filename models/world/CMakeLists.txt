@@ -16,3 +16,14 @@ add_library(graspkit_world_servo STATIC ${servo_srcs})
 target_include_directories(graspkit_world_servo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/servo/include)
 target_link_libraries(graspkit_world_servo PUBLIC graspkit::world graspkit::control TBB::tbb PRIVATE graspkit_warnings)
 add_library(graspkit::world_servo ALIAS graspkit_world_servo)
+
+# ViSP 3.5 (Debian's libvisp-*-dev ship no CMake config): the calibrated IBVS baseline of issue 8,
+# which knows the true model, links it here — never graspkit::control.
+find_path(VISP_INCLUDE_DIR visp3/vs/vpServo.h PATH_SUFFIXES ${CMAKE_LIBRARY_ARCHITECTURE} REQUIRED)
+find_library(VISP_VS_LIBRARY visp_vs REQUIRED)
+find_library(VISP_FEATURES_LIBRARY visp_visual_features REQUIRED)
+find_library(VISP_CORE_LIBRARY visp_core REQUIRED)
+target_include_directories(graspkit_world_servo SYSTEM PRIVATE ${VISP_INCLUDE_DIR})
+# ViSP 3.5's headers are not valid C++20: the one file that includes them is built as C++17.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/servo/src/visp_law.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
+target_link_libraries(graspkit_world_servo PRIVATE ${VISP_VS_LIBRARY} ${VISP_FEATURES_LIBRARY} ${VISP_CORE_LIBRARY})

@@ -48,14 +48,21 @@ Mesh Screw() {
 Mesh FourDots() {
   Mesh m;
   const float black = 0.06f;
-  // Asymmetric layout so that a view fixes all 6 DOF (one dot is farther out).
-  const double pts[4][2] = {{0.05, 0.05}, {-0.05, 0.05}, {-0.05, -0.05}, {0.075, -0.06}};
-  for (const auto& p : pts) {
+  for (const Eigen::Vector3d& p : FourDotCentres()) {
     Mesh d = MakeRevolved({V2(0.012, 0.001), V2(0, 0.001)}, 32, black);
-    m.Append(d, Eigen::Translation3d(p[0], p[1], 0) * Eigen::Isometry3d::Identity());
+    m.Append(d, Eigen::Translation3d(p.x(), p.y(), 0) * Eigen::Isometry3d::Identity());
   }
   return m;
 }
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> FourDotCentres() {
+  // Asymmetric layout so that a view fixes all 6 DOF (one dot is farther out).
+  return {{0.05, 0.05, 0.001}, {-0.05, 0.05, 0.001}, {-0.05, -0.05, 0.001}, {0.075, -0.06, 0.001}};
+}
+
+namespace {
 
 Mesh Teapot() {
   Mesh m;

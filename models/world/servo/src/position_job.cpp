@@ -302,7 +302,7 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
   if (job.out.empty()) throw InputError("position", 0, "out", "an output folder is required");
   if (!job.space.empty() && job.space != "joints" && job.space != "camera")
     throw InputError("position", 0, "space", "expected joints or camera, got '" + job.space + "'");
-  if (!job.method.empty()) control::ParseStrategy(job.method);
+  if (!job.method.empty() && job.method != "IBVS") control::ParseStrategy(job.method);
   if (!job.cost.empty()) control::ParseCostKind(job.cost);
   if (!job.target.empty()) {
     try {

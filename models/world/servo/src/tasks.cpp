@@ -7,6 +7,7 @@
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/yaml_io.hpp"
 #include "graspkit/world/servo/sim_robot.hpp"
+#include "graspkit/world/servo/visp_ibvs.hpp"
 #include "graspkit/world/sim_arm.hpp"
 
 namespace graspkit::world {
@@ -304,6 +305,11 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
 }
 
 PositioningResult RunPositioning(const TaskSetup& setup, const PositioningSettings& st, const SuccessTolerance& tol) {
+  if (st.method == "IBVS") {  // the calibrated reference (knows the model), not the controller
+    IbvsOptions io;
+    if (st.max_moves > 0) io.max_moves = st.max_moves;
+    return RunVispIbvs(setup, io, tol);
+  }
   PositioningResult r;
   r.task = TaskName(setup.task);
   r.method = st.method;

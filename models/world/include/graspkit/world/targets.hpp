@@ -7,6 +7,7 @@
 //  - teapot:    a teapot-like mesh (body of revolution, lid, knob, spout, handle) (§4.3.2, Fig. 4.12).
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "graspkit/world/render.hpp"
 
@@ -22,5 +23,8 @@ std::string TargetName(TargetKind kind);
 Mesh MakeTargetMesh(TargetKind kind);
 /// Object placed at world_T_object on a 3 m x 3 m table, light fixed, ready to render.
 Scene MakeTargetScene(TargetKind kind, const Eigen::Isometry3d& world_T_object);
+/// Centres of the four dots' top faces in the object frame [m] (what the ViSP baseline, which
+/// knows the model, uses for the depths of its point features).
+std::vector<Eigen::Vector3d> FourDotCentres();
 
 }  // namespace graspkit::world
