@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
 #include "graspkit/control/image_cost.hpp"
@@ -15,6 +16,7 @@
 #include "graspkit/world/sim_arm.hpp"
 #include "graspkit/world/servo/position_job.hpp"
 #include "graspkit/world/servo/tasks.hpp"
+#include "graspkit/world/servo/visp_ibvs.hpp"
 
 namespace graspkit::world {
 namespace {
@@ -97,6 +99,58 @@ TEST(Positioning, ApproachMakesProgressFromEveryTable43Start) {
   EXPECT_GE(close, 3);
 }
 
+TEST(Features, BlobLabelsSurviveRotationAndScale) {
+  // LabelBlobs: the farthest blob from the barycentre first, then counter-clockwise.
+  const std::vector<Eigen::Vector2d> pts = {{50, 50}, {-50, 50}, {-50, -50}, {75, -60}};
+  for (double deg : {0.0, 37.0, 160.0, -95.0}) {
+    const double a = deg * std::numbers::pi / 180;
+    std::vector<Eigen::Vector2d> moved;
+    for (const auto& p : pts) moved.push_back(0.8 * (Eigen::Rotation2Dd(a) * p) + Eigen::Vector2d(160, 120));
+    std::vector<Eigen::Vector2d> shuffled = {moved[2], moved[0], moved[3], moved[1]};
+    const auto l = control::LabelBlobs(shuffled);
+    ASSERT_EQ(l.size(), 4u);
+    EXPECT_NEAR((l[0] - moved[3]).norm(), 0, 1e-9) << deg;  // the far dot
+    // Counter-clockwise in image coordinates (y down) from the far dot: 0, 1, 2 in angle order.
+    EXPECT_NEAR((l[1] - moved[0]).norm(), 0, 1e-9) << deg;
+    EXPECT_NEAR((l[2] - moved[1]).norm(), 0, 1e-9) << deg;
+    EXPECT_NEAR((l[3] - moved[2]).norm(), 0, 1e-9) << deg;
+  }
+}
+
+TEST(Positioning, BroydenServoMeetsTheTargetFromEveryTable43Start) {
+  // Issue 8's target on the four-dot target (points cost, model-less B): within 2 mm and 0.5 deg
+  // within 40 robot moves from each Table 4.3 start. The final pose may sit up to the resolution
+  // of the binary-mask centroids (~0.02 px, about 2 mm along the orbit about the target) away.
+  // ViSP's IBVS, given the true model, gets there in fewer moves.
+  for (int i = 0; i < 4; ++i) {
+    TaskOptions o;
+    o.task = Task::kApproach5;
+    o.target = "four_dots";
+    o.index = i;
+    const TaskSetup s = MakeTask(o);
+    PositioningSettings st;
+    st.method = "B";
+    st.max_moves = 60;
+    const PositioningResult r = RunPositioning(s, st);
+    EXPECT_EQ(r.limit_violations, 0);
+    int first = -1;
+    for (std::size_t k = 0; k < r.position_error_trace_mm.size(); ++k)
+      if (r.position_error_trace_mm[k] <= 2.0 && r.angle_error_trace_deg[k] <= 0.5) {
+        first = static_cast<int>(k) + 1;
+        break;
+      }
+    EXPECT_GT(first, 0) << "start " << i + 1;
+    EXPECT_LE(first, 40) << "start " << i + 1;
+    EXPECT_LE(r.position_error_mm, 2.5) << "start " << i + 1 << ": " << r.status;
+    EXPECT_LE(r.angle_error_deg, 0.5) << "start " << i + 1;
+    const PositioningResult v = RunVispIbvs(s, {});
+    EXPECT_LE(v.position_error_mm, 2.0) << "IBVS start " << i + 1 << ": " << v.status;
+    EXPECT_LE(v.angle_error_deg, 0.5);
+    EXPECT_LE(v.robot_moves, 20);
+    EXPECT_EQ(v.limit_violations, 0);
+  }
+}
+
 TEST(Positioning, NeverCommandsBeyondAJointLimit) {
   // A start hard against the limits of joints 5 and 6 and a wide initial simplex: every
   // commanded pose must stay inside (the world counts commands beyond a limit).
@@ -105,7 +159,7 @@ TEST(Positioning, NeverCommandsBeyondAJointLimit) {
   TaskSetup s = MakeTask(o);
   s.start[4] = s.arm.upper_rad[4] - 0.02;
   s.start[5] = s.arm.lower_rad[5] + 0.02;
-  for (const char* m : {"S", "M", "GN", "H"}) {
+  for (const char* m : {"S", "M", "GN", "H", "B"}) {
     PositioningSettings st;
     st.method = m;
     st.initial_step_rad = 0.5;

@@ -61,7 +61,7 @@ struct ServoOptions {
   double gain = 1.0;            ///< α of eq. 2.18 (1 = the full Gauss–Newton step)
   double max_step_rad = 0.25;   ///< trust radius (Euclidean over the searched joints) at most
   double damping = 1e-8;        ///< μ relative to the largest eigenvalue of JᵀJ (Levenberg)
-  double tolerance_px = 0.01;   ///< stop when the residual's RMS is below this
+  double tolerance_px = 0.02;   ///< stop when the residual's RMS is below this (binary-mask centroids resolve ~0.02 px)
   int reprobe_after = 3;        ///< failed steps in a row before the Jacobian is probed again
   double reprobe_drop = 0.01;   ///< ... or once the cost fell below this fraction of the cost at the last probe
   double min_probe_rad = 0.005; ///< smallest re-probe

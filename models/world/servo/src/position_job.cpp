@@ -248,6 +248,56 @@ void Goals24(const PositionJob& job, PositionJobResult& out) {
   for (auto& r : runs) out.runs.push_back(std::move(r));
 }
 
+// --- Table 4.3 starts: the target ----------------------------------------------------
+/// First move after which the camera is within (mm, deg) of the goal; -1 when never.
+int FirstWithin(const PositioningResult& r, double mm, double deg) {
+  for (std::size_t k = 0; k < r.position_error_trace_mm.size() && k < r.angle_error_trace_deg.size(); ++k)
+    if (r.position_error_trace_mm[k] <= mm && r.angle_error_trace_deg[k] <= deg) return static_cast<int>(k) + 1;
+  return -1;
+}
+
+/// The 5-DOF approach from each Table 4.3 start (default: the four-dot target) with our
+/// strategies and ViSP's calibrated IBVS, against the target (<= 2 mm and <= 0.5 deg
+/// within 40 robot moves) and the thesis's best (Mi: 86 iterations, 4.0 mm, 1.3 deg).
+void Table43(const PositionJob& job, PositionJobResult& out) {
+  // Every strategy of the comparison (plus --method when it is another one).
+  std::vector<std::string> methods = {"B", "MB", "Mi", "GN", "IBVS"};
+  if (!job.method.empty() && std::find(methods.begin(), methods.end(), job.method) == methods.end()) methods.push_back(job.method);
+  std::vector<RunRow> runs;
+  for (const std::string& m : methods)
+    for (int i = 0; i < 4; ++i) {
+      if (job.quick && i % 2 == 1) continue;
+      PositioningSettings s = BaseSettings(job);
+      s.method = m;
+      if (s.max_moves == 0) s.max_moves = 150;
+      TaskOptions t = BaseTask(job, Task::kApproach5);
+      if (t.target.empty()) t.target = "four_dots";
+      t.index = i;
+      runs.push_back(MakeRun("table4.3_" + m + "_start" + std::to_string(i + 1), t, s));
+    }
+  Execute(runs);
+  for (const RunRow& r : runs) {
+    const std::string row = "start " + std::to_string(r.task.index + 1);
+    const std::string col = r.settings.method + " (" + (r.task.target.empty() ? "default" : r.task.target) + ")";
+    if (!r.error.empty()) {
+      out.table.push_back({row, col, "error", kNaN, kNaN, r.error});
+      continue;
+    }
+    const PositioningResult& p = r.result;
+    const int first = FirstWithin(p, 2.0, 0.5);
+    const std::size_t at40 = std::min<std::size_t>(40, p.position_error_trace_mm.size());
+    out.table.push_back({row, col, "robot moves to <= 2 mm and <= 0.5 deg", 86, first < 0 ? kNaN : first,
+                         first < 0 ? "never reached" : (first <= 40 ? "target met" : "reached after 40 moves")});
+    out.table.push_back({row, col, "position error after 40 moves (mm)", 4.0,
+                         at40 > 0 ? p.position_error_trace_mm[at40 - 1] : p.position_error_mm, "thesis: Mi after 86 iterations"});
+    out.table.push_back({row, col, "angle error after 40 moves (degree)", 1.3,
+                         at40 > 0 ? p.angle_error_trace_deg[at40 - 1] : p.angle_error_deg, ""});
+    out.table.push_back({row, col, "final position error (mm)", kNaN, p.position_error_mm, std::to_string(p.robot_moves) + " moves"});
+    out.table.push_back({row, col, "final angle error (degree)", kNaN, p.angle_error_deg, ""});
+  }
+  for (auto& r : runs) out.runs.push_back(std::move(r));
+}
+
 void WriteAll(const PositionJob& job, PositionJobResult& out) {
   CsvWriter summary({"label", "task", "method", "cost", "target", "space", "start", "status", "success",
                      "position_error_mm", "angle_error_deg", "centroid_error_px", "robot_moves", "optimizer_moves",
@@ -317,7 +367,8 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
     else if (job.experiment == "table4.1") Table41(job, out);
     else if (job.experiment == "table4.2") Table42(job, out);
     else if (job.experiment == "goals24") Goals24(job, out);
-    else throw InputError("position", 0, "experiment", "unknown experiment '" + job.experiment + "' (expected table3.1, table4.1, table4.2, goals24)");
+    else if (job.experiment == "table4.3") Table43(job, out);
+    else throw InputError("position", 0, "experiment", "unknown experiment '" + job.experiment + "' (expected table3.1, table4.1, table4.2, table4.3, goals24)");
   } else {
     const Task task = ParseTask(job.task);
     const int count = task == Task::kGoals24 ? 24 : (task == Task::kApproach5 || task == Task::kPosition6 ? 4 : 1);

@@ -22,7 +22,7 @@ namespace graspkit::world {
 
 struct PositionJob {
   std::string task;        ///< center2 | center6 | position6 | approach5 | goals24 (when no experiment)
-  std::string experiment;  ///< "" | table3.1 | table4.1 | table4.2 | goals24
+  std::string experiment;  ///< "" | table3.1 | table4.1 | table4.2 | table4.3 | goals24
   std::string method = "Mi";
   std::string cost;        ///< "" = the task's default
   std::string target;      ///< "" = the task's default
