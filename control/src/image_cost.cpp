@@ -211,7 +211,13 @@ int ImageCost::residual_size() const {
 ImageCost::Value ImageCost::Evaluate(const cv::Mat& image) const { return EvaluateImpl(image, true); }
 ImageCost::Value ImageCost::EvaluateUncentered(const cv::Mat& image) const { return EvaluateImpl(image, false); }
 
-ImageCost::Value ImageCost::EvaluateImpl(const cv::Mat& image, bool with_centroid) const {
+ImageCost::Value ImageCost::EvaluateAgainst(const cv::Mat& image, int reference) const {
+  if (reference < 0 || reference >= std::max(1, reference_count()))
+    throw InputError("image cost", 0, "reference", "no reference " + std::to_string(reference));
+  return EvaluateImpl(image, true, reference);
+}
+
+ImageCost::Value ImageCost::EvaluateImpl(const cv::Mat& image, bool with_centroid, int reference) const {
   Value v;
   v.features = ExtractFeatures(image, polarity_);
   ImageFeatures f = v.features;
@@ -283,7 +289,8 @@ ImageCost::Value ImageCost::EvaluateImpl(const cv::Mat& image, bool with_centroi
     // Best of the (rotated) references.
     std::size_t best = 0;
     double best_ssd = 1e300;
-    for (std::size_t k = 0; k < references_.size(); ++k) {
+    if (reference >= 0) best = static_cast<std::size_t>(reference);
+    for (std::size_t k = 0; reference < 0 && k < references_.size(); ++k) {
       const double ssd = cv::norm(cur, references_[k], cv::NORM_L2SQR);
       if (ssd < best_ssd) {
         best_ssd = ssd;
@@ -291,6 +298,7 @@ ImageCost::Value ImageCost::EvaluateImpl(const cv::Mat& image, bool with_centroi
       }
     }
     const cv::Mat& ref = references_[best];
+    v.reference = static_cast<int>(best);
     for (int y = 0; y < cur.rows; ++y) {
       const float* a = cur.ptr<float>(y);
       const float* b = ref.ptr<float>(y);

@@ -21,8 +21,9 @@ Strategy ParseStrategy(std::string_view name) {
   if (name == "Hi") return {Method::kHybrid, true, "Hi"};
   if (name == "B") return {Method::kModifiedSimplex, false, "B", false, true};
   if (name == "MB") return {Method::kModifiedSimplex, false, "MB", true, true};
+  if (name == "MiB") return {Method::kModifiedSimplex, true, "MiB", true, true};
   throw InputError("method", 0, "method",
-                   "unknown strategy '" + std::string(name) + "' (expected S, M, Si, Mi, GN, H, Hi, B, MB)");
+                   "unknown strategy '" + std::string(name) + "' (expected S, M, Si, Mi, GN, H, Hi, B, MB, MiB)");
 }
 
 void PositionerOptions::Validate() const {
@@ -48,8 +49,11 @@ void PositionerOptions::Validate() const {
   if (sample_stride < 1) bad("sample_stride", "must be >= 1");
   if (!(limit_margin_rad >= 0)) bad("limit_margin_rad", "must be >= 0");
   if (strategy.servo) {
-    if (space != VariableSpace::kJoints) bad("space", "the Broyden servo (B, MB) works in joint space");
-    if (strategy.centering) bad("method", "the Broyden servo (B, MB) runs without the centering loop");
+    const std::vector<int>& sj = servo_joints.empty() ? simplex_joints : servo_joints;
+    if (space != VariableSpace::kJoints && servo_joints.empty()) bad("servo_joints", "needed when the simplex searches the camera pose");
+    if (sj.empty()) bad("servo_joints", "needs at least one joint");
+    for (int j : sj)
+      if (j < 0 || j > 5) bad("servo_joints", "joint indices are 0..5");
     if (!(servo.probe_rad > 0 && servo.probe_rad < 0.5)) bad("servo.probe_rad", "must be in (0, 0.5)");
     if (!(servo.gain > 0 && servo.gain <= 1.5)) bad("servo.gain", "must be in (0, 1.5]");
     if (!(servo.max_step_rad > 0)) bad("servo.max_step_rad", "must be > 0");
@@ -176,10 +180,13 @@ class Session {
 
   // ---- the uncalibrated Gauss–Newton servo (strategies B, MB; ch. 2) ----------------------------
 
-  /// Sets the searched joints to x (the rest as they are) and moves there.
+  const std::vector<int>& ServoJoints() const { return o_.servo_joints.empty() ? o_.simplex_joints : o_.servo_joints; }
+
+  /// Sets the servoed joints to x (the rest as they are) and moves there.
   bool MoveSearched(const Eigen::VectorXd& x, const char* kind) {
     JointVector q = q_;
-    for (std::size_t i = 0; i < o_.simplex_joints.size(); ++i) q[o_.simplex_joints[i]] = x[static_cast<Eigen::Index>(i)];
+    const std::vector<int>& sj = ServoJoints();
+    for (std::size_t i = 0; i < sj.size(); ++i) q[sj[i]] = x[static_cast<Eigen::Index>(i)];
     return MoveJoints(q, kind);
   }
 
@@ -187,10 +194,11 @@ class Session {
   /// (away from a nearby limit). The robot is not brought back between probes: each column is
   /// the secant at a slightly different pose, which Broyden's updates then refine.
   bool ProbeJacobian(Eigen::MatrixXd& jac, double h) {
-    const int n = static_cast<int>(o_.simplex_joints.size());
+    const std::vector<int>& sj = ServoJoints();
+    const int n = static_cast<int>(sj.size());
     jac = Eigen::MatrixXd::Zero(cost_.residual_size(), n);
     for (int k = 0; k < n; ++k) {
-      const int j = o_.simplex_joints[static_cast<std::size_t>(k)];
+      const int j = sj[static_cast<std::size_t>(k)];
       const double d = q_[j] + h <= upper_[j] ? h : -h;
       const Eigen::VectorXd f0 = value_.residual;
       const double q0 = q_[j];
@@ -205,8 +213,9 @@ class Session {
   }
 
   Eigen::VectorXd Searched() const {
-    Eigen::VectorXd x(static_cast<Eigen::Index>(o_.simplex_joints.size()));
-    for (std::size_t i = 0; i < o_.simplex_joints.size(); ++i) x[static_cast<Eigen::Index>(i)] = q_[o_.simplex_joints[i]];
+    const std::vector<int>& sj = ServoJoints();
+    Eigen::VectorXd x(static_cast<Eigen::Index>(sj.size()));
+    for (std::size_t i = 0; i < sj.size(); ++i) x[static_cast<Eigen::Index>(i)] = q_[sj[i]];
     return x;
   }
 
@@ -217,18 +226,28 @@ class Session {
     const ServoOptions& so = o_.servo;
     const int m = cost_.residual_size();
     if (m == 0) return;
+    // From here on the residual is measured against the reference the current view matches
+    // best (rotated references, §4.3.2): the best-of switch would make it discontinuous.
+    fixed_reference_ = value_.reference;
+    value_ = cost_.EvaluateAgainst(image_, fixed_reference_);
     Eigen::MatrixXd jac;
     if (!ProbeJacobian(jac, so.probe_rad)) return;
     Eigen::VectorXd best_x = Searched();
     double best_cost = value_.cost;
     double probe_cost = value_.cost;  // the cost where the Jacobian was last probed
+    // The residual is in pixels for the feature costs; the SSD's is in grey levels, for which
+    // the run ends when fresh probes stop bringing progress instead.
+    const CostKind kind = cost_.options().kind;
+    const bool pixel_residual = kind == CostKind::kPoints || kind == CostKind::kDots || kind == CostKind::kCentering;
+    double best_at_probe = value_.cost;
+    int idle_probes = 0;
     double radius = so.max_step_rad;
     int failures = 0;
     servo_message_ = "servo: move budget";
     while (BudgetLeft()) {
       const Eigen::VectorXd f = value_.residual;
       const double cost = value_.cost;
-      if (std::sqrt(cost / m) <= so.tolerance_px) {
+      if (pixel_residual && std::sqrt(cost / m) <= so.tolerance_px) {
         servo_message_ = "servo: residual below tolerance";
         break;
       }
@@ -274,6 +293,13 @@ class Session {
         // region the next steps will cover.
         const double h = std::clamp(std::sqrt(value_.cost / probe_cost) * so.probe_rad, so.min_probe_rad, so.probe_rad);
         probe_cost = value_.cost;
+        // Two fresh Jacobians in a row that brought no 1 % progress: at the cost's floor.
+        idle_probes = best_cost > 0.99 * best_at_probe ? idle_probes + 1 : 0;
+        best_at_probe = best_cost;
+        if (idle_probes >= 2) {
+          servo_message_ = "servo: no progress after two fresh Jacobians";
+          break;
+        }
         if (!ProbeJacobian(jac, h)) break;
         radius = so.max_step_rad;
         ++result_.summary.restarts;
@@ -364,7 +390,9 @@ class Session {
 
     const Vector x0 = Variables().cwiseMax(problem.lower).cwiseMin(problem.upper);
     optim::Optimizer opt(problem, x0, opts);
-    while (!opt.Done() && BudgetLeft()) {
+    // MB / MiB: the servo takes over at the latest after this share of the budget.
+    const int simplex_budget = o_.strategy.servo ? static_cast<int>(o_.servo.switch_budget_fraction * o_.max_moves) : o_.max_moves;
+    while (!opt.Done() && BudgetLeft() && result_.robot_moves < simplex_budget) {
       const optim::Request& rq = opt.Ask();
       optim::Evaluation ev;
       std::vector<RobotFrame> frames;
@@ -446,7 +474,7 @@ class Session {
       image_ = robot_.Capture();
       q_ = robot_.MeasuredJoints();
     }
-    value_ = cost_.Evaluate(image_);
+    value_ = fixed_reference_ >= 0 ? cost_.EvaluateAgainst(image_, fixed_reference_) : cost_.Evaluate(image_);
     result_.moves.push_back({result_.robot_moves, k, value_.cost, q_});
     if (stop_ && stop_(q_)) result_.stopped_by_supervisor = true;
   }
@@ -461,6 +489,7 @@ class Session {
   Eigen::MatrixXd servo_j_;
   bool servo_ready_ = false;
   std::string servo_message_;
+  int fixed_reference_ = -1;  ///< >= 0 while the Broyden servo runs
   Vector orientation_;
   Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();
   PositionerResult result_;

@@ -81,6 +81,7 @@ class ImageCost {
     double cost = 0;
     Eigen::VectorXd residual;
     ImageFeatures features;
+    int reference = 0;  ///< which (rotated) reference the SSD term used
   };
   /// Cost of an image. An image where the object is lost gets a large finite cost (the simplex
   /// must be able to rank it) built from the same residuals (features at the image corner).
@@ -88,6 +89,10 @@ class ImageCost {
   /// The same without the centroid terms: used for frames taken while the centering loop is not
   /// yet correcting them (Si/Mi samples, §4.3.1).
   Value EvaluateUncentered(const cv::Mat& image) const;
+  /// The same against one given (rotated) reference instead of the best one: a residual that is
+  /// a continuous function of the pose, for Jacobian-based servoing near the goal.
+  Value EvaluateAgainst(const cv::Mat& image, int reference) const;
+  int reference_count() const { return static_cast<int>(references_.size()); }
 
   int residual_size() const;
   const ImageFeatures& goal_features() const { return goal_; }
@@ -95,7 +100,7 @@ class ImageCost {
   Polarity polarity() const { return polarity_; }
 
  private:
-  Value EvaluateImpl(const cv::Mat& image, bool with_centroid) const;
+  Value EvaluateImpl(const cv::Mat& image, bool with_centroid, int reference = -1) const;
   CostOptions options_;
   Polarity polarity_;
   ImageFeatures goal_;

@@ -14,6 +14,9 @@
 //      trust region — ch. 2's scheme run by the positioner itself (no optimizer object)
 //   MB modified simplex until it has converged or brought the cost below ServoOptions::
 //      switch_cost_fraction of the start, then B from its best vertex (§4.4.1's hybrid)
+//   MiB Mi (in joint or camera-pose space) the same way, then B on `servo_joints`: the centred
+//      simplex gets near, the servo finishes (against the one rotated reference matched at the
+//      hand-off, so that its residual stays continuous)
 // Every variant restarts out of a local minimum (§4.4.3) through optim's RestartOptions.
 // Variables: joints (a subset; §4.3.2 "joint space") or the camera orientation (pitch, yaw)
 // through the robot's Cartesian interface, with translations held by the centering loop
@@ -38,7 +41,7 @@ struct Strategy {
   bool simplex = true;  ///< run the optimizer (false: B, the servo alone)
   bool servo = false;   ///< finish with the Broyden Gauss–Newton servo (B, MB)
 };
-/// "S", "M", "Si", "Mi", "GN", "H", "Hi", "B", "MB"; throws InputError otherwise.
+/// "S", "M", "Si", "Mi", "GN", "H", "Hi", "B", "MB", "MiB"; throws InputError otherwise.
 Strategy ParseStrategy(std::string_view name);
 
 /// The image-based centering loop (§4.3.1): a proportional law on the centroid error (and, in
@@ -67,6 +70,8 @@ struct ServoOptions {
   double min_probe_rad = 0.005; ///< smallest re-probe
   /// MB: hand over from the simplex once its best cost is below this fraction of the start cost.
   double switch_cost_fraction = 0.05;
+  /// ... or at the latest once this share of the move budget is used.
+  double switch_budget_fraction = 0.6;
 };
 
 struct PositionerOptions {
@@ -74,6 +79,8 @@ struct PositionerOptions {
   VariableSpace space = VariableSpace::kJoints;
   std::vector<int> simplex_joints = {0, 1, 2};    ///< joint space: the search variables
   std::vector<int> centering_joints = {4, 5};     ///< joint space: driven by the centering loop
+  /// B, MB, MiB: the joints the Broyden servo drives (empty = simplex_joints).
+  std::vector<int> servo_joints;
   CenteringOptions centering;
   ServoOptions servo;
   /// Initial simplex edge per variable [rad] (joints, or pitch/yaw in camera-pose space).

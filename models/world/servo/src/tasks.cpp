@@ -260,6 +260,14 @@ control::PositionerOptions MakePositionerOptions(const TaskSetup& setup, const P
       setup.task == Task::kGoals24) {
     p.simplex_joints = {0, 1, 2, 4, 5};
   }
+  if (p.strategy.servo && p.servo_joints.empty()) {
+    // The Broyden servo drives every joint the goal was solved with: joints 1–3, 5, 6 (joint 4
+    // held), or all six where the goal needs them (goals24 in camera-pose space).
+    p.servo_joints = setup.task == Task::kGoals24 && p.space == control::VariableSpace::kCameraPose
+                         ? std::vector<int>{0, 1, 2, 3, 4, 5}
+                         : std::vector<int>{0, 1, 2, 4, 5};
+    if (setup.centering_only) p.servo_joints = p.simplex_joints;
+  }
   if (st.max_moves > 0) p.max_moves = st.max_moves;
   if (st.centering_gain > 0) p.centering.gain = st.centering_gain;
   if (st.initial_step_rad > 0) p.initial_step_rad = st.initial_step_rad;
