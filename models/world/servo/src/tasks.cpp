@@ -306,7 +306,7 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
       control::ParseStrategy(st.method);
     } catch (const InputError&) {
       throw InputError(file, static_cast<std::size_t>(sx["method"].Mark().line + 1), "positioning.simplex.method",
-                       "unknown strategy '" + st.method + "' (expected S, M, Si, Mi, GN, H, Hi)");
+                       "unknown strategy '" + st.method + "' (expected S, M, Si, Mi, GN, H, Hi, B, MB, MiB)");
     }
   }
   return st;
