@@ -7,6 +7,7 @@
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/yaml_io.hpp"
 #include "graspkit/world/servo/sim_robot.hpp"
+#include "graspkit/world/servo/visp_ibvs.hpp"
 #include "graspkit/world/sim_arm.hpp"
 
 namespace graspkit::world {
@@ -149,7 +150,9 @@ TaskSetup MakeTask(const TaskOptions& o) {
     }
     case Task::kApproach5: {
       // §4.5: joints 1–3 searched, 5–6 centre the image, joint 4 held at 0.
-      c.kind = control::CostKind::kCombined;
+      // The four-dot target's own features are its points (labelled, 8 residuals); the other
+      // objects use eq. 4.1 + 4.2.
+      c.kind = s.target == TargetKind::kFourDots ? control::CostKind::kPoints : control::CostKind::kCombined;
       c.w5 = s.target == TargetKind::kScrew ? 2000 : 0;  // the screw's image orientation
       s.roll_free = s.target == TargetKind::kCup;
       p.simplex_joints = {0, 1, 2};
@@ -257,6 +260,14 @@ control::PositionerOptions MakePositionerOptions(const TaskSetup& setup, const P
       setup.task == Task::kGoals24) {
     p.simplex_joints = {0, 1, 2, 4, 5};
   }
+  if (p.strategy.servo && p.servo_joints.empty()) {
+    // The Broyden servo drives every joint the goal was solved with: joints 1–3, 5, 6 (joint 4
+    // held), or all six where the goal needs them (goals24 in camera-pose space).
+    p.servo_joints = setup.task == Task::kGoals24 && p.space == control::VariableSpace::kCameraPose
+                         ? std::vector<int>{0, 1, 2, 3, 4, 5}
+                         : std::vector<int>{0, 1, 2, 4, 5};
+    if (setup.centering_only) p.servo_joints = p.simplex_joints;
+  }
   if (st.max_moves > 0) p.max_moves = st.max_moves;
   if (st.centering_gain > 0) p.centering.gain = st.centering_gain;
   if (st.initial_step_rad > 0) p.initial_step_rad = st.initial_step_rad;
@@ -295,13 +306,18 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
       control::ParseStrategy(st.method);
     } catch (const InputError&) {
       throw InputError(file, static_cast<std::size_t>(sx["method"].Mark().line + 1), "positioning.simplex.method",
-                       "unknown strategy '" + st.method + "' (expected S, M, Si, Mi, GN, H, Hi)");
+                       "unknown strategy '" + st.method + "' (expected S, M, Si, Mi, GN, H, Hi, B, MB, MiB)");
     }
   }
   return st;
 }
 
 PositioningResult RunPositioning(const TaskSetup& setup, const PositioningSettings& st, const SuccessTolerance& tol) {
+  if (st.method == "IBVS") {  // the calibrated reference (knows the model), not the controller
+    IbvsOptions io;
+    if (st.max_moves > 0) io.max_moves = st.max_moves;
+    return RunVispIbvs(setup, io, tol);
+  }
   PositioningResult r;
   r.task = TaskName(setup.task);
   r.method = st.method;
