@@ -14,6 +14,8 @@
 
 #include "graspkit/reports/html.hpp"
 
+#include "page_refs.hpp"
+
 namespace fs = std::filesystem;
 using graspkit::reports::HtmlEscape;
 using graspkit::reports::ReadCsvText;
@@ -36,18 +38,7 @@ fs::path Temp(const std::string& name) {
   return d;
 }
 
-// Every src="..." and href="..." of the page, in order (a plain scan: GCC 12's std::regex
-// trips -Wmaybe-uninitialized in the sanitizer build).
-std::vector<std::string> PageRefs(const std::string& html) {
-  std::vector<std::string> refs;
-  for (const std::string key : {"src=\"", "href=\""})
-    for (std::size_t p = html.find(key); p != std::string::npos; p = html.find(key, p + 1)) {
-      const std::size_t b = p + key.size(), e = html.find('"', b);
-      if (e == std::string::npos) break;
-      refs.push_back(html.substr(b, e - b));
-    }
-  return refs;
-}
+using graspkit::test::PageRefs;
 
 // Checks the page and every figure it references; returns the number of PNGs.
 int CheckPage(const fs::path& dir) {

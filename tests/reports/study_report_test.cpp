@@ -11,23 +11,14 @@
 #include "graspkit/models/file_io.hpp"
 #include "graspkit/reports/html.hpp"
 
+#include "page_refs.hpp"
+
 namespace fs = std::filesystem;
 using namespace graspkit;
 using namespace graspkit::reports;
 
 namespace {
-// Every src="..." and href="..." of the page, in order (a plain scan: GCC 12's std::regex
-// trips -Wmaybe-uninitialized in the sanitizer build).
-std::vector<std::string> PageRefs(const std::string& html) {
-  std::vector<std::string> refs;
-  for (const std::string key : {"src=\"", "href=\""})
-    for (std::size_t p = html.find(key); p != std::string::npos; p = html.find(key, p + 1)) {
-      const std::size_t b = p + key.size(), e = html.find('"', b);
-      if (e == std::string::npos) break;
-      refs.push_back(html.substr(b, e - b));
-    }
-  return refs;
-}
+using graspkit::test::PageRefs;
 
 // A results folder as `grasp analyze` writes it (FORMATS.md columns), with known aggregates.
 fs::path MakeResults() {
