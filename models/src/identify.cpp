@@ -633,70 +633,51 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
   res.s2 = 2 * cost / static_cast<double>(n_data - p_count);
   Eigen::VectorXd scale(nfree);
   for (int i = 0; i < nfree; ++i) scale[i] = theta[free_idx[i]];
-  // Covariance of the fitted multipliers (tangent space of the SubsetManifold) from
-  // ceres::Covariance, DENSE_SVD, unscaled: cov = (JᵀJ)⁻¹ with the nuisance (initial states,
-  // obstacle positions) marginalised. null_space_rank = 0 makes Compute() fail on a numerically
-  // singular Jacobian instead of silently dropping the null directions.
-  auto covariance = [&](int null_space_rank, Eigen::MatrixXd* cov) {
-    ceres::Covariance::Options co;
-    co.algorithm_type = ceres::DENSE_SVD;
-    co.null_space_rank = null_space_rank;
-    co.apply_loss_function = false;
-    co.num_threads = options.num_threads;
-    ceres::Covariance covar(co);
-    const std::vector<std::pair<const double*, const double*>> blocks = {{theta.data(), theta.data()}};
-    if (!covar.Compute(blocks, ss.get())) return false;
-    std::vector<double> buf(static_cast<std::size_t>(nfree * nfree));
-    covar.GetCovarianceBlockInTangentSpace(theta.data(), theta.data(), buf.data());
-    *cov = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(buf.data(), nfree,
-                                                                                                     nfree);
-    return true;
-  };
-  // Directions in relative parameter space (d p / p) with their standard deviations.
-  std::vector<std::pair<double, Eigen::VectorXd>> directions;
-  Eigen::MatrixXd cov_theta;
-  if (covariance(0, &cov_theta)) {
-    const Eigen::MatrixXd rel = res.s2 * (scale.asDiagonal().inverse() * cov_theta * scale.asDiagonal().inverse());
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ec(rel);
-    for (int k = 0; k < nfree; ++k)
-      directions.emplace_back(std::sqrt(std::max(0.0, ec.eigenvalues()[k])), ec.eigenvectors().col(k));
-  } else {
-    // Rank-deficient somewhere: find out whether the fitted parameters or only the nuisance are.
-    ceres::CRSMatrix jac;
+  // Uncertainty of the fitted multipliers (tangent space of the SubsetManifold) from one Jacobian
+  // evaluation J = [J_θ J_n] (n: the nuisance — initial states, obstacle positions): the
+  // information about θ with the nuisance profiled out is the Schur complement
+  // I = A − B D⁺ Bᵀ of JᵀJ = [A B; Bᵀ D], and I⁻¹ is the θ block of (JᵀJ)⁻¹ — what
+  // ceres::Covariance returns — without its SVD of the whole 40k-row Jacobian (measured: that SVD
+  // was the largest serial step of the fit). D is pseudo-inverted after Jacobi scaling, so a
+  // nuisance direction the logs do not see (e.g. a current that decays below the noise) drops out
+  // instead of inflating the information; a null direction of I itself is reported by name below.
+  ceres::CRSMatrix jac;
+  {
     ceres::Problem::EvaluateOptions eo;
     eo.parameter_blocks.push_back(theta.data());
     for (double* blk : nuisance_blocks) eo.parameter_blocks.push_back(blk);
     eo.apply_loss_function = false;
     eo.num_threads = options.num_threads;
     ss->Evaluate(eo, nullptr, nullptr, nullptr, &jac);
-    const int ncols = jac.num_cols;
-    Eigen::MatrixXd JtJ = Eigen::MatrixXd::Zero(ncols, ncols);
-    for (int r = 0; r < jac.num_rows; ++r) {
-      Eigen::VectorXd row = Eigen::VectorXd::Zero(ncols);
-      for (int q = jac.rows[r]; q < jac.rows[r + 1]; ++q) row[jac.cols[q]] = jac.values[q];
-      JtJ.selfadjointView<Eigen::Lower>().rankUpdate(row);
-    }
-    JtJ = JtJ.selfadjointView<Eigen::Lower>();
-    // Information about the fitted parameters after the nuisance (initial states, obstacle
-    // positions) is profiled out: the Schur complement A − B D⁺ Bᵀ, in relative units (the block
-    // holds multipliers of the prior, so scale by θ to get d p / p).
-    const Eigen::MatrixXd A = JtJ.topLeftCorner(nfree, nfree);
-    const Eigen::MatrixXd B = JtJ.topRightCorner(nfree, ncols - nfree);
-    const Eigen::MatrixXd D = JtJ.bottomRightCorner(ncols - nfree, ncols - nfree);
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ed(D);
-    Eigen::VectorXd dinv = ed.eigenvalues();
-    const double dmax = dinv.cwiseAbs().maxCoeff();
-    for (int i = 0; i < dinv.size(); ++i) dinv[i] = dinv[i] > 1e-12 * dmax ? 1.0 / dinv[i] : 0.0;
-    const Eigen::MatrixXd Dp = ed.eigenvectors() * dinv.asDiagonal() * ed.eigenvectors().transpose();
-    Eigen::MatrixXd info = A - B * Dp * B.transpose();
-    info = scale.asDiagonal().inverse() * info * scale.asDiagonal().inverse();
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ei(info);
-    const double imax = std::max(ei.eigenvalues().cwiseAbs().maxCoeff(), 1e-300);
-    for (int k = 0; k < nfree; ++k) {
-      const double mu = ei.eigenvalues()[k];
-      directions.emplace_back(mu > 1e-13 * imax ? std::sqrt(res.s2 / mu) : std::numeric_limits<double>::infinity(),
-                              ei.eigenvectors().col(k));
-    }
+  }
+  const int ncols = jac.num_cols;
+  Eigen::MatrixXd Jd = Eigen::MatrixXd::Zero(jac.num_rows, ncols);
+  for (int r = 0; r < jac.num_rows; ++r)
+    for (int q = jac.rows[r]; q < jac.rows[r + 1]; ++q) Jd(r, jac.cols[q]) = jac.values[q];
+  Eigen::MatrixXd JtJ = Eigen::MatrixXd::Zero(ncols, ncols);
+  JtJ.selfadjointView<Eigen::Lower>().rankUpdate(Jd.transpose());
+  JtJ = JtJ.selfadjointView<Eigen::Lower>();
+  const Eigen::MatrixXd A = JtJ.topLeftCorner(nfree, nfree);
+  const Eigen::MatrixXd B = JtJ.topRightCorner(nfree, ncols - nfree);
+  const Eigen::MatrixXd D = JtJ.bottomRightCorner(ncols - nfree, ncols - nfree);
+  Eigen::VectorXd dscale = D.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ed(dscale.asDiagonal() * D * dscale.asDiagonal());
+  Eigen::VectorXd dinv = ed.eigenvalues();
+  const double dmax = std::max(dinv.cwiseAbs().maxCoeff(), 1e-300);
+  for (int i = 0; i < dinv.size(); ++i) dinv[i] = dinv[i] > 1e-12 * dmax ? 1.0 / dinv[i] : 0.0;
+  const Eigen::MatrixXd Dp =
+      dscale.asDiagonal() * (ed.eigenvectors() * dinv.asDiagonal() * ed.eigenvectors().transpose()) * dscale.asDiagonal();
+  const Eigen::MatrixXd info = A - B * Dp * B.transpose();
+  // In relative units d p / p = d θ / θ (θ multiplies the prior): I_rel = diag(θ) I diag(θ).
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ei(scale.asDiagonal() * info * scale.asDiagonal());
+  const double imax = std::max(ei.eigenvalues().cwiseAbs().maxCoeff(), 1e-300);
+  std::vector<std::pair<double, Eigen::VectorXd>> directions;  // (relative std, direction)
+  bool full_rank = true;
+  for (int k = 0; k < nfree; ++k) {
+    const double mu = ei.eigenvalues()[k];
+    full_rank = full_rank && mu > 1e-13 * imax;
+    directions.emplace_back(mu > 1e-13 * imax ? std::sqrt(res.s2 / mu) : std::numeric_limits<double>::infinity(),
+                            ei.eigenvectors().col(k));
   }
   {
     std::vector<std::string> bad;
@@ -754,8 +735,11 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
                                  bad);
     }
   }
-  if (cov_theta.size() == 0 && !covariance(-1, &cov_theta))
-    throw InputError(JoinNames(logs), "the covariance of the fit could not be computed");
+  if (!full_rank) throw InputError(JoinNames(logs), "the covariance of the fit could not be computed");
+  // Unscaled covariance of the multipliers, I⁻¹ = diag(θ) I_rel⁻¹ diag(θ).
+  Eigen::VectorXd inv_mu = ei.eigenvalues().cwiseInverse();
+  const Eigen::MatrixXd cov_theta =
+      scale.asDiagonal() * (ei.eigenvectors() * inv_mu.asDiagonal() * ei.eigenvectors().transpose()) * scale.asDiagonal();
 
   res.report += "identifiability + covariance: " +
                 FormatNumber(std::round(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_unc).count() * 1000) / 1000) +
