@@ -32,6 +32,8 @@ grip:
   settle_s: 0.1         # ... on both fingers for 0.1 s
 positioning:            # read by the positioning module (simplex visual servoing, ch. 3-4)
   centering_gain: 0.8
-  simplex: {method: Mi, reflection: 1, expansion: 2, contraction: 0.5, shrink: 0.5}
+  # method: S | M | Si | Mi | GN | H | Hi | B | MB | MiB; B (Broyden Gauss-Newton servo, ch. 2) is
+  # the one that reaches <= 2 mm / 0.5 deg within 40 moves from every Table 4.3 start
+  simplex: {method: B, reflection: 1, expansion: 2, contraction: 0.5, shrink: 0.5}
   max_moves: 100
   handoff_tolerance_mm: 10   # §6.3.1: positioning leaves up to 10 mm

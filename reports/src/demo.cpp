@@ -141,9 +141,14 @@ DemoResult RunDemo(const DemoOptions& o) {
   Timer t4;
   world::PositioningSettings ps = world::LoadPositioningSettings(tr.out.string());
   const int start = std::clamp(o.start, 1, 4);
-  const world::PositioningResult pos =
-      world::RunPositioning(world::Task::kApproach5, world::Table43Starts()[static_cast<std::size_t>(start - 1)], ps);
-  res.stages.push_back({"positioning", "Table 4.3 start " + std::to_string(start) + ", " + pos.method + ": " +
+  // The four-dot target (thesis §2.4.3): from above, the cup barely shows the orbit about it and
+  // no strategy gets within the hand-off from the Table 4.3 starts (README, positioning).
+  world::TaskOptions to;
+  to.task = world::Task::kApproach5;
+  to.target = "four_dots";
+  to.index = start - 1;
+  const world::PositioningResult pos = world::RunPositioning(world::MakeTask(to), ps);
+  res.stages.push_back({"positioning", "four-dot target, Table 4.3 start " + std::to_string(start) + ", " + pos.method + ": " +
                                            std::to_string(pos.robot_moves) + " moves, pose error " +
                                            Fmt(pos.position_error_mm) + " mm / " + Fmt(pos.angle_error_deg) + " deg (" +
                                            pos.status + ")",

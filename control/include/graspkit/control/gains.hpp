@@ -76,10 +76,12 @@ struct GripGains {
 struct PositioningGains {
   double centering_gain = 0.8;          ///< image-centering loop gain (hybrid "Mi", §4.3.1)
   /// Optimizer settings as scalars (text), as the positioning module reads them
-  /// (world::LoadPositioningSettings): method S | M | Si | Mi | GN | H | Hi and the simplex
-  /// coefficients (eqs. 3.2–3.9, with γ the expansion and β the contraction).
+  /// (world::LoadPositioningSettings): method S | M | Si | Mi | GN | H | Hi | B | MB | MiB and the
+  /// simplex coefficients (eqs. 3.2–3.9, with γ the expansion and β the contraction). Default B,
+  /// the uncalibrated Broyden Gauss–Newton servo: the one strategy that meets ≤ 2 mm / 0.5° within
+  /// 40 moves from every Table 4.3 start (README, positioning results).
   std::map<std::string, std::string> simplex = {
-      {"method", "Mi"}, {"reflection", "1"}, {"expansion", "2"}, {"contraction", "0.5"}, {"shrink", "0.5"}};
+      {"method", "B"}, {"reflection", "1"}, {"expansion", "2"}, {"contraction", "0.5"}, {"shrink", "0.5"}};
   int max_moves = 100;                  ///< arm moves before giving up
   double handoff_tolerance_mm = 10.0;   ///< residual error handed to the grasp (thesis §6.3.1: up to 10 mm)
 };
