@@ -18,17 +18,24 @@ void WriteFigures(const world::PositionJob& job, const world::PositionJobResult&
   if (r.runs.empty()) return;
   const bool goals = job.experiment == "goals24" || (job.experiment.empty() && job.task == "goals24");
   if (!goals) {
-    reports::Figure fig("Cost per robot move (cf. Fig. 4.17/4.18)", "robot move", "log10 cost");
-    int shown = 0;
+    // One colour per method (and target), one line per start; costs below 1e-3 (an exact pixel
+    // match gives 0) are drawn at 1e-3 so the curves are not dominated by spikes to −12.
+    reports::Figure fig("Cost per robot move (cf. Fig. 4.17/4.18)", "robot move", "log10 cost (floor 1e-3)");
+    std::map<std::string, int> colour;
     for (const auto& run : r.runs) {
-      if (!run.error.empty() || run.result.moves.empty() || shown >= 12) continue;
-      std::vector<double> x, y;
+      if (!run.error.empty() || run.result.moves.empty()) continue;
+      const std::string group = run.result.method + (run.task.target.empty() ? "" : " (" + run.task.target + ")");
+      const auto [it, is_new] = colour.emplace(group, static_cast<int>(colour.size()));
+      if (it->second >= 8) continue;  // the palette's 8 colours
+      reports::Series sr;
       for (const auto& m : run.result.moves) {
-        x.push_back(m.move);
-        y.push_back(std::log10(std::max(m.cost, 1e-12)));
+        sr.x.push_back(m.move);
+        sr.y.push_back(std::log10(std::max(m.cost, 1e-3)));
       }
-      fig.AddLine(x, y, run.label);
-      ++shown;
+      sr.label = is_new ? group : "";
+      sr.color = it->second;
+      sr.width = 1.5;
+      fig.Add(std::move(sr));
     }
     if (!fig.empty()) fig.Save(job.out / "cost_per_move");
   } else {
