@@ -143,7 +143,8 @@ struct SegmentResidual {
 // an obstacle, whose wall block is constant, and 16 (θ, z_k, wall, one idle lane) with one.
 // Eigen vectorizes a fixed-size Jet's derivative part only when its length is a multiple of the
 // SIMD packet (2 doubles with SSE2); the 15 of AutoDiffCostFunction<…, 9, 5, 1> is not, and ran
-// scalar. The idle lane costs less than the scalar code it avoids (bench/identify_bench).
+// scalar. Measured in bench/identify_bench (with the inlining above): 0.50 s CPU for the Jet fit
+// against 0.58 s through AutoDiffCostFunction.
 template <int N>
 bool EvaluateSegmentJets(const SegmentResidual& f, double const* const* params, double* residuals,
                          double** jacobians) {
@@ -199,10 +200,7 @@ class SegmentCost : public ceres::CostFunction {
       }
       if (!numeric_->Evaluate(inner_params, residuals, jacobians ? inner_jac : nullptr)) return false;
     } else if (!jacobians) {
-      double th[kTheta], z0[kZ], wall = params[3][0];
-      std::copy(params[0], params[0] + kTheta, th);
-      std::copy(params[1], params[1] + kZ, z0);
-      if (!f_(th, z0, &wall, residuals)) return false;
+      if (!f_(params[0], params[1], params[3], residuals)) return false;
     } else if (f_.ld->contact) {
       if (!EvaluateSegmentJets<kTheta + kZ + 2>(f_, params, residuals, jacobians)) return false;
     } else if (!EvaluateSegmentJets<kTheta + kZ>(f_, params, residuals, jacobians)) {
