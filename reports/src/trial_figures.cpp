@@ -10,6 +10,7 @@
 #include "graspkit/analysis/study_io.hpp"
 #include "graspkit/analysis/video_trial.hpp"
 #include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
 #include "graspkit/models/yaml_io.hpp"
 #include "graspkit/reports/figure.hpp"
 
@@ -20,6 +21,7 @@ namespace {
 
 struct Traces {
   std::vector<double> t, index, thumb, table;
+  std::vector<double> raw_index, raw_thumb;  ///< as recorded (the close-up shows both)
 };
 
 Traces Filtered(const analysis::StudySpec& spec, const analysis::TrialSpec& trial) {
@@ -29,6 +31,8 @@ Traces Filtered(const analysis::StudySpec& spec, const analysis::TrialSpec& tria
   tr.t = log.t_s;
   tr.index = analysis::FiltFilt(sos, log.index_N);
   tr.thumb = analysis::FiltFilt(sos, log.thumb_N);
+  tr.raw_index = log.index_N;
+  tr.raw_thumb = log.thumb_N;
   if (!log.table_N.empty()) {
     std::vector<double> sum(log.t_s.size(), 0.0);
     for (const auto& c : log.table_N)
@@ -276,9 +280,51 @@ std::vector<ReportFigure> WriteTrialFigures(const analysis::StudyResult& r, cons
                    "Force trajectories of trial " + t->trial + " (zero-phase filtered as analysed) with t1 = first contact, "
                    "t2 = the other finger's contact and t_u = lift-off from the table (cf. thesis Fig. 5.8/5.9)",
                    "Contact force"});
+    if (!std::isfinite(t1)) continue;
+    // Fig. 5.9: close-up of the first contact, from a little before t1 to a little after t2,
+    // raw and filtered, with the first-contact force the analysis averaged over t1..t2 (Fig. 5.10).
+    {
+      const double gap = std::isfinite(t2) && t2 > t1 ? t2 - t1 : 0.0;
+      const double margin = std::clamp(0.5 * gap, 0.05, 0.3);
+      const double lo = t1 - margin, hi = t1 + gap + margin;
+      Traces w;
+      for (std::size_t k = 0; k < tr.t.size(); ++k) {
+        if (tr.t[k] < lo || tr.t[k] > hi) continue;
+        w.t.push_back(tr.t[k]);
+        w.index.push_back(tr.index[k]);
+        w.thumb.push_back(tr.thumb[k]);
+        w.raw_index.push_back(tr.raw_index[k]);
+        w.raw_thumb.push_back(tr.raw_thumb[k]);
+      }
+      if (w.t.size() >= 2) {
+        Figure c("First contact of trial " + t->trial + " (" + t->first_finger + " first, pattern " + pattern + ")", "time [s]",
+                 "force [N]");
+        c.AddLine(w.t, w.raw_index, "", 0, LineStyle::kDotted).AddLine(w.t, w.raw_thumb, "", 1, LineStyle::kDotted);  // dotted = raw (caption)
+        c.AddLine(w.t, w.index, "index", 0).AddLine(w.t, w.thumb, "thumb", 1);
+        if (t->first_force_mean_N && gap > 0)
+          c.AddLine({t1, t2}, {*t->first_force_mean_N, *t->first_force_mean_N},
+                    "mean t#d1#u..t#d2#u = " + FormatNumber(std::round(*t->first_force_mean_N * 1000) / 1000) + " N", 2,
+                    LineStyle::kDashed);
+        c.AddVLine(t1, "t#d1#u");
+        if (gap > 0) {
+          // t2's label goes beside the data, not at the top, where the legend box would hide it.
+          double peak = 0;
+          for (std::size_t k = 0; k < w.t.size(); ++k) peak = std::max({peak, w.index[k], w.thumb[k], w.raw_index[k], w.raw_thumb[k]});
+          c.AddVLine(t2, "");
+          c.AddText(t2 + 0.006 * (hi - lo), 0.9 * peak, "t#d2#u");
+        }
+        c.SetXRange(lo, hi);
+        const std::string cstem = "forces_closeup_" + t->trial;
+        c.Save(results_dir / "figures" / cstem);
+        out.push_back({"figures/" + cstem + ".png",
+                       "Close-up of the first contact of trial " + t->trial + ": raw (dotted) and zero-phase-filtered forces from " +
+                           FormatNumber(std::round(margin * 1000) / 1000) + " s before t1 to as long after t2, with the first-contact "
+                           "force averaged over t1..t2 (the first_force_mean_N of trials.csv; cf. thesis Fig. 5.9/5.10)",
+                       "Contact force"});
+      }
+    }
     // dF/dt of the first finger from t1 to t2 (+ a little), by central differences of the
     // zero-phase-filtered force.
-    if (!std::isfinite(t1)) continue;
     const auto& f1 = t->first_finger == "thumb" ? tr.thumb : tr.index;
     const double t_end = std::isfinite(t2) && t2 > t1 + 0.05 ? t2 : t1 + 0.1;
     std::vector<double> x, y;

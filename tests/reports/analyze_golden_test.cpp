@@ -90,7 +90,8 @@ TEST(GraspAnalyzeGolden, EveryShippedSampleGivesItsFilesFiguresAndPage) {
   const std::vector<Case> cases = {
       {"contact_force", {"trials.csv", "first_finger_counts.csv", "patterns.csv", "first_force.csv", "displacement.csv", "run.yaml",
                          "figures/first_force.png", "figures/dfdt_patterns.png", "figures/first_finger.png",
-                         "figures/displacement_phase_finger.png"}, 14, {"S1-01", "S1-03", "S1-04"}},
+                         "figures/displacement_phase_finger.png", "figures/forces_closeup_S1-01.png",
+                         "figures/forces_closeup_S1-01.svg"}, 17, {"S1-01", "S1-03", "S1-04"}},
       {"displacement", {"trials.csv", "displacement.csv", "figures/displacement.png", "figures/displacement_phase.png",
                         "figures/displacement_phase_finger.png"}, 10, {"S1-01", "S1-02", "S2-07"}},
       {"finger_motion", {"trials.csv", "figures/finger_ratio.png", "figures/theta_ranges.png"}, 2, {}},
@@ -114,6 +115,10 @@ TEST(GraspAnalyzeGolden, EveryShippedSampleGivesItsFilesFiguresAndPage) {
       }
     if (!c.marker_trials.empty()) {
       EXPECT_NE(html.find("cf. thesis Fig. 5.4"), std::string::npos) << c.study;
+    }
+    if (std::string(c.study) == "contact_force") {  // Fig. 5.9 close-up, one per pattern example
+      EXPECT_NE(html.find("src=\"figures/forces_closeup_S1-01.png\""), std::string::npos);
+      EXPECT_NE(html.find("cf. thesis Fig. 5.9/5.10"), std::string::npos);
     }
     CheckTablesInPage(out);
     // Nothing half-written: no temporary files left.
