@@ -8,7 +8,10 @@
 // 0.5 ms / n (n = 1, 2, …: steps that never get split by the 0.5 ms metrics grid, so h is the step
 // really taken) whose errors are all at most CVODE's. Timings are the best CPU time of repeated
 // runs without a time series (as the tuner runs them); the machine may be shared, so the
-// CPU-time ratio is the figure to quote. Also prints the same comparison at rtol 1e-4 and 1e-8.
+// CPU-time ratio is the figure to quote. Also prints the same comparison at rtol 1e-4 and 1e-8,
+// and at rtol 1e-2: far looser than any use needs, it shows the floor the 300 controller ticks
+// put under CVODE (each ZOH tick is a CVodeReInit, and BDF restarts at order 1 from a small
+// step), which no plant or tolerance choice removes.
 // Target (issue #6): CVODE ≥ 1000× real time and faster than RK4.
 #include <benchmark/benchmark.h>
 
@@ -137,7 +140,7 @@ int main(int argc, char** argv) {
   std::printf("\n\n");
 
   double ratio_default = NAN;
-  for (const double rtol : {1e-6, 1e-4, 1e-8}) {
+  for (const double rtol : {1e-6, 1e-4, 1e-8, 1e-2}) {
     const bool main_case = rtol == 1e-6;
     const gc::SimResult cv = Run(Cvode(rtol, 1e-3));
     const Errors e_cv = Compare(cv, ref);
