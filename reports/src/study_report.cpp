@@ -167,6 +167,16 @@ void FirstFingerFigure(const Trials& tr, Writer& w) {
     ++total;
   }
   if (total == 0) return;
+  // Recordings that start with both fingers already on the object (the finger-motion squeeze of
+  // §5.3: both contacts at t = 0) have no first contact to count: an all-"both" figure would
+  // only restate the protocol.
+  bool held_from_start = true;
+  for (std::size_t r = 0; r < tr.t.rows.size() && held_from_start; ++r) {
+    if (!tr.Ok(r)) continue;
+    held_from_start = tr.Get(r, "first_finger") == "both" && tr.Get(r, "t_contact_index_s") == "0" &&
+                      tr.Get(r, "t_contact_thumb_s") == "0";
+  }
+  if (held_from_start) return;
   Figure fig(by_speed ? "First finger to touch, per subject and speed" : "First finger to touch, per subject",
              by_speed ? "subject, speed" : "subject", "trials");
   fig.SetBars(cats, {"index", "thumb", "both"}, counts).SetIntegerY();
