@@ -116,8 +116,9 @@ TEST(GraspAnalyzeGolden, EveryShippedSampleGivesItsFilesFiguresAndPage) {
     if (!c.marker_trials.empty()) {
       EXPECT_NE(html.find("cf. thesis Fig. 5.4"), std::string::npos) << c.study;
     }
-    if (std::string(c.study) == "finger_motion")  // held from the start: no first contact to count
+    if (std::string(c.study) == "finger_motion") {  // held from the start: no first contact to count
       EXPECT_FALSE(fs::exists(out / "figures/first_finger.png"));
+    }
     if (std::string(c.study) == "contact_force") {  // Fig. 5.9 close-up, one per pattern example
       EXPECT_NE(html.find("src=\"figures/forces_closeup_S1-01.png\""), std::string::npos);
       EXPECT_NE(html.find("cf. thesis Fig. 5.9/5.10"), std::string::npos);
