@@ -6,11 +6,11 @@
 //     B, Mi, GN, and ViSP's calibrated IBVS, which is given the true model). "first" is the
 //     first move within the target, 2 mm and 0.5 deg (-1: never).
 #include <benchmark/benchmark.h>
-#include <nlopt.hpp>
 
 #include <cstdio>
 
 #include "graspkit/control/image_cost.hpp"
+#include "graspkit/world/servo/nlopt_baseline.hpp"
 #include "graspkit/world/servo/tasks.hpp"
 #include "graspkit/world/servo/visp_ibvs.hpp"
 #include "graspkit/world/sim_arm.hpp"
@@ -43,71 +43,10 @@ void BM_RenderAndCost(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderAndCost)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 
-struct NloptRun {
-  double cost = 0, mm = 0, deg = 0;
-  int moves = 0;
-  int first = -1;
-};
-
 int FirstWithin(const std::vector<double>& mm, const std::vector<double>& deg) {
   for (std::size_t k = 0; k < mm.size() && k < deg.size(); ++k)
     if (mm[k] <= 2.0 && deg[k] <= 0.5) return static_cast<int>(k) + 1;
   return -1;
-}
-
-NloptRun RunNlopt(const gw::TaskSetup& s, int budget) {
-  gw::SimulatedArm arm(s.arm, s.intrinsics, gw::MakeTargetScene(s.target, s.world_T_object), s.start);
-  const gc::ImageCost cost(s.cost, s.goal_image);
-  const int idx[5] = {0, 1, 2, 4, 5};
-  std::vector<double> x(5), lo(5), hi(5);
-  for (int i = 0; i < 5; ++i) {
-    x[static_cast<std::size_t>(i)] = s.start[idx[i]];
-    lo[static_cast<std::size_t>(i)] = s.arm.lower_rad[idx[i]] + 0.01;
-    hi[static_cast<std::size_t>(i)] = s.arm.upper_rad[idx[i]] - 0.01;
-  }
-  struct Ctx {
-    gw::SimulatedArm* arm;
-    const gc::ImageCost* cost;
-    const int* idx;
-    gw::Joints base;
-    const gw::TaskSetup* setup;
-    std::vector<double> mm, deg;
-  } ctx{&arm, &cost, idx, s.start, &s, {}, {}};
-  nlopt::opt opt(nlopt::LN_NELDERMEAD, 5);
-  opt.set_lower_bounds(lo);
-  opt.set_upper_bounds(hi);
-  opt.set_initial_step(0.08);
-  opt.set_maxeval(budget);
-  opt.set_min_objective(
-      [](const std::vector<double>& v, std::vector<double>&, void* data) {
-        auto* c = static_cast<Ctx*>(data);
-        gw::Joints q = c->base;
-        for (int i = 0; i < 5; ++i) q[c->idx[i]] = v[static_cast<std::size_t>(i)];
-        const auto frames = c->arm->MoveTo(q);  // one robot move per evaluation
-        const bool roll_free = c->setup->roll_free;
-        c->mm.push_back(gw::CalcPoseError(c->arm->camera_pose(), c->setup->goal_camera).position_m * 1000);
-        c->deg.push_back((roll_free ? gw::CalcAxisAngle(c->arm->camera_pose(), c->setup->goal_camera)
-                                    : gw::CalcPoseError(c->arm->camera_pose(), c->setup->goal_camera).angle_rad) *
-                         180 / 3.141592653589793);
-        return c->cost->Evaluate(frames.back().image).cost;
-      },
-      &ctx);
-  double f = 0;
-  try {
-    opt.optimize(x, f);
-  } catch (const std::exception&) {
-  }
-  gw::Joints q = s.start;
-  for (int i = 0; i < 5; ++i) q[idx[i]] = x[static_cast<std::size_t>(i)];
-  arm.MoveTo(q);
-  NloptRun r;
-  r.cost = f;
-  r.moves = arm.moves();
-  const auto e = gw::CalcPoseError(arm.camera_pose(), s.goal_camera);
-  r.mm = e.position_m * 1000;
-  r.deg = (s.roll_free ? gw::CalcAxisAngle(arm.camera_pose(), s.goal_camera) : e.angle_rad) * 180 / 3.141592653589793;
-  r.first = FirstWithin(ctx.mm, ctx.deg);
-  return r;
 }
 
 void CompareWithNlopt() {
@@ -122,9 +61,12 @@ void CompareWithNlopt() {
       o.target = target;
       o.index = i;
       const gw::TaskSetup s = gw::MakeTask(o);
-      const NloptRun n = RunNlopt(s, 150);
-      std::printf("%-10s %-6d %-22s %10.4g %10.2f %10.2f %6d %6d\n", target, i + 1, "NLopt LN_NELDERMEAD", n.cost, n.mm, n.deg,
-                  n.moves, n.first);
+      gw::NloptOptions no;
+      no.max_moves = 150;
+      const gw::PositioningResult n = gw::RunNloptNelderMead(s, no);  // the shared baseline (world_servo)
+      std::printf("%-10s %-6d %-22s %10.4g %10.2f %10.2f %6d %6d\n", target, i + 1, "NLopt LN_NELDERMEAD", n.final_cost,
+                  n.position_error_mm, n.angle_error_deg, n.robot_moves,
+                  FirstWithin(n.position_error_trace_mm, n.angle_error_trace_deg));
       const std::vector<const char*> methods = dots ? std::vector<const char*>{"B", "Mi", "GN", "IBVS"}
                                                     : std::vector<const char*>{"S", "M", "GN"};
       for (const char* m : methods) {

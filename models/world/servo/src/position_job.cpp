@@ -40,7 +40,8 @@ double Mean(const std::vector<double>& v) {
 
 PositioningSettings BaseSettings(const PositionJob& job) {
   PositioningSettings s = job.gains.empty() ? PositioningSettings{} : LoadPositioningSettings(job.gains);
-  if (!job.method.empty() && (job.gains.empty() || job.method != "Mi")) s.method = job.method;
+  // --method over the gains file's method over the default (B, PositioningSettings).
+  if (!job.method.empty()) s.method = job.method;
   if (job.max_moves > 0) s.max_moves = job.max_moves;
   s.cost = job.cost;
   return s;
@@ -261,7 +262,7 @@ int FirstWithin(const PositioningResult& r, double mm, double deg) {
 /// within 40 robot moves) and the thesis's best (Mi: 86 iterations, 4.0 mm, 1.3 deg).
 void Table43(const PositionJob& job, PositionJobResult& out) {
   // Every strategy of the comparison (plus --method when it is another one).
-  std::vector<std::string> methods = {"B", "MB", "Mi", "GN", "IBVS"};
+  std::vector<std::string> methods = {"B", "MB", "Mi", "GN", "NLopt", "IBVS"};
   if (!job.method.empty() && std::find(methods.begin(), methods.end(), job.method) == methods.end()) methods.push_back(job.method);
   std::vector<RunRow> runs;
   for (const std::string& m : methods)
@@ -352,7 +353,7 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
   if (job.out.empty()) throw InputError("position", 0, "out", "an output folder is required");
   if (!job.space.empty() && job.space != "joints" && job.space != "camera")
     throw InputError("position", 0, "space", "expected joints or camera, got '" + job.space + "'");
-  if (!job.method.empty() && job.method != "IBVS") control::ParseStrategy(job.method);
+  if (!job.method.empty() && job.method != "IBVS" && job.method != "NLopt") control::ParseStrategy(job.method);
   if (!job.cost.empty()) control::ParseCostKind(job.cost);
   if (!job.target.empty()) {
     try {
@@ -381,7 +382,8 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
         throw InputError("position", 0, "start", "start " + std::to_string(s) + " out of range");
       TaskOptions t = BaseTask(job, task);
       t.index = s - 1;
-      runs.push_back(MakeRun(TaskName(task) + "_" + job.method + "_start" + std::to_string(s), t, BaseSettings(job)));
+      const PositioningSettings st = BaseSettings(job);
+      runs.push_back(MakeRun(TaskName(task) + "_" + st.method + "_start" + std::to_string(s), t, st));
     }
     Execute(runs);
     out.runs = std::move(runs);

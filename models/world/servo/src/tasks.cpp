@@ -6,6 +6,7 @@
 
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/yaml_io.hpp"
+#include "graspkit/world/servo/nlopt_baseline.hpp"
 #include "graspkit/world/servo/sim_robot.hpp"
 #include "graspkit/world/servo/visp_ibvs.hpp"
 #include "graspkit/world/sim_arm.hpp"
@@ -317,6 +318,13 @@ PositioningResult RunPositioning(const TaskSetup& setup, const PositioningSettin
     IbvsOptions io;
     if (st.max_moves > 0) io.max_moves = st.max_moves;
     return RunVispIbvs(setup, io, tol);
+  }
+  if (st.method == "NLopt") {  // the library baseline: NLopt's Nelder–Mead on the same cost
+    NloptOptions no;
+    if (st.max_moves > 0) no.max_moves = st.max_moves;
+    if (st.initial_step_rad > 0) no.initial_step_rad = st.initial_step_rad;
+    no.cost = st.cost;
+    return RunNloptNelderMead(setup, no, tol);
   }
   PositioningResult r;
   r.task = TaskName(setup.task);

@@ -23,7 +23,9 @@ namespace graspkit::world {
 struct PositionJob {
   std::string task;        ///< center2 | center6 | position6 | approach5 | goals24 (when no experiment)
   std::string experiment;  ///< "" | table3.1 | table4.1 | table4.2 | table4.3 | goals24
-  std::string method = "Mi";
+  /// "" = the gains file's method, else B (PositioningSettings' default: the strategy that meets
+  /// the Table 4.3 target). S | M | Si | Mi | GN | H | Hi | B | MB | MiB | NLopt | IBVS.
+  std::string method;
   std::string cost;        ///< "" = the task's default
   std::string target;      ///< "" = the task's default
   std::string space;       ///< "" (task default) | joints | camera

@@ -76,7 +76,10 @@ TaskSetup MakeTask(const TaskOptions& options);
 
 /// What `gains.yaml`'s `positioning:` section sets, plus the method and cost choice.
 struct PositioningSettings {
-  std::string method = "Mi";
+  /// B (Broyden Gauss–Newton servo, ch. 2) by default, as control/defaults/gains.yaml and
+  /// control::Gains: the strategy that meets issue 8's Table 4.3 target. Also "NLopt" (Nelder–Mead
+  /// baseline) and "IBVS" (ViSP, knows the model).
+  std::string method = "B";
   std::string cost;              ///< "" = the task's default
   int max_moves = 0;             ///< 0 = the task's default
   double centering_gain = 0;     ///< 0 = default (0.8)
