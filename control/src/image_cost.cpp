@@ -1,6 +1,7 @@
 #include "graspkit/control/image_cost.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -10,13 +11,6 @@
 
 namespace graspkit::control {
 namespace {
-
-cv::Mat ObjectMask(const cv::Mat& grey, Polarity polarity) {
-  cv::Mat mask;
-  const int type = (polarity == Polarity::kBrightObject ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV) | cv::THRESH_OTSU;
-  cv::threshold(grey, mask, 0, 255, type);
-  return mask;
-}
 
 double BorderMean(const cv::Mat& grey) {
   double sum = 0;
@@ -57,35 +51,133 @@ Polarity DetectPolarity(const cv::Mat& grey) {
   return BorderMean(grey) < cv::mean(grey)[0] ? Polarity::kBrightObject : Polarity::kDarkObject;
 }
 
+namespace {
+
+/// Raw moments up to order 2 of a weight image, in full-image coordinates.
+struct RawMoments {
+  double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m11 = 0, m02 = 0;
+  void Add(const RawMoments& o) {
+    m00 += o.m00;
+    m10 += o.m10;
+    m01 += o.m01;
+    m20 += o.m20;
+    m11 += o.m11;
+    m02 += o.m02;
+  }
+};
+
+/// The most frequent grey level of [lo, hi] (a uniform background or face; robust to the mixed
+/// edge pixels that would bias a mean).
+int ModeLevel(const std::array<int, 256>& hist, int lo, int hi) {
+  int best = lo;
+  for (int v = lo; v <= hi; ++v)
+    if (hist[static_cast<std::size_t>(v)] > hist[static_cast<std::size_t>(best)]) best = v;
+  return best;
+}
+
+}  // namespace
+
 ImageFeatures ExtractFeatures(const cv::Mat& grey, Polarity polarity) {
   ImageFeatures f;
   // A uniform image (object out of view) has no meaningful Otsu split.
   double lo = 0, hi = 0;
   cv::minMaxLoc(grey, &lo, &hi);
   if (hi - lo < 20) return f;
-  const cv::Mat mask = ObjectMask(grey, polarity);
-  const cv::Moments m = cv::moments(mask, true);
+  cv::Mat mask;
+  const int type = (polarity == Polarity::kBrightObject ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV) | cv::THRESH_OTSU;
+  const double otsu = cv::threshold(grey, mask, 0, 255, type);
+  const double count = cv::countNonZero(mask);
   const double total = static_cast<double>(grey.rows) * grey.cols;
-  if (m.m00 < 4 || m.m00 > 0.9 * total) return f;
+  if (count < 4 || count > 0.9 * total) return f;
   f.found = true;
-  f.x_px = m.m10 / m.m00;
-  f.y_px = m.m01 / m.m00;
-  f.size_px = m.m00;
-  f.axis_rad = 0.5 * std::atan2(2 * m.mu11, m.mu20 - m.mu02);
+
+  // Grey-level (coverage-weighted) moments. The Otsu mask says which pixels belong to which blob;
+  // its interior pixels (the mask eroded by one pixel) weigh 1, and each pixel of the band around
+  // its edge (the mask dilated minus the interior) weighs its covered fraction on an
+  // area-integrating (anti-aliased) image, w = (I − I_bg)/(I_obj − I_bg) clamped to [0, 1], with
+  // I_obj the most object-like level of its 3×3 neighbourhood (the local shade of the object, so
+  // shading does not count as coverage) and I_bg the mode of the background class (the uniform
+  // table; a mean would be biased by the mixed edge pixels). The centroid then moves continuously
+  // with sub-pixel motion of the edges instead of in steps of whole pixels (binary-mask
+  // centroids: ~0.02 px on a 10-px dot, i.e. ~2 mm of orbit about the four-dot target). On a
+  // point-sampled (hard-edged) image the band pixels are 0 or 1 and this is the binary moment.
+  // Written by hand: OpenCV has no coverage-weighted blob moments.
+  std::array<int, 256> hist{};
+  for (int y = 0; y < grey.rows; ++y) {
+    const std::uint8_t* row = grey.ptr<std::uint8_t>(y);
+    for (int x = 0; x < grey.cols; ++x) ++hist[row[x]];
+  }
+  const int t = static_cast<int>(otsu);
+  const bool bright = polarity == Polarity::kBrightObject;
+  const double level_bg = bright ? ModeLevel(hist, 0, t) : ModeLevel(hist, std::min(t + 1, 255), 255);
+
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+  RawMoments all;
   std::vector<std::pair<double, Eigen::Vector2d>> blobs;
   std::size_t largest = 0;
   double largest_area = -1;
+  cv::Mat blob_mask, support, inner;
   for (std::size_t i = 0; i < contours.size(); ++i) {
-    const cv::Moments bm = cv::moments(contours[i]);
-    const double area = std::abs(bm.m00);
+    // The blob's pixels (filled contour, so also the holes: their grey levels decide) in an ROI
+    // one pixel larger than its box.
+    const cv::Rect box = cv::boundingRect(contours[i]);
+    const cv::Rect roi = (box + cv::Size(2, 2) - cv::Point(1, 1)) & cv::Rect(0, 0, grey.cols, grey.rows);
+    blob_mask = cv::Mat::zeros(roi.size(), CV_8UC1);
+    cv::drawContours(blob_mask, contours, static_cast<int>(i), cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), 0,
+                     -roi.tl());
+    blob_mask &= mask(roi);  // holes stay out of the interior, their edges are in the band
+    cv::dilate(blob_mask, support, kernel);
+    cv::erode(blob_mask, inner, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    RawMoments bm;
+    for (int y = 0; y < roi.height; ++y) {
+      const std::uint8_t* sup = support.ptr<std::uint8_t>(y);
+      const std::uint8_t* in = inner.ptr<std::uint8_t>(y);
+      const int gy = y + roi.y;
+      for (int x = 0; x < roi.width; ++x) {
+        if (!sup[x]) continue;
+        const int gx = x + roi.x;
+        double w = 1;
+        if (!in[x]) {
+          const double v = grey.at<std::uint8_t>(gy, gx);
+          double obj = v;
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const int yy = gy + dy, xx = gx + dx;
+              if (yy < 0 || xx < 0 || yy >= grey.rows || xx >= grey.cols) continue;
+              const double n = grey.at<std::uint8_t>(yy, xx);
+              obj = bright ? std::max(obj, n) : std::min(obj, n);
+            }
+          const double contrast = obj - level_bg;
+          w = std::abs(contrast) < 1 ? 0.0 : std::clamp((v - level_bg) / contrast, 0.0, 1.0);
+        }
+        if (w <= 0) continue;
+        bm.m00 += w;
+        bm.m10 += w * gx;
+        bm.m01 += w * gy;
+        bm.m20 += w * gx * gx;
+        bm.m11 += w * gx * gy;
+        bm.m02 += w * gy * gy;
+      }
+    }
+    all.Add(bm);
+    const double area = std::abs(cv::contourArea(contours[i]));
     if (area > largest_area) {
       largest_area = area;
       largest = i;
     }
-    if (area > 1) blobs.emplace_back(area, Eigen::Vector2d(bm.m10 / bm.m00, bm.m01 / bm.m00));
+    if (area > 1 && bm.m00 > 0) blobs.emplace_back(bm.m00, Eigen::Vector2d(bm.m10 / bm.m00, bm.m01 / bm.m00));
   }
+  if (all.m00 <= 0) {
+    f.found = false;
+    return f;
+  }
+  f.x_px = all.m10 / all.m00;
+  f.y_px = all.m01 / all.m00;
+  f.size_px = all.m00;
+  const double mu20 = all.m20 - f.x_px * all.m10, mu02 = all.m02 - f.y_px * all.m01, mu11 = all.m11 - f.x_px * all.m01;
+  f.axis_rad = 0.5 * std::atan2(2 * mu11, mu20 - mu02);
   std::sort(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   for (const auto& b : blobs) f.blobs.push_back(b.second);
   if (!contours.empty()) {

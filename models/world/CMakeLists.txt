@@ -5,7 +5,7 @@
 file(GLOB_RECURSE world_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(graspkit_world STATIC ${world_srcs})
 target_include_directories(graspkit_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(graspkit_world PUBLIC graspkit::models Eigen3::Eigen opencv_core PRIVATE graspkit_warnings)
+target_link_libraries(graspkit_world PUBLIC graspkit::models Eigen3::Eigen opencv_core PRIVATE opencv_imgproc graspkit_warnings)
 add_library(graspkit::world ALIAS graspkit_world)
 
 # The glue between the world and the controller: the simulated robot behind control's Robot

@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 namespace graspkit::world {
 
 void Mesh::Append(const Mesh& other, const Eigen::Isometry3d& pose) {
@@ -82,13 +84,50 @@ void Scene::Prepare() {
   }
 }
 
-Renderer::Renderer(Intrinsics k) : k_(k), inv_depth_(static_cast<std::size_t>(k.width * k.height)) {}
+namespace {
+/// The sample grid of s×s samples per pixel: sample P of pixel u = floor(P / s) sits at
+/// u − 1/2 + (P mod s + 1/2)/s, i.e. P = s (u + 1/2) − 1/2, so fx' = s fx, cx' = s (cx + 1/2) − 1/2.
+Intrinsics SampleGrid(const Intrinsics& k, int s) {
+  Intrinsics g = k;
+  g.width = k.width * s;
+  g.height = k.height * s;
+  g.fx = k.fx * s;
+  g.fy = k.fy * s;
+  g.cx = s * (k.cx + 0.5) - 0.5;
+  g.cy = s * (k.cy + 0.5) - 0.5;
+  return g;
+}
+}  // namespace
 
-void Renderer::Render(const Scene& scene, const Eigen::Isometry3d& world_T_camera, cv::Mat& image) {
+Renderer::Renderer(Intrinsics k) : out_k_(k), k_(k), inv_depth_(static_cast<std::size_t>(k.width * k.height)) {}
+
+void Renderer::Render(const Scene& scene, const Eigen::Isometry3d& world_T_camera, cv::Mat& out_image) {
   assert(scene.shade.size() == scene.mesh.positions.size());
-  image.create(k_.height, k_.width, CV_8UC1);
-  image.setTo(cv::Scalar(scene.background));
-  std::fill(inv_depth_.begin(), inv_depth_.end(), 0.0f);
+  if (const int s = std::clamp(scene.supersample, 1, 8); s != ss_) {
+    ss_ = s;
+    k_ = SampleGrid(out_k_, s);
+    inv_depth_.assign(static_cast<std::size_t>(k_.width * k_.height), 0.0f);
+    samples_.release();
+  }
+  const cv::Rect full(0, 0, k_.width, k_.height);
+  if (ss_ == 1) {
+    out_image.create(k_.height, k_.width, CV_8UC1);
+    out_image.setTo(cv::Scalar(scene.background));
+    std::fill(inv_depth_.begin(), inv_depth_.end(), 0.0f);
+  } else if (samples_.empty() || scene.background != samples_background_) {
+    samples_.create(k_.height, k_.width, CV_8UC1);
+    samples_.setTo(cv::Scalar(scene.background));
+    samples_background_ = scene.background;
+    std::fill(inv_depth_.begin(), inv_depth_.end(), 0.0f);
+  } else if (!dirty_.empty()) {
+    // The sample grid is s² times larger: clear only what the last frame drew (the rest is still
+    // background), so a frame costs in proportion to the object's image, not to s².
+    samples_(dirty_).setTo(cv::Scalar(scene.background));
+    for (int y = dirty_.y; y < dirty_.y + dirty_.height; ++y)
+      std::fill_n(inv_depth_.begin() + static_cast<std::ptrdiff_t>(y) * k_.width + dirty_.x, dirty_.width, 0.0f);
+  }
+  dirty_ = cv::Rect();
+  cv::Mat& image = ss_ > 1 ? samples_ : out_image;
   const Eigen::Isometry3d camera_T_world = world_T_camera.inverse();
   cam_.resize(scene.mesh.positions.size());
   const Eigen::Matrix3d r = camera_T_world.linear();
@@ -124,6 +163,19 @@ void Renderer::Render(const Scene& scene, const Eigen::Isometry3d& world_T_camer
     }
     for (int k = 1; k + 1 < n; ++k) DrawTriangle(poly[0], poly[k], poly[k + 1], image.data);
   }
+  if (ss_ > 1) {
+    // Box average of each pixel's s×s samples (INTER_AREA at an integer factor is exactly that,
+    // rounded to the nearest grey level), over the pixels the frame drew; the rest is background.
+    out_image.create(out_k_.height, out_k_.width, CV_8UC1);
+    out_image.setTo(cv::Scalar(scene.background));
+    if (!dirty_.empty()) {
+      const int x0 = dirty_.x / ss_, y0 = dirty_.y / ss_;
+      const int x1 = (dirty_.x + dirty_.width - 1) / ss_, y1 = (dirty_.y + dirty_.height - 1) / ss_;
+      dirty_ = cv::Rect(x0 * ss_, y0 * ss_, (x1 - x0 + 1) * ss_, (y1 - y0 + 1) * ss_) & full;
+      cv::Mat px = out_image(cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1));
+      cv::resize(samples_(dirty_), px, px.size(), 0, 0, cv::INTER_AREA);
+    }
+  }
 }
 
 void Renderer::DrawTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, std::uint8_t* out) {
@@ -137,6 +189,7 @@ void Renderer::DrawTriangle(const ClipVertex& a, const ClipVertex& b, const Clip
   const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({y[0], y[1], y[2]}))));
   const int y1 = std::min(k_.height - 1, static_cast<int>(std::floor(std::max({y[0], y[1], y[2]}))));
   if (x0 > x1 || y0 > y1) return;
+  dirty_ |= cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
   // Edge functions E_i(x, y) = A_i x + B_i y + C_i, normalised by the area so that they are the
   // barycentric weights; the sign flip makes both windings fill (no back-face culling: the
   // z-buffer resolves visibility, and the meshes need no consistent orientation).

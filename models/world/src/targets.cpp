@@ -134,6 +134,8 @@ Mesh MakeTargetMesh(TargetKind kind) {
   return {};
 }
 
+constexpr int kSupersample = 4;
+
 Scene MakeTargetScene(TargetKind kind, const Eigen::Isometry3d& world_T_object) {
   Scene s;
   s.mesh.Append(MakeTargetMesh(kind), world_T_object);
@@ -143,6 +145,11 @@ Scene MakeTargetScene(TargetKind kind, const Eigen::Isometry3d& world_T_object) 
   // same pixels, at a third of the cost). Nothing lies below it that it would have to hide.
   const double lambert = std::max(0.0, s.light.towards_light.normalized().z());
   s.background = static_cast<float>(255.0 * TableAlbedo(kind) * (s.light.ambient + s.light.diffuse * lambert));
+  // Area-integrating pixels (4×4 samples each) for the objects seen whole from 40 cm, whose
+  // features are sub-pixel moments of their silhouettes; the near-field teapot view, compared by
+  // SSD on 40×30 block means, stays point-sampled (its full-frame fill at 16 samples per pixel
+  // would exceed the 1 ms frame budget).
+  s.supersample = kind == TargetKind::kTeapot ? 1 : kSupersample;
   return s;
 }
 

@@ -55,6 +55,11 @@ struct Scene {
   Mesh mesh;
   Light light;
   float background = 0;           ///< grey level (0..255) where nothing is drawn
+  /// Samples per pixel along each axis (1..8). s > 1 renders s×s samples per pixel and
+  /// box-averages them: an edge pixel's grey level is then its covered fraction (to 1/s²), as a
+  /// real sensor integrates over the pixel area, and grey-level moments locate the edges to a
+  /// fraction of a pixel. 1 = point-sampled (hard, binary edges).
+  int supersample = 1;
   std::vector<float> shade;       ///< filled by Prepare()
   void Prepare();
 };
@@ -63,7 +68,7 @@ struct Scene {
 class Renderer {
  public:
   explicit Renderer(Intrinsics intrinsics = {});
-  const Intrinsics& intrinsics() const { return k_; }
+  const Intrinsics& intrinsics() const { return out_k_; }
   /// Renders `scene` seen from `world_T_camera` into `image` (CV_8UC1, width x height).
   void Render(const Scene& scene, const Eigen::Isometry3d& world_T_camera, cv::Mat& image);
 
@@ -74,7 +79,12 @@ class Renderer {
     bool facing;
   };
   void DrawTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, std::uint8_t* out);
-  Intrinsics k_;
+  Intrinsics out_k_;  ///< the camera's
+  Intrinsics k_;      ///< the sample grid's (out_k_ scaled by the scene's supersample)
+  int ss_ = 1;
+  cv::Mat samples_;   ///< the s×s-supersampled image before averaging
+  float samples_background_ = -1;
+  cv::Rect dirty_;    ///< sample-grid pixels the last frame drew (to clear)
   std::vector<float> inv_depth_;
   std::vector<ClipVertex> cam_;
 };
