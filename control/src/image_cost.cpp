@@ -55,7 +55,7 @@ namespace {
 
 /// Raw moments up to order 2 of a weight image, in full-image coordinates.
 struct RawMoments {
-  double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m11 = 0, m02 = 0;
+  double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m11 = 0, m02 = 0, m30 = 0, m21 = 0, m12 = 0, m03 = 0;
   void Add(const RawMoments& o) {
     m00 += o.m00;
     m10 += o.m10;
@@ -63,6 +63,10 @@ struct RawMoments {
     m20 += o.m20;
     m11 += o.m11;
     m02 += o.m02;
+    m30 += o.m30;
+    m21 += o.m21;
+    m12 += o.m12;
+    m03 += o.m03;
   }
 };
 
@@ -115,6 +119,7 @@ ImageFeatures ExtractFeatures(const cv::Mat& grey, Polarity polarity) {
   cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
   RawMoments all;
+  const double ox = grey.cols / 2, oy = grey.rows / 2;
   std::vector<std::pair<double, Eigen::Vector2d>> blobs;
   std::size_t largest = 0;
   double largest_area = -1;
@@ -154,11 +159,17 @@ ImageFeatures ExtractFeatures(const cv::Mat& grey, Polarity polarity) {
         }
         if (w <= 0) continue;
         bm.m00 += w;
-        bm.m10 += w * gx;
-        bm.m01 += w * gy;
-        bm.m20 += w * gx * gx;
-        bm.m11 += w * gx * gy;
-        bm.m02 += w * gy * gy;
+        bm.m10 += w * (gx - ox);
+        bm.m01 += w * (gy - oy);
+        // About the image centre (ox, oy): keeps the order-3 sums small (less cancellation).
+        const double px = gx - ox, py = gy - oy;
+        bm.m20 += w * px * px;
+        bm.m11 += w * px * py;
+        bm.m02 += w * py * py;
+        bm.m30 += w * px * px * px;
+        bm.m21 += w * px * px * py;
+        bm.m12 += w * px * py * py;
+        bm.m03 += w * py * py * py;
       }
     }
     all.Add(bm);
@@ -167,17 +178,24 @@ ImageFeatures ExtractFeatures(const cv::Mat& grey, Polarity polarity) {
       largest_area = area;
       largest = i;
     }
-    if (area > 1 && bm.m00 > 0) blobs.emplace_back(bm.m00, Eigen::Vector2d(bm.m10 / bm.m00, bm.m01 / bm.m00));
+    if (area > 1 && bm.m00 > 0) blobs.emplace_back(bm.m00, Eigen::Vector2d(bm.m10 / bm.m00 + ox, bm.m01 / bm.m00 + oy));
   }
   if (all.m00 <= 0) {
     f.found = false;
     return f;
   }
-  f.x_px = all.m10 / all.m00;
-  f.y_px = all.m01 / all.m00;
+  const double xc = all.m10 / all.m00, yc = all.m01 / all.m00;  // about (ox, oy)
+  f.x_px = xc + ox;
+  f.y_px = yc + oy;
   f.size_px = all.m00;
-  const double mu20 = all.m20 - f.x_px * all.m10, mu02 = all.m02 - f.y_px * all.m01, mu11 = all.m11 - f.x_px * all.m01;
+  const double mu20 = all.m20 - xc * all.m10, mu02 = all.m02 - yc * all.m01, mu11 = all.m11 - xc * all.m01;
   f.axis_rad = 0.5 * std::atan2(2 * mu11, mu20 - mu02);
+  // Central moments of order 3 from the raw ones (shift by the centroid).
+  const double mu30 = all.m30 - 3 * xc * all.m20 + 2 * xc * xc * all.m10;
+  const double mu21 = all.m21 - 2 * xc * all.m11 - yc * all.m20 + 2 * xc * xc * all.m01;
+  const double mu12 = all.m12 - 2 * yc * all.m11 - xc * all.m02 + 2 * yc * yc * all.m10;
+  const double mu03 = all.m03 - 3 * yc * all.m02 + 2 * yc * yc * all.m01;
+  f.central_moments = {mu20 / all.m00, mu11 / all.m00, mu02 / all.m00, mu30 / all.m00, mu21 / all.m00, mu12 / all.m00, mu03 / all.m00};
   std::sort(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   for (const auto& b : blobs) f.blobs.push_back(b.second);
   if (!contours.empty()) {
@@ -249,6 +267,7 @@ void CostOptions::Validate() const {
   nonneg(w5, "w5");
   nonneg(w_ssd, "w_ssd");
   nonneg(w_dots, "w_dots");
+  nonneg(w_moments, "w_moments");
   if (ssd_downsample < 1 || ssd_downsample > 16) throw InputError("cost options", 0, "ssd_downsample", "must be in 1..16");
   if (rotated_references < 0 || rotated_references > 720)
     throw InputError("cost options", 0, "rotated_references", "must be in 0..720");
@@ -291,9 +310,9 @@ int ImageCost::residual_size() const {
   const int ssd = references_.empty() ? 0 : references_.front().rows * references_.front().cols;
   switch (options_.kind) {
     case CostKind::kCentering: return 2;
-    case CostKind::kIllustrative: return 5;
+    case CostKind::kIllustrative: return 5 + (options_.w_moments > 0 ? 7 : 0);
     case CostKind::kSsd: return ssd;
-    case CostKind::kCombined: return 5 + ssd;
+    case CostKind::kCombined: return 5 + (options_.w_moments > 0 ? 7 : 0) + ssd;
     case CostKind::kDots: return 6;
     case CostKind::kPoints: return 2 * static_cast<int>(goal_points_.size());
   }
@@ -338,6 +357,17 @@ ImageCost::Value ImageCost::EvaluateImpl(const cv::Mat& image, bool with_centroi
       v.residual[r++] = std::sqrt(options_.w3) * (f.size_px / goal_.size_px - 1.0);
       v.residual[r++] = std::sqrt(options_.w4) * (f.form_factor / goal_.form_factor - 1.0);
       v.residual[r++] = std::sqrt(options_.w5) * WrapHalfTurn(f.axis_rad - goal_.axis_rad);
+      if (options_.w_moments > 0) {
+        // Order-2 and -3 central moments against the goal's, in pixels (μ_pq / L^(p+q−1), L = √S of
+        // the goal): the perspective of an elongated object, which eq. 4.1's terms hardly see.
+        // A lost object counts as a point (all moments 0).
+        const double l = std::sqrt(goal_.size_px);
+        for (std::size_t k = 0; k < 7; ++k) {
+          const double scale = k < 3 ? l : l * l;
+          const double cur = v.features.found ? f.central_moments[k] : 0.0;
+          v.residual[r++] = std::sqrt(options_.w_moments) * (cur - goal_.central_moments[k]) / scale;
+        }
+      }
       break;
     case CostKind::kSsd: break;
     case CostKind::kDots: {

@@ -2,6 +2,7 @@
 // Image costs for positioning by visual servoing (thesis §2.4.3 eq. 2.23, §4.2 eqs. 4.1, 4.2).
 // Every cost is a sum of squared residuals, F = ‖f‖² (eq. 2.11 up to the factor 1/2), so the
 // simplex (cost only) and Gauss–Newton (residual f) minimise the same function.
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,7 +16,8 @@ namespace graspkit::control {
 /// its background? Decided from the goal image: the background is the image border.
 enum class Polarity { kBrightObject, kDarkObject };
 
-/// Features of the object's image (eq. 4.1, Fig. 4.2), from an Otsu-thresholded mask by OpenCV.
+/// Features of the object's image (eq. 4.1, Fig. 4.2): the object's pixels from an Otsu-thresholded
+/// mask (OpenCV), its moments grey-level (coverage-weighted: sub-pixel on area-integrating images).
 struct ImageFeatures {
   bool found = false;      ///< something was segmented
   double x_px = 0;         ///< centroid (first moments)
@@ -23,6 +25,10 @@ struct ImageFeatures {
   double size_px = 0;      ///< area s (zeroth moment)
   double form_factor = 1;  ///< l_long / l_short: longest / shortest distance centroid -> contour
   double axis_rad = 0;     ///< principal-axis angle from the second moments (in-plane orientation)
+  /// Central moments of order 2 and 3 over the zeroth (μ20, μ11, μ02 in px², μ30, μ21, μ12, μ03
+  /// in px³), image axes: the order-3 ones see perspective (the nearer end of an object imaged
+  /// larger), which an orbit about the object changes while centroid, size and axis hardly move.
+  std::array<double, 7> central_moments{};
   /// Centroids of the separate blobs, largest first (the four-dot target of §2.4.3).
   std::vector<Eigen::Vector2d> blobs;
 };
@@ -67,6 +73,10 @@ struct CostOptions {
   int rotated_references = 0;
   /// Weight of each blob-distance residual of kDots (pixels).
   double w_dots = 1;
+  /// Weight of the moment residuals added to eq. 4.1 (kIllustrative, kCombined) when > 0: the 7
+  /// central moments of ImageFeatures against the goal's, each scaled to pixels by the goal's
+  /// size L = √S (μ_pq / L^(p+q−1)). 0 = eq. 4.1 as printed. Used for the screw.
+  double w_moments = 0;
 
   /// Throws InputError naming the bad field.
   void Validate() const;

@@ -257,25 +257,31 @@ int FirstWithin(const PositioningResult& r, double mm, double deg) {
   return -1;
 }
 
-/// The 5-DOF approach from each Table 4.3 start (default: the four-dot target) with our
-/// strategies and ViSP's calibrated IBVS, against the target (<= 2 mm and <= 0.5 deg
-/// within 40 robot moves) and the thesis's best (Mi: 86 iterations, 4.0 mm, 1.3 deg).
+/// The 5-DOF approach from each Table 4.3 start on the four-dot target and on the thesis's own
+/// object, the 12 cm screw (§4.5; --target picks one), with our strategies, NLopt's Nelder–Mead
+/// on the same cost and budget, and ViSP's calibrated IBVS (four-dot target only: it needs point
+/// features with known depths), against the target (<= 2 mm and <= 0.5 deg within 40
+/// robot moves) and the thesis's best (Mi: 86 iterations, 4.0 mm, 1.3 deg).
 void Table43(const PositionJob& job, PositionJobResult& out) {
   // Every strategy of the comparison (plus --method when it is another one).
   std::vector<std::string> methods = {"B", "MB", "Mi", "GN", "NLopt", "IBVS"};
   if (!job.method.empty() && std::find(methods.begin(), methods.end(), job.method) == methods.end()) methods.push_back(job.method);
+  const std::vector<std::string> targets = job.target.empty() ? std::vector<std::string>{"four_dots", "screw"}
+                                                              : std::vector<std::string>{job.target};
   std::vector<RunRow> runs;
-  for (const std::string& m : methods)
-    for (int i = 0; i < 4; ++i) {
-      if (job.quick && i % 2 == 1) continue;
-      PositioningSettings s = BaseSettings(job);
-      s.method = m;
-      if (s.max_moves == 0) s.max_moves = 150;
-      TaskOptions t = BaseTask(job, Task::kApproach5);
-      if (t.target.empty()) t.target = "four_dots";
-      t.index = i;
-      runs.push_back(MakeRun("table4.3_" + m + "_start" + std::to_string(i + 1), t, s));
-    }
+  for (const std::string& target : targets)
+    for (const std::string& m : methods)
+      for (int i = 0; i < 4; ++i) {
+        if (job.quick && i % 2 == 1) continue;
+        if (m == "IBVS" && target != "four_dots") continue;
+        PositioningSettings s = BaseSettings(job);
+        s.method = m;
+        if (s.max_moves == 0) s.max_moves = 150;
+        TaskOptions t = BaseTask(job, Task::kApproach5);
+        t.target = target;
+        t.index = i;
+        runs.push_back(MakeRun("table4.3_" + (targets.size() > 1 ? target + "_" : "") + m + "_start" + std::to_string(i + 1), t, s));
+      }
   Execute(runs);
   for (const RunRow& r : runs) {
     const std::string row = "start " + std::to_string(r.task.index + 1);

@@ -154,7 +154,19 @@ TaskSetup MakeTask(const TaskOptions& o) {
       // The four-dot target's own features are its points (labelled, 8 residuals); the other
       // objects use eq. 4.1 + 4.2.
       c.kind = s.target == TargetKind::kFourDots ? control::CostKind::kPoints : control::CostKind::kCombined;
-      c.w5 = s.target == TargetKind::kScrew ? 2000 : 0;  // the screw's image orientation
+      if (s.target == TargetKind::kScrew) {
+        // The screw: eq. 4.1 + its image orientation + the grey-level central moments of order
+        // 2–3, which see its perspective (the nearer end imaged larger) and so the orbit about it
+        // that eq. 4.1 and the SSD hardly see (a 1-degree orbit costs less than a 10 mm shift).
+        // No SSD (its 4800 grey-level residuals drown the moments' few) and no contour form
+        // factor: l_short, the screw's half-width of ~5 px, moves in whole-pixel steps (10 %
+        // jumps of the residual); the order-2 moments carry the elongation smoothly. Weights
+        // measured on the four Table 4.3 starts (README).
+        c.kind = control::CostKind::kIllustrative;
+        c.w4 = 0;
+        c.w5 = 2000;
+        c.w_moments = 2;
+      }
       s.roll_free = s.target == TargetKind::kCup;
       p.simplex_joints = {0, 1, 2};
       p.centering_joints = {4, 5};
