@@ -31,12 +31,18 @@ double CostAfter(const TaskSetup& s, const control::ImageCost& cost, const Eigen
   return cost.Evaluate(arm.Capture()).cost;
 }
 
-Sensitivity Measure(const char* target) {
+Sensitivity Measure(const char* target, bool eq41_and_ssd = false) {
   TaskOptions o;
   o.task = Task::kApproach5;
   o.target = target;
   const TaskSetup s = MakeTask(o);
-  const control::ImageCost cost(s.cost, s.goal_image);
+  control::CostOptions c = s.cost;
+  if (eq41_and_ssd) {  // the screw's former cost: eq. 4.1 (with form factor) + orientation + SSD
+    c.kind = control::CostKind::kCombined;
+    c.w4 = 2000;
+    c.w_moments = 0;
+  }
+  const control::ImageCost cost(c, s.goal_image);
   const Eigen::Vector3d centre = s.world_T_object.translation();
   const Eigen::Isometry3d orbit = Eigen::Translation3d(centre) * Eigen::AngleAxisd(std::numbers::pi / 180, Eigen::Vector3d::UnitX()) *
                                   Eigen::Translation3d(-centre);
@@ -50,10 +56,19 @@ Sensitivity Measure(const char* target) {
 TEST(Observability, TheFourDotTargetSeesTheOrbitTheCupHardlyDoes) {
   const Sensitivity dots = Measure("four_dots");
   const Sensitivity cup = Measure("cup");
-  Measure("screw");
   // Relative to a 10 mm translation, a 1-degree orbit (7 mm of camera motion, 40 cm above the
   // object) is far more visible in the dots' points than in the cup's combined cost.
   EXPECT_GT(dots.orbit / dots.translate, 10 * cup.orbit / cup.translate);
+}
+
+TEST(Observability, GreyLevelMomentsMakeTheScrewsOrbitVisible) {
+  // The screw's cost (eq. 4.1 + orientation + central moments of order 2–3) against its former
+  // one (eq. 4.1 + orientation + SSD): the order-3 moments see the perspective of the 12 cm body,
+  // so the orbit costs about as much as a 10 mm shift (measured 1.1) instead of half of it (0.5).
+  const Sensitivity moments = Measure("screw");
+  const Sensitivity former = Measure("screw", true);
+  EXPECT_GT(moments.orbit / moments.translate, 0.8);
+  EXPECT_GT(moments.orbit / moments.translate, 1.6 * former.orbit / former.translate);
 }
 
 }  // namespace

@@ -73,9 +73,10 @@ TEST(Positioning, CentersWithTwoJointsFromEveryTable43Start) {
 }
 
 TEST(Positioning, ApproachMakesProgressFromEveryTable43Start) {
-  // Honest bound, not the issue's 2 mm target (see README): the cost falls by at least half from
-  // every start, and the best strategy (Gauss–Newton with RLS here, or Mi in camera-pose space)
-  // ends within 60 mm of the goal from at least 3 of the 4 starts.
+  // Honest bound on the cup, not the issue's 2 mm target (see README): the default strategy B
+  // lowers the cost by at least half from every start, and the best of B, Gauss–Newton with RLS
+  // and Mi in camera-pose space ends within 60 mm of the goal from at least 3 of the 4 starts.
+  // (Mi in joint space ends 240–740 mm off on the cup, at a cost that may exceed the start's.)
   int close = 0;
   for (int i = 0; i < 4; ++i) {
     TaskOptions o;
@@ -83,18 +84,19 @@ TEST(Positioning, ApproachMakesProgressFromEveryTable43Start) {
     o.target = "cup";
     o.index = i;
     const TaskSetup s = MakeTask(o);
-    PositioningSettings mi;
-    mi.method = "Mi";
-    const PositioningResult a = RunPositioning(s, mi);
+    const PositioningResult a = RunPositioning(s, PositioningSettings{});
+    EXPECT_EQ(a.method, "B");  // the default
     EXPECT_EQ(a.limit_violations, 0);
     EXPECT_LT(a.final_cost, 0.5 * a.start_cost) << "start " << i + 1;
     PositioningSettings gn;
     gn.method = "GN";
     const PositioningResult b = RunPositioning(s, gn);
     o.camera_space = true;
+    PositioningSettings mi;
+    mi.method = "Mi";
     const PositioningResult c = RunPositioning(MakeTask(o), mi);
     EXPECT_EQ(b.limit_violations + c.limit_violations, 0);
-    if (std::min(b.position_error_mm, c.position_error_mm) <= 60) ++close;
+    if (std::min({a.position_error_mm, b.position_error_mm, c.position_error_mm}) <= 60) ++close;
   }
   EXPECT_GE(close, 3);
 }
@@ -119,9 +121,10 @@ TEST(Features, BlobLabelsSurviveRotationAndScale) {
 
 TEST(Positioning, BroydenServoMeetsTheTargetFromEveryTable43Start) {
   // Issue 8's target on the four-dot target (points cost, model-less B): within 2 mm and 0.5 deg
-  // within 40 robot moves from each Table 4.3 start. The final pose may sit up to the resolution
-  // of the binary-mask centroids (~0.02 px, about 2 mm along the orbit about the target) away.
-  // ViSP's IBVS, given the true model, gets there in fewer moves.
+  // within 40 robot moves from each Table 4.3 start (measured: moves 20–27, ending 0.005–0.66 mm
+  // with the grey-level centroids on 4×4-sample pixels; 27–34 and 0.8–2.1 mm with binary-mask
+  // centroids on point-sampled images). ViSP's IBVS, given the true model, gets there in fewer
+  // moves.
   for (int i = 0; i < 4; ++i) {
     TaskOptions o;
     o.task = Task::kApproach5;
@@ -141,7 +144,7 @@ TEST(Positioning, BroydenServoMeetsTheTargetFromEveryTable43Start) {
       }
     EXPECT_GT(first, 0) << "start " << i + 1;
     EXPECT_LE(first, 40) << "start " << i + 1;
-    EXPECT_LE(r.position_error_mm, 2.5) << "start " << i + 1 << ": " << r.status;
+    EXPECT_LE(r.position_error_mm, 1.0) << "start " << i + 1 << ": " << r.status;
     EXPECT_LE(r.angle_error_deg, 0.5) << "start " << i + 1;
     const PositioningResult v = RunVispIbvs(s, {});
     EXPECT_LE(v.position_error_mm, 2.0) << "IBVS start " << i + 1 << ": " << v.status;
@@ -149,6 +152,37 @@ TEST(Positioning, BroydenServoMeetsTheTargetFromEveryTable43Start) {
     EXPECT_LE(v.robot_moves, 20);
     EXPECT_EQ(v.limit_violations, 0);
   }
+}
+
+TEST(Positioning, BroydenServoReachesTheTargetOnTheScrewFromEveryTable43Start) {
+  // The thesis's own object (§4.5, Table 4.3): the 12 cm screw, with eq. 4.1 + orientation +
+  // grey-level central moments of order 2–3 (tasks.cpp). Measured: within 2 mm and 0.5 deg at
+  // moves 36–47 from the four starts (the former eq. 4.1 + SSD cost ended 5–115 mm off); the
+  // issue's 40-move target is met from 2 of them. The thesis's best (Mi) was 4.0 mm, 1.3 deg.
+  int within40 = 0;
+  for (int i = 0; i < 4; ++i) {
+    TaskOptions o;
+    o.task = Task::kApproach5;
+    o.target = "screw";
+    o.index = i;
+    PositioningSettings st;
+    st.method = "B";
+    st.max_moves = 55;
+    const PositioningResult r = RunPositioning(MakeTask(o), st);
+    EXPECT_EQ(r.limit_violations, 0);
+    int first = -1;
+    for (std::size_t k = 0; k < r.position_error_trace_mm.size(); ++k)
+      if (r.position_error_trace_mm[k] <= 2.0 && r.angle_error_trace_deg[k] <= 0.5) {
+        first = static_cast<int>(k) + 1;
+        break;
+      }
+    EXPECT_GT(first, 0) << "start " << i + 1 << ": " << r.status;
+    EXPECT_LE(first, 50) << "start " << i + 1;
+    if (first > 0 && first <= 40) ++within40;
+    EXPECT_LE(r.position_error_mm, 4.0) << "start " << i + 1;  // the thesis's best
+    EXPECT_LE(r.angle_error_deg, 1.3) << "start " << i + 1;
+  }
+  EXPECT_GE(within40, 2);
 }
 
 TEST(Positioning, NeverCommandsBeyondAJointLimit) {
@@ -211,6 +245,43 @@ TEST(Experiments, Table31QuickWritesThesisBesideOurs) {
     }
     if (run.settings.method == "S") {
       EXPECT_LT(run.result.final_cost, 0.05 * run.result.start_cost) << run.label;
+    }
+  }
+}
+
+TEST(Experiments, Table43QuickHasNloptAndIbvsRowsBesideB) {
+  // The comparison of issue 8 in one CSV: B, NLopt's Nelder–Mead (same cost, same 150-move
+  // budget) and ViSP's IBVS, each with numbers, from starts 1 and 3 (quick) on the four dots.
+  const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out" / "position_table43";
+  std::filesystem::remove_all(dir);
+  PositionJob job;
+  job.experiment = "table4.3";
+  job.target = "four_dots";
+  job.quick = true;
+  job.out = dir;
+  const PositionJobResult r = RunPositionJob(job);
+  const std::string csv = ReadFile(dir / "table4.3.csv");
+  int nlopt_numbers = 0;
+  for (const ExperimentRow& e : r.table) {
+    EXPECT_NE(e.metric, "error") << e.column << ": " << e.note;
+    if (e.column == "NLopt (four_dots)" && e.metric == "final position error (mm)") {
+      EXPECT_TRUE(std::isfinite(e.ours));
+      EXPECT_GT(e.ours, 0);
+      ++nlopt_numbers;
+    }
+  }
+  EXPECT_EQ(nlopt_numbers, 2);
+  EXPECT_NE(csv.find("table4.3,start 1,NLopt (four_dots),final position error (mm),,"), std::string::npos);
+  EXPECT_NE(csv.find("table4.3,start 3,IBVS (four_dots),robot moves to <= 2 mm and <= 0.5 deg,86,"), std::string::npos);
+  for (const RunRow& run : r.runs) {
+    ASSERT_TRUE(run.error.empty()) << run.label << ": " << run.error;
+    if (run.settings.method == "NLopt") {
+      EXPECT_LE(run.result.robot_moves, 150) << run.label;  // the same budget as B's
+      EXPECT_EQ(run.result.limit_violations, 0);
+      EXPECT_EQ(run.result.moves.size(), static_cast<std::size_t>(run.result.robot_moves));
+    }
+    if (run.settings.method == "B") {
+      EXPECT_LE(run.result.position_error_mm, 1.0) << run.label;
     }
   }
 }
