@@ -2,8 +2,10 @@
 //  1. rendering + cost of one 320x240 frame (target: <= 1 ms), per target object;
 //  2. in the same run, NLopt's Nelder–Mead (LN_NELDERMEAD) against our strategies on the same
 //     robot cost, joints 1,2,3,5,6, one robot move per evaluation, 150 moves each, from each
-//     Table 4.3 start: the cup (combined cost; S, M, GN) and the four-dot target (points cost;
-//     B, Mi, GN, and ViSP's calibrated IBVS, which is given the true model). "first" is the
+//     Table 4.3 start: the cup (combined cost; S, M, GN), the four-dot target (points cost;
+//     B, Mi, GN, and ViSP's calibrated IBVS, which is given the true model) and the screw (eq. 4.1
+//     + axis + grey-level moments; B, GN). NLopt runs through world::RunNloptNelderMead, the
+//     function the Table 4.3 experiment uses. "first" is the
 //     first move within the target, 2 mm and 0.5 deg (-1: never).
 #include <benchmark/benchmark.h>
 
@@ -53,8 +55,9 @@ void CompareWithNlopt() {
   std::printf("Same cost per target, joints 1,2,3,5,6, 150 robot moves (first = first move within 2 mm, 0.5 deg):\n");
   std::printf("%-10s %-6s %-22s %10s %10s %10s %6s %6s\n", "target", "start", "optimizer", "cost", "error_mm", "error_deg",
               "moves", "first");
-  for (const char* target : {"cup", "four_dots"}) {
+  for (const char* target : {"cup", "four_dots", "screw"}) {
     const bool dots = std::string(target) == "four_dots";
+    const bool screw = std::string(target) == "screw";
     for (int i = 0; i < 4; ++i) {
       gw::TaskOptions o;
       o.task = gw::Task::kApproach5;
@@ -67,8 +70,9 @@ void CompareWithNlopt() {
       std::printf("%-10s %-6d %-22s %10.4g %10.2f %10.2f %6d %6d\n", target, i + 1, "NLopt LN_NELDERMEAD", n.final_cost,
                   n.position_error_mm, n.angle_error_deg, n.robot_moves,
                   FirstWithin(n.position_error_trace_mm, n.angle_error_trace_deg));
-      const std::vector<const char*> methods = dots ? std::vector<const char*>{"B", "Mi", "GN", "IBVS"}
-                                                    : std::vector<const char*>{"S", "M", "GN"};
+      const std::vector<const char*> methods = dots    ? std::vector<const char*>{"B", "Mi", "GN", "IBVS"}
+                                               : screw ? std::vector<const char*>{"B", "GN"}
+                                                       : std::vector<const char*>{"S", "M", "GN"};
       for (const char* m : methods) {
         gw::PositioningSettings st;
         st.method = m;
