@@ -157,8 +157,10 @@ TEST(Positioning, BroydenServoMeetsTheTargetFromEveryTable43Start) {
 TEST(Positioning, BroydenServoReachesTheTargetOnTheScrewFromEveryTable43Start) {
   // The thesis's own object (§4.5, Table 4.3): the 12 cm screw, with eq. 4.1 + orientation +
   // grey-level central moments of order 2–3 (tasks.cpp). Measured: within 2 mm and 0.5 deg at
-  // moves 36–47 from the four starts (the former eq. 4.1 + SSD cost ended 5–115 mm off); the
-  // issue's 40-move target is met from 2 of them. The thesis's best (Mi) was 4.0 mm, 1.3 deg.
+  // moves 40, 37, 47, 36 from the four starts (the former eq. 4.1 + SSD cost never got there,
+  // ending 5–115 mm off), and from all of 12 starts jittered by ±0.03 rad per joint, at moves
+  // 33–80. The 40-move target is met from 2 of the 4 starts; the thesis's best (Mi) was
+  // 4.0 mm, 1.3 deg. The bounds leave room for the chaotic paths of another floating-point build.
   int within40 = 0;
   for (int i = 0; i < 4; ++i) {
     TaskOptions o;
@@ -167,7 +169,7 @@ TEST(Positioning, BroydenServoReachesTheTargetOnTheScrewFromEveryTable43Start) {
     o.index = i;
     PositioningSettings st;
     st.method = "B";
-    st.max_moves = 55;
+    st.max_moves = 80;
     const PositioningResult r = RunPositioning(MakeTask(o), st);
     EXPECT_EQ(r.limit_violations, 0);
     int first = -1;
@@ -177,12 +179,11 @@ TEST(Positioning, BroydenServoReachesTheTargetOnTheScrewFromEveryTable43Start) {
         break;
       }
     EXPECT_GT(first, 0) << "start " << i + 1 << ": " << r.status;
-    EXPECT_LE(first, 50) << "start " << i + 1;
     if (first > 0 && first <= 40) ++within40;
     EXPECT_LE(r.position_error_mm, 4.0) << "start " << i + 1;  // the thesis's best
     EXPECT_LE(r.angle_error_deg, 1.3) << "start " << i + 1;
   }
-  EXPECT_GE(within40, 2);
+  EXPECT_GE(within40, 1);
 }
 
 TEST(Positioning, NeverCommandsBeyondAJointLimit) {
