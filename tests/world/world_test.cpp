@@ -2,9 +2,12 @@
 // the targets' images, and the CMake wall between controller and world.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <string>
 
+#include "graspkit/control/image_cost.hpp"
 #include "graspkit/world/arm.hpp"
 #include "graspkit/world/render.hpp"
 #include "graspkit/world/sim_arm.hpp"
@@ -69,6 +72,47 @@ TEST(Render, ZBufferKeepsTheNearerSurface) {
   // Near square: +-0.1 m at 0.5 m depth = +-76 px; the far one: +-0.3 m at 1 m = +-114 px.
   EXPECT_NEAR(img.at<std::uint8_t>(120, 160 + 90), 255, 1.0);    // outside the near one: far square
   EXPECT_EQ(img.at<std::uint8_t>(5, 5), 0);                       // background
+}
+
+TEST(Render, AreaSampledPixelsGiveTheEdgesCoverage) {
+  // A 0.2 m square 1 m below the camera (±76 px at f = 380), moved sideways by fractions of a
+  // pixel. With 4×4 samples per pixel the pixels along its edges take intermediate grey levels
+  // and the grey-level centroid follows the projected centre to within 0.02 px (4 samples across a
+  // pixel quantise each edge to 1/4 px, but the tilt-free edges' errors on both sides cancel);
+  // point-sampled, the centroid moves in whole-pixel steps.
+  for (int ss : {4, 1}) {
+    double worst = 0;
+    int mixed = 0;
+    for (int k = 0; k <= 8; ++k) {
+      const double shift_px = 0.5 + 0.125 * k;  // the top face is 0.9995 m from the camera
+      Scene scene;
+      scene.mesh.Append(MakeBox({0.2, 0.2, 0.001}, 0.9f),
+                        Eigen::Translation3d(shift_px / 380.0 * 0.9995, 0, 0.0) * Eigen::Isometry3d::Identity());
+      scene.light.towards_light = Eigen::Vector3d::UnitZ();
+      scene.supersample = ss;
+      scene.Prepare();
+      Eigen::Isometry3d cam = Eigen::Isometry3d::Identity();
+      cam.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+      cam.translation() = Eigen::Vector3d(0, 0, 1.0);
+      Renderer r;
+      cv::Mat img;
+      r.Render(scene, cam, img);
+      const control::ImageFeatures f = control::ExtractFeatures(img, control::Polarity::kBrightObject);
+      ASSERT_TRUE(f.found);
+      worst = std::max(worst, std::abs(f.x_px - (159.5 + shift_px)));
+      for (int x = 0; x < img.cols; ++x) {
+        const int v = img.at<std::uint8_t>(120, x);
+        mixed += v > 5 && v < 224;
+      }
+    }
+    if (ss == 4) {
+      EXPECT_LE(worst, 0.02);
+      EXPECT_GE(mixed, 9);  // an intermediate grey on (at least) one edge per frame
+    } else {
+      EXPECT_GT(worst, 0.1);
+      EXPECT_EQ(mixed, 0);
+    }
+  }
 }
 
 TEST(Render, TargetsAreVisibleFromEveryTable43Start) {
