@@ -53,7 +53,7 @@ Polarity DetectPolarity(const cv::Mat& grey) {
 
 namespace {
 
-/// Raw moments up to order 2 of a weight image, in full-image coordinates.
+/// Raw moments up to order 3 of a weighted pixel set, about the image centre.
 struct RawMoments {
   double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m11 = 0, m02 = 0, m30 = 0, m21 = 0, m12 = 0, m03 = 0;
   void Add(const RawMoments& o) {
@@ -119,14 +119,13 @@ ImageFeatures ExtractFeatures(const cv::Mat& grey, Polarity polarity) {
   cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
   RawMoments all;
-  const double ox = grey.cols / 2, oy = grey.rows / 2;
+  const double ox = grey.cols / 2.0, oy = grey.rows / 2.0;
   std::vector<std::pair<double, Eigen::Vector2d>> blobs;
   std::size_t largest = 0;
   double largest_area = -1;
   cv::Mat blob_mask, support, inner;
   for (std::size_t i = 0; i < contours.size(); ++i) {
-    // The blob's pixels (filled contour, so also the holes: their grey levels decide) in an ROI
-    // one pixel larger than its box.
+    // The blob's pixels (its filled contour less its holes) in an ROI one pixel larger than its box.
     const cv::Rect box = cv::boundingRect(contours[i]);
     const cv::Rect roi = (box + cv::Size(2, 2) - cv::Point(1, 1)) & cv::Rect(0, 0, grey.cols, grey.rows);
     blob_mask = cv::Mat::zeros(roi.size(), CV_8UC1);

@@ -274,6 +274,8 @@ TEST(Experiments, Table43QuickHasNloptAndIbvsRowsBesideB) {
   EXPECT_EQ(nlopt_numbers, 2);
   EXPECT_NE(csv.find("table4.3,start 1,NLopt (four_dots),final position error (mm),,"), std::string::npos);
   EXPECT_NE(csv.find("table4.3,start 3,IBVS (four_dots),robot moves to <= 2 mm and <= 0.5 deg,86,"), std::string::npos);
+  EXPECT_NE(csv.find("table4.3,all starts,B (four_dots),starts meeting <= 2 mm and <= 0.5 deg within 40 moves,,2,of 2"),
+            std::string::npos);
   for (const RunRow& run : r.runs) {
     ASSERT_TRUE(run.error.empty()) << run.label << ": " << run.error;
     if (run.settings.method == "NLopt") {

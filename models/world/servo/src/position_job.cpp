@@ -302,6 +302,22 @@ void Table43(const PositionJob& job, PositionJobResult& out) {
     out.table.push_back({row, col, "final position error (mm)", kNaN, p.position_error_mm, std::to_string(p.robot_moves) + " moves"});
     out.table.push_back({row, col, "final angle error (degree)", kNaN, p.angle_error_deg, ""});
   }
+  // Per strategy and target: from how many starts the target is met.
+  std::vector<std::string> cols;
+  for (const RunRow& r : runs) {
+    const std::string col = r.settings.method + " (" + r.task.target + ")";
+    if (std::find(cols.begin(), cols.end(), col) != cols.end()) continue;
+    cols.push_back(col);
+    int met = 0, total = 0;
+    for (const RunRow& o : runs) {
+      if (o.settings.method + " (" + o.task.target + ")" != col) continue;
+      ++total;
+      const int first = o.error.empty() ? FirstWithin(o.result, 2.0, 0.5) : -1;
+      if (first > 0 && first <= 40) ++met;
+    }
+    out.table.push_back({"all starts", col, "starts meeting <= 2 mm and <= 0.5 deg within 40 moves", kNaN, static_cast<double>(met),
+                         "of " + std::to_string(total)});
+  }
   for (auto& r : runs) out.runs.push_back(std::move(r));
 }
 
