@@ -159,7 +159,7 @@ TEST(Positioning, BroydenServoReachesTheTargetOnTheScrewFromEveryTable43Start) {
   // grey-level central moments of order 2–3 (tasks.cpp). Measured: within 2 mm and 0.5 deg at
   // moves 40, 37, 47, 36 from the four starts (the former eq. 4.1 + SSD cost never got there,
   // ending 5–115 mm off), and from all of 12 starts jittered by ±0.03 rad per joint, at moves
-  // 33–80. The 40-move target is met from 2 of the 4 starts; the thesis's best (Mi) was
+  // 33–80. The 40-move target is met from 3 of the 4 starts; the thesis's best (Mi) was
   // 4.0 mm, 1.3 deg. The bounds leave room for the chaotic paths of another floating-point build.
   int within40 = 0;
   for (int i = 0; i < 4; ++i) {
