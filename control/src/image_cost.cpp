@@ -1,6 +1,7 @@
 #include "graspkit/control/image_cost.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -10,13 +11,6 @@
 
 namespace graspkit::control {
 namespace {
-
-cv::Mat ObjectMask(const cv::Mat& grey, Polarity polarity) {
-  cv::Mat mask;
-  const int type = (polarity == Polarity::kBrightObject ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV) | cv::THRESH_OTSU;
-  cv::threshold(grey, mask, 0, 255, type);
-  return mask;
-}
 
 double BorderMean(const cv::Mat& grey) {
   double sum = 0;
@@ -57,35 +51,150 @@ Polarity DetectPolarity(const cv::Mat& grey) {
   return BorderMean(grey) < cv::mean(grey)[0] ? Polarity::kBrightObject : Polarity::kDarkObject;
 }
 
+namespace {
+
+/// Raw moments up to order 3 of a weighted pixel set, about the image centre.
+struct RawMoments {
+  double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m11 = 0, m02 = 0, m30 = 0, m21 = 0, m12 = 0, m03 = 0;
+  void Add(const RawMoments& o) {
+    m00 += o.m00;
+    m10 += o.m10;
+    m01 += o.m01;
+    m20 += o.m20;
+    m11 += o.m11;
+    m02 += o.m02;
+    m30 += o.m30;
+    m21 += o.m21;
+    m12 += o.m12;
+    m03 += o.m03;
+  }
+};
+
+/// The most frequent grey level of [lo, hi] (a uniform background or face; robust to the mixed
+/// edge pixels that would bias a mean).
+int ModeLevel(const std::array<int, 256>& hist, int lo, int hi) {
+  int best = lo;
+  for (int v = lo; v <= hi; ++v)
+    if (hist[static_cast<std::size_t>(v)] > hist[static_cast<std::size_t>(best)]) best = v;
+  return best;
+}
+
+}  // namespace
+
 ImageFeatures ExtractFeatures(const cv::Mat& grey, Polarity polarity) {
   ImageFeatures f;
   // A uniform image (object out of view) has no meaningful Otsu split.
   double lo = 0, hi = 0;
   cv::minMaxLoc(grey, &lo, &hi);
   if (hi - lo < 20) return f;
-  const cv::Mat mask = ObjectMask(grey, polarity);
-  const cv::Moments m = cv::moments(mask, true);
+  cv::Mat mask;
+  const int type = (polarity == Polarity::kBrightObject ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV) | cv::THRESH_OTSU;
+  const double otsu = cv::threshold(grey, mask, 0, 255, type);
+  const double count = cv::countNonZero(mask);
   const double total = static_cast<double>(grey.rows) * grey.cols;
-  if (m.m00 < 4 || m.m00 > 0.9 * total) return f;
+  if (count < 4 || count > 0.9 * total) return f;
   f.found = true;
-  f.x_px = m.m10 / m.m00;
-  f.y_px = m.m01 / m.m00;
-  f.size_px = m.m00;
-  f.axis_rad = 0.5 * std::atan2(2 * m.mu11, m.mu20 - m.mu02);
+
+  // Grey-level (coverage-weighted) moments. The Otsu mask says which pixels belong to which blob;
+  // its interior pixels (the mask eroded by one pixel) weigh 1, and each pixel of the band around
+  // its edge (the mask dilated minus the interior) weighs its covered fraction on an
+  // area-integrating (anti-aliased) image, w = (I − I_bg)/(I_obj − I_bg) clamped to [0, 1], with
+  // I_obj the most object-like level of its 3×3 neighbourhood (the local shade of the object, so
+  // shading does not count as coverage) and I_bg the mode of the background class (the uniform
+  // table; a mean would be biased by the mixed edge pixels). The centroid then moves continuously
+  // with sub-pixel motion of the edges instead of in steps of whole pixels (binary-mask
+  // centroids: ~0.02 px on a 10-px dot, i.e. ~2 mm of orbit about the four-dot target). On a
+  // point-sampled (hard-edged) image the band pixels are 0 or 1 and this is the binary moment.
+  // Written by hand: OpenCV has no coverage-weighted blob moments.
+  std::array<int, 256> hist{};
+  for (int y = 0; y < grey.rows; ++y) {
+    const std::uint8_t* row = grey.ptr<std::uint8_t>(y);
+    for (int x = 0; x < grey.cols; ++x) ++hist[row[x]];
+  }
+  const int t = static_cast<int>(otsu);
+  const bool bright = polarity == Polarity::kBrightObject;
+  const double level_bg = bright ? ModeLevel(hist, 0, t) : ModeLevel(hist, std::min(t + 1, 255), 255);
+
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+  RawMoments all;
+  const double ox = grey.cols / 2.0, oy = grey.rows / 2.0;
   std::vector<std::pair<double, Eigen::Vector2d>> blobs;
   std::size_t largest = 0;
   double largest_area = -1;
+  cv::Mat blob_mask, support, inner;
   for (std::size_t i = 0; i < contours.size(); ++i) {
-    const cv::Moments bm = cv::moments(contours[i]);
-    const double area = std::abs(bm.m00);
+    // The blob's pixels (its filled contour less its holes) in an ROI one pixel larger than its box.
+    const cv::Rect box = cv::boundingRect(contours[i]);
+    const cv::Rect roi = (box + cv::Size(2, 2) - cv::Point(1, 1)) & cv::Rect(0, 0, grey.cols, grey.rows);
+    blob_mask = cv::Mat::zeros(roi.size(), CV_8UC1);
+    cv::drawContours(blob_mask, contours, static_cast<int>(i), cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), 0,
+                     -roi.tl());
+    blob_mask &= mask(roi);  // holes stay out of the interior, their edges are in the band
+    cv::dilate(blob_mask, support, kernel);
+    cv::erode(blob_mask, inner, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    RawMoments bm;
+    for (int y = 0; y < roi.height; ++y) {
+      const std::uint8_t* sup = support.ptr<std::uint8_t>(y);
+      const std::uint8_t* in = inner.ptr<std::uint8_t>(y);
+      const int gy = y + roi.y;
+      for (int x = 0; x < roi.width; ++x) {
+        if (!sup[x]) continue;
+        const int gx = x + roi.x;
+        double w = 1;
+        if (!in[x]) {
+          const double v = grey.at<std::uint8_t>(gy, gx);
+          double obj = v;
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const int yy = gy + dy, xx = gx + dx;
+              if (yy < 0 || xx < 0 || yy >= grey.rows || xx >= grey.cols) continue;
+              const double n = grey.at<std::uint8_t>(yy, xx);
+              obj = bright ? std::max(obj, n) : std::min(obj, n);
+            }
+          const double contrast = obj - level_bg;
+          w = std::abs(contrast) < 1 ? 0.0 : std::clamp((v - level_bg) / contrast, 0.0, 1.0);
+        }
+        if (w <= 0) continue;
+        bm.m00 += w;
+        bm.m10 += w * (gx - ox);
+        bm.m01 += w * (gy - oy);
+        // About the image centre (ox, oy): keeps the order-3 sums small (less cancellation).
+        const double px = gx - ox, py = gy - oy;
+        bm.m20 += w * px * px;
+        bm.m11 += w * px * py;
+        bm.m02 += w * py * py;
+        bm.m30 += w * px * px * px;
+        bm.m21 += w * px * px * py;
+        bm.m12 += w * px * py * py;
+        bm.m03 += w * py * py * py;
+      }
+    }
+    all.Add(bm);
+    const double area = std::abs(cv::contourArea(contours[i]));
     if (area > largest_area) {
       largest_area = area;
       largest = i;
     }
-    if (area > 1) blobs.emplace_back(area, Eigen::Vector2d(bm.m10 / bm.m00, bm.m01 / bm.m00));
+    if (area > 1 && bm.m00 > 0) blobs.emplace_back(bm.m00, Eigen::Vector2d(bm.m10 / bm.m00 + ox, bm.m01 / bm.m00 + oy));
   }
+  if (all.m00 <= 0) {
+    f.found = false;
+    return f;
+  }
+  const double xc = all.m10 / all.m00, yc = all.m01 / all.m00;  // about (ox, oy)
+  f.x_px = xc + ox;
+  f.y_px = yc + oy;
+  f.size_px = all.m00;
+  const double mu20 = all.m20 - xc * all.m10, mu02 = all.m02 - yc * all.m01, mu11 = all.m11 - xc * all.m01;
+  f.axis_rad = 0.5 * std::atan2(2 * mu11, mu20 - mu02);
+  // Central moments of order 3 from the raw ones (shift by the centroid).
+  const double mu30 = all.m30 - 3 * xc * all.m20 + 2 * xc * xc * all.m10;
+  const double mu21 = all.m21 - 2 * xc * all.m11 - yc * all.m20 + 2 * xc * xc * all.m01;
+  const double mu12 = all.m12 - 2 * yc * all.m11 - xc * all.m02 + 2 * yc * yc * all.m10;
+  const double mu03 = all.m03 - 3 * yc * all.m02 + 2 * yc * yc * all.m01;
+  f.central_moments = {mu20 / all.m00, mu11 / all.m00, mu02 / all.m00, mu30 / all.m00, mu21 / all.m00, mu12 / all.m00, mu03 / all.m00};
   std::sort(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   for (const auto& b : blobs) f.blobs.push_back(b.second);
   if (!contours.empty()) {
@@ -157,6 +266,7 @@ void CostOptions::Validate() const {
   nonneg(w5, "w5");
   nonneg(w_ssd, "w_ssd");
   nonneg(w_dots, "w_dots");
+  nonneg(w_moments, "w_moments");
   if (ssd_downsample < 1 || ssd_downsample > 16) throw InputError("cost options", 0, "ssd_downsample", "must be in 1..16");
   if (rotated_references < 0 || rotated_references > 720)
     throw InputError("cost options", 0, "rotated_references", "must be in 0..720");
@@ -199,9 +309,9 @@ int ImageCost::residual_size() const {
   const int ssd = references_.empty() ? 0 : references_.front().rows * references_.front().cols;
   switch (options_.kind) {
     case CostKind::kCentering: return 2;
-    case CostKind::kIllustrative: return 5;
+    case CostKind::kIllustrative: return 5 + (options_.w_moments > 0 ? 7 : 0);
     case CostKind::kSsd: return ssd;
-    case CostKind::kCombined: return 5 + ssd;
+    case CostKind::kCombined: return 5 + (options_.w_moments > 0 ? 7 : 0) + ssd;
     case CostKind::kDots: return 6;
     case CostKind::kPoints: return 2 * static_cast<int>(goal_points_.size());
   }
@@ -246,6 +356,17 @@ ImageCost::Value ImageCost::EvaluateImpl(const cv::Mat& image, bool with_centroi
       v.residual[r++] = std::sqrt(options_.w3) * (f.size_px / goal_.size_px - 1.0);
       v.residual[r++] = std::sqrt(options_.w4) * (f.form_factor / goal_.form_factor - 1.0);
       v.residual[r++] = std::sqrt(options_.w5) * WrapHalfTurn(f.axis_rad - goal_.axis_rad);
+      if (options_.w_moments > 0) {
+        // Order-2 and -3 central moments against the goal's, in pixels (μ_pq / L^(p+q−1), L = √S of
+        // the goal): the perspective of an elongated object, which eq. 4.1's terms hardly see.
+        // A lost object counts as a point (all moments 0).
+        const double l = std::sqrt(goal_.size_px);
+        for (std::size_t k = 0; k < 7; ++k) {
+          const double scale = k < 3 ? l : l * l;
+          const double cur = v.features.found ? f.central_moments[k] : 0.0;
+          v.residual[r++] = std::sqrt(options_.w_moments) * (cur - goal_.central_moments[k]) / scale;
+        }
+      }
       break;
     case CostKind::kSsd: break;
     case CostKind::kDots: {

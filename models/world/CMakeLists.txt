@@ -5,7 +5,7 @@
 file(GLOB_RECURSE world_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(graspkit_world STATIC ${world_srcs})
 target_include_directories(graspkit_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(graspkit_world PUBLIC graspkit::models Eigen3::Eigen opencv_core PRIVATE graspkit_warnings)
+target_link_libraries(graspkit_world PUBLIC graspkit::models Eigen3::Eigen opencv_core PRIVATE opencv_imgproc graspkit_warnings)
 add_library(graspkit::world ALIAS graspkit_world)
 
 # The glue between the world and the controller: the simulated robot behind control's Robot
@@ -14,7 +14,8 @@ add_library(graspkit::world ALIAS graspkit_world)
 file(GLOB_RECURSE servo_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/servo/src/*.cpp)
 add_library(graspkit_world_servo STATIC ${servo_srcs})
 target_include_directories(graspkit_world_servo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/servo/include)
-target_link_libraries(graspkit_world_servo PUBLIC graspkit::world graspkit::control TBB::tbb PRIVATE graspkit_warnings)
+# NLopt: the Nelder–Mead baseline of the Table 4.3 experiment (nlopt_baseline.cpp).
+target_link_libraries(graspkit_world_servo PUBLIC graspkit::world graspkit::control TBB::tbb PRIVATE NLopt::nlopt graspkit_warnings)
 add_library(graspkit::world_servo ALIAS graspkit_world_servo)
 
 # ViSP 3.5 (Debian's libvisp-*-dev ship no CMake config): the calibrated IBVS baseline of issue 8,

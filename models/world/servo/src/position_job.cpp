@@ -40,7 +40,8 @@ double Mean(const std::vector<double>& v) {
 
 PositioningSettings BaseSettings(const PositionJob& job) {
   PositioningSettings s = job.gains.empty() ? PositioningSettings{} : LoadPositioningSettings(job.gains);
-  if (!job.method.empty() && (job.gains.empty() || job.method != "Mi")) s.method = job.method;
+  // --method over the gains file's method over the default (B, PositioningSettings).
+  if (!job.method.empty()) s.method = job.method;
   if (job.max_moves > 0) s.max_moves = job.max_moves;
   s.cost = job.cost;
   return s;
@@ -256,25 +257,31 @@ int FirstWithin(const PositioningResult& r, double mm, double deg) {
   return -1;
 }
 
-/// The 5-DOF approach from each Table 4.3 start (default: the four-dot target) with our
-/// strategies and ViSP's calibrated IBVS, against the target (<= 2 mm and <= 0.5 deg
-/// within 40 robot moves) and the thesis's best (Mi: 86 iterations, 4.0 mm, 1.3 deg).
+/// The 5-DOF approach from each Table 4.3 start on the four-dot target and on the thesis's own
+/// object, the 12 cm screw (§4.5; --target picks one), with our strategies, NLopt's Nelder–Mead
+/// on the same cost and budget, and ViSP's calibrated IBVS (four-dot target only: it needs point
+/// features with known depths), against the target (<= 2 mm and <= 0.5 deg within 40
+/// robot moves) and the thesis's best (Mi: 86 iterations, 4.0 mm, 1.3 deg).
 void Table43(const PositionJob& job, PositionJobResult& out) {
   // Every strategy of the comparison (plus --method when it is another one).
-  std::vector<std::string> methods = {"B", "MB", "Mi", "GN", "IBVS"};
+  std::vector<std::string> methods = {"B", "MB", "Mi", "GN", "NLopt", "IBVS"};
   if (!job.method.empty() && std::find(methods.begin(), methods.end(), job.method) == methods.end()) methods.push_back(job.method);
+  const std::vector<std::string> targets = job.target.empty() ? std::vector<std::string>{"four_dots", "screw"}
+                                                              : std::vector<std::string>{job.target};
   std::vector<RunRow> runs;
-  for (const std::string& m : methods)
-    for (int i = 0; i < 4; ++i) {
-      if (job.quick && i % 2 == 1) continue;
-      PositioningSettings s = BaseSettings(job);
-      s.method = m;
-      if (s.max_moves == 0) s.max_moves = 150;
-      TaskOptions t = BaseTask(job, Task::kApproach5);
-      if (t.target.empty()) t.target = "four_dots";
-      t.index = i;
-      runs.push_back(MakeRun("table4.3_" + m + "_start" + std::to_string(i + 1), t, s));
-    }
+  for (const std::string& target : targets)
+    for (const std::string& m : methods)
+      for (int i = 0; i < 4; ++i) {
+        if (job.quick && i % 2 == 1) continue;
+        if (m == "IBVS" && target != "four_dots") continue;
+        PositioningSettings s = BaseSettings(job);
+        s.method = m;
+        if (s.max_moves == 0) s.max_moves = 150;
+        TaskOptions t = BaseTask(job, Task::kApproach5);
+        t.target = target;
+        t.index = i;
+        runs.push_back(MakeRun("table4.3_" + (targets.size() > 1 ? target + "_" : "") + m + "_start" + std::to_string(i + 1), t, s));
+      }
   Execute(runs);
   for (const RunRow& r : runs) {
     const std::string row = "start " + std::to_string(r.task.index + 1);
@@ -294,6 +301,22 @@ void Table43(const PositionJob& job, PositionJobResult& out) {
                          at40 > 0 ? p.angle_error_trace_deg[at40 - 1] : p.angle_error_deg, ""});
     out.table.push_back({row, col, "final position error (mm)", kNaN, p.position_error_mm, std::to_string(p.robot_moves) + " moves"});
     out.table.push_back({row, col, "final angle error (degree)", kNaN, p.angle_error_deg, ""});
+  }
+  // Per strategy and target: from how many starts the target is met.
+  std::vector<std::string> cols;
+  for (const RunRow& r : runs) {
+    const std::string col = r.settings.method + " (" + r.task.target + ")";
+    if (std::find(cols.begin(), cols.end(), col) != cols.end()) continue;
+    cols.push_back(col);
+    int met = 0, total = 0;
+    for (const RunRow& o : runs) {
+      if (o.settings.method + " (" + o.task.target + ")" != col) continue;
+      ++total;
+      const int first = o.error.empty() ? FirstWithin(o.result, 2.0, 0.5) : -1;
+      if (first > 0 && first <= 40) ++met;
+    }
+    out.table.push_back({"all starts", col, "starts meeting <= 2 mm and <= 0.5 deg within 40 moves", kNaN, static_cast<double>(met),
+                         "of " + std::to_string(total)});
   }
   for (auto& r : runs) out.runs.push_back(std::move(r));
 }
@@ -352,7 +375,7 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
   if (job.out.empty()) throw InputError("position", 0, "out", "an output folder is required");
   if (!job.space.empty() && job.space != "joints" && job.space != "camera")
     throw InputError("position", 0, "space", "expected joints or camera, got '" + job.space + "'");
-  if (!job.method.empty() && job.method != "IBVS") control::ParseStrategy(job.method);
+  if (!job.method.empty() && job.method != "IBVS" && job.method != "NLopt") control::ParseStrategy(job.method);
   if (!job.cost.empty()) control::ParseCostKind(job.cost);
   if (!job.target.empty()) {
     try {
@@ -381,7 +404,8 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
         throw InputError("position", 0, "start", "start " + std::to_string(s) + " out of range");
       TaskOptions t = BaseTask(job, task);
       t.index = s - 1;
-      runs.push_back(MakeRun(TaskName(task) + "_" + job.method + "_start" + std::to_string(s), t, BaseSettings(job)));
+      const PositioningSettings st = BaseSettings(job);
+      runs.push_back(MakeRun(TaskName(task) + "_" + st.method + "_start" + std::to_string(s), t, st));
     }
     Execute(runs);
     out.runs = std::move(runs);

@@ -6,6 +6,7 @@
 
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/yaml_io.hpp"
+#include "graspkit/world/servo/nlopt_baseline.hpp"
 #include "graspkit/world/servo/sim_robot.hpp"
 #include "graspkit/world/servo/visp_ibvs.hpp"
 #include "graspkit/world/sim_arm.hpp"
@@ -153,7 +154,19 @@ TaskSetup MakeTask(const TaskOptions& o) {
       // The four-dot target's own features are its points (labelled, 8 residuals); the other
       // objects use eq. 4.1 + 4.2.
       c.kind = s.target == TargetKind::kFourDots ? control::CostKind::kPoints : control::CostKind::kCombined;
-      c.w5 = s.target == TargetKind::kScrew ? 2000 : 0;  // the screw's image orientation
+      if (s.target == TargetKind::kScrew) {
+        // The screw: eq. 4.1 + its image orientation + the grey-level central moments of order
+        // 2–3, which see its perspective (the nearer end imaged larger) and so the orbit about it
+        // that eq. 4.1 and the SSD hardly see (a 1-degree orbit costs less than a 10 mm shift).
+        // No SSD (its 4800 grey-level residuals drown the moments' few) and no contour form
+        // factor: l_short, the screw's half-width of ~5 px, moves in whole-pixel steps (10 %
+        // jumps of the residual); the order-2 moments carry the elongation smoothly. Weights
+        // measured on the four Table 4.3 starts (README).
+        c.kind = control::CostKind::kIllustrative;
+        c.w4 = 0;
+        c.w5 = 2000;
+        c.w_moments = 2;
+      }
       s.roll_free = s.target == TargetKind::kCup;
       p.simplex_joints = {0, 1, 2};
       p.centering_joints = {4, 5};
@@ -317,6 +330,13 @@ PositioningResult RunPositioning(const TaskSetup& setup, const PositioningSettin
     IbvsOptions io;
     if (st.max_moves > 0) io.max_moves = st.max_moves;
     return RunVispIbvs(setup, io, tol);
+  }
+  if (st.method == "NLopt") {  // the library baseline: NLopt's Nelder–Mead on the same cost
+    NloptOptions no;
+    if (st.max_moves > 0) no.max_moves = st.max_moves;
+    if (st.initial_step_rad > 0) no.initial_step_rad = st.initial_step_rad;
+    no.cost = st.cost;
+    return RunNloptNelderMead(setup, no, tol);
   }
   PositioningResult r;
   r.task = TaskName(setup.task);
