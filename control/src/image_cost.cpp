@@ -123,6 +123,71 @@ std::vector<Eigen::Vector2d> LabelBlobs(const std::vector<Eigen::Vector2d>& blob
   return out;
 }
 
+MomentFeatures ExtractMomentFeatures(const cv::Mat& grey, Polarity polarity, double background) {
+  MomentFeatures f;
+  // Saturating 8-bit subtraction clips the background (and anything on its far side) to 0.
+  cv::Mat density;
+  if (polarity == Polarity::kBrightObject)
+    cv::subtract(grey, cv::Scalar(background), density);
+  else
+    cv::subtract(cv::Scalar(background), grey, density);
+  const cv::Moments m = cv::moments(density, false);
+  // Less than a few pixels' worth of object: lost.
+  if (m.m00 < 4 * 32) return f;
+  const double var = (m.mu20 + m.mu02) / m.m00;
+  if (!(var > 0.25)) return f;
+  f.found = true;
+  f.m00 = m.m00;
+  f.x_px = m.m10 / m.m00;
+  f.y_px = m.m01 / m.m00;
+  f.rho_px = std::sqrt(var);
+  const double r2 = m.m00 * var, r3 = r2 * f.rho_px;
+  // (u + iv)^2 = u² − v² + 2iuv; (u + iv)^2 (u − iv) = (u + iv)(u² + v²); (u + iv)^3.
+  f.c20 = {(m.mu20 - m.mu02) / r2, 2 * m.mu11 / r2};
+  f.c21 = {(m.mu30 + m.mu12) / r3, (m.mu21 + m.mu03) / r3};
+  f.c30 = {(m.mu30 - 3 * m.mu12) / r3, (3 * m.mu21 - m.mu03) / r3};
+  return f;
+}
+
+namespace {
+/// The terms of AlignMomentsRoll's objective: (value, first and second derivative in α).
+std::array<double, 3> RollMismatch(const MomentFeatures& c, const MomentFeatures& g, double w2, double w3, double a) {
+  // |z e^{−inα} − z*|² = |z|² + |z*|² − 2 Re(z conj(z*) e^{−inα}): a sum of cosines.
+  std::array<double, 3> out{0, 0, 0};
+  auto add = [&](std::complex<double> z, std::complex<double> zg, int n, double w) {
+    const std::complex<double> p = z * std::conj(zg);
+    const double r = std::abs(p), phi = std::arg(p);
+    const double co = std::cos(phi - n * a), si = std::sin(phi - n * a);
+    out[0] += w * (std::norm(z) + std::norm(zg) - 2 * r * co);
+    out[1] += w * (-2 * r * n * si);
+    out[2] += w * (2 * r * n * n * co);
+  };
+  add(c.c20, g.c20, 2, w2);
+  add(c.c21, g.c21, 1, w3);
+  add(c.c30, g.c30, 3, w3);
+  return out;
+}
+}  // namespace
+
+double AlignMomentsRoll(const MomentFeatures& current, const MomentFeatures& goal, double w2, double w3) {
+  const double pi = std::numbers::pi;
+  double best = 0, best_v = 1e300;
+  for (int k = -179; k <= 180; ++k) {
+    const double a = k * pi / 180;
+    const double v = RollMismatch(current, goal, w2, w3, a)[0];
+    if (v < best_v) {
+      best_v = v;
+      best = a;
+    }
+  }
+  for (int it = 0; it < 4; ++it) {  // Newton on the smooth objective, kept within the grid cell
+    const auto d = RollMismatch(current, goal, w2, w3, best);
+    if (!(d[2] > 0)) break;
+    best -= std::clamp(d[1] / d[2], -pi / 180, pi / 180);
+  }
+  return std::remainder(best, 2 * pi);
+}
+
 CostKind ParseCostKind(std::string_view name) {
   if (name == "centering") return CostKind::kCentering;
   if (name == "illustrative" || name == "ill") return CostKind::kIllustrative;
@@ -130,8 +195,9 @@ CostKind ParseCostKind(std::string_view name) {
   if (name == "combined" || name == "cmb") return CostKind::kCombined;
   if (name == "dots") return CostKind::kDots;
   if (name == "points") return CostKind::kPoints;
+  if (name == "moments") return CostKind::kMoments;
   throw InputError("cost", 0, "cost", "unknown cost '" + std::string(name) +
-                                         "' (expected centering, illustrative, ssd, combined, dots, points)");
+                                         "' (expected centering, illustrative, ssd, combined, dots, points, moments)");
 }
 
 std::string CostKindName(CostKind kind) {
@@ -142,6 +208,7 @@ std::string CostKindName(CostKind kind) {
     case CostKind::kCombined: return "combined";
     case CostKind::kDots: return "dots";
     case CostKind::kPoints: return "points";
+    case CostKind::kMoments: return "moments";
   }
   return "?";
 }
@@ -157,6 +224,9 @@ void CostOptions::Validate() const {
   nonneg(w5, "w5");
   nonneg(w_ssd, "w_ssd");
   nonneg(w_dots, "w_dots");
+  nonneg(w_moments2, "w_moments2");
+  nonneg(w_moments3, "w_moments3");
+  nonneg(w_roll, "w_roll");
   if (ssd_downsample < 1 || ssd_downsample > 16) throw InputError("cost options", 0, "ssd_downsample", "must be in 1..16");
   if (rotated_references < 0 || rotated_references > 720)
     throw InputError("cost options", 0, "rotated_references", "must be in 0..720");
@@ -178,6 +248,11 @@ ImageCost::ImageCost(const CostOptions& options, const cv::Mat& goal) : options_
     if (goal_points_.empty())
       throw InputError("goal image", "the points cost needs at least 3 blobs in the goal image, found " +
                                          std::to_string(goal_.blobs.size()));
+  }
+  if (options_.kind == CostKind::kMoments) {
+    background_ = BorderMean(goal);
+    goal_moments_ = ExtractMomentFeatures(goal, polarity_, background_);
+    if (!goal_moments_.found) throw InputError("goal image", "the moments cost found no object mass in the goal image");
   }
   const bool ssd = options_.kind == CostKind::kSsd || options_.kind == CostKind::kCombined;
   if (ssd) {
@@ -204,6 +279,7 @@ int ImageCost::residual_size() const {
     case CostKind::kCombined: return 5 + ssd;
     case CostKind::kDots: return 6;
     case CostKind::kPoints: return 2 * static_cast<int>(goal_points_.size());
+    case CostKind::kMoments: return 10;
   }
   return 0;
 }
@@ -219,6 +295,46 @@ ImageCost::Value ImageCost::EvaluateAgainst(const cv::Mat& image, int reference)
 
 ImageCost::Value ImageCost::EvaluateImpl(const cv::Mat& image, bool with_centroid, int reference) const {
   Value v;
+  if (options_.kind == CostKind::kMoments) {
+    // Residuals in pixels: centroid, radius of gyration, and the goal's radius of gyration times
+    // each normalised-moment difference (the displacement of the object's outline it stands
+    // for). A lost object counts as a point at the image corner with the goal's shape turned
+    // round: large, finite, rankable.
+    v.features = ExtractFeatures(image, polarity_);
+    MomentFeatures m = ExtractMomentFeatures(image, polarity_, background_);
+    const MomentFeatures& g = goal_moments_;
+    const double w2 = options_.w_moments2, w3 = options_.w_moments3;
+    double roll = 0;
+    if (m.found) {
+      roll = AlignMomentsRoll(m, g, w2 * w2, w3 * w3);
+    } else {
+      m.x_px = m.y_px = m.rho_px = 0;
+      m.c20 = -g.c20;
+      m.c21 = -g.c21;
+      m.c30 = -g.c30;
+      roll = std::numbers::pi;
+    }
+    // The shape compared in the goal's orientation (the roll taken out), and the roll itself
+    // as its own residual: the shape terms are then continuous however far the roll is off.
+    const std::complex<double> d20 = m.c20 * std::polar(1.0, -2 * roll) - g.c20;
+    const std::complex<double> d21 = m.c21 * std::polar(1.0, -roll) - g.c21;
+    const std::complex<double> d30 = m.c30 * std::polar(1.0, -3 * roll) - g.c30;
+    const double c = with_centroid ? 1.0 : 0.0;
+    const double r = g.rho_px;
+    v.residual.resize(residual_size());
+    v.residual[0] = c * std::sqrt(options_.w1) * (m.x_px - g.x_px);
+    v.residual[1] = c * std::sqrt(options_.w2) * (m.y_px - g.y_px);
+    v.residual[2] = m.rho_px - g.rho_px;
+    v.residual[3] = options_.w_roll * r * roll;
+    v.residual[4] = w2 * r * d20.real();
+    v.residual[5] = w2 * r * d20.imag();
+    v.residual[6] = w3 * r * d21.real();
+    v.residual[7] = w3 * r * d21.imag();
+    v.residual[8] = w3 * r * d30.real();
+    v.residual[9] = w3 * r * d30.imag();
+    v.cost = v.residual.squaredNorm();
+    return v;
+  }
   v.features = ExtractFeatures(image, polarity_);
   ImageFeatures f = v.features;
   if (!f.found) {  // lost: rank it as "object at the corner, of zero size, very elongated"
@@ -247,7 +363,9 @@ ImageCost::Value ImageCost::EvaluateImpl(const cv::Mat& image, bool with_centroi
       v.residual[r++] = std::sqrt(options_.w4) * (f.form_factor / goal_.form_factor - 1.0);
       v.residual[r++] = std::sqrt(options_.w5) * WrapHalfTurn(f.axis_rad - goal_.axis_rad);
       break;
-    case CostKind::kSsd: break;
+    case CostKind::kSsd:
+    case CostKind::kMoments:  // handled above
+      break;
     case CostKind::kDots: {
       // §2.4.3: barycentre of the dots and the distances barycentre -> dot, sorted (dots carry
       // no identity); a lost dot counts as a distance of 0.

@@ -238,7 +238,8 @@ class Session {
     // The residual is in pixels for the feature costs; the SSD's is in grey levels, for which
     // the run ends when fresh probes stop bringing progress instead.
     const CostKind kind = cost_.options().kind;
-    const bool pixel_residual = kind == CostKind::kPoints || kind == CostKind::kDots || kind == CostKind::kCentering;
+    const bool pixel_residual = kind == CostKind::kPoints || kind == CostKind::kDots || kind == CostKind::kCentering ||
+                                kind == CostKind::kMoments;
     double best_at_probe = value_.cost;
     int idle_probes = 0;
     double radius = so.max_step_rad;

@@ -2,6 +2,8 @@
 // Image costs for positioning by visual servoing (thesis §2.4.3 eq. 2.23, §4.2 eqs. 4.1, 4.2).
 // Every cost is a sum of squared residuals, F = ‖f‖² (eq. 2.11 up to the factor 1/2), so the
 // simplex (cost only) and Gauss–Newton (residual f) minimise the same function.
+#include <array>
+#include <complex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -35,6 +37,28 @@ std::vector<Eigen::Vector2d> LabelBlobs(const std::vector<Eigen::Vector2d>& blob
 /// Polarity from the image border (the background) against the Otsu threshold.
 Polarity DetectPolarity(const cv::Mat& grey);
 
+/// Moment features of an image (CostKind::kMoments). The density is the grey level minus the
+/// background level (the goal's border mean), clipped at 0 — inverted for a dark object — so
+/// that the shading inside the object counts, not only its silhouette (Tahri & Chaumette 2005
+/// take the same moments of a dense image region).
+struct MomentFeatures {
+  bool found = false;
+  double m00 = 0;             ///< zeroth moment (grey-level mass)
+  double x_px = 0, y_px = 0;  ///< centroid (first moments / m00)
+  double rho_px = 0;          ///< radius of gyration sqrt((mu20 + mu02) / m00): the size, in px
+  /// Complex central moments c_pq = Σ w (u + iv)^p (u − iv)^q / (m00 rho^(p+q)) about the
+  /// centroid (u, v): invariant to image translation, scale and the grey-level gain, and turned
+  /// by e^{i(p−q)α} when the image turns by α about its centroid (Flusser's rotation rule).
+  /// c11 = 1 by construction; c20 carries the order-2 shape, c21 and c30 the order-3 shape.
+  std::complex<double> c20, c21, c30;
+};
+MomentFeatures ExtractMomentFeatures(const cv::Mat& grey, Polarity polarity, double background);
+/// The in-plane rotation α (rad, in (−π, π]) that turns `goal`'s moment shape onto `current`'s:
+/// argmin over α of Σ_pq w_pq |c_pq(current) e^{−i(p−q)α} − c_pq(goal)|² (weights w2 on c20,
+/// w3 on c21 and c30), found on a 1° grid over the full turn and refined by Newton steps.
+/// Unique thanks to the order-1 rotation of c21 when the object is not rotationally symmetric.
+double AlignMomentsRoll(const MomentFeatures& current, const MomentFeatures& goal, double w2, double w3);
+
 enum class CostKind {
   kCentering,     ///< eq. 2.23: (x − W/2)² + (y − H/2)²
   kIllustrative,  ///< eq. 4.1 (+ optional in-plane orientation term, for elongated objects)
@@ -45,8 +69,14 @@ enum class CostKind {
   /// LabelBlobs): the classical point-feature vector of image-based servoing (§2.4.3, 2N
   /// residuals), well conditioned on all 6 DOF for the asymmetric four-dot target.
   kPoints,
+  /// Image moments of the background-subtracted grey levels (Chaumette 2004; Tahri & Chaumette
+  /// 2005): centroid, size (square root of the zeroth moment) and the scale-normalised central
+  /// moments of order 2 and 3 (see MomentFeatures) — a short residual that varies smoothly with
+  /// the pose over a wide basin, for textured or shaded objects without distinct points (the
+  /// teapot of §4.3.2).
+  kMoments,
 };
-/// "centering" | "illustrative" | "ssd" | "combined" | "dots" | "points"; throws InputError otherwise.
+/// "centering" | "illustrative" | "ssd" | "combined" | "dots" | "points" | "moments"; throws InputError otherwise.
 CostKind ParseCostKind(std::string_view name);
 std::string CostKindName(CostKind kind);
 
@@ -67,6 +97,10 @@ struct CostOptions {
   int rotated_references = 0;
   /// Weight of each blob-distance residual of kDots (pixels).
   double w_dots = 1;
+  /// kMoments: weights of the order-2 and order-3 shape residuals and of the roll residual.
+  /// Each is multiplied by the goal's radius of gyration [px] so that it reads in pixels, like
+  /// the centroid and size terms (the roll residual is then the arc the object's outline turns).
+  double w_moments2 = 1, w_moments3 = 1, w_roll = 1;
 
   /// Throws InputError naming the bad field.
   void Validate() const;
@@ -107,6 +141,8 @@ class ImageCost {
   int width_ = 0, height_ = 0;
   std::vector<Eigen::Vector2d> goal_points_;  ///< labelled goal blobs (kPoints)
   std::vector<cv::Mat> references_;  ///< area-averaged goal, rotated copies when asked (CV_32F)
+  double background_ = 0;            ///< kMoments: the goal's background grey level
+  MomentFeatures goal_moments_;      ///< kMoments
 };
 
 }  // namespace graspkit::control
