@@ -50,11 +50,13 @@ void PositionerOptions::Validate() const {
   if (!(limit_margin_rad >= 0)) bad("limit_margin_rad", "must be >= 0");
   if (strategy.servo) {
     const std::vector<int>& sj = servo_joints.empty() ? simplex_joints : servo_joints;
-    if (space != VariableSpace::kJoints && servo_joints.empty()) bad("servo_joints", "needed when the simplex searches the camera pose");
-    if (sj.empty()) bad("servo_joints", "needs at least one joint");
+    if (space != VariableSpace::kJoints && servo_joints.empty() && strategy.simplex)
+      bad("servo_joints", "needed when the simplex searches the camera pose");
+    if (sj.empty() && !(space == VariableSpace::kCameraPose && !strategy.simplex)) bad("servo_joints", "needs at least one joint");
     for (int j : sj)
       if (j < 0 || j > 5) bad("servo_joints", "joint indices are 0..5");
     if (!(servo.probe_rad > 0 && servo.probe_rad < 0.5)) bad("servo.probe_rad", "must be in (0, 0.5)");
+    if (!(servo.length_scale_m > 0)) bad("servo.length_scale_m", "must be > 0");
     if (!(servo.gain > 0 && servo.gain <= 1.5)) bad("servo.gain", "must be in (0, 1.5]");
     if (!(servo.max_step_rad > 0)) bad("servo.max_step_rad", "must be > 0");
     if (!(servo.damping >= 0)) bad("servo.damping", "must be >= 0");
@@ -99,6 +101,7 @@ class Session {
     if (!robot_.MoveCamera(inc, frames)) return false;
     // The Cartesian controller of the robot may reach a joint limit; the robot refuses those, so
     // any accepted move is within the limits.
+    pose_ = pose_ * Increment(inc);
     Record(frames, kind);
     if (frames_out) *frames_out = std::move(frames);
     return true;
@@ -181,9 +184,43 @@ class Session {
   // ---- the uncalibrated Gauss–Newton servo (strategies B, MB; ch. 2) ----------------------------
 
   const std::vector<int>& ServoJoints() const { return o_.servo_joints.empty() ? o_.simplex_joints : o_.servo_joints; }
+  /// B in camera-pose space: the servo's variables are the camera pose itself (through the
+  /// robot's Cartesian interface) instead of joints.
+  bool CameraServo() const { return o_.space == VariableSpace::kCameraPose && o_.servo_joints.empty(); }
+
+  static Eigen::Isometry3d Increment(const CameraIncrement& inc) {
+    Eigen::Isometry3d d = Eigen::Isometry3d::Identity();
+    d.translation() = inc.head<3>();
+    const double a = inc.tail<3>().norm();
+    if (a > 0) d.linear() = Eigen::AngleAxisd(a, inc.tail<3>() / a).toRotationMatrix();
+    return d;
+  }
+  /// Camera-pose servo variables of a pose (relative to where the run started, as composed from
+  /// the controller's own commands): translation / length_scale_m, then the rotation vector.
+  Eigen::VectorXd PoseVariables(const Eigen::Isometry3d& t) const {
+    Eigen::VectorXd x(6);
+    x.head<3>() = t.translation() / o_.servo.length_scale_m;
+    const Eigen::AngleAxisd aa(t.linear());
+    x.tail<3>() = aa.angle() * aa.axis();
+    return x;
+  }
+  Eigen::Isometry3d PoseOf(const Eigen::VectorXd& x) const {
+    CameraIncrement inc;
+    inc.head<3>() = x.head<3>() * o_.servo.length_scale_m;
+    inc.tail<3>() = x.tail<3>();
+    return Increment(inc);
+  }
 
   /// Sets the servoed joints to x (the rest as they are) and moves there.
   bool MoveSearched(const Eigen::VectorXd& x, const char* kind) {
+    if (CameraServo()) {
+      const Eigen::Isometry3d d = pose_.inverse() * PoseOf(x);
+      CameraIncrement inc;
+      inc.head<3>() = d.translation();
+      const Eigen::AngleAxisd aa(d.linear());
+      inc.tail<3>() = aa.angle() * aa.axis();
+      return MoveCamera(inc, kind);
+    }
     JointVector q = q_;
     const std::vector<int>& sj = ServoJoints();
     for (std::size_t i = 0; i < sj.size(); ++i) q[sj[i]] = x[static_cast<Eigen::Index>(i)];
@@ -194,6 +231,24 @@ class Session {
   /// (away from a nearby limit). The robot is not brought back between probes: each column is
   /// the secant at a slightly different pose, which Broyden's updates then refine.
   bool ProbeJacobian(Eigen::MatrixXd& jac, double h) {
+    if (CameraServo()) {
+      jac = Eigen::MatrixXd::Zero(cost_.residual_size(), 6);
+      for (int k = 0; k < 6; ++k) {
+        const Eigen::VectorXd x0 = Searched(), f0 = value_.residual;
+        Eigen::VectorXd x = x0;
+        x[k] += h;
+        if (!MoveSearched(x, "probe")) {  // refused (out of reach): the other way
+          if (!BudgetLeft()) return false;
+          x[k] = x0[k] - h;
+          if (!MoveSearched(x, "probe")) {
+            if (!BudgetLeft()) return false;
+            continue;
+          }
+        }
+        jac.col(k) = (value_.residual - f0) / (x[k] - x0[k]);
+      }
+      return true;
+    }
     const std::vector<int>& sj = ServoJoints();
     const int n = static_cast<int>(sj.size());
     jac = Eigen::MatrixXd::Zero(cost_.residual_size(), n);
@@ -213,6 +268,7 @@ class Session {
   }
 
   Eigen::VectorXd Searched() const {
+    if (CameraServo()) return PoseVariables(pose_);
     const std::vector<int>& sj = ServoJoints();
     Eigen::VectorXd x(static_cast<Eigen::Index>(sj.size()));
     for (std::size_t i = 0; i < sj.size(); ++i) x[static_cast<Eigen::Index>(i)] = q_[sj[i]];
@@ -262,9 +318,18 @@ class Session {
         break;
       }
       const Eigen::VectorXd x0 = Searched();
-      if (!MoveSearched(x0 + dx, "servo")) break;
+      bool refused = false;
+      if (!MoveSearched(x0 + dx, "servo")) {
+        // Joint moves fail only at the end of the budget; a Cartesian move is refused when the
+        // arm cannot reach it: a failed step, the region shrinks.
+        if (!BudgetLeft() || !CameraServo()) break;
+        refused = true;
+      }
       const Eigen::VectorXd applied = Searched() - x0;
-      if (value_.cost > 4 * cost + 1e-9) {
+      if (refused) {
+        radius *= 0.25;
+        ++failures;
+      } else if (value_.cost > 4 * cost + 1e-9) {
         // Features lost or a bad linearisation: back to where we were, smaller region.
         radius *= 0.25;
         ++failures;
@@ -491,6 +556,9 @@ class Session {
   bool servo_ready_ = false;
   std::string servo_message_;
   int fixed_reference_ = -1;  ///< >= 0 while the Broyden servo runs
+  /// The camera pose relative to the start as composed from the Cartesian commands (the
+  /// controller's own record of what it asked for, not a model).
+  Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
   Vector orientation_;
   Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();
   PositionerResult result_;

@@ -11,7 +11,10 @@
 //   H / Hi  modified simplex switching to Gauss–Newton near the optimum (§4.4.1), without / with centering
 //   B  the uncalibrated Gauss–Newton servo alone: eq. 2.18 on the cost's residual vector with the
 //      Jacobian probed once (n moves) and then Broyden-updated from every move (eq. 2.20), in a
-//      trust region — ch. 2's scheme run by the positioner itself (no optimizer object)
+//      trust region — ch. 2's scheme run by the positioner itself (no optimizer object). Its
+//      variables are the servo joints, or in camera-pose space (servo_joints empty) the 6-DOF
+//      camera pose through the robot's Cartesian interface: an interaction matrix estimated
+//      on-line, without intrinsics or depth
 //   MB modified simplex until it has converged or brought the cost below ServoOptions::
 //      switch_cost_fraction of the start, then B from its best vertex (§4.4.1's hybrid)
 //   MiB Mi (in joint or camera-pose space) the same way, then B on `servo_joints`: the centred
@@ -68,6 +71,11 @@ struct ServoOptions {
   int reprobe_after = 3;        ///< failed steps in a row before the Jacobian is probed again
   double reprobe_drop = 0.01;   ///< ... or once the cost fell below this fraction of the cost at the last probe
   double min_probe_rad = 0.005; ///< smallest re-probe
+  /// B in camera-pose space (no servo_joints): the servo's variables are the camera translation
+  /// divided by this length and the rotation vector, so that one unit of each moves the image
+  /// comparably (a rough working distance, 1 rad about the object ~ this far; not a calibration).
+  /// probe_rad, max_step_rad and min_probe_rad then apply to these scaled variables.
+  double length_scale_m = 0.4;
   /// MB: hand over from the simplex once its best cost is below this fraction of the start cost.
   double switch_cost_fraction = 0.05;
   /// ... or at the latest once this share of the move budget is used.

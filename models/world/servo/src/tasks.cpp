@@ -254,13 +254,16 @@ control::PositionerOptions MakePositionerOptions(const TaskSetup& setup, const P
     p.simplex_joints = {0, 1, 2, 4, 5};
   }
   if (!p.strategy.centering) p.centering_joints.clear();
-  if (p.space == control::VariableSpace::kCameraPose && !p.strategy.centering)
-    throw InputError("method", 0, "method", "the camera-pose variables need the centering loop (Si, Mi, Hi)");
+  // B alone servoes the camera pose itself; the simplex strategies search only its orientation
+  // and need the centering loop for the translations.
+  if (p.space == control::VariableSpace::kCameraPose && !p.strategy.centering && p.strategy.simplex)
+    throw InputError("method", 0, "method", "the camera-pose variables need the centering loop (Si, Mi, Hi, MiB) or the servo alone (B)");
   if (!p.strategy.centering && setup.task != Task::kApproach5 && p.space == control::VariableSpace::kJoints &&
       setup.task == Task::kGoals24) {
     p.simplex_joints = {0, 1, 2, 4, 5};
   }
-  if (p.strategy.servo && p.servo_joints.empty()) {
+  const bool camera_servo = p.space == control::VariableSpace::kCameraPose && !p.strategy.simplex;
+  if (p.strategy.servo && p.servo_joints.empty() && !camera_servo) {
     // The Broyden servo drives every joint the goal was solved with: joints 1–3, 5, 6 (joint 4
     // held), or all six where the goal needs them (goals24 in camera-pose space).
     p.servo_joints = setup.task == Task::kGoals24 && p.space == control::VariableSpace::kCameraPose
