@@ -46,7 +46,7 @@ void WriteFigures(const world::PositionJob& job, const world::PositionJobResult&
       std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> series;
       for (const auto& run : r.runs) {
         if (!run.error.empty()) continue;
-        auto& s = series[run.task.camera_space ? "Cartesian space" : "joint space"];
+        auto& s = series[std::string(run.task.camera_space ? "Cartesian space " : "joint space ") + run.result.method];
         s.first.push_back(run.task.index + 1);
         s.second.push_back(pos ? run.result.position_error_mm : run.result.angle_error_deg);
       }

@@ -214,7 +214,7 @@ class Session {
   /// Sets the servoed joints to x (the rest as they are) and moves there.
   bool MoveSearched(const Eigen::VectorXd& x, const char* kind) {
     if (CameraServo()) {
-      const Eigen::Isometry3d d = pose_.inverse() * PoseOf(x);
+      const Eigen::Isometry3d d = pose_.inverse() * chart_ * PoseOf(x);
       CameraIncrement inc;
       inc.head<3>() = d.translation();
       const Eigen::AngleAxisd aa(d.linear());
@@ -234,6 +234,7 @@ class Session {
     if (CameraServo()) {
       jac = Eigen::MatrixXd::Zero(cost_.residual_size(), 6);
       for (int k = 0; k < 6; ++k) {
+        chart_ = pose_;  // each probe a motion along one axis of the current camera frame
         const Eigen::VectorXd x0 = Searched(), f0 = value_.residual;
         Eigen::VectorXd x = x0;
         x[k] += h;
@@ -268,7 +269,7 @@ class Session {
   }
 
   Eigen::VectorXd Searched() const {
-    if (CameraServo()) return PoseVariables(pose_);
+    if (CameraServo()) return PoseVariables(chart_.inverse() * pose_);
     const std::vector<int>& sj = ServoJoints();
     Eigen::VectorXd x(static_cast<Eigen::Index>(sj.size()));
     for (std::size_t i = 0; i < sj.size(); ++i) x[static_cast<Eigen::Index>(i)] = q_[sj[i]];
@@ -289,6 +290,7 @@ class Session {
     Eigen::MatrixXd jac;
     if (!ProbeJacobian(jac, so.probe_rad)) return;
     Eigen::VectorXd best_x = Searched();
+    best_pose_ = pose_;
     double best_cost = value_.cost;
     double probe_cost = value_.cost;  // the cost where the Jacobian was last probed
     // The residual is in pixels for the feature costs; the SSD's is in grey levels, for which
@@ -317,6 +319,10 @@ class Session {
         servo_message_ = "servo: step below 1e-7 rad";
         break;
       }
+      // Camera-pose servo: the variables are the motion from the current pose in the current
+      // camera frame (the frame in which the image Jacobian — the interaction matrix — depends
+      // on the image only, so that the estimate carries over from move to move).
+      chart_ = pose_;
       const Eigen::VectorXd x0 = Searched();
       bool refused = false;
       if (!MoveSearched(x0 + dx, "servo")) {
@@ -348,6 +354,7 @@ class Session {
       if (value_.cost < best_cost) {
         best_cost = value_.cost;
         best_x = Searched();
+        best_pose_ = pose_;
       }
       // Re-probe when the secant model has gone stale (repeated failures), or once the cost has
       // fallen by `reprobe_drop` since the last probe: Broyden's updates only learn the Jacobian
@@ -374,6 +381,7 @@ class Session {
     if (best_cost < value_.cost && !result_.stopped_by_supervisor) {
       const int budget = o_.max_moves;
       o_.max_moves = result_.robot_moves + 1;  // the final move is always allowed
+      if (CameraServo()) best_x = PoseVariables(chart_.inverse() * best_pose_);
       MoveSearched(best_x, "final");
       o_.max_moves = budget;
     }
@@ -559,6 +567,8 @@ class Session {
   /// The camera pose relative to the start as composed from the Cartesian commands (the
   /// controller's own record of what it asked for, not a model).
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d chart_ = Eigen::Isometry3d::Identity();      ///< origin of the servo variables
+  Eigen::Isometry3d best_pose_ = Eigen::Isometry3d::Identity();  ///< camera-pose servo's best
   Vector orientation_;
   Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();
   PositionerResult result_;

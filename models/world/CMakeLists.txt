@@ -14,7 +14,7 @@ add_library(graspkit::world ALIAS graspkit_world)
 file(GLOB_RECURSE servo_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/servo/src/*.cpp)
 add_library(graspkit_world_servo STATIC ${servo_srcs})
 target_include_directories(graspkit_world_servo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/servo/include)
-target_link_libraries(graspkit_world_servo PUBLIC graspkit::world graspkit::control TBB::tbb PRIVATE graspkit_warnings)
+target_link_libraries(graspkit_world_servo PUBLIC graspkit::world graspkit::control TBB::tbb PRIVATE NLopt::nlopt graspkit_warnings)
 add_library(graspkit::world_servo ALIAS graspkit_world_servo)
 
 # ViSP 3.5 (Debian's libvisp-*-dev ship no CMake config): the calibrated IBVS baseline of issue 8,

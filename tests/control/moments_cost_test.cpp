@@ -115,7 +115,7 @@ TEST(MomentsCost, AnyInPlaneRotationShowsOnlyInTheRollTerm) {
   for (double deg : {10.0, 60.0, 120.0, -150.0, 175.0}) {
     const Eigen::VectorXd r = cost.Evaluate(Shape({160, 120}, 1, deg)).residual;
     // OpenCV's counter-clockwise (y down) is a negative angle in the image coordinates.
-    EXPECT_NEAR(r[3] / rho * 180 / kPi, -deg, 0.5) << deg;
+    EXPECT_NEAR(r[3] / (cost.options().w_roll * rho) * 180 / kPi, -deg, 0.5) << deg;
     for (int i = 4; i < 10; ++i) EXPECT_NEAR(r[i], 0, 0.15) << deg << " term " << i;
     // The centroid turns with the drawing about its origin, which is not the centroid: the
     // centroid terms see that, and nothing else does.

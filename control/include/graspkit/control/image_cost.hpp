@@ -100,7 +100,10 @@ struct CostOptions {
   /// kMoments: weights of the order-2 and order-3 shape residuals and of the roll residual.
   /// Each is multiplied by the goal's radius of gyration [px] so that it reads in pixels, like
   /// the centroid and size terms (the roll residual is then the arc the object's outline turns).
-  double w_moments2 = 1, w_moments3 = 1, w_roll = 1;
+  /// Defaults from a sweep on the 24-goal test (README): shape ×2 so that the tilt, which shows
+  /// only in the shape, is not drowned by the centroid; roll ×0.5 so that a large roll does not
+  /// dominate the first steps.
+  double w_moments2 = 2, w_moments3 = 2, w_roll = 0.5;
 
   /// Throws InputError naming the bad field.
   void Validate() const;

@@ -214,37 +214,51 @@ void Table42(const PositionJob& job, PositionJobResult& out) {
   for (auto& r : runs) out.runs.push_back(std::move(r));
 }
 
+/// §4.3.2's 24-goal test (Fig. 4.13/4.14) in both variable spaces: the thesis's Mi (SSD against
+/// rotated references), the strategy that meets the Table 4.3 target (B, here on the moments
+/// cost) and NLopt's Nelder–Mead on the same moments cost, with the same 150-move budget (the
+/// thesis's 50 iterations); --method adds another. Success as the thesis's figures suggest:
+/// within 10 mm and 2 deg (optical-axis angle; the roll is free); also counted: within the issue's
+/// 2 mm and 0.5 deg.
 void Goals24(const PositionJob& job, PositionJobResult& out) {
+  std::vector<std::string> methods = {"Mi", "B", "NM"};
+  if (!job.method.empty() && std::find(methods.begin(), methods.end(), job.method) == methods.end()) methods.push_back(job.method);
   std::vector<RunRow> runs;
   for (int space = 0; space < 2; ++space)
-    for (int g = 0; g < 24; ++g) {
-      if (job.quick && g % 6 != 0) continue;
-      PositioningSettings s = BaseSettings(job);
-      s.method = job.method.empty() ? "Mi" : job.method;
-      TaskOptions t = BaseTask(job, Task::kGoals24);
-      t.camera_space = space == 0;
-      t.index = g;
-      runs.push_back(MakeRun(std::string("goals24_") + (space == 0 ? "camera" : "joints") + "_goal" + std::to_string(g + 1), t, s));
-    }
+    for (const std::string& m : methods)
+      for (int g = 0; g < 24; ++g) {
+        if (job.quick && g % 6 != 0) continue;
+        PositioningSettings s = BaseSettings(job);
+        s.method = m;
+        TaskOptions t = BaseTask(job, Task::kGoals24);
+        t.camera_space = space == 0;
+        t.index = g;
+        runs.push_back(MakeRun(std::string("goals24_") + (space == 0 ? "camera" : "joints") + "_" + m + "_goal" + std::to_string(g + 1), t, s));
+      }
   Execute(runs);
-  for (int space = 0; space < 2; ++space) {
-    int ok = 0, total = 0;
-    std::vector<double> mm, dg;
-    for (const RunRow& r : runs) {
-      if (r.task.camera_space != (space == 0)) continue;
-      ++total;
-      if (r.error.empty() && r.result.success) ++ok;
-      if (r.error.empty()) {
+  for (int space = 0; space < 2; ++space)
+    for (const std::string& m : methods) {
+      int ok = 0, fine = 0, total = 0;
+      std::vector<double> mm, dg, moves;
+      for (const RunRow& r : runs) {
+        if (r.task.camera_space != (space == 0) || r.settings.method != m) continue;
+        ++total;
+        if (!r.error.empty()) continue;
+        if (r.result.success) ++ok;
+        if (r.result.position_error_mm <= 2.0 && r.result.angle_error_deg <= 0.5) ++fine;
         mm.push_back(r.result.position_error_mm);
         dg.push_back(r.result.angle_error_deg);
+        moves.push_back(r.result.robot_moves);
       }
+      const std::string col = std::string(space == 0 ? "Cartesian space (Fig. 4.13)" : "joint space (Fig. 4.14)") + " " + m;
+      const std::string of = "of " + std::to_string(total);
+      out.table.push_back({"24 goals", col, "goals reached (<= 10 mm, <= 2 deg)", kNaN, static_cast<double>(ok),
+                           of + "; the thesis gives figures, no count; issue target >= 23 of 24"});
+      out.table.push_back({"24 goals", col, "goals reached (<= 2 mm, <= 0.5 deg)", kNaN, static_cast<double>(fine), of});
+      out.table.push_back({"24 goals", col, "mean robot moves", kNaN, Mean(moves), "budget 150 (the thesis: 50 iterations)"});
+      out.table.push_back({"24 goals", col, "mean position error (mm)", kNaN, Mean(mm), ""});
+      out.table.push_back({"24 goals", col, "mean axis angle error (degree)", kNaN, Mean(dg), ""});
     }
-    const std::string col = space == 0 ? "Cartesian space (Fig. 4.13)" : "joint space (Fig. 4.14)";
-    out.table.push_back({"24 goals", col, "goals reached (<= 10 mm, <= 2 deg)", kNaN, static_cast<double>(ok),
-                         "of " + std::to_string(total) + "; the thesis gives figures, no count"});
-    out.table.push_back({"24 goals", col, "mean position error (mm)", kNaN, Mean(mm), ""});
-    out.table.push_back({"24 goals", col, "mean axis angle error (degree)", kNaN, Mean(dg), ""});
-  }
   for (auto& r : runs) out.runs.push_back(std::move(r));
 }
 
@@ -352,7 +366,7 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
   if (job.out.empty()) throw InputError("position", 0, "out", "an output folder is required");
   if (!job.space.empty() && job.space != "joints" && job.space != "camera")
     throw InputError("position", 0, "space", "expected joints or camera, got '" + job.space + "'");
-  if (!job.method.empty() && job.method != "IBVS") control::ParseStrategy(job.method);
+  if (!job.method.empty() && job.method != "IBVS" && job.method != "NM") control::ParseStrategy(job.method);
   if (!job.cost.empty()) control::ParseCostKind(job.cost);
   if (!job.target.empty()) {
     try {

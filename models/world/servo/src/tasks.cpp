@@ -6,6 +6,7 @@
 
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/yaml_io.hpp"
+#include "graspkit/world/servo/nlopt_baseline.hpp"
 #include "graspkit/world/servo/sim_robot.hpp"
 #include "graspkit/world/servo/visp_ibvs.hpp"
 #include "graspkit/world/sim_arm.hpp"
@@ -321,18 +322,29 @@ PositioningResult RunPositioning(const TaskSetup& setup, const PositioningSettin
     if (st.max_moves > 0) io.max_moves = st.max_moves;
     return RunVispIbvs(setup, io, tol);
   }
-  PositioningResult r;
-  r.task = TaskName(setup.task);
-  r.method = st.method;
-  SimulatedArm arm(setup.arm, setup.intrinsics, MakeTargetScene(setup.target, setup.world_T_object), setup.start);
-  SimRobot robot(arm);
   control::CostOptions cost_options = setup.cost;
+  // goals24: the Broyden servo alone (B) and NLopt's Nelder–Mead run on the moments cost by
+  // default — the SSD's basin is too narrow for them at 10–30 deg of tilt (README) — while the
+  // simplex strategies keep the thesis's SSD against rotated references (§4.3.2).
+  const bool servo_alone = st.method == "NM" || (st.method != "IBVS" && !control::ParseStrategy(st.method).simplex);
+  if (setup.task == Task::kGoals24 && st.cost.empty() && servo_alone) cost_options.kind = control::CostKind::kMoments;
   if (!st.cost.empty()) {
     cost_options.kind = control::ParseCostKind(st.cost);
     if (cost_options.kind == control::CostKind::kDots || cost_options.kind == control::CostKind::kCentering)
       if (cost_options.kind != setup.cost.kind)
         throw InputError("position", 0, "cost", "the " + st.cost + " cost only fits its own task");
   }
+  if (st.method == "NM") {  // the off-the-shelf baseline on the same cost and budget
+    NloptOptions no;
+    no.max_moves = st.max_moves > 0 ? st.max_moves : setup.positioner.max_moves;
+    if (st.initial_step_rad > 0) no.initial_step_rad = st.initial_step_rad;
+    return RunNloptNelderMead(setup, cost_options, no, tol);
+  }
+  PositioningResult r;
+  r.task = TaskName(setup.task);
+  r.method = st.method;
+  SimulatedArm arm(setup.arm, setup.intrinsics, MakeTargetScene(setup.target, setup.world_T_object), setup.start);
+  SimRobot robot(arm);
   const control::ImageCost cost(cost_options, setup.goal_image);
   const control::PositionerOptions popt = MakePositionerOptions(setup, st);
   const Eigen::Isometry3d goal_flange = CalcFlangePose(setup.arm, setup.goal_joints);
