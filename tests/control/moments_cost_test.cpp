@@ -4,6 +4,7 @@
 // rotation of any angle only in the roll term (the shape compared in the goal's orientation).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -116,7 +117,10 @@ TEST(MomentsCost, AnyInPlaneRotationShowsOnlyInTheRollTerm) {
     const Eigen::VectorXd r = cost.Evaluate(Shape({160, 120}, 1, deg)).residual;
     // OpenCV's counter-clockwise (y down) is a negative angle in the image coordinates.
     EXPECT_NEAR(r[3] / (cost.options().w_roll * rho) * 180 / kPi, -deg, 0.5) << deg;
-    for (int i = 4; i < 10; ++i) EXPECT_NEAR(r[i], 0, 0.15) << deg << " term " << i;
+    // The shape terms stay within 0.2 px per unit weight (the anti-aliased drawing of the turned
+    // shape is not exactly the turned drawing), against ~25 px for the roll term at 60 deg.
+    const double w = std::max(cost.options().w_moments2, cost.options().w_moments3);
+    for (int i = 4; i < 10; ++i) EXPECT_NEAR(r[i], 0, 0.2 * w) << deg << " term " << i;
     // The centroid turns with the drawing about its origin, which is not the centroid: the
     // centroid terms see that, and nothing else does.
   }
