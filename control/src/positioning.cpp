@@ -288,7 +288,11 @@ class Session {
     fixed_reference_ = value_.reference;
     value_ = cost_.EvaluateAgainst(image_, fixed_reference_);
     Eigen::MatrixXd jac;
-    if (!ProbeJacobian(jac, so.probe_rad)) return;
+    const JointVector q_start = q_;
+    const Eigen::Isometry3d pose_start = pose_;
+    double probe_h = so.probe_rad;  // the largest probe of this attempt
+    int restarts_left = so.restarts;
+    if (!ProbeJacobian(jac, probe_h)) return;
     Eigen::VectorXd best_x = Searched();
     best_pose_ = pose_;
     double best_cost = value_.cost;
@@ -364,14 +368,29 @@ class Session {
         failures = 0;
         // Probes scaled with the remaining error (the residual ~ distance), so that they stay in the
         // region the next steps will cover.
-        const double h = std::clamp(std::sqrt(value_.cost / probe_cost) * so.probe_rad, so.min_probe_rad, so.probe_rad);
+        const double h = std::clamp(std::sqrt(value_.cost / probe_cost) * probe_h, so.min_probe_rad, probe_h);
         probe_cost = value_.cost;
         // Two fresh Jacobians in a row that brought no 1 % progress: at the cost's floor.
         idle_probes = best_cost > 0.99 * best_at_probe ? idle_probes + 1 : 0;
         best_at_probe = best_cost;
         if (idle_probes >= 2) {
           servo_message_ = "servo: no progress after two fresh Jacobians";
-          break;
+          // §4.4.3: stuck far from a zero residual (a local minimum of the cost, not its floor):
+          // back to where the servo started, and again with smaller probes — a Jacobian from
+          // nearer the start, hence another path.
+          if (!(pixel_residual && std::sqrt(best_cost / m) > so.restart_rms_px && restarts_left > 0)) break;
+          --restarts_left;
+          if (!MoveJoints(q_start, "servo")) break;
+          pose_ = pose_start;
+          probe_h = std::max(so.min_probe_rad, so.restart_probe_factor * probe_h);
+          idle_probes = 0;
+          failures = 0;
+          radius = so.max_step_rad;
+          if (!ProbeJacobian(jac, probe_h)) break;
+          probe_cost = best_at_probe = value_.cost;
+          servo_message_ = "servo: move budget";
+          ++result_.summary.restarts;
+          continue;
         }
         if (!ProbeJacobian(jac, h)) break;
         radius = so.max_step_rad;

@@ -71,6 +71,13 @@ struct ServoOptions {
   int reprobe_after = 3;        ///< failed steps in a row before the Jacobian is probed again
   double reprobe_drop = 0.01;   ///< ... or once the cost fell below this fraction of the cost at the last probe
   double min_probe_rad = 0.005; ///< smallest re-probe
+  /// §4.4.3 for the servo: when it stalls (two fresh Jacobians without progress) with the
+  /// residual's RMS still above restart_rms_px (a local minimum, not the cost's floor, which the
+  /// converged runs reach at ~0.02 px), it moves back to where it started and runs again with
+  /// probes restart_probe_factor as large; at most `restarts` times. Pixel residuals only.
+  int restarts = 1;
+  double restart_rms_px = 1.0;
+  double restart_probe_factor = 0.5;
   /// B in camera-pose space (no servo_joints): the servo's variables are the camera translation
   /// divided by this length and the rotation vector, so that one unit of each moves the image
   /// comparably (a rough working distance, 1 rad about the object ~ this far; not a calibration).
