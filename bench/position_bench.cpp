@@ -21,14 +21,16 @@ namespace gc = graspkit::control;
 namespace {
 
 void BM_RenderAndCost(benchmark::State& state) {
-  const char* targets[] = {"cup", "screw", "four_dots", "teapot"};
+  // 4: the teapot again, with the moments cost of the 24-goal test's B.
+  const char* targets[] = {"cup", "screw", "four_dots", "teapot", "teapot"};
   gw::TaskOptions o;
-  o.task = state.range(0) == 2 ? gw::Task::kPosition6 : (state.range(0) == 3 ? gw::Task::kGoals24 : gw::Task::kApproach5);
+  o.task = state.range(0) == 2 ? gw::Task::kPosition6 : (state.range(0) >= 3 ? gw::Task::kGoals24 : gw::Task::kApproach5);
   o.target = targets[state.range(0)];
   if (o.task == gw::Task::kGoals24) o.camera_space = true;
   const gw::TaskSetup s = gw::MakeTask(o);
   gc::CostOptions c = s.cost;
   if (c.kind != gc::CostKind::kDots && c.kind != gc::CostKind::kSsd) c.kind = gc::CostKind::kCombined;
+  if (state.range(0) == 4) c.kind = gc::CostKind::kMoments;
   const gc::ImageCost cost(c, s.goal_image);
   gw::SimulatedArm arm(s.arm, s.intrinsics, gw::MakeTargetScene(s.target, s.world_T_object), s.start);
   gw::Joints q = s.goal_joints;
@@ -41,7 +43,7 @@ void BM_RenderAndCost(benchmark::State& state) {
   benchmark::DoNotOptimize(sum);
   state.SetLabel(std::string(targets[state.range(0)]) + " " + gc::CostKindName(c.kind));
 }
-BENCHMARK(BM_RenderAndCost)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RenderAndCost)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
 
 struct NloptRun {
   double cost = 0, mm = 0, deg = 0;
