@@ -62,7 +62,7 @@ void setup_position(CLI::App& app) {
   auto* sub = app.add_subcommand("position", "Uncalibrated positioning by simplex visual servoing (simulated arm)");
   sub->add_option("--task", job->task, "center2 | center6 | position6 | approach5 | goals24");
   sub->add_option("--experiment", job->experiment, "Rerun a thesis experiment: table3.1 | table4.1 | table4.2 | table4.3 | goals24");
-  sub->add_option("--method", job->method, "S | M | Si | Mi | GN | H | Hi | B | MB | MiB, or IBVS (ViSP, knows the model) (default Mi)");
+  sub->add_option("--method", job->method, "S | M | Si | Mi | GN | H | Hi | B | MB | MiB, IBVS (ViSP, knows the model) or NM (NLopt Nelder–Mead on the same cost) (default Mi)");
   sub->add_option("--cost", job->cost, "centering | illustrative | ssd | combined | dots (default: the task's)");
   sub->add_option("--target", job->target, "cup | screw | four_dots | teapot (default: the task's)");
   sub->add_option("--space", job->space, "joints | camera (default: joints; camera for goals24)");

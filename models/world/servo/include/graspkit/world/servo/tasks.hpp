@@ -76,7 +76,7 @@ TaskSetup MakeTask(const TaskOptions& options);
 
 /// What `gains.yaml`'s `positioning:` section sets, plus the method and cost choice.
 struct PositioningSettings {
-  std::string method = "Mi";
+  std::string method = "Mi";    ///< a strategy (ParseStrategy), or "IBVS" / "NM" (the baselines)
   std::string cost;              ///< "" = the task's default
   int max_moves = 0;             ///< 0 = the task's default
   double centering_gain = 0;     ///< 0 = default (0.8)
