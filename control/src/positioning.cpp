@@ -50,11 +50,13 @@ void PositionerOptions::Validate() const {
   if (!(limit_margin_rad >= 0)) bad("limit_margin_rad", "must be >= 0");
   if (strategy.servo) {
     const std::vector<int>& sj = servo_joints.empty() ? simplex_joints : servo_joints;
-    if (space != VariableSpace::kJoints && servo_joints.empty()) bad("servo_joints", "needed when the simplex searches the camera pose");
-    if (sj.empty()) bad("servo_joints", "needs at least one joint");
+    if (space != VariableSpace::kJoints && servo_joints.empty() && strategy.simplex)
+      bad("servo_joints", "needed when the simplex searches the camera pose");
+    if (sj.empty() && !(space == VariableSpace::kCameraPose && !strategy.simplex)) bad("servo_joints", "needs at least one joint");
     for (int j : sj)
       if (j < 0 || j > 5) bad("servo_joints", "joint indices are 0..5");
     if (!(servo.probe_rad > 0 && servo.probe_rad < 0.5)) bad("servo.probe_rad", "must be in (0, 0.5)");
+    if (!(servo.length_scale_m > 0)) bad("servo.length_scale_m", "must be > 0");
     if (!(servo.gain > 0 && servo.gain <= 1.5)) bad("servo.gain", "must be in (0, 1.5]");
     if (!(servo.max_step_rad > 0)) bad("servo.max_step_rad", "must be > 0");
     if (!(servo.damping >= 0)) bad("servo.damping", "must be >= 0");
@@ -99,6 +101,7 @@ class Session {
     if (!robot_.MoveCamera(inc, frames)) return false;
     // The Cartesian controller of the robot may reach a joint limit; the robot refuses those, so
     // any accepted move is within the limits.
+    pose_ = pose_ * Increment(inc);
     Record(frames, kind);
     if (frames_out) *frames_out = std::move(frames);
     return true;
@@ -181,9 +184,43 @@ class Session {
   // ---- the uncalibrated Gauss–Newton servo (strategies B, MB; ch. 2) ----------------------------
 
   const std::vector<int>& ServoJoints() const { return o_.servo_joints.empty() ? o_.simplex_joints : o_.servo_joints; }
+  /// B in camera-pose space: the servo's variables are the camera pose itself (through the
+  /// robot's Cartesian interface) instead of joints.
+  bool CameraServo() const { return o_.space == VariableSpace::kCameraPose && o_.servo_joints.empty(); }
+
+  static Eigen::Isometry3d Increment(const CameraIncrement& inc) {
+    Eigen::Isometry3d d = Eigen::Isometry3d::Identity();
+    d.translation() = inc.head<3>();
+    const double a = inc.tail<3>().norm();
+    if (a > 0) d.linear() = Eigen::AngleAxisd(a, inc.tail<3>() / a).toRotationMatrix();
+    return d;
+  }
+  /// Camera-pose servo variables of a pose (relative to where the run started, as composed from
+  /// the controller's own commands): translation / length_scale_m, then the rotation vector.
+  Eigen::VectorXd PoseVariables(const Eigen::Isometry3d& t) const {
+    Eigen::VectorXd x(6);
+    x.head<3>() = t.translation() / o_.servo.length_scale_m;
+    const Eigen::AngleAxisd aa(t.linear());
+    x.tail<3>() = aa.angle() * aa.axis();
+    return x;
+  }
+  Eigen::Isometry3d PoseOf(const Eigen::VectorXd& x) const {
+    CameraIncrement inc;
+    inc.head<3>() = x.head<3>() * o_.servo.length_scale_m;
+    inc.tail<3>() = x.tail<3>();
+    return Increment(inc);
+  }
 
   /// Sets the servoed joints to x (the rest as they are) and moves there.
   bool MoveSearched(const Eigen::VectorXd& x, const char* kind) {
+    if (CameraServo()) {
+      const Eigen::Isometry3d d = pose_.inverse() * chart_ * PoseOf(x);
+      CameraIncrement inc;
+      inc.head<3>() = d.translation();
+      const Eigen::AngleAxisd aa(d.linear());
+      inc.tail<3>() = aa.angle() * aa.axis();
+      return MoveCamera(inc, kind);
+    }
     JointVector q = q_;
     const std::vector<int>& sj = ServoJoints();
     for (std::size_t i = 0; i < sj.size(); ++i) q[sj[i]] = x[static_cast<Eigen::Index>(i)];
@@ -194,6 +231,25 @@ class Session {
   /// (away from a nearby limit). The robot is not brought back between probes: each column is
   /// the secant at a slightly different pose, which Broyden's updates then refine.
   bool ProbeJacobian(Eigen::MatrixXd& jac, double h) {
+    if (CameraServo()) {
+      jac = Eigen::MatrixXd::Zero(cost_.residual_size(), 6);
+      for (int k = 0; k < 6; ++k) {
+        chart_ = pose_;  // each probe a motion along one axis of the current camera frame
+        const Eigen::VectorXd x0 = Searched(), f0 = value_.residual;
+        Eigen::VectorXd x = x0;
+        x[k] += h;
+        if (!MoveSearched(x, "probe")) {  // refused (out of reach): the other way
+          if (!BudgetLeft()) return false;
+          x[k] = x0[k] - h;
+          if (!MoveSearched(x, "probe")) {
+            if (!BudgetLeft()) return false;
+            continue;
+          }
+        }
+        jac.col(k) = (value_.residual - f0) / (x[k] - x0[k]);
+      }
+      return true;
+    }
     const std::vector<int>& sj = ServoJoints();
     const int n = static_cast<int>(sj.size());
     jac = Eigen::MatrixXd::Zero(cost_.residual_size(), n);
@@ -213,6 +269,7 @@ class Session {
   }
 
   Eigen::VectorXd Searched() const {
+    if (CameraServo()) return PoseVariables(chart_.inverse() * pose_);
     const std::vector<int>& sj = ServoJoints();
     Eigen::VectorXd x(static_cast<Eigen::Index>(sj.size()));
     for (std::size_t i = 0; i < sj.size(); ++i) x[static_cast<Eigen::Index>(i)] = q_[sj[i]];
@@ -231,14 +288,20 @@ class Session {
     fixed_reference_ = value_.reference;
     value_ = cost_.EvaluateAgainst(image_, fixed_reference_);
     Eigen::MatrixXd jac;
-    if (!ProbeJacobian(jac, so.probe_rad)) return;
+    const JointVector q_start = q_;
+    const Eigen::Isometry3d pose_start = pose_;
+    double probe_h = so.probe_rad;  // the largest probe of this attempt
+    int restarts_left = so.restarts;
+    if (!ProbeJacobian(jac, probe_h)) return;
     Eigen::VectorXd best_x = Searched();
+    best_pose_ = pose_;
     double best_cost = value_.cost;
     double probe_cost = value_.cost;  // the cost where the Jacobian was last probed
     // The residual is in pixels for the feature costs; the SSD's is in grey levels, for which
     // the run ends when fresh probes stop bringing progress instead.
     const CostKind kind = cost_.options().kind;
-    const bool pixel_residual = kind == CostKind::kPoints || kind == CostKind::kDots || kind == CostKind::kCentering;
+    const bool pixel_residual = kind == CostKind::kPoints || kind == CostKind::kDots || kind == CostKind::kCentering ||
+                                kind == CostKind::kMoments;
     double best_at_probe = value_.cost;
     int idle_probes = 0;
     double radius = so.max_step_rad;
@@ -260,10 +323,23 @@ class Session {
         servo_message_ = "servo: step below 1e-7 rad";
         break;
       }
+      // Camera-pose servo: the variables are the motion from the current pose in the current
+      // camera frame (the frame in which the image Jacobian — the interaction matrix — depends
+      // on the image only, so that the estimate carries over from move to move).
+      chart_ = pose_;
       const Eigen::VectorXd x0 = Searched();
-      if (!MoveSearched(x0 + dx, "servo")) break;
+      bool refused = false;
+      if (!MoveSearched(x0 + dx, "servo")) {
+        // Joint moves fail only at the end of the budget; a Cartesian move is refused when the
+        // arm cannot reach it: a failed step, the region shrinks.
+        if (!BudgetLeft() || !CameraServo()) break;
+        refused = true;
+      }
       const Eigen::VectorXd applied = Searched() - x0;
-      if (value_.cost > 4 * cost + 1e-9) {
+      if (refused) {
+        radius *= 0.25;
+        ++failures;
+      } else if (value_.cost > 4 * cost + 1e-9) {
         // Features lost or a bad linearisation: back to where we were, smaller region.
         radius *= 0.25;
         ++failures;
@@ -282,6 +358,7 @@ class Session {
       if (value_.cost < best_cost) {
         best_cost = value_.cost;
         best_x = Searched();
+        best_pose_ = pose_;
       }
       // Re-probe when the secant model has gone stale (repeated failures), or once the cost has
       // fallen by `reprobe_drop` since the last probe: Broyden's updates only learn the Jacobian
@@ -291,14 +368,29 @@ class Session {
         failures = 0;
         // Probes scaled with the remaining error (the residual ~ distance), so that they stay in the
         // region the next steps will cover.
-        const double h = std::clamp(std::sqrt(value_.cost / probe_cost) * so.probe_rad, so.min_probe_rad, so.probe_rad);
+        const double h = std::clamp(std::sqrt(value_.cost / probe_cost) * probe_h, so.min_probe_rad, probe_h);
         probe_cost = value_.cost;
         // Two fresh Jacobians in a row that brought no 1 % progress: at the cost's floor.
         idle_probes = best_cost > 0.99 * best_at_probe ? idle_probes + 1 : 0;
         best_at_probe = best_cost;
         if (idle_probes >= 2) {
           servo_message_ = "servo: no progress after two fresh Jacobians";
-          break;
+          // §4.4.3: stuck far from a zero residual (a local minimum of the cost, not its floor):
+          // back to where the servo started, and again with smaller probes — a Jacobian from
+          // nearer the start, hence another path.
+          if (!(pixel_residual && std::sqrt(best_cost / m) > so.restart_rms_px && restarts_left > 0)) break;
+          --restarts_left;
+          if (!MoveJoints(q_start, "servo")) break;
+          pose_ = pose_start;
+          probe_h = std::max(so.min_probe_rad, so.restart_probe_factor * probe_h);
+          idle_probes = 0;
+          failures = 0;
+          radius = so.max_step_rad;
+          if (!ProbeJacobian(jac, probe_h)) break;
+          probe_cost = best_at_probe = value_.cost;
+          servo_message_ = "servo: move budget";
+          ++result_.summary.restarts;
+          continue;
         }
         if (!ProbeJacobian(jac, h)) break;
         radius = so.max_step_rad;
@@ -308,6 +400,7 @@ class Session {
     if (best_cost < value_.cost && !result_.stopped_by_supervisor) {
       const int budget = o_.max_moves;
       o_.max_moves = result_.robot_moves + 1;  // the final move is always allowed
+      if (CameraServo()) best_x = PoseVariables(chart_.inverse() * best_pose_);
       MoveSearched(best_x, "final");
       o_.max_moves = budget;
     }
@@ -490,6 +583,11 @@ class Session {
   bool servo_ready_ = false;
   std::string servo_message_;
   int fixed_reference_ = -1;  ///< >= 0 while the Broyden servo runs
+  /// The camera pose relative to the start as composed from the Cartesian commands (the
+  /// controller's own record of what it asked for, not a model).
+  Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d chart_ = Eigen::Isometry3d::Identity();      ///< origin of the servo variables
+  Eigen::Isometry3d best_pose_ = Eigen::Isometry3d::Identity();  ///< camera-pose servo's best
   Vector orientation_;
   Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();
   PositionerResult result_;

@@ -22,8 +22,14 @@ PositioningResult RunNloptNelderMead(const TaskSetup& setup, const NloptOptions&
   control::CostOptions copt = setup.cost;
   if (!o.cost.empty()) copt.kind = control::ParseCostKind(o.cost);
   const control::ImageCost cost(copt, setup.goal_image);
-  // position6 searches all six joints; approach5 the five the goal was solved with.
-  const std::vector<int> idx = setup.task == Task::kPosition6 ? std::vector<int>{0, 1, 2, 3, 4, 5} : std::vector<int>{0, 1, 2, 4, 5};
+    std::vector<int> idx = o.joints;
+  if (idx.empty()) {
+    const bool six = setup.task == Task::kPosition6 ||
+                     (setup.task == Task::kGoals24 && setup.positioner.space == control::VariableSpace::kCameraPose);
+    idx = six ? std::vector<int>{0, 1, 2, 3, 4, 5} : std::vector<int>{0, 1, 2, 4, 5};
+  }
+  for (const int j : idx)
+    if (j < 0 || j > 5) throw InputError("position", 0, "joints", "NLopt baseline joint index " + std::to_string(j) + " is not 0..5");
   const std::size_t n = idx.size();
   std::vector<double> x(n), lo(n), hi(n);
   for (std::size_t i = 0; i < n; ++i) {

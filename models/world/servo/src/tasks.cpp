@@ -267,13 +267,16 @@ control::PositionerOptions MakePositionerOptions(const TaskSetup& setup, const P
     p.simplex_joints = {0, 1, 2, 4, 5};
   }
   if (!p.strategy.centering) p.centering_joints.clear();
-  if (p.space == control::VariableSpace::kCameraPose && !p.strategy.centering)
-    throw InputError("method", 0, "method", "the camera-pose variables need the centering loop (Si, Mi, Hi)");
+  // B alone servoes the camera pose itself; the simplex strategies search only its orientation
+  // and need the centering loop for the translations.
+  if (p.space == control::VariableSpace::kCameraPose && !p.strategy.centering && p.strategy.simplex)
+    throw InputError("method", 0, "method", "the camera-pose variables need the centering loop (Si, Mi, Hi, MiB) or the servo alone (B)");
   if (!p.strategy.centering && setup.task != Task::kApproach5 && p.space == control::VariableSpace::kJoints &&
       setup.task == Task::kGoals24) {
     p.simplex_joints = {0, 1, 2, 4, 5};
   }
-  if (p.strategy.servo && p.servo_joints.empty()) {
+  const bool camera_servo = p.space == control::VariableSpace::kCameraPose && !p.strategy.simplex;
+  if (p.strategy.servo && p.servo_joints.empty() && !camera_servo) {
     // The Broyden servo drives every joint the goal was solved with: joints 1–3, 5, 6 (joint 4
     // held), or all six where the goal needs them (goals24 in camera-pose space).
     p.servo_joints = setup.task == Task::kGoals24 && p.space == control::VariableSpace::kCameraPose
@@ -331,25 +334,31 @@ PositioningResult RunPositioning(const TaskSetup& setup, const PositioningSettin
     if (st.max_moves > 0) io.max_moves = st.max_moves;
     return RunVispIbvs(setup, io, tol);
   }
-  if (st.method == "NLopt") {  // the library baseline: NLopt's Nelder–Mead on the same cost
-    NloptOptions no;
-    if (st.max_moves > 0) no.max_moves = st.max_moves;
-    if (st.initial_step_rad > 0) no.initial_step_rad = st.initial_step_rad;
-    no.cost = st.cost;
-    return RunNloptNelderMead(setup, no, tol);
-  }
-  PositioningResult r;
-  r.task = TaskName(setup.task);
-  r.method = st.method;
-  SimulatedArm arm(setup.arm, setup.intrinsics, MakeTargetScene(setup.target, setup.world_T_object), setup.start);
-  SimRobot robot(arm);
   control::CostOptions cost_options = setup.cost;
+  // goals24: the Broyden servo alone (B) and NLopt's Nelder–Mead run on the moments cost by
+  // default — the SSD's basin is too narrow for them at 10–30 deg of tilt (README) — while the
+  // simplex strategies keep the thesis's SSD against rotated references (§4.3.2).
+  const bool servo_alone = st.method == "NLopt" || (st.method != "IBVS" && !control::ParseStrategy(st.method).simplex);
+  if (setup.task == Task::kGoals24 && st.cost.empty() && servo_alone) cost_options.kind = control::CostKind::kMoments;
   if (!st.cost.empty()) {
     cost_options.kind = control::ParseCostKind(st.cost);
     if (cost_options.kind == control::CostKind::kDots || cost_options.kind == control::CostKind::kCentering)
       if (cost_options.kind != setup.cost.kind)
         throw InputError("position", 0, "cost", "the " + st.cost + " cost only fits its own task");
   }
+  if (st.method == "NLopt") {  // the off-the-shelf baseline on the same cost and budget
+    NloptOptions no;
+    no.max_moves = st.max_moves > 0 ? st.max_moves : setup.positioner.max_moves;
+    if (st.initial_step_rad > 0) no.initial_step_rad = st.initial_step_rad;
+    TaskSetup same_cost = setup;  // shallow (cv::Mat shares the goal image)
+    same_cost.cost = cost_options;
+    return RunNloptNelderMead(same_cost, no, tol);
+  }
+  PositioningResult r;
+  r.task = TaskName(setup.task);
+  r.method = st.method;
+  SimulatedArm arm(setup.arm, setup.intrinsics, MakeTargetScene(setup.target, setup.world_T_object), setup.start);
+  SimRobot robot(arm);
   const control::ImageCost cost(cost_options, setup.goal_image);
   const control::PositionerOptions popt = MakePositionerOptions(setup, st);
   const Eigen::Isometry3d goal_flange = CalcFlangePose(setup.arm, setup.goal_joints);

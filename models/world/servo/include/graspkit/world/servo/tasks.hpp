@@ -77,8 +77,8 @@ TaskSetup MakeTask(const TaskOptions& options);
 /// What `gains.yaml`'s `positioning:` section sets, plus the method and cost choice.
 struct PositioningSettings {
   /// B (Broyden Gauss–Newton servo, ch. 2) by default, as control/defaults/gains.yaml and
-  /// control::Gains: the strategy that meets issue 8's Table 4.3 target. Also "NLopt" (Nelder–Mead
-  /// baseline) and "IBVS" (ViSP, knows the model).
+  /// control::Gains: the strategy that meets issue 8's Table 4.3 target. Also a strategy (ParseStrategy), or the
+  /// baselines "NLopt" (Nelder–Mead) and "IBVS" (ViSP, knows the model).
   std::string method = "B";
   std::string cost;              ///< "" = the task's default
   int max_moves = 0;             ///< 0 = the task's default
