@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -115,7 +116,10 @@ std::string ToString(GraspSpeed s) {
 
 SubjectProfile MakeSubjectProfile(int number, std::uint64_t seed) {
   SubjectProfile s;
-  s.id = "S" + std::to_string(number);
+  // Built with a char buffer: GCC 12 warns falsely (-Wrestrict, PR 105329) on "S" + to_string().
+  char id[16];
+  std::snprintf(id, sizeof id, "S%d", number);
+  s.id = id;
   SeededRng rng(MixSeed(seed, 0x5u, static_cast<std::uint64_t>(number)));
   // Table 5.1 read as tendencies (video counts of 20 per cell; a "simultaneous" video count also
   // holds true lags shorter than a frame, so the true-simultaneity share is taken lower).

@@ -74,7 +74,7 @@ TEST(Displacement, PhasesClosedForm) {
       cv::Point2d p = base[m];
       if (k > 10) p += cv::Point2d(3, 4) * std::min(1.0, (k - 10) / 5.0);
       if (k > 15) p += cv::Point2d(0, 2) * std::min(1.0, (k - 15) / 15.0);
-      rows["o" + std::to_string(m + 1)].push_back({k, p});
+      rows[std::string("o").append(std::to_string(m + 1))].push_back({k, p});
     }
   const auto s = ToSeries(Table(rows));
   const auto d = CalcObjectDisplacement(s, {"o1", "o2", "o3"}, 0.5, 10, 15, 30);

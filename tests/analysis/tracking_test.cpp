@@ -161,7 +161,7 @@ void CheckTracks(const Scene& s, const VideoTrack& v, double max_rms) {
   int n = 0, swaps = 0, missing_ok = 0, hidden = 0;
   for (int k = 0; k < s.frames; ++k)
     for (int m = 0; m < 5; ++m) {
-      const std::string name = "o" + std::to_string(m + 1);
+      const std::string name = std::string("o").append(std::to_string(m + 1));  // GCC 12 -Wrestrict false positive otherwise
       auto it = rows.find({k, name});
       if (!s.visible[k][m]) {
         ++hidden;
