@@ -306,6 +306,11 @@ class Session {
     int idle_probes = 0;
     double radius = so.max_step_rad;
     int failures = 0;
+    // Steps since this attempt's lowest cost last fell by 1 %: a servo that dithers (small ups and downs that
+    // never make `reprobe_after` failures in a row) is stalled just the same.
+    int since_progress = 0;
+    double progress_mark = value_.cost;
+    const int stall_steps = so.stall_steps > 0 ? so.stall_steps : 0;
     servo_message_ = "servo: move budget";
     while (BudgetLeft()) {
       const Eigen::VectorXd f = value_.residual;
@@ -360,6 +365,13 @@ class Session {
         best_x = Searched();
         best_pose_ = pose_;
       }
+      if (value_.cost < 0.99 * progress_mark) {  // this attempt's own progress (not the best of all)
+        progress_mark = value_.cost;
+        since_progress = 0;
+      } else if (stall_steps > 0 && ++since_progress >= stall_steps) {
+        since_progress = 0;
+        failures = so.reprobe_after;  // counts as a stale model: re-probe (and maybe restart)
+      }
       // Re-probe when the secant model has gone stale (repeated failures), or once the cost has
       // fallen by `reprobe_drop` since the last probe: Broyden's updates only learn the Jacobian
       // along the directions actually moved, and near the goal the weakly observable directions
@@ -388,6 +400,8 @@ class Session {
           radius = so.max_step_rad;
           if (!ProbeJacobian(jac, probe_h)) break;
           probe_cost = best_at_probe = value_.cost;
+          progress_mark = value_.cost;
+          since_progress = 0;
           servo_message_ = "servo: move budget";
           ++result_.summary.restarts;
           continue;

@@ -69,14 +69,19 @@ struct ServoOptions {
   double damping = 1e-8;        ///< μ relative to the largest eigenvalue of JᵀJ (Levenberg)
   double tolerance_px = 0.02;   ///< stop when the residual's RMS is below this (binary-mask centroids resolve ~0.02 px)
   int reprobe_after = 3;        ///< failed steps in a row before the Jacobian is probed again
+  /// ... or servo steps without 1 % progress of the best cost (0 = off): catches a servo that
+  /// dithers around a false minimum with alternating small gains and losses.
+  int stall_steps = 15;
   double reprobe_drop = 0.01;   ///< ... or once the cost fell below this fraction of the cost at the last probe
   double min_probe_rad = 0.005; ///< smallest re-probe
-  /// §4.4.3 for the servo: when it stalls (two fresh Jacobians without progress) with the
-  /// residual's RMS still above restart_rms_px (a local minimum, not the cost's floor, which the
-  /// converged runs reach at ~0.02 px), it moves back to where it started and runs again with
-  /// probes restart_probe_factor as large; at most `restarts` times. Pixel residuals only.
-  int restarts = 1;
-  double restart_rms_px = 1.0;
+  /// §4.4.3 for the servo: when it stalls (two fresh Jacobians without progress, or stall_steps
+  /// steps without 1 % progress) with the residual's RMS still above restart_rms_px (a local
+  /// minimum, not the cost's floor, which the converged runs reach at ~0.02 px), it moves back to
+  /// where it started and runs again with probes restart_probe_factor as large; at most `restarts`
+  /// times. Pixel residuals only. (0.2 px, 2 restarts: the 24-goal test's camera-space goal 10
+  /// sat at 0.8 px 215 mm off and goal 19 needed a second attempt.)
+  int restarts = 2;
+  double restart_rms_px = 0.2;
   double restart_probe_factor = 0.5;
   /// B in camera-pose space (no servo_joints): the servo's variables are the camera translation
   /// divided by this length and the rotation vector, so that one unit of each moves the image
