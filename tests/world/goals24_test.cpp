@@ -1,8 +1,9 @@
 // §4.3.2's 24-goal test (teapot, Fig. 4.13/4.14) with the strategy that meets the Table 4.3
 // target: the Broyden servo B on the moments cost, model-less and uncalibrated. Golden numbers
-// from `grasp position --experiment goals24` (README): joint space 24/24 and camera-pose space
-// 22/24 within 10 mm / 2 deg, in 19–151 robot moves. Here six goals (one of each tilt and
-// direction group: 1, 5, 9, 13, 17, 21), in both spaces, each within the 150-move budget.
+// from `grasp position --experiment goals24` (README): 24/24 within 10 mm / 2 deg in joint space
+// and in camera-pose space, in 19–151 robot moves. Here all 24 goals in both spaces, each within
+// the 150-move budget, against the target (>= 23/24); the NLopt baseline on six goals
+// (one of each tilt and direction group: 1, 5, 9, 13, 17, 21).
 #include <gtest/gtest.h>
 
 #include <tbb/parallel_for.h>
@@ -17,13 +18,12 @@ struct Count {
   int ok = 0, fine = 0, violations = 0, over_budget = 0;
 };
 
-Count RunSix(bool camera_space, const std::string& method) {
-  const int goals[] = {0, 4, 8, 12, 16, 20};
-  std::vector<PositioningResult> r(6);
-  tbb::parallel_for(0, 6, [&](int i) {
+Count RunGoals(bool camera_space, const std::string& method, const std::vector<int>& goals) {
+  std::vector<PositioningResult> r(goals.size());
+  tbb::parallel_for(0, static_cast<int>(goals.size()), [&](int i) {
     TaskOptions o;
     o.task = Task::kGoals24;
-    o.index = goals[i];
+    o.index = goals[static_cast<std::size_t>(i)];
     o.camera_space = camera_space;
     PositioningSettings st;
     st.method = method;  // goals24 + B/NM: the moments cost by default
@@ -39,14 +39,17 @@ Count RunSix(bool camera_space, const std::string& method) {
   return c;
 }
 
-TEST(Goals24, BroydenServoOnMomentsReachesTheSixTestGoalsInBothSpaces) {
-  // Measured: 6/6 within 10 mm / 2 deg in each space (6/6 and 5/6 within 2 mm / 0.5 deg). The
-  // tolerance of one goal per space covers floating-point differences between builds (the
-  // servo's path through a 30 deg orbit is sensitive to them); the suite's target is >= 23/24.
+TEST(Goals24, BroydenServoOnMomentsReachesAtLeast23Of24GoalsInBothSpaces) {
+  // Measured (Release): 24/24 within 10 mm / 2 deg in each space; 21/24 (joints) and 22/24
+  // (camera) within 2 mm / 0.5 deg. The target, >= 23/24, leaves one goal for
+  // floating-point differences between builds (the servo's path through a 30 deg orbit is
+  // sensitive to them); the fine count is held to 19 for the same reason.
+  std::vector<int> all(24);
+  for (int i = 0; i < 24; ++i) all[static_cast<std::size_t>(i)] = i;
   for (bool camera : {false, true}) {
-    const Count c = RunSix(camera, "B");
-    EXPECT_GE(c.ok, 5) << (camera ? "camera-pose space" : "joint space");
-    EXPECT_GE(c.fine, 4) << (camera ? "camera-pose space" : "joint space");
+    const Count c = RunGoals(camera, "B", all);
+    EXPECT_GE(c.ok, 23) << (camera ? "camera-pose space" : "joint space");
+    EXPECT_GE(c.fine, 19) << (camera ? "camera-pose space" : "joint space");
     EXPECT_EQ(c.violations, 0);
     EXPECT_EQ(c.over_budget, 0);
   }
@@ -55,7 +58,7 @@ TEST(Goals24, BroydenServoOnMomentsReachesTheSixTestGoalsInBothSpaces) {
 TEST(Goals24, NelderMeadOnTheSameCostAndBudgetDoesNotGetThere) {
   // NLopt's LN_NELDERMEAD on the same moments cost, one robot move per evaluation, 150 moves:
   // measured 0/6 in joint space (2/24 over all goals): the baseline the servo is compared with.
-  const Count c = RunSix(false, "NLopt");
+  const Count c = RunGoals(false, "NLopt", {0, 4, 8, 12, 16, 20});
   EXPECT_LE(c.ok, 2);
   EXPECT_EQ(c.violations, 0);
 }
