@@ -312,9 +312,22 @@ class Session {
     double progress_mark = value_.cost;
     const int stall_steps = so.stall_steps > 0 ? so.stall_steps : 0;
     servo_message_ = "servo: move budget";
+    // After a step that lost the features the robot is not brought back: the next step is taken
+    // from the last good point (its residual is known; the world holds still), straight from where
+    // the robot is. It goes back only to probe. Saves one move per such failure.
+    bool off_base = false;
+    Eigen::VectorXd base_f, base_x;
+    double base_cost = 0;
+    Eigen::Isometry3d base_pose = pose_;
+    const auto back_to_base = [&]() {
+      if (!off_base) return true;
+      off_base = false;
+      chart_ = base_pose;
+      return MoveSearched(CameraServo() ? Eigen::VectorXd::Zero(6) : base_x, "servo");
+    };
     while (BudgetLeft()) {
-      const Eigen::VectorXd f = value_.residual;
-      const double cost = value_.cost;
+      const Eigen::VectorXd f = off_base ? base_f : value_.residual;
+      const double cost = off_base ? base_cost : value_.cost;
       if (pixel_residual && std::sqrt(cost / m) <= so.tolerance_px) {
         servo_message_ = "servo: residual below tolerance";
         break;
@@ -331,8 +344,8 @@ class Session {
       // Camera-pose servo: the variables are the motion from the current pose in the current
       // camera frame (the frame in which the image Jacobian — the interaction matrix — depends
       // on the image only, so that the estimate carries over from move to move).
-      chart_ = pose_;
-      const Eigen::VectorXd x0 = Searched();
+      chart_ = off_base ? base_pose : pose_;
+      const Eigen::VectorXd x0 = off_base ? (CameraServo() ? Eigen::VectorXd::Zero(6) : base_x) : Searched();
       bool refused = false;
       if (!MoveSearched(x0 + dx, "servo")) {
         // Joint moves fail only at the end of the budget; a Cartesian move is refused when the
@@ -348,8 +361,15 @@ class Session {
         // Features lost or a bad linearisation: back to where we were, smaller region.
         radius *= 0.25;
         ++failures;
-        if (!MoveSearched(x0, "servo")) break;
+        if (!off_base) {
+          off_base = true;
+          base_f = f;
+          base_cost = cost;
+          base_x = x0;
+          base_pose = chart_;
+        }
       } else {
+        off_base = false;
         if (applied.squaredNorm() > 1e-14)
           jac += (value_.residual - f - jac * applied) * applied.transpose() / applied.squaredNorm();
         if (value_.cost < cost) {
@@ -378,6 +398,7 @@ class Session {
       // (the orbit about the object) need the full, local Jacobian.
       if (failures >= so.reprobe_after || value_.cost < so.reprobe_drop * probe_cost) {
         failures = 0;
+        if (!back_to_base()) break;
         // Probes scaled with the remaining error (the residual ~ distance), so that they stay in the
         // region the next steps will cover.
         const double h = std::clamp(std::sqrt(value_.cost / probe_cost) * probe_h, so.min_probe_rad, probe_h);

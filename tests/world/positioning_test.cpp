@@ -157,7 +157,7 @@ TEST(Positioning, BroydenServoMeetsTheTargetFromEveryTable43Start) {
 TEST(Positioning, BroydenServoReachesTheTargetOnTheScrewFromEveryTable43Start) {
   // The thesis's own object (§4.5, Table 4.3): the 12 cm screw, with eq. 4.1 + orientation +
   // grey-level central moments of order 2–3 (tasks.cpp). Measured: within 2 mm and 0.5 deg at
-  // moves 40, 37, 47, 36 from the four starts (the former eq. 4.1 + SSD cost never got there,
+  // moves 39, 37, 43, 35 from the four starts (the former eq. 4.1 + SSD cost never got there,
   // ending 5–115 mm off), and from all of 12 starts jittered by ±0.03 rad per joint, at moves
   // 33–80. The 40-move target is met from 3 of the 4 starts; the thesis's best (Mi) was
   // 4.0 mm, 1.3 deg. The bounds leave room for the chaotic paths of another floating-point build.
@@ -183,7 +183,7 @@ TEST(Positioning, BroydenServoReachesTheTargetOnTheScrewFromEveryTable43Start) {
     EXPECT_LE(r.position_error_mm, 4.0) << "start " << i + 1;  // the thesis's best
     EXPECT_LE(r.angle_error_deg, 1.3) << "start " << i + 1;
   }
-  EXPECT_GE(within40, 1);
+  EXPECT_GE(within40, 2);  // measured 3
 }
 
 TEST(Positioning, NeverCommandsBeyondAJointLimit) {
