@@ -6,7 +6,8 @@
 //     B, Mi, GN, and ViSP's calibrated IBVS, which is given the true model) and the screw (eq. 4.1
 //     + axis + grey-level moments; B, GN). NLopt runs through world::RunNloptNelderMead, the
 //     function the Table 4.3 experiment uses. "first" is the
-//     first move within the target, 2 mm and 0.5 deg (-1: never).
+//     first move within the target, 2 mm and 0.5 deg (-1: never);
+//  3. B from 40 starts jittered about the Table 4.3 ones: how typical the four are.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -90,10 +91,47 @@ void CompareWithNlopt() {
   std::fflush(stdout);
 }
 
+/// How typical the four Table 4.3 starts are: B from each of them and from 10 starts jittered by
+/// up to ±0.03 rad per joint about each (seeds 101–110), 80 moves; counts of runs that reach
+/// 2 mm / 0.5 deg, and within 40 moves.
+void JitteredStarts() {
+  std::printf("\nB from the 4 Table 4.3 starts and 40 jittered ones (+-0.03 rad per joint), 80 moves:\n");
+  for (const char* target : {"four_dots", "screw"}) {
+    const int n = 44;
+    std::vector<int> first(n, -1);
+    for (int k = 0; k < n; ++k) {
+      gw::TaskOptions o;
+      o.task = gw::Task::kApproach5;
+      o.target = target;
+      o.index = k % 4;
+      if (k >= 4) {
+        o.start_jitter_rad = 0.03;
+        o.seed = static_cast<unsigned>(100 + k / 4);
+      }
+      gw::PositioningSettings st;
+      st.method = "B";
+      st.max_moves = 80;
+      const gw::PositioningResult r = gw::RunPositioning(gw::MakeTask(o), st);
+      first[static_cast<std::size_t>(k)] = FirstWithin(r.position_error_trace_mm, r.angle_error_trace_deg);
+    }
+    int reached = 0, within40 = 0, sum = 0;
+    for (int f : first)
+      if (f > 0) {
+        ++reached;
+        sum += f;
+        within40 += f <= 40 ? 1 : 0;
+      }
+    std::printf("%-10s reached %d/%d, within 40 moves %d/%d, mean first move %.1f\n", target, reached, n, within40, n,
+                reached > 0 ? static_cast<double>(sum) / reached : 0.0);
+  }
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CompareWithNlopt();
+  JitteredStarts();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
