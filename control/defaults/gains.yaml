@@ -35,5 +35,6 @@ positioning:            # read by the positioning module (simplex visual servoin
   # method: S | M | Si | Mi | GN | H | Hi | B | MB | MiB; B (Broyden Gauss-Newton servo, ch. 2) is
   # the one that reaches <= 2 mm / 0.5 deg within 40 moves from every Table 4.3 start
   simplex: {method: B, reflection: 1, expansion: 2, contraction: 0.5, shrink: 0.5}
+  # servo: {max_step_rad: 0.25, ...}   # B's settings (README: positioning); absent = the defaults
   max_moves: 100
   handoff_tolerance_mm: 10   # §6.3.1: positioning leaves up to 10 mm

@@ -123,6 +123,16 @@ Gains GainsFromYaml(const YAML::Node& doc, const std::string& file, const Gains&
       g.positioning.simplex[key] = kv.second.as<std::string>();
     }
   }
+  if (p && p["servo"]) {
+    const YAML::Node s = p["servo"];
+    if (!s.IsMap()) throw InputError(file, LineOf(s), "positioning.servo", "expected a mapping of scalars");
+    for (const auto& kv : s) {
+      const std::string key = kv.first.as<std::string>();
+      if (!kv.second.IsScalar())
+        throw InputError(file, LineOf(kv.second), "positioning.servo." + key, "expected a scalar");
+      g.positioning.servo[key] = kv.second.as<std::string>();
+    }
+  }
   std::string why;
   if (!g.IsValid(&why)) throw InputError(file, 0, "", why);
   return g;
@@ -160,6 +170,7 @@ YAML::Node GainsToYaml(const Gains& g) {
   YAML::Node p = doc["positioning"];
   p["centering_gain"] = Num(g.positioning.centering_gain);
   for (const auto& [k, v] : g.positioning.simplex) p["simplex"][k] = v;
+  for (const auto& [k, v] : g.positioning.servo) p["servo"][k] = v;
   p["max_moves"] = g.positioning.max_moves;
   p["handoff_tolerance_mm"] = Num(g.positioning.handoff_tolerance_mm);
   return doc;

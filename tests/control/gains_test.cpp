@@ -43,6 +43,7 @@ void ExpectSame(const Gains& a, const Gains& b) {
   EXPECT_EQ(a.grip.settle_s, b.grip.settle_s);
   EXPECT_EQ(a.positioning.centering_gain, b.positioning.centering_gain);
   EXPECT_EQ(a.positioning.simplex, b.positioning.simplex);
+  EXPECT_EQ(a.positioning.servo, b.positioning.servo);
   EXPECT_EQ(a.positioning.max_moves, b.positioning.max_moves);
   EXPECT_EQ(a.positioning.handoff_tolerance_mm, b.positioning.handoff_tolerance_mm);
 }
@@ -72,6 +73,7 @@ TEST(Gains, WriteReadRoundTripsExactly) {
   g.grip.position = GripPosition::kAbsolute;
   g.provenance = {{"model", "finger_model.yaml"}, {"scenarios", "24"}, {"cost", "1.25"}};
   g.positioning.simplex["method"] = "nelder_mead";
+  g.positioning.servo = {{"max_step_rad", "0.2"}, {"restarts", "3"}};
   g.positioning.max_moves = 42;
   const auto p = std::filesystem::temp_directory_path() / "graspkit_gains_test" / "rt.yaml";
   WriteGains(p, g);

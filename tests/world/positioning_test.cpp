@@ -301,6 +301,7 @@ TEST(Settings, GainsSectionIsReadWithFileAndLineInErrors) {
   EXPECT_EQ(s.max_moves, 40);
   EXPECT_DOUBLE_EQ(s.handoff_tolerance_mm, 10);
   EXPECT_EQ(s.max_restarts, 2);
+  EXPECT_FALSE(s.servo.has_value());  // no servo section: the task's own servo settings
   WriteFileAtomic(dir / "gains_bad.yaml", "format: grasp-gains/1\npositioning:\n  centering_gain: 7\n");
   try {
     LoadPositioningSettings((dir / "gains_bad.yaml").string());
@@ -308,6 +309,52 @@ TEST(Settings, GainsSectionIsReadWithFileAndLineInErrors) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("gains_bad.yaml:3"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("centering_gain"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Settings, ServoSectionSetsTheBroydenServoAndReachesIt) {
+  const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out";
+  std::filesystem::create_directories(dir);
+  WriteFileAtomic(dir / "gains_servo.yaml",
+                  "format: grasp-gains/1\npositioning:\n  servo: {max_step_rad: 0.1, restarts: 0, stall_steps: 0}\n");
+  const PositioningSettings s = LoadPositioningSettings((dir / "gains_servo.yaml").string());
+  ASSERT_TRUE(s.servo.has_value());
+  EXPECT_DOUBLE_EQ(s.servo->max_step_rad, 0.1);
+  EXPECT_EQ(s.servo->restarts, 0);
+  EXPECT_EQ(s.servo->stall_steps, 0);
+  EXPECT_DOUBLE_EQ(s.servo->probe_rad, control::ServoOptions{}.probe_rad);  // the rest keep their defaults
+  // It reaches the servo: with a 0.1 rad trust radius (no restarts) a servo move spans at most
+  // 0.2 rad (a step taken from the last good point while the robot is still at a failed trial:
+  // two radii); with the default 0.25 rad the same run moves further.
+  TaskOptions o;
+  o.task = Task::kApproach5;
+  o.target = "four_dots";
+  const TaskSetup setup = MakeTask(o);
+  const auto largest_servo_move = [&](const PositioningSettings& st) {
+    const PositioningResult r = RunPositioning(setup, st);
+    double largest = 0;
+    for (std::size_t k = 1; k < r.moves.size(); ++k)
+      if (r.moves[k].kind == "servo") largest = std::max(largest, (r.moves[k].joints - r.moves[k - 1].joints).norm());
+    return largest;
+  };
+  PositioningSettings st = s;
+  st.method = "B";
+  st.max_moves = 30;
+  const double small = largest_servo_move(st);
+  st.servo.reset();
+  const double by_default = largest_servo_move(st);
+  EXPECT_GT(small, 0.05);
+  EXPECT_LE(small, 0.2 + 1e-9);
+  EXPECT_GT(by_default, 0.2) << "small " << small;
+  for (const char* bad : {"  servo: {max_step_rad: 0}\n", "  servo: {restarts: -1}\n", "  servo: {max_stepp_rad: 0.1}\n"}) {
+    WriteFileAtomic(dir / "gains_servo_bad.yaml", std::string("format: grasp-gains/1\npositioning:\n") + bad);
+    try {
+      LoadPositioningSettings((dir / "gains_servo_bad.yaml").string());
+      ADD_FAILURE() << "expected InputError for " << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("gains_servo_bad.yaml:3"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("positioning.servo."), std::string::npos) << e.what();
+    }
   }
 }
 

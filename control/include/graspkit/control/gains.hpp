@@ -11,7 +11,7 @@
 //   first_contact: {threshold_N: 0.16, hold_N: 0.16, kp: .., ki: .., kd: ..}
 //   grip: {kp: .., ki: .., kd: .., beta_d: .., beta_f: 1, target_N: 1.6, position: differential,
 //          tolerance: 0.05, settle_s: 0.1}
-//   positioning: {centering_gain: .., simplex: {...}, max_moves: .., handoff_tolerance_mm: 10}
+//   positioning: {centering_gain: .., simplex: {...}, servo: {...}, max_moves: .., handoff_tolerance_mm: 10}
 //
 // Units: approach kp/ki/kd act on the synchronized error e_s in metres (V/m, V/(m·s), V·s/m);
 // alpha_d is dimensionless, alpha_v in seconds (it weighs a velocity error in m/s against a
@@ -82,6 +82,9 @@ struct PositioningGains {
   /// 40 moves from every Table 4.3 start (README, positioning results).
   std::map<std::string, std::string> simplex = {
       {"method", "B"}, {"reflection", "1"}, {"expansion", "2"}, {"contraction", "0.5"}, {"shrink", "0.5"}};
+  /// The Broyden servo's settings (control::ServoOptions by field name) as scalars (text); empty
+  /// = its defaults. Carried through `grasp tune` unchanged.
+  std::map<std::string, std::string> servo;
   int max_moves = 100;                  ///< arm moves before giving up
   double handoff_tolerance_mm = 10.0;   ///< residual error handed to the grasp (thesis §6.3.1: up to 10 mm)
 };

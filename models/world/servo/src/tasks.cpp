@@ -254,6 +254,7 @@ TaskSetup MakeTask(const TaskOptions& o) {
 control::PositionerOptions MakePositionerOptions(const TaskSetup& setup, const PositioningSettings& st) {
   control::PositionerOptions p = setup.positioner;
   p.optimizer = st.optimizer;
+  if (st.servo) p.servo = *st.servo;
   // The thesis's initial simplex (vertices one step from X_1 along each axis, §3.2.1): the
   // greedy NLopt-style construction walks the arm along each joint in turn before the simplex
   // starts, which on the approach task leaves it far from the goal.
@@ -324,6 +325,56 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
       throw InputError(file, static_cast<std::size_t>(sx["method"].Mark().line + 1), "positioning.simplex.method",
                        "unknown strategy '" + st.method + "' (expected S, M, Si, Mi, GN, H, Hi, B, MB, MiB)");
     }
+  }
+  if (const YAML::Node sv = pos["servo"]) {
+    if (!sv.IsMap()) throw InputError(file, static_cast<std::size_t>(sv.Mark().line + 1), "positioning.servo", "expected a mapping");
+    control::ServoOptions so;
+    // name, field, lower bound, whether the bound is exclusive
+    struct Real {
+      const char* key;
+      double control::ServoOptions::*field;
+      double lower;
+      bool exclusive;
+    };
+    struct Count {
+      const char* key;
+      int control::ServoOptions::*field;
+      int lower;
+    };
+    using S = control::ServoOptions;
+    const Real reals[] = {{"probe_rad", &S::probe_rad, 0, true},           {"gain", &S::gain, 0, true},
+                          {"max_step_rad", &S::max_step_rad, 0, true},     {"damping", &S::damping, 0, false},
+                          {"tolerance_px", &S::tolerance_px, 0, false},    {"reprobe_drop", &S::reprobe_drop, 0, false},
+                          {"min_probe_rad", &S::min_probe_rad, 0, true},   {"restart_rms_px", &S::restart_rms_px, 0, false},
+                          {"restart_probe_factor", &S::restart_probe_factor, 0, true},
+                          {"length_scale_m", &S::length_scale_m, 0, true}, {"switch_cost_fraction", &S::switch_cost_fraction, 0, false},
+                          {"switch_budget_fraction", &S::switch_budget_fraction, 0, false}};
+    const Count counts[] = {{"reprobe_after", &S::reprobe_after, 1}, {"stall_steps", &S::stall_steps, 0}, {"restarts", &S::restarts, 0}};
+    for (const auto& kv : sv) {
+      const std::string key = kv.first.as<std::string>();
+      const std::size_t line = static_cast<std::size_t>(kv.second.Mark().line + 1);
+      const std::string field = "positioning.servo." + key;
+      bool known = false;
+      for (const Real& r : reals)
+        if (key == r.key) {
+          const double v = GetOr<double>(sv, key, file, so.*r.field);
+          if (!std::isfinite(v) || (r.exclusive ? v <= r.lower : v < r.lower))
+            throw InputError(file, line, field, std::string("must be ") + (r.exclusive ? "> 0" : ">= 0"));
+          so.*r.field = v;
+          known = true;
+        }
+      for (const Count& c : counts)
+        if (key == c.key) {
+          const int v = GetOr<int>(sv, key, file, so.*c.field);
+          if (v < c.lower) throw InputError(file, line, field, "must be >= " + std::to_string(c.lower));
+          so.*c.field = v;
+          known = true;
+        }
+      if (!known) throw InputError(file, line, field, "unknown servo setting (see control::ServoOptions / README)");
+    }
+    if (so.min_probe_rad > so.probe_rad)
+      throw InputError(file, static_cast<std::size_t>(sv.Mark().line + 1), "positioning.servo.min_probe_rad", "must not exceed probe_rad");
+    st.servo = so;
   }
   return st;
 }

@@ -11,6 +11,7 @@
 //              off-line rotated references; 24 goal views around the object
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -91,12 +92,17 @@ struct PositioningSettings {
   double handoff_tolerance_mm = 0;
   /// Keep the optimizer's advanced settings (simplex coefficients, Jacobian estimator, ...).
   control::optim::Options optimizer;
+  /// The Broyden servo's settings (B, MB, MiB; gains.yaml `positioning.servo`); unset = the
+  /// task's own (control::ServoOptions' defaults).
+  std::optional<control::ServoOptions> servo;
 };
 
 /// Reads the `positioning:` section of a gains.yaml (format grasp-gains/1): centering_gain,
 /// max_moves, handoff_tolerance_mm, simplex: {method, initial_step_rad, tolerance_fraction,
-/// restart_fraction, max_restarts, reflection, expansion, contraction, shrink}. Unknown keys are
-/// ignored; bad values throw InputError naming file, line and field.
+/// restart_fraction, max_restarts, reflection, expansion, contraction, shrink}, servo: {any
+/// control::ServoOptions field by its name: probe_rad, gain, max_step_rad, ...}. Unknown keys are
+/// ignored, except in `servo` (a misspelt servo setting would silently keep its default); bad
+/// values throw InputError naming file, line and field.
 PositioningSettings LoadPositioningSettings(const std::string& gains_yaml);
 
 struct PositioningResult {
