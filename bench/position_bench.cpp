@@ -7,7 +7,8 @@
 //     + axis + grey-level moments; B, GN). NLopt runs through world::RunNloptNelderMead, the
 //     function the Table 4.3 experiment uses. "first" is the
 //     first move within the target, 2 mm and 0.5 deg (-1: never);
-//  3. B from 40 starts jittered about the Table 4.3 ones: how typical the four are.
+//  3. B from 40 starts jittered about the Table 4.3 ones: how typical the four are (the screw:
+//     34/44 within 40 moves; 19/44 with full re-probes, ServoOptions::reprobe_keeps_last_step off).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>

@@ -268,6 +268,44 @@ class Session {
     return true;
   }
 
+  /// Joint-space re-probe that keeps the secant of the last servo step: after Broyden's update J
+  /// maps that step exactly onto the residual change it caused, so only the n − 1 directions
+  /// orthogonal to it are probed (one move each; an orthonormal basis of the complement from a
+  /// Householder QR of the step), and J keeps its image of the step: J ← J q qᵀ + Σ (Δf_k/h) p_kᵀ.
+  /// One move fewer per re-probe. Only the last step: older secants are no longer exact after the
+  /// later updates (keeping two or three measured worse, README).
+  bool ProbeComplement(Eigen::MatrixXd& jac, double h, const Eigen::VectorXd& step) {
+    const Eigen::Index n = jac.cols();
+    const Eigen::VectorXd q = step.normalized();
+    const Eigen::MatrixXd qm = q;
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(qm);
+    const Eigen::MatrixXd basis = qr.householderQ() * Eigen::MatrixXd::Identity(n, n);
+    Eigen::MatrixXd updated = jac * q * q.transpose();
+    const std::vector<int>& sj = ServoJoints();
+    const auto inside = [&](const Eigen::VectorXd& x) {
+      for (std::size_t i = 0; i < sj.size(); ++i) {
+        const double v = x[static_cast<Eigen::Index>(i)];
+        if (v < lower_[sj[i]] || v > upper_[sj[i]]) return false;
+      }
+      return true;
+    };
+    for (Eigen::Index k = 1; k < n; ++k) {
+      const Eigen::VectorXd p = basis.col(k);
+      const Eigen::VectorXd x0 = Searched(), f0 = value_.residual;
+      Eigen::VectorXd x = x0 + h * p;
+      if (!inside(x)) x = x0 - h * p;  // away from a nearby limit
+      if (!inside(x)) {                // hemmed in both ways: keep the estimate along p
+        updated += jac * p * p.transpose();
+        continue;
+      }
+      if (!MoveSearched(x, "probe")) return false;
+      const Eigen::VectorXd applied = Searched() - x0;
+      updated += (value_.residual - f0) * applied.transpose() / applied.squaredNorm();
+    }
+    jac = updated;
+    return true;
+  }
+
   Eigen::VectorXd Searched() const {
     if (CameraServo()) return PoseVariables(chart_.inverse() * pose_);
     const std::vector<int>& sj = ServoJoints();
@@ -316,6 +354,7 @@ class Session {
     // from the last good point (its residual is known; the world holds still), straight from where
     // the robot is. It goes back only to probe. Saves one move per such failure.
     bool off_base = false;
+    Eigen::VectorXd last_step;  // the last servo step used in an update since the last probe
     Eigen::VectorXd base_f, base_x;
     double base_cost = 0;
     Eigen::Isometry3d base_pose = pose_;
@@ -370,8 +409,10 @@ class Session {
         }
       } else {
         off_base = false;
-        if (applied.squaredNorm() > 1e-14)
+        if (applied.squaredNorm() > 1e-14) {
           jac += (value_.residual - f - jac * applied) * applied.transpose() / applied.squaredNorm();
+          last_step = applied;  // its secant now holds exactly
+        }
         if (value_.cost < cost) {
           radius = std::min(so.max_step_rad, 2 * radius);
           failures = 0;
@@ -420,6 +461,7 @@ class Session {
           failures = 0;
           radius = so.max_step_rad;
           if (!ProbeJacobian(jac, probe_h)) break;
+          last_step.resize(0);
           probe_cost = best_at_probe = value_.cost;
           progress_mark = value_.cost;
           since_progress = 0;
@@ -427,7 +469,10 @@ class Session {
           ++result_.summary.restarts;
           continue;
         }
-        if (!ProbeJacobian(jac, h)) break;
+        const bool keep_step = so.reprobe_keeps_last_step && !CameraServo() &&
+                               last_step.size() == jac.cols() && last_step.norm() > 1e-9;
+        if (!(keep_step ? ProbeComplement(jac, h, last_step) : ProbeJacobian(jac, h))) break;
+        last_step.resize(0);
         radius = so.max_step_rad;
         ++result_.summary.restarts;
       }

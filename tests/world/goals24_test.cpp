@@ -40,8 +40,8 @@ Count RunGoals(bool camera_space, const std::string& method, const std::vector<i
 }
 
 TEST(Goals24, BroydenServoOnMomentsReachesAtLeast23Of24GoalsInBothSpaces) {
-  // Measured (Release): 24/24 within 10 mm / 2 deg in each space; 21/24 (joints) and 22/24
-  // (camera) within 2 mm / 0.5 deg. The target, >= 23/24, leaves one goal for
+  // Measured (Release): 24/24 within 10 mm / 2 deg in each space; 22/24 in each within 2 mm /
+  // 0.5 deg. The target, >= 23/24, leaves one goal for
   // floating-point differences between builds (the servo's path through a 30 deg orbit is
   // sensitive to them); the fine count is held to 19 for the same reason.
   std::vector<int> all(24);

@@ -157,10 +157,11 @@ TEST(Positioning, BroydenServoMeetsTheTargetFromEveryTable43Start) {
 TEST(Positioning, BroydenServoReachesTheTargetOnTheScrewFromEveryTable43Start) {
   // The thesis's own object (§4.5, Table 4.3): the 12 cm screw, with eq. 4.1 + orientation +
   // grey-level central moments of order 2–3 (tasks.cpp). Measured: within 2 mm and 0.5 deg at
-  // moves 39, 37, 43, 35 from the four starts (the former eq. 4.1 + SSD cost never got there,
-  // ending 5–115 mm off), and from all of 12 starts jittered by ±0.03 rad per joint, at moves
-  // 33–80. The 40-move target is met from 3 of the 4 starts; the thesis's best (Mi) was
-  // 4.0 mm, 1.3 deg. The bounds leave room for the chaotic paths of another floating-point build.
+  // moves 36, 31, 44, 34 from the four starts, ending 2.5–3.6 mm off (the former eq. 4.1 + SSD
+  // cost never got there, ending 5–115 mm off), and from all of 40 starts jittered by ±0.03 rad
+  // per joint (bench/position_bench: 34 of the 44 within 40 moves). The 40-move target is
+  // met from 3 of the 4 starts; the thesis's best (Mi) was 4.0 mm, 1.3 deg. The bounds leave room
+  // for the chaotic paths of another floating-point build.
   int within40 = 0;
   for (int i = 0; i < 4; ++i) {
     TaskOptions o;
@@ -184,6 +185,36 @@ TEST(Positioning, BroydenServoReachesTheTargetOnTheScrewFromEveryTable43Start) {
     EXPECT_LE(r.angle_error_deg, 1.3) << "start " << i + 1;
   }
   EXPECT_GE(within40, 2);  // measured 3
+}
+
+TEST(Positioning, BroydenReprobeKeepsTheLastStepAndProbesOnlyItsComplement) {
+  // Joint space, five servoed joints: the first probe takes 5 moves; with
+  // reprobe_keeps_last_step each re-probe after a servo step takes the 4 directions orthogonal to
+  // it, without it all 5 again. Both reach the four-dot goal.
+  TaskOptions o;
+  o.task = Task::kApproach5;
+  o.target = "four_dots";
+  const TaskSetup setup = MakeTask(o);
+  for (bool keep : {true, false}) {
+    PositioningSettings st;
+    st.method = "B";
+    st.max_moves = 80;
+    st.servo = control::ServoOptions{};
+    st.servo->reprobe_keeps_last_step = keep;
+    const PositioningResult r = RunPositioning(setup, st);
+    std::vector<int> groups;  // lengths of the runs of consecutive probe moves
+    for (std::size_t k = 0; k < r.moves.size(); ++k)
+      if (r.moves[k].kind == "probe") {
+        if (k == 0 || r.moves[k - 1].kind != "probe") groups.push_back(0);
+        ++groups.back();
+      }
+    ASSERT_GE(groups.size(), 2u) << (keep ? "keep" : "full");
+    EXPECT_EQ(groups.front(), 5);
+    for (std::size_t g = 1; g < groups.size(); ++g) EXPECT_EQ(groups[g], keep ? 4 : 5) << "re-probe " << g;
+    EXPECT_LE(r.position_error_mm, 2.0) << (keep ? "keep" : "full");
+    EXPECT_LE(r.angle_error_deg, 0.5);
+    EXPECT_EQ(r.limit_violations, 0);
+  }
 }
 
 TEST(Positioning, NeverCommandsBeyondAJointLimit) {
@@ -316,12 +347,14 @@ TEST(Settings, ServoSectionSetsTheBroydenServoAndReachesIt) {
   const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out";
   std::filesystem::create_directories(dir);
   WriteFileAtomic(dir / "gains_servo.yaml",
-                  "format: grasp-gains/1\npositioning:\n  servo: {max_step_rad: 0.1, restarts: 0, stall_steps: 0}\n");
+                  "format: grasp-gains/1\npositioning:\n  servo: {max_step_rad: 0.1, restarts: 0, "
+                  "stall_steps: 0, reprobe_keeps_last_step: false}\n");
   const PositioningSettings s = LoadPositioningSettings((dir / "gains_servo.yaml").string());
   ASSERT_TRUE(s.servo.has_value());
   EXPECT_DOUBLE_EQ(s.servo->max_step_rad, 0.1);
   EXPECT_EQ(s.servo->restarts, 0);
   EXPECT_EQ(s.servo->stall_steps, 0);
+  EXPECT_FALSE(s.servo->reprobe_keeps_last_step);
   EXPECT_DOUBLE_EQ(s.servo->probe_rad, control::ServoOptions{}.probe_rad);  // the rest keep their defaults
   // It reaches the servo: with a 0.1 rad trust radius (no restarts) a servo move spans at most
   // 0.2 rad (a step taken from the last good point while the robot is still at a failed trial:
@@ -346,7 +379,8 @@ TEST(Settings, ServoSectionSetsTheBroydenServoAndReachesIt) {
   EXPECT_GT(small, 0.05);
   EXPECT_LE(small, 0.2 + 1e-9);
   EXPECT_GT(by_default, 0.2) << "small " << small;
-  for (const char* bad : {"  servo: {max_step_rad: 0}\n", "  servo: {restarts: -1}\n", "  servo: {max_stepp_rad: 0.1}\n"}) {
+  for (const char* bad : {"  servo: {max_step_rad: 0}\n", "  servo: {restarts: -1}\n",
+                          "  servo: {max_stepp_rad: 0.1}\n", "  servo: {reprobe_keeps_last_step: maybe}\n"}) {
     WriteFileAtomic(dir / "gains_servo_bad.yaml", std::string("format: grasp-gains/1\npositioning:\n") + bad);
     try {
       LoadPositioningSettings((dir / "gains_servo_bad.yaml").string());

@@ -74,6 +74,10 @@ struct ServoOptions {
   int stall_steps = 15;
   double reprobe_drop = 0.01;   ///< ... or once the cost fell below this fraction of the cost at the last probe
   double min_probe_rad = 0.005; ///< smallest re-probe
+  /// Joint space: a re-probe keeps the Jacobian along the last servo step (its secant is exact)
+  /// and probes only the n − 1 directions orthogonal to it. On the screw from 44 starts about the
+  /// Table 4.3 ones: 34/44 within 2 mm / 0.5 deg in 40 moves instead of 19/44 (README).
+  bool reprobe_keeps_last_step = true;
   /// §4.4.3 for the servo: when it stalls (two fresh Jacobians without progress, or stall_steps
   /// steps without 1 % progress) with the residual's RMS still above restart_rms_px (a local
   /// minimum, not the cost's floor, which the converged runs reach at ~0.02 px), it moves back to

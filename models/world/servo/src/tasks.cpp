@@ -350,26 +350,38 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
                           {"length_scale_m", &S::length_scale_m, 0, true}, {"switch_cost_fraction", &S::switch_cost_fraction, 0, false},
                           {"switch_budget_fraction", &S::switch_budget_fraction, 0, false}};
     const Count counts[] = {{"reprobe_after", &S::reprobe_after, 1}, {"stall_steps", &S::stall_steps, 0}, {"restarts", &S::restarts, 0}};
+    const std::pair<const char*, bool S::*> flags[] = {
+        {"reprobe_keeps_last_step", &S::reprobe_keeps_last_step}};
     for (const auto& kv : sv) {
       const std::string key = kv.first.as<std::string>();
       const std::size_t line = static_cast<std::size_t>(kv.second.Mark().line + 1);
       const std::string field = "positioning.servo." + key;
       bool known = false;
-      for (const Real& r : reals)
-        if (key == r.key) {
-          const double v = GetOr<double>(sv, key, file, so.*r.field);
-          if (!std::isfinite(v) || (r.exclusive ? v <= r.lower : v < r.lower))
-            throw InputError(file, line, field, std::string("must be ") + (r.exclusive ? "> 0" : ">= 0"));
-          so.*r.field = v;
-          known = true;
-        }
-      for (const Count& c : counts)
-        if (key == c.key) {
-          const int v = GetOr<int>(sv, key, file, so.*c.field);
-          if (v < c.lower) throw InputError(file, line, field, "must be >= " + std::to_string(c.lower));
-          so.*c.field = v;
-          known = true;
-        }
+      try {
+        for (const Real& r : reals)
+          if (key == r.key) {
+            const double v = GetOr<double>(sv, key, file, so.*r.field);
+            if (!std::isfinite(v) || (r.exclusive ? v <= r.lower : v < r.lower))
+              throw InputError(file, line, field, std::string("must be ") + (r.exclusive ? "> 0" : ">= 0"));
+            so.*r.field = v;
+            known = true;
+          }
+        for (const Count& c : counts)
+          if (key == c.key) {
+            const int v = GetOr<int>(sv, key, file, so.*c.field);
+            if (v < c.lower) throw InputError(file, line, field, "must be >= " + std::to_string(c.lower));
+            so.*c.field = v;
+            known = true;
+          }
+        for (const auto& [name, member] : flags)
+          if (key == name) {
+            so.*member = GetOr<bool>(sv, key, file, so.*member);
+            known = true;
+          }
+      } catch (const InputError& e) {
+        if (e.field() == field) throw;
+        throw InputError(file, line, field, e.message());  // the value's own error, with the section's path
+      }
       if (!known) throw InputError(file, line, field, "unknown servo setting (see control::ServoOptions / README)");
     }
     if (so.min_probe_rad > so.probe_rad)
