@@ -113,24 +113,18 @@ Gains GainsFromYaml(const YAML::Node& doc, const std::string& file, const Gains&
   Read(p, "positioning", "centering_gain", file, g.positioning.centering_gain);
   Read(p, "positioning", "max_moves", file, g.positioning.max_moves);
   Read(p, "positioning", "handoff_tolerance_mm", file, g.positioning.handoff_tolerance_mm);
-  if (p && p["simplex"]) {
-    const YAML::Node s = p["simplex"];
-    if (!s.IsMap()) throw InputError(file, LineOf(s), "positioning.simplex", "expected a mapping of scalars");
+  // The positioning module's own settings, kept as text (world::LoadPositioningSettings checks them).
+  for (const auto& [name, map] :
+       {std::pair{"simplex", &g.positioning.simplex}, std::pair{"servo", &g.positioning.servo}}) {
+    if (!p || !p[name]) continue;
+    const YAML::Node s = p[name];
+    const std::string section = std::string("positioning.") + name;
+    if (!s.IsMap()) throw InputError(file, LineOf(s), section, "expected a mapping of scalars");
     for (const auto& kv : s) {
       const std::string key = kv.first.as<std::string>();
       if (!kv.second.IsScalar())
-        throw InputError(file, LineOf(kv.second), "positioning.simplex." + key, "expected a scalar");
-      g.positioning.simplex[key] = kv.second.as<std::string>();
-    }
-  }
-  if (p && p["servo"]) {
-    const YAML::Node s = p["servo"];
-    if (!s.IsMap()) throw InputError(file, LineOf(s), "positioning.servo", "expected a mapping of scalars");
-    for (const auto& kv : s) {
-      const std::string key = kv.first.as<std::string>();
-      if (!kv.second.IsScalar())
-        throw InputError(file, LineOf(kv.second), "positioning.servo." + key, "expected a scalar");
-      g.positioning.servo[key] = kv.second.as<std::string>();
+        throw InputError(file, LineOf(kv.second), section + "." + key, "expected a scalar");
+      (*map)[key] = kv.second.as<std::string>();
     }
   }
   std::string why;

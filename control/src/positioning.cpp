@@ -348,11 +348,11 @@ class Session {
     // never make `reprobe_after` failures in a row) is stalled just the same.
     int since_progress = 0;
     double progress_mark = value_.cost;
-    const int stall_steps = so.stall_steps > 0 ? so.stall_steps : 0;
     servo_message_ = "servo: move budget";
     // After a step that lost the features the robot is not brought back: the next step is taken
     // from the last good point (its residual is known; the world holds still), straight from where
     // the robot is. It goes back only to probe. Saves one move per such failure.
+    // (base_x: the searched variables there; in camera-pose space, relative to base_pose, zero.)
     bool off_base = false;
     Eigen::VectorXd last_step;  // the last servo step used in an update since the last probe
     Eigen::VectorXd base_f, base_x;
@@ -362,7 +362,7 @@ class Session {
       if (!off_base) return true;
       off_base = false;
       chart_ = base_pose;
-      return MoveSearched(CameraServo() ? Eigen::VectorXd::Zero(6) : base_x, "servo");
+      return MoveSearched(base_x, "servo");
     };
     while (BudgetLeft()) {
       const Eigen::VectorXd f = off_base ? base_f : value_.residual;
@@ -384,7 +384,7 @@ class Session {
       // camera frame (the frame in which the image Jacobian — the interaction matrix — depends
       // on the image only, so that the estimate carries over from move to move).
       chart_ = off_base ? base_pose : pose_;
-      const Eigen::VectorXd x0 = off_base ? (CameraServo() ? Eigen::VectorXd::Zero(6) : base_x) : Searched();
+      const Eigen::VectorXd x0 = off_base ? base_x : Searched();
       bool refused = false;
       if (!MoveSearched(x0 + dx, "servo")) {
         // Joint moves fail only at the end of the budget; a Cartesian move is refused when the
@@ -429,7 +429,7 @@ class Session {
       if (value_.cost < 0.99 * progress_mark) {  // this attempt's own progress (not the best of all)
         progress_mark = value_.cost;
         since_progress = 0;
-      } else if (stall_steps > 0 && ++since_progress >= stall_steps) {
+      } else if (so.stall_steps > 0 && ++since_progress >= so.stall_steps) {
         since_progress = 0;
         failures = so.reprobe_after;  // counts as a stale model: re-probe (and maybe restart)
       }
@@ -469,8 +469,7 @@ class Session {
           ++result_.summary.restarts;
           continue;
         }
-        const bool keep_step = so.reprobe_keeps_last_step && !CameraServo() &&
-                               last_step.size() == jac.cols() && last_step.norm() > 1e-9;
+        const bool keep_step = so.reprobe_keeps_last_step && !CameraServo() && last_step.size() > 0;
         if (!(keep_step ? ProbeComplement(jac, h, last_step) : ProbeJacobian(jac, h))) break;
         last_step.resize(0);
         radius = so.max_step_rad;

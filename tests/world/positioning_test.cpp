@@ -320,36 +320,44 @@ TEST(Experiments, Table43QuickHasNloptAndIbvsRowsBesideB) {
   }
 }
 
-TEST(Settings, GainsSectionIsReadWithFileAndLineInErrors) {
+/// A gains.yaml with `text` after its `positioning:` line (line 3 on), under build/test_out.
+std::string GainsFile(const std::string& name, const std::string& positioning) {
   const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out";
   std::filesystem::create_directories(dir);
-  WriteFileAtomic(dir / "gains_ok.yaml",
-                  "format: grasp-gains/1\npositioning:\n  centering_gain: 0.6\n  max_moves: 40\n  handoff_tolerance_mm: 10\n"
-                  "  simplex: {method: Si, initial_step_rad: 0.1, max_restarts: 2}\n");
-  const PositioningSettings s = LoadPositioningSettings((dir / "gains_ok.yaml").string());
+  WriteFileAtomic(dir / name, "format: grasp-gains/1\npositioning:\n" + positioning);
+  return (dir / name).string();
+}
+
+/// Loading `file` is refused with an error naming it at line 3 and `field`.
+void ExpectRefusedAtLine3(const std::string& file, const std::string& field) {
+  try {
+    LoadPositioningSettings(file);
+    ADD_FAILURE() << "expected InputError for " << field;
+  } catch (const InputError& e) {
+    const std::string name = std::filesystem::path(file).filename().string();
+    EXPECT_NE(std::string(e.what()).find(name + ":3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+  }
+}
+
+TEST(Settings, GainsSectionIsReadWithFileAndLineInErrors) {
+  const PositioningSettings s =
+      LoadPositioningSettings(GainsFile("gains_ok.yaml",
+                                        "  centering_gain: 0.6\n  max_moves: 40\n  handoff_tolerance_mm: 10\n"
+                                        "  simplex: {method: Si, initial_step_rad: 0.1, max_restarts: 2}\n"));
   EXPECT_EQ(s.method, "Si");
   EXPECT_DOUBLE_EQ(s.centering_gain, 0.6);
   EXPECT_EQ(s.max_moves, 40);
   EXPECT_DOUBLE_EQ(s.handoff_tolerance_mm, 10);
   EXPECT_EQ(s.max_restarts, 2);
   EXPECT_FALSE(s.servo.has_value());  // no servo section: the task's own servo settings
-  WriteFileAtomic(dir / "gains_bad.yaml", "format: grasp-gains/1\npositioning:\n  centering_gain: 7\n");
-  try {
-    LoadPositioningSettings((dir / "gains_bad.yaml").string());
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("gains_bad.yaml:3"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("centering_gain"), std::string::npos) << e.what();
-  }
+  ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  centering_gain: 7\n"), "centering_gain");
 }
 
 TEST(Settings, ServoSectionSetsTheBroydenServoAndReachesIt) {
-  const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out";
-  std::filesystem::create_directories(dir);
-  WriteFileAtomic(dir / "gains_servo.yaml",
-                  "format: grasp-gains/1\npositioning:\n  servo: {max_step_rad: 0.1, restarts: 0, "
-                  "stall_steps: 0, reprobe_keeps_last_step: false}\n");
-  const PositioningSettings s = LoadPositioningSettings((dir / "gains_servo.yaml").string());
+  const PositioningSettings s = LoadPositioningSettings(GainsFile(
+      "gains_servo.yaml",
+      "  servo: {max_step_rad: 0.1, restarts: 0, stall_steps: 0, reprobe_keeps_last_step: false}\n"));
   ASSERT_TRUE(s.servo.has_value());
   EXPECT_DOUBLE_EQ(s.servo->max_step_rad, 0.1);
   EXPECT_EQ(s.servo->restarts, 0);
@@ -380,16 +388,8 @@ TEST(Settings, ServoSectionSetsTheBroydenServoAndReachesIt) {
   EXPECT_LE(small, 0.2 + 1e-9);
   EXPECT_GT(by_default, 0.2) << "small " << small;
   for (const char* bad : {"  servo: {max_step_rad: 0}\n", "  servo: {restarts: -1}\n",
-                          "  servo: {max_stepp_rad: 0.1}\n", "  servo: {reprobe_keeps_last_step: maybe}\n"}) {
-    WriteFileAtomic(dir / "gains_servo_bad.yaml", std::string("format: grasp-gains/1\npositioning:\n") + bad);
-    try {
-      LoadPositioningSettings((dir / "gains_servo_bad.yaml").string());
-      ADD_FAILURE() << "expected InputError for " << bad;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("gains_servo_bad.yaml:3"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("positioning.servo."), std::string::npos) << e.what();
-    }
-  }
+                          "  servo: {max_stepp_rad: 0.1}\n", "  servo: {reprobe_keeps_last_step: maybe}\n"})
+    ExpectRefusedAtLine3(GainsFile("gains_servo_bad.yaml", bad), "positioning.servo.");
 }
 
 }  // namespace

@@ -356,32 +356,35 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
       const std::string key = kv.first.as<std::string>();
       const std::size_t line = static_cast<std::size_t>(kv.second.Mark().line + 1);
       const std::string field = "positioning.servo." + key;
+      // Get's type error names the bare key; re-raised with the section's path.
+      const auto read = [&]<class T>(T fallback) {
+        try {
+          return GetOr<T>(sv, key, file, fallback);
+        } catch (const InputError& e) {
+          throw InputError(file, line, field, e.message());
+        }
+      };
       bool known = false;
-      try {
-        for (const Real& r : reals)
-          if (key == r.key) {
-            const double v = GetOr<double>(sv, key, file, so.*r.field);
-            if (!std::isfinite(v) || (r.exclusive ? v <= r.lower : v < r.lower))
-              throw InputError(file, line, field, std::string("must be ") + (r.exclusive ? "> 0" : ">= 0"));
-            so.*r.field = v;
-            known = true;
-          }
-        for (const Count& c : counts)
-          if (key == c.key) {
-            const int v = GetOr<int>(sv, key, file, so.*c.field);
-            if (v < c.lower) throw InputError(file, line, field, "must be >= " + std::to_string(c.lower));
-            so.*c.field = v;
-            known = true;
-          }
-        for (const auto& [name, member] : flags)
-          if (key == name) {
-            so.*member = GetOr<bool>(sv, key, file, so.*member);
-            known = true;
-          }
-      } catch (const InputError& e) {
-        if (e.field() == field) throw;
-        throw InputError(file, line, field, e.message());  // the value's own error, with the section's path
-      }
+      for (const Real& r : reals)
+        if (key == r.key) {
+          const double v = read(so.*r.field);
+          if (!std::isfinite(v) || (r.exclusive ? v <= r.lower : v < r.lower))
+            throw InputError(file, line, field, std::string("must be ") + (r.exclusive ? "> 0" : ">= 0"));
+          so.*r.field = v;
+          known = true;
+        }
+      for (const Count& c : counts)
+        if (key == c.key) {
+          const int v = read(so.*c.field);
+          if (v < c.lower) throw InputError(file, line, field, "must be >= " + std::to_string(c.lower));
+          so.*c.field = v;
+          known = true;
+        }
+      for (const auto& [name, member] : flags)
+        if (key == name) {
+          so.*member = read(so.*member);
+          known = true;
+        }
       if (!known) throw InputError(file, line, field, "unknown servo setting (see control::ServoOptions / README)");
     }
     if (so.min_probe_rad > so.probe_rad)
