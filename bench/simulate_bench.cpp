@@ -11,7 +11,10 @@
 // CPU-time ratio is the figure to quote. Also prints the same comparison at rtol 1e-4 and 1e-8,
 // and at rtol 1e-2: far looser than any use needs, it shows the floor the 300 controller ticks
 // put under CVODE (each ZOH tick is a CVodeReInit, and BDF restarts at order 1 from a small
-// step), which no plant or tolerance choice removes.
+// step), which no plant or tolerance choice removes. The same comparison for the two other
+// SUNDIALS methods the simulator offers — CVODE Adams–Moulton (fixed-point iteration, no
+// Jacobian) and ARKODE's explicit Cash–Karp 5(4), a one-step method whose step survives a tick —
+// at rtol 1e-4, 1e-6 and 1e-8, shows the gap is not BDF's alone.
 // Target (issue #6): CVODE ≥ 1000× real time and faster than RK4.
 #include <benchmark/benchmark.h>
 
@@ -19,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <vector>
 
 #include "graspkit/control/grasp_sim.hpp"
 
@@ -40,6 +44,9 @@ gc::SimOptions Options(gc::Integrator integ, double rtol, double h, double outpu
   return o;
 }
 gc::SimOptions Cvode(double rtol, double output_dt = 0) { return Options(gc::Integrator::kCvodeBdf, rtol, 2e-4, output_dt); }
+gc::SimOptions Variable(gc::Integrator integ, double rtol, double output_dt = 0) {
+  return Options(integ, rtol, 2e-4, output_dt);
+}
 gc::SimOptions Rk4(double h, double output_dt = 0) { return Options(gc::Integrator::kRk4, 1e-6, h, output_dt); }
 
 gc::SimResult Run(const gc::SimOptions& o) { return gc::SimulateGrasp(Model(), gc::Gains{}, gc::Scenario{}, o); }
@@ -140,12 +147,24 @@ int main(int argc, char** argv) {
   std::printf("\n\n");
 
   double ratio_default = NAN;
-  for (const double rtol : {1e-6, 1e-4, 1e-8, 1e-2}) {
-    const bool main_case = rtol == 1e-6;
-    const gc::SimResult cv = Run(Cvode(rtol, 1e-3));
+  // Each variable-step integrator at each tolerance against the RK4 step that matches it.
+  struct Case {
+    gc::Integrator integ;
+    double rtol;
+  };
+  std::vector<Case> cases;
+  for (const double rtol : {1e-6, 1e-4, 1e-8, 1e-2}) cases.push_back({gc::Integrator::kCvodeBdf, rtol});
+  for (const double rtol : {1e-4, 1e-6, 1e-8})
+    for (gc::Integrator integ : {gc::Integrator::kCvodeAdams, gc::Integrator::kArkodeErk})
+      cases.push_back({integ, rtol});
+  for (const Case& c : cases) {
+    const double rtol = c.rtol;
+    const bool main_case = c.integ == gc::Integrator::kCvodeBdf && rtol == 1e-6;
+    const gc::SimResult cv = Run(Variable(c.integ, rtol, 1e-3));
     const Errors e_cv = Compare(cv, ref);
-    std::printf("CVODE rtol %.0e: %ld steps, %ld RHS evaluations, %ld Jacobian evaluations, %ld restarts, ", rtol,
-                cv.stats.steps, cv.stats.rhs_evals, cv.stats.jac_evals, cv.stats.reinits);
+    std::printf("%s rtol %.0e: %ld steps, %ld RHS evaluations, %ld Jacobian evaluations, %ld restarts, ",
+                gc::IntegratorName(c.integ), rtol, cv.stats.steps, cv.stats.rhs_evals, cv.stats.jac_evals,
+                cv.stats.reinits);
     PrintErrors(e_cv);
     std::printf("\n");
     const Matched m = MatchRk4(e_cv, ref, main_case);
@@ -153,14 +172,16 @@ int main(int argc, char** argv) {
       std::printf("  no RK4 step down to 7.8 us is as accurate\n\n");
       continue;
     }
-    const double t_cv = BestCpu(Cvode(rtol), main_case ? 7 : 3);
+    const double t_cv = BestCpu(Variable(c.integ, rtol), main_case ? 7 : 3);
     const double t_rk = BestCpu(Rk4(m.h), main_case ? 7 : 3);
     std::printf("  matched RK4 h = %.4g ms: %ld steps, %ld RHS evaluations, ", 1e3 * m.h, m.rk.stats.steps,
                 m.rk.stats.rhs_evals);
     PrintErrors(m.err);
-    std::printf("\n  3 s grasp, best CPU time: CVODE %.2f ms (%.0fx real time), RK4 %.2f ms (%.0fx real time); "
-                "CVODE/RK4 speed ratio %.2f\n\n",
-                1e3 * t_cv, 3.0 / t_cv, 1e3 * t_rk, 3.0 / t_rk, t_rk / t_cv);
+    std::printf(
+        "\n  3 s grasp, best CPU time: %s %.2f ms (%.0fx real time), RK4 %.2f ms (%.0fx real time); "
+        "%s/RK4 speed ratio %.2f\n\n",
+        gc::IntegratorName(c.integ), 1e3 * t_cv, 3.0 / t_cv, 1e3 * t_rk, 3.0 / t_rk,
+        gc::IntegratorName(c.integ), t_rk / t_cv);
     if (main_case) {
       g_rk4_step = m.h;
       ratio_default = t_rk / t_cv;

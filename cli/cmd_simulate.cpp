@@ -12,12 +12,15 @@ namespace {
 
 struct SimulateOptions {
   control::SimulateRequest request;
+  std::string integrator = "bdf";
   bool no_figures = false;
 };
 
 void setup_simulate(CLI::App& app) {
   auto opt = std::make_shared<SimulateOptions>();
-  auto* sub = app.add_subcommand("simulate", "Simulate a two-finger grasp (approach, first contact, grip) with CVODE");
+  auto* sub = app.add_subcommand(
+      "simulate",
+      "Simulate a two-finger grasp (approach, first contact, grip) with SUNDIALS (CVODE by default)");
   auto& r = opt->request;
   sub->add_option("--model", r.model, "finger_model.yaml for both fingers (default: built-in = control/defaults/finger_model.yaml)")
       ->check(CLI::ExistingFile);
@@ -30,9 +33,17 @@ void setup_simulate(CLI::App& app) {
   sub->add_option("--out", r.out, "output folder")->capture_default_str();
   sub->add_option("--jobs", r.jobs, "parallel simulations for --sweep (0 = all cores)")->capture_default_str();
   sub->add_option("--output-dt", r.options.output_dt_s, "time-series spacing [s]")->capture_default_str();
-  sub->add_option("--rtol", r.options.rtol, "CVODE relative tolerance")->capture_default_str();
+  sub->add_option("--integrator", opt->integrator,
+                  "bdf (CVODE BDF, the default), adams (CVODE Adams), erk (ARKODE explicit RK 5(4)) or rk4 "
+                  "(fixed step)")
+      ->check(CLI::IsMember({"bdf", "adams", "erk", "rk4"}))
+      ->capture_default_str();
+  sub->add_option("--rtol", r.options.rtol, "relative tolerance of bdf, adams and erk")
+      ->capture_default_str();
+  sub->add_option("--rk4-step", r.options.rk4_step_s, "step of rk4 [s]")->capture_default_str();
   sub->add_flag("--no-figures", opt->no_figures, "write only the CSV files");
   sub->callback([opt] {
+    opt->request.options.integrator = control::IntegratorFromName(opt->integrator);
     const control::SimulateRun run = reports::SimulateWithFigures(opt->request, !opt->no_figures);
     for (std::size_t k = 0; k < run.results.size(); ++k) {
       const auto& res = run.results[k];

@@ -1,1 +1,1 @@
-graspkit_library(control DEPS graspkit::models ${OpenCV_LIBS} TBB::tbb)
+graspkit_library(control DEPS graspkit::models SUNDIALS::arkode ${OpenCV_LIBS} TBB::tbb)

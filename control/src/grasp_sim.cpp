@@ -1,10 +1,12 @@
 #include "graspkit/control/grasp_sim.hpp"
 
+#include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <Eigen/LU>
 
@@ -70,8 +72,17 @@ struct Plant {
   }
   template <class T>
   T PadForce(const T* s, int f) const {
-    return models::CalcPadForce<T, double>(T(pad[f].k_N_per_m_n), pad[f].n, T(pad[f].alpha_s_per_m), Penetration(s, f),
-                                           PenetrationRate(s, f));
+    const T delta = Penetration(s, f);
+    if (pad[f].n != 1.5)
+      return models::CalcPadForce<T, double>(T(pad[f].k_N_per_m_n), pad[f].n, T(pad[f].alpha_s_per_m), delta,
+                                             PenetrationRate(s, f));
+    // Hertz (n = 1.5, every shipped pad): δ^1.5 = δ·√δ, the same force as models::CalcPadForce
+    // to an ulp, without pow (which was ~15 % of an RK4 grasp's instructions).
+    using std::sqrt;
+    if (!(delta > T(0.0))) return T(0.0);
+    const T force = T(pad[f].k_N_per_m_n) * delta * sqrt(delta) *
+                    (T(1.0) + T(1.5 * pad[f].alpha_s_per_m) * PenetrationRate(s, f));
+    return force > T(0.0) ? force : T(0.0);
   }
   double Gauge(const double* s, int f) const { return models::CalcGaugeForce(p[f], s + 5 * f); }
   double StaticLimit() const { return mu_s * mass * kGravity; }
@@ -222,6 +233,13 @@ void Install(SUNMatrix m) {
   m->ops->copy = MatCopy;
   m->ops->scaleaddi = MatScaleAddI;
   m->ops->zero = MatZero;
+  // CVODE keeps the Jacobian in a clone of this matrix and copies it back at every linear-solver
+  // setup: the clone must carry these operations too (SUNMatClone_Dense gives it the generic ones).
+  m->ops->clone = [](SUNMatrix a) {
+    SUNMatrix b = SUNMatClone_Dense(a);
+    if (b != nullptr) Install(b);
+    return b;
+  };
 }
 void Install(N_Vector v) {
   v->ops->nvlinearsum = LinearSum;
@@ -297,35 +315,47 @@ SUNLinearSolver NewEigenLuSolver(SUNContext ctx) {
   return S;
 }
 
-// CVODE, BDF with a dense direct solver and the exact Jacobian. The plant is only mildly stiff:
-// at the steps the accuracy needs (~0.1–0.5 ms) γ‖J‖ is O(1) (armature 1.2e3 s⁻¹, tip/beam and
-// pad modes up to 2.6e3 rad/s), so most of the cost per step is CVODE's own bookkeeping.
+// Absolute tolerances of the variable-step integrators = rtol × typical magnitudes: 0.1 A,
+// 1 mm, 1 mm/s, 0.1 N.
+void SetAbsoluteTolerances(double rtol, N_Vector atol) {
+  double* a = N_VGetArrayPointer(atol);
+  for (int f = 0; f < 2; ++f) {
+    a[5 * f + models::kI] = 0.1 * rtol;
+    a[5 * f + models::kX] = a[5 * f + models::kY] = 1e-3 * rtol;
+    a[5 * f + models::kV] = a[5 * f + models::kW] = 1e-3 * rtol;
+    a[kPhi + f] = 0.1 * rtol;
+  }
+  a[kObjX] = a[kObjV] = 1e-3 * rtol;
+}
+
+// CVODE, BDF with a dense direct solver and the exact Jacobian (or, as an alternative, Adams–
+// Moulton with fixed-point iteration: no Jacobian, no linear solves). The plant is only mildly
+// stiff: at the steps the accuracy needs (~0.1–0.5 ms) γ‖J‖ is O(1) (armature 1.2e3 s⁻¹, tip/beam
+// and pad modes up to 2.6e3 rad/s), so most of the cost per step is CVODE's own bookkeeping.
 class CvodeStepper final : public Stepper {
  public:
-  CvodeStepper(Plant* plant, double rtol, const double* y0) : plant_(plant) {
+  CvodeStepper(Plant* plant, double rtol, bool adams, const double* y0) : plant_(plant), adams_(adams) {
     if (SUNContext_Create(nullptr, &ctx_) != 0) throw std::runtime_error("SUNContext_Create failed");
     y_ = N_VNew_Serial(kN, ctx_);
     fastvec::Install(y_);
     atol_ = N_VClone(y_);
     std::copy(y0, y0 + kN, N_VGetArrayPointer(y_));
-    // Absolute tolerances = rtol × typical magnitudes: 0.1 A, 1 mm, 1 mm/s, 0.1 N.
-    double* a = N_VGetArrayPointer(atol_);
-    for (int f = 0; f < 2; ++f) {
-      a[5 * f + models::kI] = 0.1 * rtol;
-      a[5 * f + models::kX] = a[5 * f + models::kY] = 1e-3 * rtol;
-      a[5 * f + models::kV] = a[5 * f + models::kW] = 1e-3 * rtol;
-      a[kPhi + f] = 0.1 * rtol;
-    }
-    a[kObjX] = a[kObjV] = 1e-3 * rtol;
-    mem_ = CVodeCreate(CV_BDF, ctx_);
+    SetAbsoluteTolerances(rtol, atol_);
+    mem_ = CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx_);
     Check(CVodeInit(mem_, &CvodeStepper::RhsFn, 0.0, y_), "CVodeInit");
     Check(CVodeSVtolerances(mem_, rtol, atol_), "CVodeSVtolerances");
-    A_ = SUNDenseMatrix(kN, kN, ctx_);
-    fastvec::Install(A_);
-    ls_ = NewEigenLuSolver(ctx_);
-    if (ls_ == nullptr) throw std::runtime_error("SUNLinSolNewEmpty failed");
-    Check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
-    Check(CVodeSetJacFn(mem_, &CvodeStepper::JacFn), "CVodeSetJacFn");
+    if (adams) {
+      nls_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_);
+      if (nls_ == nullptr) throw std::runtime_error("SUNNonlinSol_FixedPoint failed");
+      Check(CVodeSetNonlinearSolver(mem_, nls_), "CVodeSetNonlinearSolver");
+    } else {
+      A_ = SUNDenseMatrix(kN, kN, ctx_);
+      fastvec::Install(A_);
+      ls_ = NewEigenLuSolver(ctx_);
+      if (ls_ == nullptr) throw std::runtime_error("SUNLinSolNewEmpty failed");
+      Check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
+      Check(CVodeSetJacFn(mem_, &CvodeStepper::JacFn), "CVodeSetJacFn");
+    }
     Check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
     Check(CVodeRootInit(mem_, kRoots, &CvodeStepper::RootFn), "CVodeRootInit");
     int dirs[kRoots];
@@ -337,8 +367,9 @@ class CvodeStepper final : public Stepper {
   }
   ~CvodeStepper() override {
     CVodeFree(&mem_);
-    SUNLinSolFree(ls_);
-    SUNMatDestroy(A_);
+    if (nls_ != nullptr) SUNNonlinSolFree(nls_);
+    if (ls_ != nullptr) SUNLinSolFree(ls_);
+    if (A_ != nullptr) SUNMatDestroy(A_);
     N_VDestroy(y_);
     N_VDestroy(atol_);
     SUNContext_Free(&ctx_);
@@ -411,9 +442,10 @@ class CvodeStepper final : public Stepper {
     CVodeGetNumSteps(mem_, &v);
     acc_.steps += v;
     CVodeGetNumRhsEvals(mem_, &v);
-    CVodeGetNumLinRhsEvals(mem_, &w);
+    if (!adams_) CVodeGetNumLinRhsEvals(mem_, &w);
     acc_.rhs_evals += v + w;
-    CVodeGetNumJacEvals(mem_, &v);
+    v = 0;
+    if (!adams_) CVodeGetNumJacEvals(mem_, &v);
     acc_.jac_evals += v;
     CVodeGetNumErrTestFails(mem_, &v);
     acc_.error_test_failures += v;
@@ -431,9 +463,11 @@ class CvodeStepper final : public Stepper {
     acc_.root_evals -= taken_.root_evals;
     CVodeGetNumSteps(mem_, &taken_.steps);
     CVodeGetNumRhsEvals(mem_, &v);
-    CVodeGetNumLinRhsEvals(mem_, &w);
+    w = 0;
+    if (!adams_) CVodeGetNumLinRhsEvals(mem_, &w);
     taken_.rhs_evals = v + w;
-    CVodeGetNumJacEvals(mem_, &taken_.jac_evals);
+    taken_.jac_evals = 0;
+    if (!adams_) CVodeGetNumJacEvals(mem_, &taken_.jac_evals);
     CVodeGetNumErrTestFails(mem_, &taken_.error_test_failures);
     CVodeGetNumNonlinSolvConvFails(mem_, &taken_.nonlinear_failures);
     CVodeGetNumGEvals(mem_, &taken_.root_evals);
@@ -458,13 +492,135 @@ class CvodeStepper final : public Stepper {
   }
 
   Plant* plant_;
+  bool adams_;
   SUNContext ctx_ = nullptr;
   N_Vector y_ = nullptr, atol_ = nullptr;
   void* mem_ = nullptr;
   SUNMatrix A_ = nullptr;
   SUNLinearSolver ls_ = nullptr;
+  SUNNonlinearSolver nls_ = nullptr;
   std::string last_error_;
   SolverStats acc_, taken_;
+  long reinits_ = 0;
+  bool fresh_ = true;
+};
+
+// ARKODE's explicit Runge–Kutta (ERKStep) with an embedded error estimate. A one-step method:
+// a discontinuity at a step boundary (a ZOH tick) costs it nothing, and ERKStepReset keeps the
+// step size it had reached, so a tick is not a cold restart as it is for the BDF history.
+class ArkErkStepper final : public Stepper {
+ public:
+  ArkErkStepper(Plant* plant, double rtol, const double* y0) : plant_(plant) {
+    if (SUNContext_Create(nullptr, &ctx_) != 0) throw std::runtime_error("SUNContext_Create failed");
+    y_ = N_VNew_Serial(kN, ctx_);
+    fastvec::Install(y_);
+    atol_ = N_VClone(y_);
+    std::copy(y0, y0 + kN, N_VGetArrayPointer(y_));
+    SetAbsoluteTolerances(rtol, atol_);
+    mem_ = ERKStepCreate(&ArkErkStepper::RhsFn, 0.0, y_, ctx_);
+    if (mem_ == nullptr) throw std::runtime_error("ERKStepCreate failed");
+    Check(ERKStepSVtolerances(mem_, rtol, atol_), "ERKStepSVtolerances");
+    // Cash–Karp 5(4): of ARKODE's ERK tables, the fewest RHS evaluations at equal accuracy here
+    // (Zonneveld 4(3), Dormand–Prince 5(4), Verner 6(5) and Fehlberg 8(7) measured 10–150 % more).
+    Check(ERKStepSetTableNum(mem_, ARKODE_CASH_KARP_6_4_5), "ERKStepSetTableNum");
+    Check(ERKStepSetUserData(mem_, this), "ERKStepSetUserData");
+    Check(ERKStepRootInit(mem_, kRoots, &ArkErkStepper::RootFn), "ERKStepRootInit");
+    int dirs[kRoots];
+    std::copy(Plant::kDirections.begin(), Plant::kDirections.end(), dirs);
+    Check(ERKStepSetRootDirection(mem_, dirs), "ERKStepSetRootDirection");
+    ERKStepSetNoInactiveRootWarn(mem_);
+    Check(ERKStepSetMaxNumSteps(mem_, 20000), "ERKStepSetMaxNumSteps");  // per call, as CVODE
+    Check(ERKStepSetErrHandlerFn(mem_, &ArkErkStepper::ErrFn, this), "ERKStepSetErrHandlerFn");
+  }
+  ~ArkErkStepper() override {
+    ERKStepFree(&mem_);
+    N_VDestroy(y_);
+    N_VDestroy(atol_);
+    SUNContext_Free(&ctx_);
+  }
+  ArkErkStepper(const ArkErkStepper&) = delete;
+  ArkErkStepper& operator=(const ArkErkStepper&) = delete;
+
+  void Reset(double t, const double* y) override {
+    std::copy(y, y + kN, N_VGetArrayPointer(y_));
+    Check(ERKStepReset(mem_, t, y_), "ERKStepReset");
+    ++reinits_;
+  }
+
+  Advance Step(double tout, double tstop, double* y) override {
+    Advance r{Advance::kReached, tout, {}, {}};
+    ERKStepSetStopTime(mem_, tstop);
+    double t = 0;
+    last_error_.clear();
+    int flag = ARK_SUCCESS;
+    if (fresh_) {
+      fresh_ = false;
+      flag = ERKStepEvolve(mem_, tstop, y_, &t, ARK_ONE_STEP);
+      if (flag >= 0 && flag != ARK_ROOT_RETURN && t >= tout) {
+        if (t > tout) ERKStepGetDky(mem_, tout, 0, y_);
+        t = tout;
+      } else if (flag >= 0 && flag != ARK_ROOT_RETURN) {
+        flag = ERKStepEvolve(mem_, tout, y_, &t, ARK_NORMAL);
+      }
+    } else {
+      flag = ERKStepEvolve(mem_, tout, y_, &t, ARK_NORMAL);
+    }
+    std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + kN, y);
+    r.t = t;
+    if (flag == ARK_ROOT_RETURN) {
+      int info[kRoots];
+      ERKStepGetRootInfo(mem_, info);
+      std::copy(info, info + kRoots, r.roots.begin());
+      r.kind = Advance::kRoot;
+    } else if (flag < 0) {
+      ERKStepGetCurrentTime(mem_, &r.t);
+      r.kind = Advance::kFailed;
+      r.message = std::string("ARKODE ") + ERKStepGetReturnFlagName(flag) +
+                  (last_error_.empty() ? "" : ": " + last_error_);
+    }
+    return r;
+  }
+
+  void AddStats(SolverStats* st) override {
+    long v = 0;
+    ERKStepGetNumSteps(mem_, &v);
+    st->steps += v - taken_.steps;
+    taken_.steps = v;
+    ERKStepGetNumRhsEvals(mem_, &v);
+    st->rhs_evals += v - taken_.rhs_evals;
+    taken_.rhs_evals = v;
+    ERKStepGetNumErrTestFails(mem_, &v);
+    st->error_test_failures += v - taken_.error_test_failures;
+    taken_.error_test_failures = v;
+    ERKStepGetNumGEvals(mem_, &v);
+    st->root_evals += v - taken_.root_evals;
+    taken_.root_evals = v;
+    st->reinits += reinits_;
+    reinits_ = 0;
+  }
+
+ private:
+  static void Check(int flag, const char* what) {
+    if (flag < 0) throw std::runtime_error(std::string(what) + " failed: " + ERKStepGetReturnFlagName(flag));
+  }
+  static int RhsFn(sunrealtype, N_Vector y, N_Vector ydot, void* ud) {
+    auto* self = static_cast<ArkErkStepper*>(ud);
+    return self->plant_->Rhs(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : 1;
+  }
+  static int RootFn(sunrealtype, N_Vector y, sunrealtype* g, void* ud) {
+    static_cast<ArkErkStepper*>(ud)->plant_->Roots(N_VGetArrayPointer(y), g);
+    return 0;
+  }
+  static void ErrFn(int, const char*, const char*, char* msg, void* ud) {
+    static_cast<ArkErkStepper*>(ud)->last_error_ = msg;
+  }
+
+  Plant* plant_;
+  SUNContext ctx_ = nullptr;
+  N_Vector y_ = nullptr, atol_ = nullptr;
+  void* mem_ = nullptr;
+  std::string last_error_;
+  SolverStats taken_;
   long reinits_ = 0;
   bool fresh_ = true;
 };
@@ -883,6 +1039,27 @@ GraspModel MakeGraspModel(const models::FingerModelFile& finger1, const models::
   return m;
 }
 
+const char* IntegratorName(Integrator i) {
+  switch (i) {
+    case Integrator::kCvodeBdf:
+      return "bdf";
+    case Integrator::kCvodeAdams:
+      return "adams";
+    case Integrator::kArkodeErk:
+      return "erk";
+    case Integrator::kRk4:
+      return "rk4";
+  }
+  return "?";
+}
+
+Integrator IntegratorFromName(const std::string& name) {
+  for (Integrator i :
+       {Integrator::kCvodeBdf, Integrator::kCvodeAdams, Integrator::kArkodeErk, Integrator::kRk4})
+    if (name == IntegratorName(i)) return i;
+  throw std::invalid_argument("unknown integrator '" + name + "' (expected bdf, adams, erk or rk4)");
+}
+
 const char* SimStatusName(SimStatus s) {
   switch (s) {
     case SimStatus::kOk: return "ok";
@@ -931,7 +1108,11 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
 
   std::array<double, kN> y{};
   std::unique_ptr<Stepper> stepper;
-  if (opt.integrator == Integrator::kCvodeBdf) stepper = std::make_unique<CvodeStepper>(&plant, opt.rtol, y.data());
+  if (opt.integrator == Integrator::kCvodeBdf || opt.integrator == Integrator::kCvodeAdams)
+    stepper =
+        std::make_unique<CvodeStepper>(&plant, opt.rtol, opt.integrator == Integrator::kCvodeAdams, y.data());
+  else if (opt.integrator == Integrator::kArkodeErk)
+    stepper = std::make_unique<ArkErkStepper>(&plant, opt.rtol, y.data());
   else stepper = std::make_unique<Rk4Stepper>(&plant, opt.rk4_step_s, y.data());
 
   Controller ctl(gains, {fp[0].k_f_N_per_m, fp[1].k_f_N_per_m}, sc.vision_latency_s);
@@ -939,6 +1120,7 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
 
   SimResult res;
   res.scenario = sc.name;
+  res.integrator = opt.integrator;
   SimMetrics& m = res.metrics;
   std::array<double, 2> measured{};
   std::array<bool, 2> in_contact{false, false};

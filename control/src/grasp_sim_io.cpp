@@ -107,13 +107,47 @@ const std::vector<std::string>& TimeseriesHeader() {
 }
 
 const std::vector<std::string>& MetricsHeader() {
-  static const std::vector<std::string> h = {
-      "scenario", "status", "message", "t_reached_s", "first_finger", "t_contact1_s", "t_contact2_s",
-      "contact_lag_s", "v_contact1_mm_s", "v_contact2_mm_s", "velocity_diff_mm_s", "t_detect1_s", "t_detect2_s",
-      "impact_peak1_N", "impact_peak2_N", "pad_peak1_N", "pad_peak2_N", "solo_peak1_N", "solo_peak2_N", "hold_mean_N", "hold_max_dev_N",
-      "max_object_disp_mm", "final_object_disp_mm", "grip_object_disp_mm", "tipped", "t_tipped_s", "t_grip_start_s", "time_to_grip_s",
-      "final_force1_N", "final_force2_N", "slips", "steps", "rhs_evals", "jac_evals", "error_test_failures",
-      "nonlinear_failures", "root_evals", "events", "reinits", "wall_s"};
+  static const std::vector<std::string> h = {"scenario",
+                                             "status",
+                                             "message",
+                                             "t_reached_s",
+                                             "first_finger",
+                                             "t_contact1_s",
+                                             "t_contact2_s",
+                                             "contact_lag_s",
+                                             "v_contact1_mm_s",
+                                             "v_contact2_mm_s",
+                                             "velocity_diff_mm_s",
+                                             "t_detect1_s",
+                                             "t_detect2_s",
+                                             "impact_peak1_N",
+                                             "impact_peak2_N",
+                                             "pad_peak1_N",
+                                             "pad_peak2_N",
+                                             "solo_peak1_N",
+                                             "solo_peak2_N",
+                                             "hold_mean_N",
+                                             "hold_max_dev_N",
+                                             "max_object_disp_mm",
+                                             "final_object_disp_mm",
+                                             "grip_object_disp_mm",
+                                             "tipped",
+                                             "t_tipped_s",
+                                             "t_grip_start_s",
+                                             "time_to_grip_s",
+                                             "final_force1_N",
+                                             "final_force2_N",
+                                             "slips",
+                                             "steps",
+                                             "rhs_evals",
+                                             "jac_evals",
+                                             "error_test_failures",
+                                             "nonlinear_failures",
+                                             "root_evals",
+                                             "events",
+                                             "reinits",
+                                             "wall_s",
+                                             "integrator"};
   return h;
 }
 
@@ -152,7 +186,7 @@ void WriteMetricsCsv(const std::filesystem::path& path, const std::vector<SimRes
     w.Add(static_cast<long long>(s.steps)).Add(static_cast<long long>(s.rhs_evals)).Add(static_cast<long long>(s.jac_evals));
     w.Add(static_cast<long long>(s.error_test_failures)).Add(static_cast<long long>(s.nonlinear_failures));
     w.Add(static_cast<long long>(s.root_evals)).Add(static_cast<long long>(s.events)).Add(static_cast<long long>(s.reinits));
-    w.Add(s.wall_s);
+    w.Add(s.wall_s).Add(IntegratorName(r.integrator));
   }
   w.WriteAtomic(path);
 }

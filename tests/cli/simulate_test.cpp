@@ -2,12 +2,13 @@
 // scenario.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
+#include <vector>
 
 namespace {
 
@@ -42,6 +43,43 @@ TEST(SimulateCli, ShippedDefaultsRunAndWriteTheOutputs) {
                 out2.string()),
             0);
   EXPECT_EQ(Slurp(out2 / "timeseries.csv"), ts);
+}
+
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+  return f;
+}
+
+// --integrator picks the time stepper; the metrics name it, and the figures of merit agree.
+TEST(SimulateCli, IntegratorOptionSelectsTheStepperAndAgrees) {
+  const auto out = std::filesystem::temp_directory_path() / "graspkit_cli_simulate_integrators";
+  std::filesystem::remove_all(out);
+  std::vector<std::vector<std::string>> rows;
+  for (const char* name : {"bdf", "adams", "erk", "rk4"}) {
+    ASSERT_EQ(RunGrasp(std::string("simulate --no-figures --integrator ") + name + " --out " +
+                       (out / name).string()),
+              0)
+        << name;
+    std::stringstream m(Slurp(out / name / "metrics.csv"));
+    std::string header, row;
+    std::getline(m, header);
+    std::getline(m, row);
+    const auto h = SplitCsvLine(header);
+    rows.push_back(SplitCsvLine(row));
+    ASSERT_EQ(rows.back().size(), h.size()) << name;
+    EXPECT_EQ(h.back(), "integrator");
+    EXPECT_EQ(rows.back().back(), name);
+    EXPECT_EQ(h[5], "t_contact1_s");
+  }
+  // Contact instants: the tolerance-controlled ones at rtol 1e-6 and RK4 at 0.2 ms agree to 1 µs.
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    EXPECT_NEAR(std::stod(rows[k][5]), std::stod(rows[0][5]), 1e-6) << rows[k].back();
+    EXPECT_NEAR(std::stod(rows[k][6]), std::stod(rows[0][6]), 1e-6) << rows[k].back();
+  }
+  EXPECT_EQ(RunGrasp("simulate --no-figures --integrator euler --out " + (out / "euler").string()), 2);
+  EXPECT_FALSE(std::filesystem::exists(out / "euler" / "metrics.csv"));
 }
 
 TEST(SimulateCli, NonsenseScenarioIsAnInputError) {

@@ -47,38 +47,46 @@ Eigen::Matrix<double, 5, 1> FreeMotion(const models::FingerParams& p, double u, 
   return (E * s0).head<5>();
 }
 
+// Every integrator, on the same linear problem: the variable-step ones at rtol 1e-10, RK4 at
+// 50 µs (its error ∝ h⁴ is then ~1e-9 of the travel).
 TEST(GraspSim, LinearFreeMotionMatchesTheClosedForm) {
-  models::FingerModelFile f;
-  f.params.F_c_N = f.params.F_s_N = 0.0;  // friction off: the finger ODE is linear
-  const GraspModel model = MakeGraspModel(f);
-  Gains g;
-  g.approach.mode = ApproachMode::kConstantVoltage;
-  g.approach.voltage_V = 1.0;
-  Scenario s;
-  s.d1_mm = s.d2_mm = 200.0;  // never touches
-  s.duration_s = 0.5;
-  SimOptions o;
-  o.rtol = 1e-10;
-  o.output_dt_s = 0.005;
-  const SimResult r = SimulateGrasp(model, g, s, o);
-  ASSERT_TRUE(r.ok()) << r.message;
-  ASSERT_GT(r.series.size(), 90u);
-  double max_x = 0, err_x = 0, err_tip = 0, max_v = 0, err_v = 0;
-  for (const TimeSample& ts : r.series) {
-    const auto exact = FreeMotion(f.params, 1.0, ts.t);
-    const double tip1_m = (ts.tip_mm[0] + s.width_mm / 2 + s.d1_mm) * 1e-3;
-    max_x = std::max(max_x, std::abs(exact(1)));
-    max_v = std::max(max_v, std::abs(exact(4)));
-    err_x = std::max(err_x, std::abs(ts.x_mm[0] * 1e-3 - exact(1)));
-    err_tip = std::max(err_tip, std::abs(tip1_m - exact(3)));
-    err_v = std::max(err_v, std::abs(ts.v_mm_s[0] * 1e-3 - exact(4)));
-    // Finger 2 has the same parameters and voltage.
-    EXPECT_NEAR(ts.x_mm[1], ts.x_mm[0], 1e-9);
+  for (Integrator integrator :
+       {Integrator::kCvodeBdf, Integrator::kCvodeAdams, Integrator::kArkodeErk, Integrator::kRk4}) {
+    SCOPED_TRACE(IntegratorName(integrator));
+    models::FingerModelFile f;
+    f.params.F_c_N = f.params.F_s_N = 0.0;  // friction off: the finger ODE is linear
+    const GraspModel model = MakeGraspModel(f);
+    Gains g;
+    g.approach.mode = ApproachMode::kConstantVoltage;
+    g.approach.voltage_V = 1.0;
+    Scenario s;
+    s.d1_mm = s.d2_mm = 200.0;  // never touches
+    s.duration_s = 0.5;
+    SimOptions o;
+    o.rtol = 1e-10;
+    o.integrator = integrator;
+    o.rk4_step_s = 5e-5;
+    o.output_dt_s = 0.005;
+    const SimResult r = SimulateGrasp(model, g, s, o);
+    ASSERT_TRUE(r.ok()) << r.message;
+    ASSERT_GT(r.series.size(), 90u);
+    double max_x = 0, err_x = 0, err_tip = 0, max_v = 0, err_v = 0;
+    for (const TimeSample& ts : r.series) {
+      const auto exact = FreeMotion(f.params, 1.0, ts.t);
+      const double tip1_m = (ts.tip_mm[0] + s.width_mm / 2 + s.d1_mm) * 1e-3;
+      max_x = std::max(max_x, std::abs(exact(1)));
+      max_v = std::max(max_v, std::abs(exact(4)));
+      err_x = std::max(err_x, std::abs(ts.x_mm[0] * 1e-3 - exact(1)));
+      err_tip = std::max(err_tip, std::abs(tip1_m - exact(3)));
+      err_v = std::max(err_v, std::abs(ts.v_mm_s[0] * 1e-3 - exact(4)));
+      // Finger 2 has the same parameters and voltage.
+      EXPECT_NEAR(ts.x_mm[1], ts.x_mm[0], 1e-9);
+    }
+    EXPECT_GT(max_x, 3e-3);  // it really moved (≈ 7.8 mm/s for 0.5 s)
+    EXPECT_LT(err_x / max_x, 1e-6);
+    EXPECT_LT(err_tip / max_x, 1e-6);
+    EXPECT_LT(err_v / max_v, 1e-6);
   }
-  EXPECT_GT(max_x, 3e-3);  // it really moved (≈ 7.8 mm/s for 0.5 s)
-  EXPECT_LT(err_x / max_x, 1e-6);
-  EXPECT_LT(err_tip / max_x, 1e-6);
-  EXPECT_LT(err_v / max_v, 1e-6);
 }
 
 TEST(GraspSim, ResultsConvergeAsTolerancesTighten) {
@@ -255,12 +263,17 @@ TEST(GraspSim, UnstableGainsEndWithAClearMessageAndTheTimeReached) {
   Gains g;
   g.u_max_V = 1e7;
   g.grip.pid = {1e4, 1e5, 10.0};
-  const SimResult r = SimulateGrasp(DefaultModel(), g, Scenario{}, Quiet());
-  EXPECT_FALSE(r.ok());
-  EXPECT_LT(r.t_reached_s, Scenario{}.duration_s);
-  EXPECT_GT(r.t_reached_s, 0.5);  // the approach was fine; the grip blew up
-  EXPECT_NE(r.message.find("t = "), std::string::npos) << r.message;
-  EXPECT_NE(r.message.find("unstable"), std::string::npos) << r.message;
+  for (Integrator integrator :
+       {Integrator::kCvodeBdf, Integrator::kCvodeAdams, Integrator::kArkodeErk, Integrator::kRk4}) {
+    SimOptions o = Quiet();
+    o.integrator = integrator;
+    const SimResult r = SimulateGrasp(DefaultModel(), g, Scenario{}, o);
+    EXPECT_FALSE(r.ok()) << IntegratorName(integrator);
+    EXPECT_LT(r.t_reached_s, Scenario{}.duration_s) << IntegratorName(integrator);
+    EXPECT_GT(r.t_reached_s, 0.5) << IntegratorName(integrator);  // the approach was fine; the grip blew up
+    EXPECT_NE(r.message.find("t = "), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("unstable"), std::string::npos) << r.message;
+  }
 }
 
 TEST(GraspSim, NonsenseScenariosAreRefused) {
@@ -286,6 +299,39 @@ TEST(GraspSim, Rk4BaselineAgreesWithCvode) {
   EXPECT_NEAR(rk.metrics.t_contact1_s, cv.metrics.t_contact1_s, 1e-5);
   EXPECT_NEAR(rk.metrics.t_contact2_s, cv.metrics.t_contact2_s, 1e-5);
   EXPECT_EQ(rk.metrics.t_grip_start_s, cv.metrics.t_grip_start_s);
+}
+
+// The alternatives integrate the same hybrid system: on the default grasp (contacts, a slip,
+// grip, 300 ZOH ticks) their events and figures of merit agree with a tight BDF run.
+TEST(GraspSim, AdamsAndErkAgreeWithBdf) {
+  SimOptions o = Quiet();
+  o.rtol = 1e-10;
+  const SimResult ref = SimulateGrasp(DefaultModel(), Gains{}, Scenario{}, o);
+  ASSERT_TRUE(ref.ok()) << ref.message;
+  for (Integrator integrator : {Integrator::kCvodeAdams, Integrator::kArkodeErk}) {
+    SCOPED_TRACE(IntegratorName(integrator));
+    o.integrator = integrator;
+    o.rtol = 1e-8;
+    const SimResult r = SimulateGrasp(DefaultModel(), Gains{}, Scenario{}, o);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.integrator, integrator);
+    EXPECT_NEAR(r.metrics.t_contact1_s, ref.metrics.t_contact1_s, 1e-8);
+    EXPECT_NEAR(r.metrics.t_contact2_s, ref.metrics.t_contact2_s, 1e-8);
+    EXPECT_EQ(r.metrics.t_grip_start_s, ref.metrics.t_grip_start_s);  // the same controller tick
+    EXPECT_EQ(r.metrics.time_to_grip_s, ref.metrics.time_to_grip_s);
+    EXPECT_NEAR(r.metrics.impact_peak1_N, ref.metrics.impact_peak1_N, 1e-6);
+    EXPECT_NEAR(r.metrics.impact_peak2_N, ref.metrics.impact_peak2_N, 1e-6);
+    EXPECT_NEAR(r.metrics.max_object_disp_mm, ref.metrics.max_object_disp_mm, 1e-6);
+    EXPECT_EQ(r.metrics.slips, ref.metrics.slips);
+    EXPECT_EQ(r.stats.jac_evals, 0);  // neither needs a Jacobian
+  }
+}
+
+TEST(GraspSim, IntegratorNamesRoundTrip) {
+  for (Integrator i :
+       {Integrator::kCvodeBdf, Integrator::kCvodeAdams, Integrator::kArkodeErk, Integrator::kRk4})
+    EXPECT_EQ(IntegratorFromName(IntegratorName(i)), i);
+  EXPECT_THROW(IntegratorFromName("euler"), std::invalid_argument);
 }
 
 TEST(GraspSim, SweepIsReentrantAndIndependentOfThreads) {

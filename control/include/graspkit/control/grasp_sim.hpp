@@ -2,7 +2,8 @@
 // Two-finger grasp simulation (thesis §6.2–6.3): the continuous plant — two ball-screw fingers
 // (models/finger.hpp, each with its own parameters and pad), the strain gauges' analog 10 Hz
 // low-pass, and the object sliding on the table with Coulomb stick–slip — is integrated by CVODE
-// (BDF, dense direct linear solver, exact Jacobian by forward-mode AD). Pad contact, stick→slip,
+// (BDF, dense direct linear solver, exact Jacobian by forward-mode AD; or, by SimOptions::integrator,
+// CVODE Adams, ARKODE's explicit RK or a fixed-step RK4, with the same events). Pad contact, stick→slip,
 // slip→stick and tipping are root-found events followed by CVodeReInit; the controller is a
 // zero-order hold at its period, reached exactly through CVodeSetStopTime, and the BDF history is
 // restarted at every tick whose voltage changed (measured: letting the error control absorb the
@@ -48,16 +49,23 @@ struct GraspModel {
 /// Both fingers from one identified model file; `finger2` (optional) gives finger 2 its own.
 GraspModel MakeGraspModel(const models::FingerModelFile& finger1, const models::FingerModelFile* finger2 = nullptr);
 
+/// All four run the same plant, events, sensors and controller; only the time stepping differs.
 enum class Integrator {
-  kCvodeBdf,  ///< variable-step, variable-order BDF (CVODE) — the default
-  kRk4,       ///< fixed-step classical Runge–Kutta with the same events (a baseline for benchmarks)
+  kCvodeBdf,    ///< CVODE, variable-step variable-order BDF, dense Newton, exact Jacobian — the default
+  kCvodeAdams,  ///< CVODE, Adams–Moulton (orders 1–12) with fixed-point iteration: no Jacobian
+  kArkodeErk,   ///< ARKODE ERKStep, adaptive explicit Cash–Karp 5(4): a one-step method with error control
+  kRk4,  ///< fixed-step classical Runge–Kutta (rk4_step_s; no error control): the benchmark's baseline
 };
+/// "bdf", "adams", "erk", "rk4".
+const char* IntegratorName(Integrator i);
+/// Inverse of IntegratorName; throws std::invalid_argument naming the accepted values.
+Integrator IntegratorFromName(const std::string& name);
 
 struct SimOptions {
   Integrator integrator = Integrator::kCvodeBdf;
-  /// CVODE relative tolerance; absolute tolerances are rtol × a typical scale per state
-  /// (0.1 A, 1 mm, 1 mm/s, 0.1 N). 1e-6 puts contact instants within ~2e-8 s and tips within
-  /// ~3e-6 mm of a tight reference (~16 k steps per 3 s grasp); 1e-4 within ~6e-7 s at half the steps.
+  /// Relative tolerance of the variable-step integrators (CVODE, ARKODE); absolute tolerances are rtol × a
+  /// typical scale per state (0.1 A, 1 mm, 1 mm/s, 0.1 N). 1e-6 puts contact instants within ~2e-8 s and tips
+  /// within ~3e-6 mm of a tight reference (~16 k steps per 3 s grasp); 1e-4 within ~6e-7 s at half the steps.
   double rtol = 1e-6;
   /// Step of the RK4 alternative. 0.25 ms already matches CVODE at rtol 1e-6 on the default grasp
   /// (events and trajectories, bench/simulate_bench); 0.2 ms keeps a margin and is stable for all
@@ -135,6 +143,7 @@ struct SimResult {
   std::string message;     ///< empty when ok; else what failed and at which time
   double t_reached_s = 0;  ///< simulated time at the end
   std::string scenario;    ///< scenario name
+  Integrator integrator = Integrator::kCvodeBdf;  ///< what stepped it
   SimMetrics metrics;
   SolverStats stats;
   std::vector<TimeSample> series;  ///< every output_dt_s (empty if output_dt_s = 0)
