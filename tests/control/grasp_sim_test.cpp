@@ -97,17 +97,21 @@ TEST(GraspSim, ResultsConvergeAsTolerancesTighten) {
   o.rtol = 1e-10;
   const SimResult ref = SimulateGrasp(model, g, s, o);
   ASSERT_TRUE(ref.ok()) << ref.message;
-  std::vector<double> err;
-  for (double rtol : {1e-4, 1e-6, 1e-8}) {
-    o.rtol = rtol;
-    const SimResult r = SimulateGrasp(model, g, s, o);
-    ASSERT_TRUE(r.ok()) << r.message;
-    err.push_back(std::max(std::abs(r.metrics.t_contact1_s - ref.metrics.t_contact1_s),
-                           std::abs(r.metrics.t_contact2_s - ref.metrics.t_contact2_s)));
+  for (Integrator integrator : {Integrator::kCvodeBdf, Integrator::kCvodeAdams, Integrator::kArkodeErk}) {
+    SCOPED_TRACE(IntegratorName(integrator));
+    o.integrator = integrator;
+    std::vector<double> err;
+    for (double rtol : {1e-4, 1e-6, 1e-8}) {
+      o.rtol = rtol;
+      const SimResult r = SimulateGrasp(model, g, s, o);
+      ASSERT_TRUE(r.ok()) << r.message;
+      err.push_back(std::max(std::abs(r.metrics.t_contact1_s - ref.metrics.t_contact1_s),
+                             std::abs(r.metrics.t_contact2_s - ref.metrics.t_contact2_s)));
+    }
+    EXPECT_LT(err[1], err[0]);
+    EXPECT_LE(err[2], err[1]);
+    EXPECT_LT(err[2], 1e-7);  // contact instants to 0.1 µs at rtol 1e-8
   }
-  EXPECT_LT(err[1], err[0]);
-  EXPECT_LE(err[2], err[1]);
-  EXPECT_LT(err[2], 1e-7);  // contact instants to 0.1 µs at rtol 1e-8
 }
 
 // CVODE gets the exact Jacobian (forward-mode AD of the same equations): it must agree with
@@ -128,26 +132,34 @@ TEST(GraspSim, NewtonConvergesWithTheExactJacobian) {
   EXPECT_LT(r.stats.rhs_evals, 1.6 * r.stats.steps);  // no difference-quotient RHS calls
 }
 
+// For every variable-step integrator (RK4 cuts its fixed steps at output instants instead).
 TEST(GraspSim, EventTimesDoNotMoveWithTheOutputRate) {
   const GraspModel model = DefaultModel();
-  std::vector<SimResult> runs;
-  for (double dt : {0.0, 1e-3, 1.7e-4}) {
-    SimOptions o;
-    o.output_dt_s = dt;
-    runs.push_back(SimulateGrasp(model, Gains{}, Scenario{}, o));
-    ASSERT_TRUE(runs.back().ok()) << dt << ": " << runs.back().message;
-  }
-  for (std::size_t k = 1; k < runs.size(); ++k) {
-    ASSERT_EQ(runs[k].events.size(), runs[0].events.size());
-    for (std::size_t e = 0; e < runs[0].events.size(); ++e) {
-      EXPECT_EQ(runs[k].events[e].what, runs[0].events[e].what);
-      // Same steps; only the root finder's bracket differs (its tolerance is ~100 ulp of t).
-      EXPECT_NEAR(runs[k].events[e].t_s, runs[0].events[e].t_s, 1e-10) << runs[0].events[e].what;
+  for (Integrator integrator : {Integrator::kCvodeBdf, Integrator::kCvodeAdams, Integrator::kArkodeErk}) {
+    SCOPED_TRACE(IntegratorName(integrator));
+    std::vector<SimResult> runs;
+    for (double dt : {0.0, 1e-3, 1.7e-4}) {
+      SimOptions o;
+      o.integrator = integrator;
+      o.output_dt_s = dt;
+      runs.push_back(SimulateGrasp(model, Gains{}, Scenario{}, o));
+      ASSERT_TRUE(runs.back().ok()) << dt << ": " << runs.back().message;
     }
-    EXPECT_NEAR(runs[k].metrics.t_contact1_s, runs[0].metrics.t_contact1_s, 1e-10);
-    EXPECT_NEAR(runs[k].metrics.time_to_grip_s, runs[0].metrics.time_to_grip_s, 1e-10);
+    for (std::size_t k = 1; k < runs.size(); ++k) {
+      ASSERT_EQ(runs[k].events.size(), runs[0].events.size());
+      for (std::size_t e = 0; e < runs[0].events.size(); ++e) {
+        EXPECT_EQ(runs[k].events[e].what, runs[0].events[e].what);
+        // Same steps; only the root finder's bracket differs (its tolerance is ~100 ulp of t).
+        EXPECT_NEAR(runs[k].events[e].t_s, runs[0].events[e].t_s, 1e-10) << runs[0].events[e].what;
+      }
+      EXPECT_NEAR(runs[k].metrics.t_contact1_s, runs[0].metrics.t_contact1_s, 1e-10);
+      EXPECT_NEAR(runs[k].metrics.time_to_grip_s, runs[0].metrics.time_to_grip_s, 1e-10);
+      // The same steps, up to where an event's bracket (rounding) tips an accept/reject decision.
+      EXPECT_NEAR(static_cast<double>(runs[k].stats.steps), static_cast<double>(runs[0].stats.steps),
+                  0.01 * static_cast<double>(runs[0].stats.steps));
+    }
+    EXPECT_GT(runs[2].series.size(), runs[1].series.size());
   }
-  EXPECT_GT(runs[2].series.size(), runs[1].series.size());
 }
 
 // Thesis §6.3.3 / Fig. 6.8: d1 = 30 mm, d2 = 10 mm, object 50 mm.
