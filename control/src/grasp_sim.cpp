@@ -152,7 +152,12 @@ class Stepper {
   virtual ~Stepper() = default;
   virtual void Reset(double t, const double* y) = 0;
   /// Integrates toward tout (≤ tstop, never past tstop); y receives the state at the returned t.
+  /// A stepper with dense output ignores tout and returns after one internal step (kReached at
+  /// its end), at a root or at tstop; the driver interpolates the grid instants the step passed.
   virtual Advance Step(double tout, double tstop, double* y) = 0;
+  /// Whether Interpolate() gives the state anywhere within the last internal step.
+  virtual bool Dense() const = 0;
+  virtual void Interpolate(double t, double* y) = 0;
   virtual void AddStats(SolverStats* st) = 0;
 };
 
@@ -339,6 +344,7 @@ class CvodeStepper final : public Stepper {
     y_ = N_VNew_Serial(kN, ctx_);
     fastvec::Install(y_);
     atol_ = N_VClone(y_);
+    tmp_ = N_VClone(y_);
     std::copy(y0, y0 + kN, N_VGetArrayPointer(y_));
     SetAbsoluteTolerances(rtol, atol_);
     mem_ = CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx_);
@@ -372,6 +378,7 @@ class CvodeStepper final : public Stepper {
     if (A_ != nullptr) SUNMatDestroy(A_);
     N_VDestroy(y_);
     N_VDestroy(atol_);
+    N_VDestroy(tmp_);
     SUNContext_Free(&ctx_);
   }
   CvodeStepper(const CvodeStepper&) = delete;
@@ -383,30 +390,17 @@ class CvodeStepper final : public Stepper {
     Check(CVodeReInit(mem_, t, y_), "CVodeReInit");
     taken_ = {};
     ++reinits_;
-    fresh_ = true;
   }
 
-  Advance Step(double tout, double tstop, double* y) override {
-    Advance r{Advance::kReached, tout, {}, {}};
+  // One internal step toward the stop time (a tick, frame or the end, never a grid instant), so
+  // the step sequence — and the event times — cannot depend on the output or metrics grids, and
+  // no CVode call is spent per grid instant: the driver interpolates them (CVodeGetDky).
+  Advance Step(double /*tout*/, double tstop, double* y) override {
+    Advance r{Advance::kReached, tstop, {}, {}};
     CVodeSetStopTime(mem_, tstop);
     double t = 0;
     last_error_.clear();
-    int flag = CV_SUCCESS;
-    if (fresh_) {
-      // CVODE sizes its first step from the distance to tout. Take that step toward the stop
-      // time (a tick or frame, never an output instant) so the step sequence — and the event
-      // times — do not depend on the output grid; outputs inside it are interpolated.
-      fresh_ = false;
-      flag = CVode(mem_, tstop, y_, &t, CV_ONE_STEP);
-      if (flag >= 0 && flag != CV_ROOT_RETURN && t >= tout) {
-        if (t > tout) CVodeGetDky(mem_, tout, 0, y_);
-        t = tout;
-      } else if (flag >= 0 && flag != CV_ROOT_RETURN) {
-        flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
-      }
-    } else {
-      flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
-    }
+    const int flag = CVode(mem_, tstop, y_, &t, CV_ONE_STEP);
     std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + kN, y);
     r.t = t;
     if (flag == CV_ROOT_RETURN) {
@@ -421,6 +415,11 @@ class CvodeStepper final : public Stepper {
       r.message = std::string("CVODE ") + CVodeGetReturnFlagName(flag) + (last_error_.empty() ? "" : ": " + last_error_);
     }
     return r;
+  }
+  bool Dense() const override { return true; }
+  void Interpolate(double t, double* y) override {
+    Check(CVodeGetDky(mem_, t, 0, tmp_), "CVodeGetDky");
+    std::copy(N_VGetArrayPointer(tmp_), N_VGetArrayPointer(tmp_) + kN, y);
   }
 
   void AddStats(SolverStats* st) override {
@@ -494,7 +493,7 @@ class CvodeStepper final : public Stepper {
   Plant* plant_;
   bool adams_;
   SUNContext ctx_ = nullptr;
-  N_Vector y_ = nullptr, atol_ = nullptr;
+  N_Vector y_ = nullptr, atol_ = nullptr, tmp_ = nullptr;
   void* mem_ = nullptr;
   SUNMatrix A_ = nullptr;
   SUNLinearSolver ls_ = nullptr;
@@ -502,7 +501,6 @@ class CvodeStepper final : public Stepper {
   std::string last_error_;
   SolverStats acc_, taken_;
   long reinits_ = 0;
-  bool fresh_ = true;
 };
 
 // ARKODE's explicit Runge–Kutta (ERKStep) with an embedded error estimate. A one-step method:
@@ -515,6 +513,7 @@ class ArkErkStepper final : public Stepper {
     y_ = N_VNew_Serial(kN, ctx_);
     fastvec::Install(y_);
     atol_ = N_VClone(y_);
+    tmp_ = N_VClone(y_);
     std::copy(y0, y0 + kN, N_VGetArrayPointer(y_));
     SetAbsoluteTolerances(rtol, atol_);
     mem_ = ERKStepCreate(&ArkErkStepper::RhsFn, 0.0, y_, ctx_);
@@ -536,6 +535,7 @@ class ArkErkStepper final : public Stepper {
     ERKStepFree(&mem_);
     N_VDestroy(y_);
     N_VDestroy(atol_);
+    N_VDestroy(tmp_);
     SUNContext_Free(&ctx_);
   }
   ArkErkStepper(const ArkErkStepper&) = delete;
@@ -547,24 +547,13 @@ class ArkErkStepper final : public Stepper {
     ++reinits_;
   }
 
-  Advance Step(double tout, double tstop, double* y) override {
-    Advance r{Advance::kReached, tout, {}, {}};
+  // One internal step toward the stop time, as CvodeStepper::Step.
+  Advance Step(double /*tout*/, double tstop, double* y) override {
+    Advance r{Advance::kReached, tstop, {}, {}};
     ERKStepSetStopTime(mem_, tstop);
     double t = 0;
     last_error_.clear();
-    int flag = ARK_SUCCESS;
-    if (fresh_) {
-      fresh_ = false;
-      flag = ERKStepEvolve(mem_, tstop, y_, &t, ARK_ONE_STEP);
-      if (flag >= 0 && flag != ARK_ROOT_RETURN && t >= tout) {
-        if (t > tout) ERKStepGetDky(mem_, tout, 0, y_);
-        t = tout;
-      } else if (flag >= 0 && flag != ARK_ROOT_RETURN) {
-        flag = ERKStepEvolve(mem_, tout, y_, &t, ARK_NORMAL);
-      }
-    } else {
-      flag = ERKStepEvolve(mem_, tout, y_, &t, ARK_NORMAL);
-    }
+    const int flag = ERKStepEvolve(mem_, tstop, y_, &t, ARK_ONE_STEP);
     std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + kN, y);
     r.t = t;
     if (flag == ARK_ROOT_RETURN) {
@@ -579,6 +568,11 @@ class ArkErkStepper final : public Stepper {
                   (last_error_.empty() ? "" : ": " + last_error_);
     }
     return r;
+  }
+  bool Dense() const override { return true; }
+  void Interpolate(double t, double* y) override {
+    Check(ERKStepGetDky(mem_, t, 0, tmp_), "ERKStepGetDky");
+    std::copy(N_VGetArrayPointer(tmp_), N_VGetArrayPointer(tmp_) + kN, y);
   }
 
   void AddStats(SolverStats* st) override {
@@ -617,12 +611,11 @@ class ArkErkStepper final : public Stepper {
 
   Plant* plant_;
   SUNContext ctx_ = nullptr;
-  N_Vector y_ = nullptr, atol_ = nullptr;
+  N_Vector y_ = nullptr, atol_ = nullptr, tmp_ = nullptr;
   void* mem_ = nullptr;
   std::string last_error_;
   SolverStats taken_;
   long reinits_ = 0;
-  bool fresh_ = true;
 };
 
 // Fixed-step classical RK4 with the same root functions: sign changes over a step are located by
@@ -693,6 +686,9 @@ class Rk4Stepper final : public Stepper {
     r.t = t_;
     return r;
   }
+  // No dense output: the driver stops RK4 at every grid instant (the fixed step is cut there).
+  bool Dense() const override { return false; }
+  void Interpolate(double, double*) override { throw std::logic_error("RK4 stepper has no dense output"); }
 
   void AddStats(SolverStats* st) override {
     st->steps += stats_.steps;
@@ -1138,41 +1134,43 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
   auto tick_time = [&](long k) { return static_cast<double>(k) * T; };
   auto frame_time = [&](long k) { return static_cast<double>(k) * frame_dt; };
 
-  auto sample = [&](double ts) {
+  // Grid instants inside a dense stepper's step are interpolated: sample() and monitor() take the
+  // state they read.
+  auto sample = [&](double ts, const double* ys) {
     TimeSample s{};
     s.t = ts;
     s.mode = ctl.Mode();
     for (int i = 0; i < 2; ++i) {
-      const double* f = y.data() + 5 * i;
+      const double* f = ys + 5 * i;
       s.x_mm[i] = 1e3 * f[models::kX];
       s.v_mm_s[i] = 1e3 * f[models::kW];
-      s.gap_mm[i] = -1e3 * plant.Penetration(y.data(), i);
-      s.gauge_N[i] = y[kPhi + i];
+      s.gap_mm[i] = -1e3 * plant.Penetration(ys, i);
+      s.gauge_N[i] = ys[kPhi + i];
       s.measured_N[i] = measured[i];
-      s.pad_N[i] = plant.PadForce(y.data(), i);
+      s.pad_N[i] = plant.PadForce(ys, i);
       s.u_V[i] = plant.u[i];
     }
     // World positions of the tips (object centre at 0 when centred): finger 1 from the left.
-    s.tip_mm[0] = -sc.width_mm / 2 - sc.d1_mm + 1e3 * y[models::kY];
-    s.tip_mm[1] = sc.width_mm / 2 + sc.d2_mm - 1e3 * y[5 + models::kY];
-    s.object_x_mm = sc.offset_mm + 1e3 * y[kObjX];
-    s.object_v_mm_s = 1e3 * y[kObjV];
+    s.tip_mm[0] = -sc.width_mm / 2 - sc.d1_mm + 1e3 * ys[models::kY];
+    s.tip_mm[1] = sc.width_mm / 2 + sc.d2_mm - 1e3 * ys[5 + models::kY];
+    s.object_x_mm = sc.offset_mm + 1e3 * ys[kObjX];
+    s.object_v_mm_s = 1e3 * ys[kObjV];
     s.sticking = plant.sticking;
     res.series.push_back(s);
   };
-  auto monitor = [&](double ts) {
-    const double disp = std::abs(1e3 * y[kObjX]);
+  auto monitor = [&](double ts, const double* ys) {
+    const double disp = std::abs(1e3 * ys[kObjX]);
     m.max_object_disp_mm = std::max(m.max_object_disp_mm, disp);
     if (ctl.Mode() == GraspMode::kGrip || ctl.Mode() == GraspMode::kDone) {
-      if (std::isnan(x_at_grip)) x_at_grip = y[kObjX];
-      m.grip_object_disp_mm = std::max(m.grip_object_disp_mm, std::abs(1e3 * (y[kObjX] - x_at_grip)));
+      if (std::isnan(x_at_grip)) x_at_grip = ys[kObjX];
+      m.grip_object_disp_mm = std::max(m.grip_object_disp_mm, std::abs(1e3 * (ys[kObjX] - x_at_grip)));
     }
     for (int i = 0; i < 2; ++i) {
       const double tc_self = i == 0 ? m.t_contact1_s : m.t_contact2_s;
       const double tc_other = i == 0 ? m.t_contact2_s : m.t_contact1_s;
       if (!std::isnan(tc_self) && std::isnan(tc_other)) {
         double& solo = i == 0 ? m.solo_peak1_N : m.solo_peak2_N;
-        const double fpad = plant.PadForce(y.data(), i);
+        const double fpad = plant.PadForce(ys, i);
         solo = std::isnan(solo) ? fpad : std::max(solo, fpad);
       }
     }
@@ -1182,16 +1180,16 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
       if (std::isnan(tc) || ts > impact_end[i]) continue;
       double& peak = i == 0 ? m.impact_peak1_N : m.impact_peak2_N;
       double& pad = i == 0 ? m.pad_peak1_N : m.pad_peak2_N;
-      peak = std::isnan(peak) ? y[kPhi + i] : std::max(peak, y[kPhi + i]);
-      const double fpad = plant.PadForce(y.data(), i);
+      peak = std::isnan(peak) ? ys[kPhi + i] : std::max(peak, ys[kPhi + i]);
+      const double fpad = plant.PadForce(ys, i);
       pad = std::isnan(pad) ? fpad : std::max(pad, fpad);
     }
     // The first finger's hold quality, after its impact window and before the grip starts.
     if (ctl.Mode() == GraspMode::kFirstContact) {
       const int i = ctl.law(0) == FingerLaw::kHold ? 0 : 1;
       if (ts > ctl.detect_t(i) + opt.impact_window_s) {
-        const double dev = std::abs(y[kPhi + i] - gains.first_contact.hold_N);
-        hold_sum += y[kPhi + i];
+        const double dev = std::abs(ys[kPhi + i] - gains.first_contact.hold_N);
+        hold_sum += ys[kPhi + i];
         hold_n += 1;
         m.hold_max_dev_N = std::isnan(m.hold_max_dev_N) ? dev : std::max(m.hold_max_dev_N, dev);
       }
@@ -1266,15 +1264,17 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
 
   // The root finder only sees crossings: a stuck object whose net force already exceeds the
   // static limit (μ_s = 0, or a jump across the limit within one event) starts slipping here.
+  // Returns whether it restarted the integrator.
   auto start_slip_if_inconsistent = [&]() {
-    if (!plant.sticking) return;
+    if (!plant.sticking) return false;
     const double net = plant.PadForce(y.data(), 0) - plant.PadForce(y.data(), 1);
-    if (std::abs(net) <= plant.StaticLimit() || net == 0.0) return;
+    if (std::abs(net) <= plant.StaticLimit() || net == 0.0) return false;
     plant.sticking = false;
     plant.slip_dir = net > 0 ? 1.0 : -1.0;
     ++m.slips;
     res.events.push_back({t, plant.slip_dir > 0 ? "slip +" : "slip -"});
     stepper->Reset(t, y.data());
+    return true;
   };
 
   // Main loop over the merged sequence of controller ticks and camera frames.
@@ -1293,12 +1293,14 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
         t = t_stop;
         break;
       }
-      const double t_mon = mon * monitor_dt;
-      const double t_out = opt.output_dt_s > 0 ? out * opt.output_dt_s : INFINITY;
-      const double tout = std::min({t_stop, t_mon, t_out});
+      const auto t_mon = [&] { return static_cast<double>(mon) * monitor_dt; };
+      const auto t_out = [&] {
+        return opt.output_dt_s > 0 ? static_cast<double>(out) * opt.output_dt_s : INFINITY;
+      };
+      const double tout = std::min({t_stop, t_mon(), t_out()});
       if (tout - t < kTimeEps) {  // a grid point at the current time (after an event): take it now
-        if (t_mon - t < kTimeEps) monitor(t), ++mon;
-        if (t_out - t < kTimeEps) sample(t), ++out;
+        if (t_mon() - t < kTimeEps) monitor(t, y.data()), ++mon;
+        if (t_out() - t < kTimeEps) sample(t, y.data()), ++out;
         continue;
       }
       const Advance a = stepper->Step(tout, t_stop, y.data());
@@ -1313,6 +1315,28 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
         running = false;
         break;
       }
+      // A dense stepper's step may pass grid instants: interpolate them (at a root, only those
+      // before it; one at the root itself is taken after the event, as on the fixed-step path).
+      bool restarted = false;
+      if (stepper->Dense()) {
+        const std::array<double, kN> y_end = y;
+        const double t_end_step = a.t;
+        const bool at_root = a.kind == Advance::kRoot;
+        const auto passed = [&](double tg) { return at_root ? tg < t_end_step : tg <= t_end_step; };
+        for (double tg; !restarted && passed(tg = std::min(t_mon(), t_out()));) {
+          stepper->Interpolate(tg, y.data());
+          t = tg;
+          if (t_mon() == tg) {
+            restarted = start_slip_if_inconsistent();
+            monitor(t, y.data());
+            ++mon;
+          }
+          if (t_out() == tg) sample(t, y.data()), ++out;
+        }
+        if (restarted) continue;  // the rest of the step is void: the object slips from t on
+        y = y_end;
+        t = t_end_step;
+      }
       if (a.kind == Advance::kRoot) {
         handle_event(a);
         start_slip_if_inconsistent();
@@ -1324,9 +1348,9 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
         }
         continue;
       }
-      t = tout;
-      if (tout == t_mon) start_slip_if_inconsistent(), monitor(t), ++mon;  // on the fixed grid only
-      if (tout == t_out) sample(t), ++out;
+      if (t_mon() - t < kTimeEps)
+        start_slip_if_inconsistent(), monitor(t, y.data()), ++mon;  // on the fixed grid only
+      if (t_out() - t < kTimeEps) sample(t, y.data()), ++out;
     }
     if (!running) break;
     if (is_end) break;

@@ -149,14 +149,14 @@ TEST(GraspSim, EventTimesDoNotMoveWithTheOutputRate) {
       ASSERT_EQ(runs[k].events.size(), runs[0].events.size());
       for (std::size_t e = 0; e < runs[0].events.size(); ++e) {
         EXPECT_EQ(runs[k].events[e].what, runs[0].events[e].what);
-        // Same steps; only the root finder's bracket differs (its tolerance is ~100 ulp of t).
-        EXPECT_NEAR(runs[k].events[e].t_s, runs[0].events[e].t_s, 1e-10) << runs[0].events[e].what;
+        // The output grid is read off the interpolant, never a stop: the very same steps and roots.
+        EXPECT_EQ(runs[k].events[e].t_s, runs[0].events[e].t_s) << runs[0].events[e].what;
       }
-      EXPECT_NEAR(runs[k].metrics.t_contact1_s, runs[0].metrics.t_contact1_s, 1e-10);
-      EXPECT_NEAR(runs[k].metrics.time_to_grip_s, runs[0].metrics.time_to_grip_s, 1e-10);
-      // The same steps, up to where an event's bracket (rounding) tips an accept/reject decision.
-      EXPECT_NEAR(static_cast<double>(runs[k].stats.steps), static_cast<double>(runs[0].stats.steps),
-                  0.01 * static_cast<double>(runs[0].stats.steps));
+      EXPECT_EQ(runs[k].metrics.t_contact1_s, runs[0].metrics.t_contact1_s);
+      EXPECT_EQ(runs[k].metrics.time_to_grip_s, runs[0].metrics.time_to_grip_s);
+      EXPECT_EQ(runs[k].stats.steps, runs[0].stats.steps);
+      // CVODE's interpolant is its Nordsieck history; ARKODE's Hermite one may evaluate the RHS.
+      if (integrator != Integrator::kArkodeErk) EXPECT_EQ(runs[k].stats.rhs_evals, runs[0].stats.rhs_evals);
     }
     EXPECT_GT(runs[2].series.size(), runs[1].series.size());
   }
