@@ -1383,14 +1383,12 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
       ++tick;
     }
     // Work caps, checked once per discrete instant.
-    SolverStats probe = res.stats;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     if (wall > opt.max_wall_s) {
       fail(SimStatus::kWorkLimit, "wall-clock cap of " + FormatNumber(opt.max_wall_s) + " s reached at " + At(t));
       break;
     }
     stepper->AddStats(&res.stats);
-    (void)probe;
     if (res.stats.steps > opt.max_steps) {
       fail(SimStatus::kWorkLimit, "more than " + std::to_string(opt.max_steps) + " integrator steps by " + At(t));
       break;
