@@ -48,12 +48,15 @@ if(GRASPKIT_SANITIZE)
   add_compile_definitions(GRASPKIT_SANITIZED=1)
 endif()
 
-# Git hash for `grasp --version`.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                OUTPUT_VARIABLE GRASPKIT_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT GRASPKIT_GIT_HASH)
-  set(GRASPKIT_GIT_HASH "unknown")
-endif()
+# Git hash for `grasp --version` and the provenance of every result, read at each build (not at
+# configure time, which would leave it stale after a commit).
+set(GRASPKIT_GIT_HASH_HEADER ${CMAKE_BINARY_DIR}/generated/graspkit/models/git_hash.hpp)
+add_custom_target(graspkit_git_hash
+                  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${GRASPKIT_GIT_HASH_HEADER}
+                          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_hash.cmake
+                  BYPRODUCTS ${GRASPKIT_GIT_HASH_HEADER}
+                  COMMENT "git hash"
+                  VERBATIM)
 
 include(cmake/graspkit.cmake)
 

@@ -5,6 +5,7 @@
 #include <sundials/sundials_config.h>
 #include <yaml-cpp/yaml.h>
 
+#include "graspkit/models/git_hash.hpp"
 #include "graspkit/models/version_info.hpp"
 
 namespace graspkit {

@@ -23,3 +23,22 @@ TEST(GraspCli, UnknownOptionIsUsageError) {
   RunGrasp("--no-such-flag", &rc);
   EXPECT_EQ(rc, 2);
 }
+
+// The hash is read at build time: it is the checkout's HEAD (plus "-dirty" with local changes),
+// not the one of whenever CMake was configured.
+TEST(GraspCli, VersionNamesTheBuiltCommit) {
+  const std::string cmd =
+      std::string("git -C '") + GRASPKIT_SOURCE_DIR + "' rev-parse --short=12 HEAD 2>/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 64> buf{};
+  std::string head = p && fgets(buf.data(), buf.size(), p) ? buf.data() : "";
+  if (p) pclose(p);
+  if (!head.empty() && head.back() == '\n') head.pop_back();
+  if (head.size() != 12) GTEST_SKIP() << "not a git checkout";
+  int rc = -1;
+  const std::string out = RunGrasp("--version", &rc);
+  EXPECT_EQ(rc, 0);
+  const bool named = out.find("(git " + head + ")") != std::string::npos ||
+                     out.find("(git " + head + "-dirty)") != std::string::npos;
+  EXPECT_TRUE(named) << out << " vs HEAD " << head;
+}

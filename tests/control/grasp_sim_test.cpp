@@ -156,7 +156,9 @@ TEST(GraspSim, EventTimesDoNotMoveWithTheOutputRate) {
       EXPECT_EQ(runs[k].metrics.time_to_grip_s, runs[0].metrics.time_to_grip_s);
       EXPECT_EQ(runs[k].stats.steps, runs[0].stats.steps);
       // CVODE's interpolant is its Nordsieck history; ARKODE's Hermite one may evaluate the RHS.
-      if (integrator != Integrator::kArkodeErk) EXPECT_EQ(runs[k].stats.rhs_evals, runs[0].stats.rhs_evals);
+      if (integrator != Integrator::kArkodeErk) {
+        EXPECT_EQ(runs[k].stats.rhs_evals, runs[0].stats.rhs_evals);
+      }
     }
     EXPECT_GT(runs[2].series.size(), runs[1].series.size());
   }
