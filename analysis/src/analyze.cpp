@@ -14,6 +14,7 @@
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
 #include "graspkit/models/progress.hpp"
+#include "graspkit/models/version.hpp"
 #include "graspkit/models/yaml_io.hpp"
 
 namespace graspkit::analysis {
@@ -115,6 +116,7 @@ StudyResult AnalyzeStudy(const std::filesystem::path& study_dir, const AnalyzeOp
   }
   StudyResult out;
   out.study_dir = study_dir;
+  out.toolkit = ToolkitId();
   out.name = study.spec.name;
   out.experiment = study.spec.experiment;
   out.object_mass_g = study.spec.object.mass_g;
@@ -277,6 +279,7 @@ std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const 
   y << YAML::Key << "object_mass_g" << YAML::Value << FormatNumber(r.object_mass_g);
   y << YAML::Key << "group_by" << YAML::Value << YAML::Flow << r.group_by;
   y << YAML::Key << "shard" << YAML::Value << (std::to_string(r.shard_index) + "/" + std::to_string(r.shard_count));
+  if (!r.toolkit.empty()) y << YAML::Key << "toolkit" << YAML::Value << r.toolkit;
   y << YAML::EndMap;
   written.push_back(out_dir / "run.yaml");
   WriteYamlAtomic(written.back(), y);
@@ -380,6 +383,13 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs) {
     } else if (study != out.study_dir.string()) {
       throw InputError(run_yaml.string(), 0, "study", "shard of '" + study + "', the first shard is of '" + out.study_dir.string() + "'");
     }
+    // Shards analysed by different builds are not one result (older run.yaml files name none).
+    const std::string toolkit = GetOr<std::string>(run, "toolkit", run_yaml.string(), "");
+    if (k == 0)
+      out.toolkit = toolkit;
+    else if (!toolkit.empty() && !out.toolkit.empty() && toolkit != out.toolkit)
+      throw InputError(run_yaml.string(), 0, "toolkit",
+                       "shard analysed by '" + toolkit + "', the first shard by '" + out.toolkit + "'");
     const std::string shard = GetOr<std::string>(run, "shard", run_yaml.string(), "0/1");
     if (std::find(seen_shards.begin(), seen_shards.end(), shard) != seen_shards.end())
       throw InputError(run_yaml.string(), 0, "shard", "shard " + shard + " given twice");

@@ -51,7 +51,7 @@ TuneRun RunTune(const TuneRequest& rq) {
   prov["human"] = rq.human.empty() ? "none" : rq.human.string();
   prov["hold_source"] = run.hold_source;
   prov["scenario_source"] = rq.scenarios.empty() ? "generated, seed " + std::to_string(rq.seed) : rq.scenarios.string();
-  prov["toolkit"] = "graspkit " + Version() + " (git " + GitHash() + ")";
+  prov["toolkit"] = ToolkitId();
   WriteGains(rq.out, run.result.gains);
   return run;
 }

@@ -12,6 +12,7 @@ namespace graspkit {
 
 std::string Version() { return GRASPKIT_VERSION_STRING; }
 std::string GitHash() { return GRASPKIT_GIT_HASH_STRING; }
+std::string ToolkitId() { return "graspkit " + Version() + " (git " + GitHash() + ")"; }
 
 std::string LibraryVersions() {
   std::string s;

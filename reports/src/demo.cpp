@@ -59,7 +59,7 @@ DemoResult RunDemo(const DemoOptions& o) {
     if (!fs::exists(p)) throw InputError(p.string(), "shipped sample data not found (give --data DATASETS_DIR)");
   fs::create_directories(o.out);
   HtmlPage page("graspkit demo: human data to a tuned, positioned grasp");
-  page.KeyValues({{"data", data.string()}, {"toolkit", "graspkit " + Version() + " (git " + GitHash() + ")"}});
+  page.KeyValues({{"data", data.string()}, {"toolkit", ToolkitId()}});
 
   // 1. Human analysis.
   Timer t1;

@@ -156,8 +156,7 @@ std::string HtmlPage::str() const {
                   "</style>\n</head>\n<body>\n<h1>" +
                   HtmlEscape(title_) + "</h1>\n";
   s += body_;
-  s += "<p class=\"note\">Written by graspkit " + HtmlEscape(Version()) + " (git " + HtmlEscape(GitHash()) +
-       ").</p>\n</body>\n</html>\n";
+  s += "<p class=\"note\">Written by " + HtmlEscape(ToolkitId()) + ".</p>\n</body>\n</html>\n";
   return s;
 }
 

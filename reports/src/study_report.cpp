@@ -8,6 +8,7 @@
 
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/version.hpp"
+#include "graspkit/models/yaml_io.hpp"
 #include "graspkit/reports/html.hpp"
 
 namespace graspkit::reports {
@@ -377,7 +378,11 @@ ReportSummary WriteStudyReport(const fs::path& results_dir, const ReportExtras& 
   std::vector<std::pair<std::string, std::string>> inputs = extras.inputs;
   inputs.emplace_back("results folder", results_dir.string());
   inputs.emplace_back("trials", std::to_string(tr.t.rows.size()));
-  inputs.emplace_back("toolkit", "graspkit " + Version() + " (git " + GitHash() + ")");
+  if (const fs::path run_yaml = results_dir / "run.yaml"; fs::exists(run_yaml)) {
+    const std::string by = GetOr<std::string>(LoadYamlFile(run_yaml), "toolkit", run_yaml.string(), "");
+    if (!by.empty()) inputs.emplace_back("analysed by", by);
+  }
+  inputs.emplace_back("toolkit", ToolkitId());
   page.Heading("Inputs").KeyValues(inputs);
 
   // Failed trials and why.

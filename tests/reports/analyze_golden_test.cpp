@@ -27,6 +27,18 @@ int RunGrasp(const std::string& args) {
   return WEXITSTATUS(std::system(cmd.c_str()));
 }
 
+/// Runs `grasp ARGS`, expects exit code `rc`, returns what it printed (stdout and stderr).
+std::string RunGraspOutput(const std::string& args, int rc) {
+  const std::string cmd = std::string(GRASPKIT_GRASP_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (p && fgets(buf, sizeof buf, p)) out += buf;
+  const int st = p ? pclose(p) : -1;
+  EXPECT_EQ(st >= 0 && WIFEXITED(st) ? WEXITSTATUS(st) : -1, rc) << args << "\n" << out;
+  return out;
+}
+
 std::string Slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), {});
@@ -153,9 +165,30 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
   EXPECT_NE(Slurp(all / "index.html").find("figures/marker_disp_S1-01.png"), std::string::npos);
   // The same shard twice is refused (exit 3), and a bad shard spec is a usage error (exit 2).
   EXPECT_EQ(RunGrasp("merge " + s0.string() + " " + s0.string() + " --out " + Temp("dup").string()), 3);
+  // run.yaml names the build that analysed the trials; the merged results keep it, the page shows
+  // it, and shards from two builds are not merged (exit 3, naming the shard's file and the field).
+  const std::string run0 = Slurp(s0 / "run.yaml");
+  EXPECT_NE(run0.find("toolkit: graspkit 0.1.0 (git "), std::string::npos) << run0;
+  EXPECT_EQ(Slurp(merged / "run.yaml").substr(Slurp(merged / "run.yaml").find("toolkit:")),
+            run0.substr(run0.find("toolkit:")));
+  EXPECT_NE(Slurp(merged / "index.html").find("analysed by"), std::string::npos);
+  {
+    std::string other = Slurp(s1 / "run.yaml");
+    const auto at = other.find("toolkit:");
+    ASSERT_NE(at, std::string::npos);
+    other = other.substr(0, at) + "toolkit: graspkit 0.0.9 (git 000000000000)\n";
+    std::ofstream(s1 / "run.yaml") << other;
+    const fs::path mixed = Temp("mixed");
+    const std::string msg =
+        RunGraspOutput("merge " + s0.string() + " " + s1.string() + " --out " + mixed.string(), 3);
+    EXPECT_NE(msg.find((s1 / "run.yaml").string() + ": toolkit: shard analysed by 'graspkit 0.0.9"),
+              std::string::npos)
+        << msg;
+    EXPECT_FALSE(fs::exists(mixed / "trials.csv"));
+  }
   EXPECT_EQ(RunGrasp("analyze " + study.string() + " --shard 2/2 --out " + Temp("bad").string()), 3);
   EXPECT_EQ(RunGrasp("analyze " + study.string() + " --shard x --out " + Temp("bad2").string()), 2);
-  for (const auto& d : {all, s0, s1, merged}) fs::remove_all(d);
+  for (const auto& d : {all, s0, s1, merged, Temp("mixed")}) fs::remove_all(d);
 }
 
 // Issue #9: `grasp demo` with no data arguments runs the chain on the shipped data and its page

@@ -45,6 +45,7 @@ struct StudyResult {
   std::vector<std::string> group_by;        ///< condition keys used for first_finger_counts.csv
   std::vector<TrialResult> trials;          ///< sorted by trial id
   int shard_index = 0, shard_count = 1;     ///< which part of the study these trials are
+  std::string toolkit;                      ///< ToolkitId() of the build that analysed them
   std::size_t failed() const;
 };
 

@@ -5,8 +5,11 @@ namespace graspkit {
 
 /// "0.1.0"
 std::string Version();
-/// Short git hash of the source tree the binary was configured from ("unknown" outside git).
+/// Short git hash of the source tree the binary was built from, "-dirty" with uncommitted
+/// changes ("unknown" outside git).
 std::string GitHash();
+/// "graspkit 0.1.0 (git 0123456789ab)": what the provenance of every result names.
+std::string ToolkitId();
 /// One line per linked library with its version, for `grasp --version` and report provenance.
 std::string LibraryVersions();
 
