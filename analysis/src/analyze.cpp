@@ -372,9 +372,12 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs) {
     const auto run_yaml = dirs[k] / "run.yaml";
     const YAML::Node run = LoadYamlFile(run_yaml);
     const std::string study = Get<std::string>(run, "study", run_yaml.string());
+    // Shards analysed by different builds are not one result (older run.yaml files name none).
+    const std::string toolkit = GetOr<std::string>(run, "toolkit", run_yaml.string(), "");
     StudyResult part = ReadTrialsCsv(dirs[k] / "trials.csv");
     if (k == 0) {
       out.study_dir = study;
+      out.toolkit = toolkit;
       out.name = Get<std::string>(run, "name", run_yaml.string());
       out.experiment = Get<std::string>(run, "experiment", run_yaml.string());
       out.object_mass_g = std::stod(Get<std::string>(run, "object_mass_g", run_yaml.string()));
@@ -382,14 +385,10 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs) {
         for (const auto& v : g) out.group_by.push_back(v.as<std::string>());
     } else if (study != out.study_dir.string()) {
       throw InputError(run_yaml.string(), 0, "study", "shard of '" + study + "', the first shard is of '" + out.study_dir.string() + "'");
-    }
-    // Shards analysed by different builds are not one result (older run.yaml files name none).
-    const std::string toolkit = GetOr<std::string>(run, "toolkit", run_yaml.string(), "");
-    if (k == 0)
-      out.toolkit = toolkit;
-    else if (!toolkit.empty() && !out.toolkit.empty() && toolkit != out.toolkit)
+    } else if (!toolkit.empty() && !out.toolkit.empty() && toolkit != out.toolkit) {
       throw InputError(run_yaml.string(), 0, "toolkit",
                        "shard analysed by '" + toolkit + "', the first shard by '" + out.toolkit + "'");
+    }
     const std::string shard = GetOr<std::string>(run, "shard", run_yaml.string(), "0/1");
     if (std::find(seen_shards.begin(), seen_shards.end(), shard) != seen_shards.end())
       throw InputError(run_yaml.string(), 0, "shard", "shard " + shard + " given twice");

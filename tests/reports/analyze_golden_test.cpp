@@ -169,8 +169,8 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
   // it, and shards from two builds are not merged (exit 3, naming the shard's file and the field).
   const std::string run0 = Slurp(s0 / "run.yaml");
   EXPECT_NE(run0.find("toolkit: graspkit 0.1.0 (git "), std::string::npos) << run0;
-  EXPECT_EQ(Slurp(merged / "run.yaml").substr(Slurp(merged / "run.yaml").find("toolkit:")),
-            run0.substr(run0.find("toolkit:")));
+  const std::string run_merged = Slurp(merged / "run.yaml");
+  EXPECT_EQ(run_merged.substr(run_merged.find("toolkit:")), run0.substr(run0.find("toolkit:")));
   EXPECT_NE(Slurp(merged / "index.html").find("analysed by"), std::string::npos);
   {
     std::string other = Slurp(s1 / "run.yaml");
