@@ -351,13 +351,28 @@ std::map<std::string, int> NameMarkers(const std::vector<Blob>& blobs, const Tra
   if (blobs.size() < need)
     throw InputError(source, static_cast<std::size_t>(frame), "markers",
                      "found " + std::to_string(blobs.size()) + " of the " + std::to_string(need) + " expected markers");
-  // More blobs than markers: keep the most prominent (contrast × area), the rest is clutter.
+  // More blobs than markers: keep the most typical ones. A study's markers are printed alike, so
+  // clutter is what differs from the median blob in area or contrast, either way: a faint speck, or
+  // a pocket of table framed by the fingers and the palm (finger_motion: ~40× a marker's area at
+  // half its contrast, which ranking by prominence, contrast × area, used to keep instead of a mark).
   std::vector<int> idx(blobs.size());
   std::iota(idx.begin(), idx.end(), 0);
-  std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) {
-    return blobs[a].contrast * blobs[a].area_px > blobs[b].contrast * blobs[b].area_px;
-  });
-  idx.resize(need);
+  if (blobs.size() > need) {
+    auto median = [&](double Blob::*field) {
+      std::vector<double> v;
+      for (const auto& b : blobs) v.push_back(std::max(b.*field, 1e-9));
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      return v[v.size() / 2];
+    };
+    const double area = median(&Blob::area_px), contrast = median(&Blob::contrast);
+    std::vector<double> odd(blobs.size());
+    for (std::size_t i = 0; i < blobs.size(); ++i)
+      odd[i] = std::abs(std::log(std::max(blobs[i].area_px, 1e-9) / area)) +
+               std::abs(std::log(std::max(blobs[i].contrast, 1e-9) / contrast));
+    std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return odd[a] < odd[b]; });
+    idx.resize(need);
+    std::sort(idx.begin(), idx.end());  // detection order, as when nothing is dropped
+  }
   std::vector<int> fingers, objects;
   const std::size_t nf = t.index.size() + t.thumb.size();
   if (nf > 0 && !t.object.empty()) {

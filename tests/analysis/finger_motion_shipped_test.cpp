@@ -1,5 +1,6 @@
 // Issue #10 on the shipped finger_motion sample: fingertip travel ratio within 0.02 and θ1..θ5
-// ranges within 1° of the generator's truth, for every trial where the video yields them.
+// ranges within 1° of the generator's truth, for every trial (three of the ten used to come out
+// empty: a pocket of table framed by the thumb and the palm was named a marker in place of thumb_ip).
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -21,7 +22,7 @@ TEST(FingerMotionShipped, RatioAndThetaRangesMatchTruth) {
   for (const auto& t : r.trials) {
     ASSERT_TRUE(t.ok()) << t.trial << ": " << t.status;
     const YAML::Node truth = YAML::LoadFile((study / t.trial / "truth.yaml").string());
-    if (!t.ratio_index) continue;  // the video did not give both tips at the squeeze (see README)
+    ASSERT_TRUE(t.ratio_index) << t.trial << ": " << ::testing::PrintToString(t.notes);
     ++measured;
     EXPECT_NEAR(*t.ratio_index, truth["ratio_index"].as<double>(), 0.02) << t.trial;
     for (std::size_t k = 0; k < 5; ++k) {
@@ -29,5 +30,5 @@ TEST(FingerMotionShipped, RatioAndThetaRangesMatchTruth) {
       EXPECT_NEAR(*t.theta_range_deg[k], truth["theta_range_deg"][k].as<double>(), 1.0) << t.trial << " theta" << k + 1;
     }
   }
-  EXPECT_GE(measured, 7);  // 7 of the 10 shipped trials today
+  EXPECT_EQ(measured, 10);
 }

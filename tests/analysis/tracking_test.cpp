@@ -249,6 +249,29 @@ TEST(TrackFrames, FingerChainNames) {
   }
 }
 
+// The blobs of the shipped finger_motion trial S2-02's first frame (dark marks, 320×240): the seven
+// marks plus a pocket of table framed by the thumb and the palm, ~45× a mark's area at ~0.6× its
+// contrast, and a faint speck. Ranked by prominence (contrast × area) the pocket displaced thumb_ip
+// and the chains came out crossed; the marks are the blobs most like the median one.
+TEST(NameMarkers, KeepsTheBlobsMostLikeTheTypicalMark) {
+  TrackTargets t;
+  t.index = {"index_mcp", "index_pip", "index_dip", "index_tip"};
+  t.thumb = {"thumb_mcp", "thumb_ip", "thumb_tip"};
+  const std::vector<std::pair<std::string, Blob>> marks = {
+      {"index_dip", {209.3, 114.7, 25, 139, 0}}, {"index_tip", {185.4, 119.1, 26, 137, 0}},
+      {"thumb_tip", {122.3, 125.1, 25, 138, 0}}, {"thumb_ip", {89.0, 131.2, 23, 134, 0}},
+      {"index_pip", {235.3, 132.6, 24, 139, 0}}, {"thumb_mcp", {62.7, 163.0, 24, 137, 0}},
+      {"index_mcp", {245.1, 186.3, 24, 135, 0}}};
+  std::vector<Blob> blobs;
+  for (const auto& [n, b] : marks) blobs.push_back(b);
+  blobs.push_back({207.5, 217.5, 1105, 78, 0});  // the pocket
+  blobs.push_back({150.0, 60.0, 6, 25, 0});      // a speck
+  const auto names = NameMarkers(blobs, t, "S2-02/video.avi", 0);
+  ASSERT_EQ(names.size(), 7u);
+  for (std::size_t i = 0; i < marks.size(); ++i)
+    EXPECT_EQ(names.at(marks[i].first), static_cast<int>(i)) << marks[i].first;
+}
+
 TEST(TrackFrames, LedSpotOutsideTheImageIsOneClearError) {
   Scene s = MakeScene(2, 1.0, false, false);
   s.targets.leds["thumb_object"] = {700, 20, 7};
