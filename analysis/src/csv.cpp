@@ -347,7 +347,12 @@ void Parser::Rows() {
   const std::size_t ncols = plan_.size();
   while (p_ < end_) {
     line_start_ = p_;
-    if (IsLineEnd(*p_)) {  // a blank line: fine only if nothing but blank lines follow
+    if (*p_ == ' ' || *p_ == '\t') {  // spaces or tabs alone on a line make it blank too
+      const char* q = p_;
+      while (q < end_ && (*q == ' ' || *q == '\t')) ++q;
+      if (q == end_ || IsLineEnd(*q)) p_ = q;
+    }
+    if (p_ == end_ || IsLineEnd(*p_)) {  // a blank line: fine only if nothing but blank lines follow
       if (!blank_line_) blank_line_ = line_;
       EatLineEnd();
       ++line_;

@@ -140,6 +140,18 @@ TEST(Csv, AcceptsBomCrlfQuotedHeaderTrailingBlankLines) {
   const CsvTable u = ParseCsv("t_s,x,name\n\"1\",1E3,z", "u.csv", o);
   EXPECT_EQ(u.numbers[1], (std::vector<double>{1000.0}));
   EXPECT_EQ(u.texts[2], (std::vector<std::string>{"z"}));
+  // Trailing lines of spaces or tabs are blank lines too (an editor's leftovers), at the end of the
+  // file with or without a final line end; inside the data they are refused like a blank line.
+  const CsvTable w = ParseCsv("t_s,x,name\n0,1,a\n1,2,b\n  \n\t\r\n \t", "w.csv", o);
+  EXPECT_EQ(w.rows, 2u);
+  EXPECT_EQ(w.numbers[1], (std::vector<double>{1.0, 2.0}));
+  const std::string inside = ErrorOf([&] { ParseCsv("t_s,x,name\n0,1,a\n \t\n1,2,b\n", "i.csv", o); });
+  EXPECT_NE(inside.find("i.csv:3:1: blank line inside the data"), std::string::npos) << inside;
+  // Spaces before a number are still refused (the reader is strict about cells).
+  EXPECT_NE(ErrorOf([&] {
+              ParseCsv("t_s,x,name\n0, 1,a\n1,2,b\n", "s.csv", o);
+            }).find("expected a number, got ' 1'"),
+            std::string::npos);
 }
 
 TEST(Csv, OptionalColumnsAndOptionBugs) {
