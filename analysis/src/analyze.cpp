@@ -75,8 +75,11 @@ TrialResult AnalyzeTrial(const StudySpec& study, const TrialSpec& trial, const A
         if (v.theta_range_deg)
           for (std::size_t k = 0; k < 5; ++k) r.theta_range_deg[k] = (*v.theta_range_deg)[k];
         r.video_gaps_used = v.gaps_used;
+        r.notes.insert(r.notes.end(), v.notes.begin(), v.notes.end());
         if (study.experiment == "finger_motion" && !v.ratio_index)
-          r.notes.push_back("finger motion: the video did not give both fingertips through the squeeze (ratio and angles left empty)");
+          r.notes.push_back(
+              "finger motion: the tracked markers did not give both fingertips through the squeeze (ratio "
+              "and angles left empty)");
         if (trial.forces_csv) {
           const VideoForceAlignment a = AlignVideoToForces(v, r.t_contact_index_s, r.t_contact_thumb_s);
           r.video_force_offset_s = a.offset_s;

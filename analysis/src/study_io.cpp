@@ -10,6 +10,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "graspkit/analysis/csv.hpp"
+#include "graspkit/analysis/video_trial.hpp"
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
 #include "graspkit/models/yaml_io.hpp"
@@ -472,8 +473,18 @@ StudyValidation ValidateStudyFolder(const fs::path& folder) {
                           "missing; expected a forces: section (rate_hz, columns) to read " + t.forces_csv->string()));
       }
     }
-    if (t.markers_csv && pr.Try([&] { ReadMarkers(*t.markers_csv); })) ++v.marker_files;
-    if (t.leds_csv && pr.Try([&] { ReadLeds(*t.leds_csv); })) ++v.led_files;
+    std::optional<MarkerTable> markers;
+    std::optional<LedTable> leds;
+    if (t.markers_csv && pr.Try([&] { markers = ReadMarkers(*t.markers_csv); })) ++v.marker_files;
+    if (t.leds_csv && pr.Try([&] { leds = ReadLeds(*t.leds_csv); })) ++v.led_files;
+    // Without a video the analysis reads markers.csv / leds.csv: their names must match study.yaml.
+    if (markers && (leds || !t.leds_csv) && !t.video && study.yaml_ok && study.spec.camera)
+      pr.Try([&] {
+        const auto targets =
+            TrackTargets::FromSpecs(*study.spec.camera, study.spec.object, StudyYamlOf(study.spec));
+        CheckTrackNames(targets, *markers, t.markers_csv->string(), leds ? &*leds : nullptr,
+                        t.leds_csv ? t.leds_csv->string() : std::string());
+      });
     if (t.video && pr.Try([&] { CheckVideo(*t.video); })) ++v.videos;
   }
   v.problems = std::move(pr.list());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <tuple>
 
 #include "graspkit/models/error.hpp"
@@ -20,6 +21,46 @@ std::string VideoAnalysisOptions::Validate() const {
   return {};
 }
 
+std::vector<std::string> CheckTrackNames(const TrackTargets& targets, const MarkerTable& markers,
+                                         const std::string& markers_file, const LedTable* leds,
+                                         const std::string& leds_file) {
+  std::vector<std::string> notes;
+  const auto check = [&](const std::vector<std::string>& rows,
+                         const std::vector<std::pair<std::string, std::string>>& want,
+                         const std::string& file, const char* field) {
+    const std::set<std::string> have(rows.begin(), rows.end());
+    const auto list = [](const auto& names) {
+      std::string s;
+      for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+      return s.empty() ? std::string("none") : s;
+    };
+    std::set<std::string> wanted;
+    for (const auto& [name, where] : want) {
+      wanted.insert(name);
+      if (!have.count(name))
+        throw InputError(
+            file, 0, field,
+            "'" + name + "' (study.yaml " + where + ") has no row; the file names: " + list(have));
+    }
+    std::vector<std::string> extra;
+    for (const auto& n : have)
+      if (!wanted.count(n)) extra.push_back(n);
+    if (!extra.empty())
+      notes.push_back(fs::path(file).filename().string() + ": not in study.yaml, ignored: " + list(extra));
+  };
+  std::vector<std::pair<std::string, std::string>> want;
+  for (const auto& n : targets.object) want.emplace_back(n, "object markers");
+  for (const auto& n : targets.index) want.emplace_back(n, "camera.markers.index");
+  for (const auto& n : targets.thumb) want.emplace_back(n, "camera.markers.thumb");
+  check(markers.marker, want, markers_file, "marker");
+  if (leds) {
+    want.clear();
+    for (const auto& [n, spot] : targets.leds) want.emplace_back(n, "camera.leds");
+    check(leds->led, want, leds_file, "led");
+  }
+  return notes;
+}
+
 VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& trial, const VideoAnalysisOptions& o) {
   const std::string yaml = (study.folder / "study.yaml").string();
   if (auto e = o.Validate(); !e.empty()) throw InputError(yaml, 0, "options", e);
@@ -35,6 +76,9 @@ VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& tria
   } else if (trial.markers_csv) {
     r.track.markers = ReadMarkers(*trial.markers_csv);
     if (trial.leds_csv) r.track.leds = ReadLeds(*trial.leds_csv);
+    r.notes = CheckTrackNames(targets, r.track.markers, trial.markers_csv->string(),
+                              trial.leds_csv ? &r.track.leds : nullptr,
+                              trial.leds_csv ? trial.leds_csv->string() : "");
     int n = 0;
     for (int f : r.track.markers.frame) n = std::max(n, f + 1);
     for (int f : r.track.leds.frame) n = std::max(n, f + 1);

@@ -155,27 +155,48 @@ struct BadStudy {
 
 const BadStudy kStudies[] = {
     {"yaml_syntax", "study.yaml:8:1: invalid YAML: end of map flow not found", 1},
-    {"alias_bomb", "study.yaml: YAML document has 390 aliases, over the limit of 256 (alias bombs are refused)", 1},
+    {"alias_bomb",
+     "study.yaml: YAML document has 390 aliases, over the limit of 256 (alias bombs are refused)", 1},
     {"deep_nesting", "study.yaml:7: YAML nesting deeper than 64 levels is refused", 1},
     {"deep_block_nesting", "study.yaml:71: YAML nesting deeper than 64 levels is refused", 1},
     {"wrong_format", "study.yaml:1: format: expected grasp-study/1, got 'grasp-study/2'", 1},
-    {"bad_experiment", "study.yaml:3: experiment: expected one of displacement | contact_force | finger_motion, got 'contact-force'", 1},
+    {"bad_experiment",
+     "study.yaml:3: experiment: expected one of displacement | contact_force | finger_motion, got "
+     "'contact-force'",
+     1},
     {"missing_rate", "study.yaml:5: forces.rate_hz: missing; expected the sample rate in Hz", 1},
     {"rate_not_number", "study.yaml:5: forces.rate_hz: expected a finite number, got 'fast'", 1},
-    {"raw_channel_no_scale", "study.yaml:6: forces.columns.thumb.scale_N_per_V: missing; expected the calibration in N/V", 1},
-    {"lowpass_above_nyquist", "study.yaml:7: forces.lowpass_hz: expected a cut-off below the Nyquist frequency rate_hz/2 = 50 Hz", 1},
+    {"raw_channel_no_scale",
+     "study.yaml:6: forces.columns.thumb.scale_N_per_V: missing; expected the calibration in N/V", 1},
+    {"lowpass_above_nyquist",
+     "study.yaml:7: forces.lowpass_hz: expected a cut-off below the Nyquist frequency rate_hz/2 = 50 Hz", 1},
     {"no_trials", ": trials: no trial folders (sub-folders holding a trial.yaml)", 1},
     {"no_study_yaml", "study.yaml: file not found or not a regular file", 1},
     {"trial_wrong_format", "t01/trial.yaml:1: format: expected grasp-trial/1, got 'grasp-trial/0'", 1},
-    {"path_escape", "t01/trial.yaml:3: files.forces: path '../../../secret.csv' escapes its folder ('..' is not allowed)", 1},
+    {"path_escape",
+     "t01/trial.yaml:3: files.forces: path '../../../secret.csv' escapes its folder ('..' is not allowed)",
+     1},
     {"absolute_path", "t01/trial.yaml:3: files.forces: absolute path '/etc/passwd' is not allowed", 1},
     {"named_file_missing", "t01/trial.yaml:3: files.forces: 'log.csv' not found in the trial folder", 1},
-    {"unknown_file_kind", "t01/trial.yaml:3: files.audio: unknown data file kind; expected forces | video | markers | leds", 1},
+    {"unknown_file_kind",
+     "t01/trial.yaml:3: files.audio: unknown data file kind; expected forces | video | markers | leds", 1},
     {"no_data", "t01/trial.yaml: files: trial has no data: expected forces.csv, video.* or markers.csv", 1},
-    {"forces_without_section", "study.yaml: forces: missing; expected a forces: section (rate_hz, columns)", 1},
-    {"forces_missing_column", "t01/forces.csv:1: thumb_V: missing column; the header has: t_s, index_N, thumb_N", 1},
-    {"nested_condition", "t01/trial.yaml:3: condition.speed: expected a single value (text, number or true/false)", 1},
-    {"scale_unknown_marker", "study.yaml:9: camera.scale.between: marker 'o9' is not one of the object markers", 1},
+    {"forces_without_section", "study.yaml: forces: missing; expected a forces: section (rate_hz, columns)",
+     1},
+    {"forces_missing_column",
+     "t01/forces.csv:1: thumb_V: missing column; the header has: t_s, index_N, thumb_N", 1},
+    {"nested_condition",
+     "t01/trial.yaml:3: condition.speed: expected a single value (text, number or true/false)", 1},
+    {"scale_unknown_marker",
+     "study.yaml:9: camera.scale.between: marker 'o9' is not one of the object markers", 1},
+    {"markers_unknown_name",
+     "t01/markers.csv: marker: 'thumb_tip' (study.yaml camera.markers.thumb) has no row; the file names: "
+     "index_dip, index_mcp, index_pip, index_tip, thumb_ip, thumb_mcp, thumbtip",
+     1},
+    {"leds_missing_name",
+     "t01/leds.csv: led: 'thumb_object' (study.yaml camera.leds) has no row; the file names: index_object, "
+     "object_table",
+     1},
     {"many_problems", "t02/markers.csv:3:11: row has 5 cells; the header has 6", 5},
 };
 
@@ -196,7 +217,7 @@ TEST(ValidateStudy, EveryBadStudyProblemIsOneLineNamingFileLineAndField) {
     // LoadStudy throws the first of them (data-file problems show only when the data is read).
     const std::string n = c.name;
     if (n != "many_problems" && n != "forces_missing_column" && n != "no_trials" && n != "no_data" &&
-        n != "forces_without_section") {
+        n != "forces_without_section" && n != "markers_unknown_name" && n != "leds_missing_name") {
       EXPECT_THROW(LoadStudy(dir), InputError) << n;
     }
   }

@@ -220,6 +220,44 @@ TEST(AnalyzeTrialVideo, MissingScaleIsOneClearError) {
   fs::remove_all(d);
 }
 
+// markers.csv / leds.csv from another tracker: a name study.yaml lists with no row is an error
+// naming the file and the field; names study.yaml does not list are ignored and noted.
+TEST(CheckTrackNames, MissingNamesAreErrorsExtraNamesAreNoted) {
+  TrackTargets t;
+  t.object = {"o1", "o2"};
+  t.leds = {{"index_object", {}}, {"thumb_object", {}}};
+  MarkerTable m;
+  m.marker = {"o1", "o2", "wrist", "o1", "o2", "elbow"};
+  LedTable l;
+  l.led = {"index_object", "thumb_object"};
+  const auto notes = CheckTrackNames(t, m, "s/t1/markers.csv", &l, "s/t1/leds.csv");
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0], "markers.csv: not in study.yaml, ignored: elbow, wrist");
+  m.marker = {"o1", "o3"};
+  try {
+    CheckTrackNames(t, m, "s/t1/markers.csv", &l, "s/t1/leds.csv");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "marker");
+    EXPECT_EQ(
+        std::string(e.what()),
+        "s/t1/markers.csv: marker: 'o2' (study.yaml object markers) has no row; the file names: o1, o3");
+  }
+  m.marker = {"o1", "o2"};
+  l.led = {"index_object"};
+  try {
+    CheckTrackNames(t, m, "s/t1/markers.csv", &l, "s/t1/leds.csv");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "led");
+    EXPECT_NE(
+        std::string(e.what()).find("s/t1/leds.csv: led: 'thumb_object' (study.yaml camera.leds) has no row"),
+        std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(CheckTrackNames(t, m, "s/t1/markers.csv", nullptr, "").empty());  // no leds.csv: not checked
+}
+
 TEST(TrackVideo, BadFilesGiveOneLineErrors) {
   const fs::path d = TempDir("bad");
   TrackTargets t;

@@ -191,6 +191,24 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
   for (const auto& d : {all, s0, s1, merged, Temp("mixed")}) fs::remove_all(d);
 }
 
+// A markers.csv from another tracker that misnames a marker: the trial fails with the one-line
+// error (file, field, the names it has), the batch still writes its tables, exit 1.
+TEST(GraspAnalyzeGolden, MisnamedMarkerFailsTheTrialWithOneLine) {
+  const fs::path study =
+      fs::path(GRASPKIT_SOURCE_DIR) / "tests" / "data" / "bad" / "studies" / "markers_unknown_name";
+  const fs::path out = Temp("misnamed");
+  const std::string msg =
+      RunGraspOutput("analyze " + study.string() + " --no-report --out " + out.string(), 1);
+  const std::string line =
+      (study / "t01" / "markers.csv").string() +
+      ": marker: 'thumb_tip' (study.yaml camera.markers.thumb) has no row; the file names: "
+      "index_dip, index_mcp, index_pip, index_tip, thumb_ip, thumb_mcp, thumbtip";
+  EXPECT_NE(msg.find("trial t01: " + line), std::string::npos) << msg;
+  EXPECT_NE(msg.find("0 ok, 1 failed"), std::string::npos) << msg;
+  EXPECT_NE(Slurp(out / "trials.csv").find(line), std::string::npos);
+  fs::remove_all(out);
+}
+
 // Issue #9: `grasp demo` with no data arguments runs the chain on the shipped data and its page
 // opens (every reference resolves).
 TEST(GraspDemoGolden, RunsTheChainAndWritesOnePage) {

@@ -49,7 +49,16 @@ struct VideoTrialResult {
   int interpolated_samples = 0;
   bool gaps_used = false;
   VideoTrack track;  ///< markers / LEDs (from the video, or as read)
+  std::vector<std::string> notes;  ///< what was ignored, and why (trials.csv `notes`)
 };
+
+/// Checks the names in a trial's markers.csv / leds.csv (from `grasp track` or another tracker)
+/// against study.yaml: a marker or LED the study names that has no row throws InputError naming
+/// the file and the field (`marker` / `led`), since nothing derived from it could be measured; names
+/// the study does not list are ignored, and returned as one note per file.
+std::vector<std::string> CheckTrackNames(const TrackTargets& targets, const MarkerTable& markers,
+                                         const std::string& markers_file, const LedTable* leds,
+                                         const std::string& leds_file);
 
 /// Tracks the trial's video (or reads its markers.csv/leds.csv when it has no video) and derives
 /// the contact instants, displacement and finger motion. Throws InputError for bad input.
