@@ -352,15 +352,22 @@ std::map<std::string, int> NameMarkers(const std::vector<Blob>& blobs, const Tra
     throw InputError(source, static_cast<std::size_t>(frame), "markers",
                      "found " + std::to_string(blobs.size()) + " of the " + std::to_string(need) + " expected markers");
   // More blobs than markers: keep the most typical ones. A study's markers are printed alike, so
-  // clutter is what differs from the median blob in area or contrast, either way: a faint speck, or
-  // a pocket of table framed by the fingers and the palm (finger_motion: ~40× a marker's area at
-  // half its contrast, which ranking by prominence, contrast × area, used to keep instead of a mark).
+  // clutter is what differs from the typical mark in area or contrast, either way: a faint speck,
+  // or a pocket of table framed by the fingers and the palm (finger_motion: ~40× a mark's area at
+  // half its contrast, which ranking by prominence, contrast × area, alone kept instead of a mark).
+  // The typical mark is the median of the `need` most prominent blobs: marks, unless clutter
+  // outranks more than half of them (many faint specks do not move it).
   std::vector<int> idx(blobs.size());
   std::iota(idx.begin(), idx.end(), 0);
   if (blobs.size() > need) {
+    std::vector<int> top = idx;
+    std::stable_sort(top.begin(), top.end(), [&](int a, int b) {
+      return blobs[a].contrast * blobs[a].area_px > blobs[b].contrast * blobs[b].area_px;
+    });
+    top.resize(need);
     auto median = [&](double Blob::*field) {
       std::vector<double> v;
-      for (const auto& b : blobs) v.push_back(std::max(b.*field, 1e-9));
+      for (int i : top) v.push_back(std::max(blobs[i].*field, 1e-9));
       std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
       return v[v.size() / 2];
     };

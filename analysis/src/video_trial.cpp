@@ -29,9 +29,12 @@ std::vector<std::string> CheckTrackNames(const TrackTargets& targets, const Mark
                          const std::vector<std::pair<std::string, std::string>>& want,
                          const std::string& file, const char* field) {
     const std::set<std::string> have(rows.begin(), rows.end());
-    const auto list = [](const auto& names) {
+    const auto list = [](const auto& names) {  // at most 12 names: the message stays one readable line
       std::string s;
-      for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+      std::size_t k = 0;
+      for (const auto& n : names)
+        if (k++ < 12) s += (s.empty() ? "" : ", ") + n;
+      if (k > 12) s += ", … (" + std::to_string(k) + " in all)";
       return s.empty() ? std::string("none") : s;
     };
     std::set<std::string> wanted;
