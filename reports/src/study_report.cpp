@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -297,14 +298,23 @@ void DisplacementFigures(const Trials& tr, Writer& w) {
   }
 }
 
-void FingerMotionFigures(const Trials& tr, Writer& w) {
+// One ratio figure and one segment-angle figure over the trials `keep` admits; `stem_suffix`,
+// `title_suffix` and `cf` name the subset (a vision condition: thesis Fig. 5.17/5.18, 5.20/5.21).
+void FingerMotionFiguresOf(const Trials& tr, Writer& w, const std::function<bool(std::size_t)>& keep,
+                           const std::string& stem_suffix, const std::string& title_suffix,
+                           const std::string& caption_scope, const std::string& cf_ratio,
+                           const std::string& cf_theta) {
   const auto subjects = SortedUnique(tr, "subject");
+  const auto use = [&](std::size_t r, const std::string& s) {
+    return tr.Ok(r) && tr.Get(r, "subject") == s && keep(r);
+  };
   if (tr.Has("ratio_index")) {
     std::vector<double> x, y, e;
     for (std::size_t si = 0; si < subjects.size(); ++si) {
       std::vector<double> v;
       for (std::size_t r = 0; r < tr.t.rows.size(); ++r)
-        if (tr.Ok(r) && tr.Get(r, "subject") == subjects[si]) v.push_back(Num(tr.Get(r, "ratio_index")));
+        if (use(r, subjects[si]) && !tr.Get(r, "ratio_index").empty())
+          v.push_back(Num(tr.Get(r, "ratio_index")));
       const MeanSd m = Stats(v);
       if (m.n == 0) continue;
       x.push_back(static_cast<double>(si));
@@ -312,9 +322,12 @@ void FingerMotionFigures(const Trials& tr, Writer& w) {
       e.push_back(m.sd);
     }
     if (!x.empty()) {
-      Figure fig("Index share of fingertip travel (mean \u00b1 SD)", "subject", "index : (index + thumb) travel");
+      Figure fig("Index share of fingertip travel" + title_suffix + " (mean \u00b1 SD)", "subject",
+                 "index : (index + thumb) travel");
       fig.AddErrorBars(x, y, e, "index ratio", 0).AddHLine(0.5, "equal travel").SetXCategories(subjects).SetYRange(0, 1.05);
-      w.Save(fig, "finger_ratio", "Fingertip travel ratio index:thumb per subject (cf. thesis Fig. 5.17/5.18)",
+      w.Save(fig, "finger_ratio" + stem_suffix,
+             "Fingertip travel ratio index:thumb per subject, " + caption_scope + " (cf. thesis " + cf_ratio +
+                 ")",
              "Finger motion");
     }
   }
@@ -329,7 +342,7 @@ void FingerMotionFigures(const Trials& tr, Writer& w) {
       const std::string col = "theta" + std::to_string(k) + "_range_deg";
       if (!tr.Has(col)) continue;
       for (std::size_t r = 0; r < tr.t.rows.size(); ++r)
-        if (tr.Ok(r) && tr.Get(r, "subject") == s) xs.push_back(Num(tr.Get(r, col)));
+        if (use(r, s) && !tr.Get(r, col).empty()) xs.push_back(Num(tr.Get(r, col)));
       const MeanSd m = Stats(xs);
       v.push_back(m.mean);
       e.push_back(m.sd);
@@ -340,13 +353,34 @@ void FingerMotionFigures(const Trials& tr, Writer& w) {
   }
   if (any && vals.size() == subjects.size() && !vals.empty() && vals[0].size() == 5) {
     // theta*_range_deg is signed: θ(end) − θ(start) of the squeeze (analysis/kinematics.hpp).
-    Figure fig("Segment-angle change during the squeeze (mean \u00b1 SD)", "segment angle",
-               "\u03b8(end) \u2212 \u03b8(start) [deg]");
+    Figure fig("Segment-angle change during the squeeze" + title_suffix + " (mean \u00b1 SD)",
+               "segment angle", "\u03b8(end) \u2212 \u03b8(start) [deg]");
     fig.SetBars(cats, subjects, vals, errs);
     fig.AddHLine(0.0, "");
-    w.Save(fig, "theta_ranges", "Change of the segment angles \u03b81..\u03b85 from the start to the end of the squeeze "
-                                "per subject, signed (trials.csv theta*_range_deg; cf. thesis Fig. 5.20/5.21)",
+    w.Save(fig, "theta_ranges" + stem_suffix,
+           "Change of the segment angles \u03b81..\u03b85 from the start to the end of the squeeze per "
+           "subject, " +
+               caption_scope + ", signed (trials.csv theta*_range_deg; cf. thesis " + cf_theta + ")",
            "Finger motion");
+  }
+}
+
+void FingerMotionFigures(const Trials& tr, Writer& w) {
+  FingerMotionFiguresOf(
+      tr, w, [](std::size_t) { return true; }, "", "", "all conditions pooled", "Fig. 5.17/5.18",
+      "Fig. 5.20/5.21");
+  // The thesis draws the two vision conditions apart: without (Fig. 5.17, 5.20), with (5.18, 5.21).
+  if (!tr.Has("vision")) return;
+  for (const std::string v : {"false", "true"}) {
+    bool present = false;
+    for (std::size_t r = 0; r < tr.t.rows.size() && !present; ++r)
+      present = tr.Ok(r) && tr.Get(r, "vision") == v;
+    if (!present) continue;
+    const bool with = v == "true";
+    FingerMotionFiguresOf(
+        tr, w, [&](std::size_t r) { return tr.Get(r, "vision") == v; }, "_vision_" + v,
+        with ? ", with vision" : ", without vision", with ? "with vision" : "without vision",
+        with ? "Fig. 5.18" : "Fig. 5.17", with ? "Fig. 5.21" : "Fig. 5.20");
   }
 }
 

@@ -100,13 +100,24 @@ TEST(GraspAnalyzeGolden, EveryShippedSampleGivesItsFilesFiguresAndPage) {
     std::vector<const char*> marker_trials;  ///< Fig. 5.4 examples (first index-, thumb-, both-first trial)
   };
   const std::vector<Case> cases = {
-      {"contact_force", {"trials.csv", "first_finger_counts.csv", "patterns.csv", "first_force.csv", "displacement.csv", "run.yaml",
-                         "figures/first_force.png", "figures/dfdt_patterns.png", "figures/first_finger.png",
-                         "figures/displacement_phase_finger.png", "figures/forces_closeup_S1-01.png",
-                         "figures/forces_closeup_S1-01.svg"}, 17, {"S1-01", "S1-03", "S1-04"}},
-      {"displacement", {"trials.csv", "displacement.csv", "figures/displacement.png", "figures/displacement_phase.png",
-                        "figures/displacement_phase_finger.png"}, 10, {"S1-01", "S1-02", "S2-07"}},
-      {"finger_motion", {"trials.csv", "figures/finger_ratio.png", "figures/theta_ranges.png"}, 2, {}},
+      {"contact_force",
+       {"trials.csv", "first_finger_counts.csv", "patterns.csv", "first_force.csv", "displacement.csv",
+        "run.yaml", "figures/first_force.png", "figures/dfdt_patterns.png", "figures/first_finger.png",
+        "figures/displacement_phase_finger.png", "figures/forces_closeup_S1-01.png",
+        "figures/forces_closeup_S1-01.svg"},
+       17,
+       {"S1-01", "S1-03", "S1-04"}},
+      {"displacement",
+       {"trials.csv", "displacement.csv", "figures/displacement.png", "figures/displacement_phase.png",
+        "figures/displacement_phase_finger.png"},
+       10,
+       {"S1-01", "S1-02", "S2-07"}},
+      {"finger_motion",
+       {"trials.csv", "figures/finger_ratio.png", "figures/theta_ranges.png",
+        "figures/finger_ratio_vision_false.png", "figures/finger_ratio_vision_true.png",
+        "figures/theta_ranges_vision_false.png", "figures/theta_ranges_vision_true.svg"},
+       6,
+       {}},
   };
   for (const auto& c : cases) {
     const fs::path out = Temp(c.study);
@@ -130,6 +141,11 @@ TEST(GraspAnalyzeGolden, EveryShippedSampleGivesItsFilesFiguresAndPage) {
     }
     if (std::string(c.study) == "finger_motion") {  // held from the start: no first contact to count
       EXPECT_FALSE(fs::exists(out / "figures/first_finger.png"));
+      // The vision conditions apart, as the thesis draws them: without (Fig. 5.17, 5.20), with (5.18, 5.21).
+      for (const char* cf : {"without vision (cf. thesis Fig. 5.17)", "with vision (cf. thesis Fig. 5.18)",
+                             "without vision, signed (trials.csv theta*_range_deg; cf. thesis Fig. 5.20)",
+                             "with vision, signed (trials.csv theta*_range_deg; cf. thesis Fig. 5.21)"})
+        EXPECT_NE(html.find(cf), std::string::npos) << cf;
     }
     if (std::string(c.study) == "contact_force") {  // Fig. 5.9 close-up, one per pattern example
       EXPECT_NE(html.find("src=\"figures/forces_closeup_S1-01.png\""), std::string::npos);

@@ -87,6 +87,46 @@ TEST(StudyReport, WritesFiguresPageAndMatchingTables) {
   fs::remove_all(dir);
 }
 
+// finger_motion results with the thesis's vision condition: the pooled figures plus one ratio and
+// one angle figure per condition (Fig. 5.17/5.18, 5.20/5.21); a condition without an ok trial
+// draws nothing.
+TEST(StudyReport, FingerMotionFiguresPerVisionCondition) {
+  const fs::path dir = fs::temp_directory_path() / ("graspkit_report_vision_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  CsvWriter w({"trial", "subject", "vision", "status", "ratio_index", "theta1_range_deg", "theta2_range_deg",
+               "theta3_range_deg", "theta4_range_deg", "theta5_range_deg"});
+  for (const char* s : {"S1", "S2"})
+    for (const char* v : {"false", "true"})
+      w.Row()
+          .Add(std::string(s) + v)
+          .Add(s)
+          .Add(v)
+          .Add("ok")
+          .Add(0.8)
+          .Add(-5.0)
+          .Add(2.0)
+          .Add(9.0)
+          .Add(4.0)
+          .Add(-3.0);
+  w.WriteAtomic(dir / "trials.csv");
+  ReportSummary s = WriteStudyReport(dir);
+  EXPECT_EQ(s.figures, 6u);
+  for (const char* f : {"finger_ratio_vision_false.png", "finger_ratio_vision_true.png",
+                        "theta_ranges_vision_false.png", "theta_ranges_vision_true.png"})
+    EXPECT_TRUE(fs::exists(dir / "figures" / f)) << f;
+  // Only the vision=false trials ok: the 'true' figures are not drawn.
+  CsvWriter u({"trial", "subject", "vision", "status", "ratio_index"});
+  u.Row().Add("a").Add("S1").Add("false").Add("ok").Add(0.7);
+  u.Row().Add("b").Add("S1").Add("true").Add("video: unreadable").Add("");
+  fs::remove_all(dir);
+  u.WriteAtomic(dir / "trials.csv");
+  s = WriteStudyReport(dir);
+  EXPECT_EQ(s.figures, 2u);  // finger_ratio, finger_ratio_vision_false
+  EXPECT_TRUE(fs::exists(dir / "figures" / "finger_ratio_vision_false.png"));
+  EXPECT_FALSE(fs::exists(dir / "figures" / "finger_ratio_vision_true.png"));
+  fs::remove_all(dir);
+}
+
 TEST(StudyReport, RefusesFolderWithoutTrials) {
   const fs::path dir = fs::temp_directory_path() / ("graspkit_report_empty_" + std::to_string(::getpid()));
   fs::create_directories(dir);
