@@ -298,15 +298,21 @@ void DisplacementFigures(const Trials& tr, Writer& w) {
   }
 }
 
-// One ratio figure and one segment-angle figure over the trials `keep` admits; `stem_suffix`,
-// `title_suffix` and `cf` name the subset (a vision condition: thesis Fig. 5.17/5.18, 5.20/5.21).
-void FingerMotionFiguresOf(const Trials& tr, Writer& w, const std::function<bool(std::size_t)>& keep,
-                           const std::string& stem_suffix, const std::string& title_suffix,
-                           const std::string& caption_scope, const std::string& cf_ratio,
-                           const std::string& cf_theta) {
+// A subset of the trials for the finger-motion figures: all of them (no label) or one condition.
+struct FingerMotionSubset {
+  std::function<bool(std::size_t)> keep;  // trials.csv row → in the subset
+  std::string stem_suffix;                // appended to the figure files' stems
+  std::string label;                      // "" = all trials pooled; else the condition, e.g. "with vision"
+  std::string cf_ratio, cf_theta;         // the thesis figures they correspond to
+};
+
+// One ratio figure and one segment-angle figure over the subset's ok trials (none when it has none).
+void FingerMotionFiguresOf(const Trials& tr, Writer& w, const FingerMotionSubset& sub) {
+  const std::string title_suffix = sub.label.empty() ? "" : ", " + sub.label;
+  const std::string caption_scope = sub.label.empty() ? "all conditions pooled" : sub.label;
   const auto subjects = SortedUnique(tr, "subject");
   const auto use = [&](std::size_t r, const std::string& s) {
-    return tr.Ok(r) && tr.Get(r, "subject") == s && keep(r);
+    return tr.Ok(r) && tr.Get(r, "subject") == s && sub.keep(r);
   };
   if (tr.Has("ratio_index")) {
     std::vector<double> x, y, e;
@@ -325,9 +331,9 @@ void FingerMotionFiguresOf(const Trials& tr, Writer& w, const std::function<bool
       Figure fig("Index share of fingertip travel" + title_suffix + " (mean \u00b1 SD)", "subject",
                  "index : (index + thumb) travel");
       fig.AddErrorBars(x, y, e, "index ratio", 0).AddHLine(0.5, "equal travel").SetXCategories(subjects).SetYRange(0, 1.05);
-      w.Save(fig, "finger_ratio" + stem_suffix,
-             "Fingertip travel ratio index:thumb per subject, " + caption_scope + " (cf. thesis " + cf_ratio +
-                 ")",
+      w.Save(fig, "finger_ratio" + sub.stem_suffix,
+             "Fingertip travel ratio index:thumb per subject, " + caption_scope + " (cf. thesis " +
+                 sub.cf_ratio + ")",
              "Finger motion");
     }
   }
@@ -357,30 +363,25 @@ void FingerMotionFiguresOf(const Trials& tr, Writer& w, const std::function<bool
                "segment angle", "\u03b8(end) \u2212 \u03b8(start) [deg]");
     fig.SetBars(cats, subjects, vals, errs);
     fig.AddHLine(0.0, "");
-    w.Save(fig, "theta_ranges" + stem_suffix,
+    w.Save(fig, "theta_ranges" + sub.stem_suffix,
            "Change of the segment angles \u03b81..\u03b85 from the start to the end of the squeeze per "
            "subject, " +
-               caption_scope + ", signed (trials.csv theta*_range_deg; cf. thesis " + cf_theta + ")",
+               caption_scope + ", signed (trials.csv theta*_range_deg; cf. thesis " + sub.cf_theta + ")",
            "Finger motion");
   }
 }
 
 void FingerMotionFigures(const Trials& tr, Writer& w) {
-  FingerMotionFiguresOf(
-      tr, w, [](std::size_t) { return true; }, "", "", "all conditions pooled", "Fig. 5.17/5.18",
-      "Fig. 5.20/5.21");
+  FingerMotionFiguresOf(tr, w,
+                        {[](std::size_t) { return true; }, "", "", "Fig. 5.17/5.18", "Fig. 5.20/5.21"});
   // The thesis draws the two vision conditions apart: without (Fig. 5.17, 5.20), with (5.18, 5.21).
   if (!tr.Has("vision")) return;
   for (const std::string v : {"false", "true"}) {
-    bool present = false;
-    for (std::size_t r = 0; r < tr.t.rows.size() && !present; ++r)
-      present = tr.Ok(r) && tr.Get(r, "vision") == v;
-    if (!present) continue;
     const bool with = v == "true";
-    FingerMotionFiguresOf(
-        tr, w, [&](std::size_t r) { return tr.Get(r, "vision") == v; }, "_vision_" + v,
-        with ? ", with vision" : ", without vision", with ? "with vision" : "without vision",
-        with ? "Fig. 5.18" : "Fig. 5.17", with ? "Fig. 5.21" : "Fig. 5.20");
+    FingerMotionFiguresOf(tr, w,
+                          {[&](std::size_t r) { return tr.Get(r, "vision") == v; }, "_vision_" + v,
+                           with ? "with vision" : "without vision", with ? "Fig. 5.18" : "Fig. 5.17",
+                           with ? "Fig. 5.21" : "Fig. 5.20"});
   }
 }
 

@@ -4,10 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
+#include <tuple>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -233,28 +234,27 @@ TEST(CheckTrackNames, MissingNamesAreErrorsExtraNamesAreNoted) {
   const auto notes = CheckTrackNames(t, m, "s/t1/markers.csv", &l, "s/t1/leds.csv");
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_EQ(notes[0], "markers.csv: not in study.yaml, ignored: elbow, wrist");
+  // The InputError's field and message, or {"", "(accepted)"}.
+  const auto failure = [&]() -> std::pair<std::string, std::string> {
+    try {
+      CheckTrackNames(t, m, "s/t1/markers.csv", &l, "s/t1/leds.csv");
+    } catch (const InputError& e) {
+      return {e.field(), e.what()};
+    }
+    return {"", "(accepted)"};
+  };
   m.marker = {"o1", "o3"};
-  try {
-    CheckTrackNames(t, m, "s/t1/markers.csv", &l, "s/t1/leds.csv");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "marker");
-    EXPECT_EQ(
-        std::string(e.what()),
-        "s/t1/markers.csv: marker: 'o2' (study.yaml object markers) has no row; the file names: o1, o3");
-  }
+  auto [field, what] = failure();
+  EXPECT_EQ(field, "marker");
+  EXPECT_EQ(what,
+            "s/t1/markers.csv: marker: 'o2' (study.yaml object markers) has no row; the file names: o1, o3");
   m.marker = {"o1", "o2"};
   l.led = {"index_object"};
-  try {
-    CheckTrackNames(t, m, "s/t1/markers.csv", &l, "s/t1/leds.csv");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "led");
-    EXPECT_NE(
-        std::string(e.what()).find("s/t1/leds.csv: led: 'thumb_object' (study.yaml camera.leds) has no row"),
-        std::string::npos)
-        << e.what();
-  }
+  std::tie(field, what) = failure();
+  EXPECT_EQ(field, "led");
+  EXPECT_NE(what.find("s/t1/leds.csv: led: 'thumb_object' (study.yaml camera.leds) has no row"),
+            std::string::npos)
+      << what;
   EXPECT_TRUE(CheckTrackNames(t, m, "s/t1/markers.csv", nullptr, "").empty());  // no leds.csv: not checked
 }
 

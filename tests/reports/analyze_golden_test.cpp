@@ -14,6 +14,7 @@
 
 #include "graspkit/reports/html.hpp"
 
+#include "../cli/run_grasp.hpp"
 #include "page_refs.hpp"
 
 namespace fs = std::filesystem;
@@ -25,18 +26,6 @@ namespace {
 int RunGrasp(const std::string& args) {
   const std::string cmd = std::string(GRASPKIT_GRASP_EXE) + " " + args + " > /dev/null 2>&1";
   return WEXITSTATUS(std::system(cmd.c_str()));
-}
-
-/// Runs `grasp ARGS`, expects exit code `rc`, returns what it printed (stdout and stderr).
-std::string RunGraspOutput(const std::string& args, int rc) {
-  const std::string cmd = std::string(GRASPKIT_GRASP_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (p && fgets(buf, sizeof buf, p)) out += buf;
-  const int st = p ? pclose(p) : -1;
-  EXPECT_EQ(st >= 0 && WIFEXITED(st) ? WEXITSTATUS(st) : -1, rc) << args << "\n" << out;
-  return out;
 }
 
 std::string Slurp(const fs::path& p) {
@@ -195,8 +184,10 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
     other = other.substr(0, at) + "toolkit: graspkit 0.0.9 (git 000000000000)\n";
     std::ofstream(s1 / "run.yaml") << other;
     const fs::path mixed = Temp("mixed");
-    const std::string msg =
-        RunGraspOutput("merge " + s0.string() + " " + s1.string() + " --out " + mixed.string(), 3);
+    int rc = -1;
+    const std::string msg = graspkit::test::RunGrasp(
+        "merge " + s0.string() + " " + s1.string() + " --out " + mixed.string(), &rc);
+    EXPECT_EQ(rc, 3) << msg;
     EXPECT_NE(msg.find((s1 / "run.yaml").string() + ": toolkit: shard analysed by 'graspkit 0.0.9"),
               std::string::npos)
         << msg;
@@ -213,8 +204,10 @@ TEST(GraspAnalyzeGolden, MisnamedMarkerFailsTheTrialWithOneLine) {
   const fs::path study =
       fs::path(GRASPKIT_SOURCE_DIR) / "tests" / "data" / "bad" / "studies" / "markers_unknown_name";
   const fs::path out = Temp("misnamed");
+  int rc = -1;
   const std::string msg =
-      RunGraspOutput("analyze " + study.string() + " --no-report --out " + out.string(), 1);
+      graspkit::test::RunGrasp("analyze " + study.string() + " --no-report --out " + out.string(), &rc);
+  EXPECT_EQ(rc, 1) << msg;
   const std::string line =
       (study / "t01" / "markers.csv").string() +
       ": marker: 'thumb_tip' (study.yaml camera.markers.thumb) has no row; the file names: "
