@@ -35,10 +35,13 @@ void setup_tune(CLI::App& app) {
     if (!rq.human.empty()) rq.human_hold_N = analysis::ReadHumanFirstContactForceN(rq.human, &rq.human_source);
     const control::TuneRun run = control::RunTune(rq);
     const auto& t = run.result;
-    std::cout << "first-contact threshold/hold " << FormatNumber(run.hold_N) << " N (" << run.hold_source << ")\n"
-              << "tuning set (" << run.scenarios << " scenarios): cost " << FormatNumber(t.initial.cost) << " -> "
-              << FormatNumber(t.tuned.cost) << ", violations " << t.initial.violations << " -> " << t.tuned.violations
-              << "\n";
+    std::cout << "first-contact threshold/hold " << FormatNumber(run.hold_N) << " N (" << run.hold_source
+              << ")\n";
+    if (!t.sim_note.empty()) std::cout << "tuning set: " << t.sim_note << "\n";
+    if (!run.holdout_sim_note.empty()) std::cout << "held-out set: " << run.holdout_sim_note << "\n";
+    std::cout << "tuning set (" << run.scenarios << " scenarios): cost " << FormatNumber(t.initial.cost)
+              << " -> " << FormatNumber(t.tuned.cost) << ", violations " << t.initial.violations << " -> "
+              << t.tuned.violations << "\n";
     if (run.holdout_scenarios > 0)
       std::cout << "held-out set (" << run.holdout_scenarios << " scenarios): start cost " << FormatNumber(run.holdout_start.cost)
                 << " (" << run.holdout_start.violations << " violations), tuned " << FormatNumber(run.holdout_tuned.cost)

@@ -1092,7 +1092,14 @@ bool SimOptions::IsValid(std::string* why) const {
   return true;
 }
 
-SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scenario& sc, const SimOptions& opt) {
+namespace {
+
+// Appended to every failure of the integration or of the state checks; SimulateGrasp replaces it
+// for RK4 once it knows whether the gains or the fixed step are to blame.
+constexpr const char* kUnstableHint = "; the gains are probably unstable";
+
+SimResult SimulateOnce(const GraspModel& model, const Gains& gains, const Scenario& sc,
+                       const SimOptions& opt) {
   std::string why;
   if (!sc.IsValid(&why)) throw InputError("scenario " + sc.name, why);
   if (!gains.IsValid(&why)) throw InputError("gains", why);
@@ -1202,14 +1209,15 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
   auto check_state = [&]() -> bool {
     for (int k = 0; k < kN; ++k)
       if (!std::isfinite(y[k])) {
-        fail(SimStatus::kDiverged, "state became non-finite at " + At(t) + "; the gains are probably unstable");
+        fail(SimStatus::kDiverged, "state became non-finite at " + At(t) + kUnstableHint);
         return false;
       }
     for (int i = 0; i < 2; ++i) {
       const double travel = 1e3 * std::max(std::abs(y[5 * i + models::kX]), std::abs(y[5 * i + models::kY]));
       if (travel > opt.stroke_mm) {
-        fail(SimStatus::kDiverged, "finger " + std::to_string(i + 1) + " left its " + FormatNumber(opt.stroke_mm) +
-                                       " mm stroke at " + At(t) + "; the gains are probably unstable");
+        fail(SimStatus::kDiverged, "finger " + std::to_string(i + 1) + " left its " +
+                                       FormatNumber(opt.stroke_mm) + " mm stroke at " + At(t) +
+                                       kUnstableHint);
         return false;
       }
     }
@@ -1306,8 +1314,8 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
       const Advance a = stepper->Step(tout, t_stop, y.data());
       t = a.t;
       if (a.kind == Advance::kFailed) {
-        fail(SimStatus::kSolverFailed, a.message + " at " + At(t) + " (of " + FormatNumber(t_end) +
-                                           " s); the gains are probably unstable");
+        fail(SimStatus::kSolverFailed,
+             a.message + " at " + At(t) + " (of " + FormatNumber(t_end) + " s)" + kUnstableHint);
         running = false;
         break;
       }
@@ -1413,6 +1421,35 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
   m.final_force2_N = y[kPhi + 1];
   std::stable_sort(res.events.begin(), res.events.end(),
                    [](const SimEvent& a, const SimEvent& b) { return a.t_s < b.t_s; });
+  return res;
+}
+
+}  // namespace
+
+SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scenario& sc,
+                        const SimOptions& opt) {
+  SimResult res = SimulateOnce(model, gains, sc, opt);
+  const auto failed = [](const SimResult& r) {
+    return r.status == SimStatus::kSolverFailed || r.status == SimStatus::kDiverged;
+  };
+  if (opt.integrator != Integrator::kRk4 || !opt.diagnose_rk4 || !failed(res)) return res;
+  // A fixed step has no error control: past its stability limit (h·|λ| ≈ 2.8 for RK4) a stiffer
+  // plant (a stiff finger model, a fast gauge filter) blows up exactly as unstable gains do. The
+  // same grasp under CVODE BDF, which picks its own steps, tells the two apart.
+  SimOptions bdf = opt;
+  bdf.integrator = Integrator::kCvodeBdf;
+  bdf.output_dt_s = 0.0;
+  const SimResult check = SimulateOnce(model, gains, sc, bdf);
+  const std::size_t hint = res.message.rfind(kUnstableHint);
+  if (hint != std::string::npos) res.message.erase(hint);
+  res.rk4_step_too_large = !failed(check);
+  if (res.rk4_step_too_large)
+    res.message += "; CVODE BDF runs the same grasp to t = " + FormatNumber(check.t_reached_s) +
+                   " s, so the RK4 step (" + FormatNumber(1e3 * opt.rk4_step_s) +
+                   " ms) is too large for this plant: take a smaller step or another integrator";
+  else
+    res.message += "; CVODE BDF fails too (at t = " + FormatNumber(check.t_reached_s) +
+                   " s): the gains are probably unstable";
   return res;
 }
 

@@ -111,6 +111,7 @@ ScenarioScore Score(const SimResult& r, const Scenario& s, const Gains& g, const
 
 SimOptions QuietSim(SimOptions o) {
   o.output_dt_s = 0.0;
+  o.diagnose_rk4 = false;  // StableTuningSim has checked the step; failing candidates cost no BDF rerun
   return o;
 }
 
@@ -165,6 +166,39 @@ std::vector<Scenario> LoadScenarioSet(const std::filesystem::path& path, const S
   }
   if (out.empty()) throw InputError(path.string(), 0, "scenarios", "no scenarios in the file");
   return out;
+}
+
+SimOptions StableTuningSim(const GraspModel& model, const Gains& gains,
+                           const std::vector<Scenario>& scenarios, const SimOptions& sim, int jobs,
+                           std::string* note) {
+  if (sim.integrator != Integrator::kRk4) return sim;
+  SimOptions o = sim;
+  o.output_dt_s = 0.0;
+  o.diagnose_rk4 = true;
+  constexpr int kMaxHalvings = 5;
+  for (int halvings = 0;; ++halvings) {
+    std::vector<SimResult> runs(scenarios.size());
+    tbb::task_arena arena(jobs > 0 ? jobs : tbb::task_arena::automatic);
+    arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, scenarios.size(),
+                        [&](std::size_t i) { runs[i] = SimulateGrasp(model, gains, scenarios[i], o); });
+    });
+    const auto bad =
+        std::find_if(runs.begin(), runs.end(), [](const SimResult& r) { return r.rk4_step_too_large; });
+    if (bad == runs.end()) break;
+    if (halvings == kMaxHalvings)
+      throw InputError("scenario " + bad->scenario, 0, "",
+                       "the tuner's RK4 fails even at a step of " + FormatNumber(1e3 * o.rk4_step_s) +
+                           " ms: " + bad->message);
+    if (note != nullptr)
+      *note = "RK4 step " + FormatNumber(1e3 * sim.rk4_step_s) + " ms diverged on scenario " + bad->scenario +
+              " where CVODE BDF does not";
+    o.rk4_step_s *= 0.5;
+  }
+  if (note != nullptr && !note->empty()) *note += "; tuned with " + FormatNumber(1e3 * o.rk4_step_s) + " ms";
+  SimOptions stable = sim;
+  stable.rk4_step_s = o.rk4_step_s;
+  return stable;
 }
 
 Evaluation EvaluateGains(const GraspModel& model, const Gains& gains, const std::vector<Scenario>& scenarios,
@@ -233,7 +267,10 @@ TuneResult TuneGains(const GraspModel& model, const Gains& start, const std::vec
   if (scenarios.empty()) throw InputError("tune scenarios", 0, "", "no scenarios to tune on");
   const auto t0 = std::chrono::steady_clock::now();
   TuneResult res;
-  res.initial = EvaluateGains(model, start, scenarios, options.weights, options.sim, options.jobs);
+  TuneOptions o = options;
+  o.sim = StableTuningSim(model, start, scenarios, options.sim, options.jobs, &res.sim_note);
+  res.sim = o.sim;
+  res.initial = EvaluateGains(model, start, scenarios, o.weights, o.sim, o.jobs);
 
   optim::Problem problem;
   problem.lower.resize(kNumVars);
@@ -253,7 +290,7 @@ TuneResult TuneGains(const GraspModel& model, const Gains& start, const std::vec
   Progress progress("tune", static_cast<std::size_t>(options.max_evaluations), options.show_progress ? -1 : 0);
   const optim::Summary summary = optim::Minimize(
       [&](const optim::Vector& x) {
-        const double c = EvaluateGains(model, FromVector(x, start), scenarios, options.weights, options.sim, options.jobs).cost;
+        const double c = EvaluateGains(model, FromVector(x, start), scenarios, o.weights, o.sim, o.jobs).cost;
         progress.Tick();
         return c;
       },
@@ -261,7 +298,7 @@ TuneResult TuneGains(const GraspModel& model, const Gains& start, const std::vec
   progress.Finish();
 
   Gains best = FromVector(summary.best_x, start);
-  res.tuned = EvaluateGains(model, best, scenarios, options.weights, options.sim, options.jobs);
+  res.tuned = EvaluateGains(model, best, scenarios, o.weights, o.sim, o.jobs);
   if (res.tuned.cost > res.initial.cost) {  // never hand back something worse than the start
     best = start;
     res.tuned = res.initial;
@@ -272,7 +309,7 @@ TuneResult TuneGains(const GraspModel& model, const Gains& start, const std::vec
   base.offset_mm = 0.0;
   base.k_t_scale = base.R_scale = base.friction_scale = 1.0;
   base.d1_mm = base.d2_mm = 0.5 * (scenarios.front().d1_mm + scenarios.front().d2_mm);
-  res.envelope_mm = RobustnessEnvelopeMm(model, best, base, options);
+  res.envelope_mm = RobustnessEnvelopeMm(model, best, base, o);
   if (res.envelope_mm > 0) best.positioning.handoff_tolerance_mm = res.envelope_mm;
   best.provenance["envelope_mm"] = FormatNumber(res.envelope_mm);
   best.provenance["scenarios"] = std::to_string(scenarios.size());
@@ -283,6 +320,7 @@ TuneResult TuneGains(const GraspModel& model, const Gains& start, const std::vec
   best.provenance["evaluations"] = std::to_string(summary.evaluations);
   best.provenance["optimizer"] = std::string(optim::MethodName(opt.method)) + ", " +
                                  std::string(optim::TerminationName(summary.termination));
+  if (o.sim.integrator == Integrator::kRk4) best.provenance["rk4_step_s"] = FormatNumber(o.sim.rk4_step_s);
   best.provenance["source"] = "grasp tune";
   res.gains = best;
   res.evaluations = summary.evaluations;

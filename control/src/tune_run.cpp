@@ -40,8 +40,11 @@ TuneRun RunTune(const TuneRequest& rq) {
     hs.seed = rq.seed + 1000003;  // a different, still deterministic set the tuner never saw
     const std::vector<Scenario> held = MakeScenarioSet(Scenario{}, hs);
     run.holdout_scenarios = held.size();
-    run.holdout_start = EvaluateGains(model, start, held, opt.weights, opt.sim, opt.jobs);
-    run.holdout_tuned = EvaluateGains(model, run.result.gains, held, opt.weights, opt.sim, opt.jobs);
+    // The step the tuner settled on, checked on these scenarios too (they are new to it).
+    const SimOptions sim =
+        StableTuningSim(model, start, held, run.result.sim, opt.jobs, &run.holdout_sim_note);
+    run.holdout_start = EvaluateGains(model, start, held, opt.weights, sim, opt.jobs);
+    run.holdout_tuned = EvaluateGains(model, run.result.gains, held, opt.weights, sim, opt.jobs);
     run.result.gains.provenance["holdout_scenarios"] = std::to_string(held.size());
     run.result.gains.provenance["holdout_cost_start"] = FormatNumber(run.holdout_start.cost);
     run.result.gains.provenance["holdout_cost_tuned"] = FormatNumber(run.holdout_tuned.cost);

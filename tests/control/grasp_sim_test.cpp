@@ -287,7 +287,46 @@ TEST(GraspSim, UnstableGainsEndWithAClearMessageAndTheTimeReached) {
     EXPECT_GT(r.t_reached_s, 0.5) << IntegratorName(integrator);  // the approach was fine; the grip blew up
     EXPECT_NE(r.message.find("t = "), std::string::npos) << r.message;
     EXPECT_NE(r.message.find("unstable"), std::string::npos) << r.message;
+    EXPECT_FALSE(r.rk4_step_too_large);
   }
+  // RK4 has checked its failure against CVODE BDF, which fails too.
+  SimOptions o = Quiet();
+  o.integrator = Integrator::kRk4;
+  const SimResult r = SimulateGrasp(DefaultModel(), g, Scenario{}, o);
+  EXPECT_NE(r.message.find("CVODE BDF fails too"), std::string::npos) << r.message;
+}
+
+// A gauge low-pass of 5 kHz is a real mode at λ = −2π·5000 s⁻¹, far faster than the finger's (≈ 2.6e3
+// rad/s in contact). RK4 is stable for h·|λ| < 2.785 (real axis): h < 88.7 µs. At the default 0.2 ms it
+// diverges with gains that are fine; the failure must say so, not blame the gains.
+TEST(GraspSim, Rk4StepBeyondItsStabilityLimitIsToldFromUnstableGains) {
+  Scenario s;
+  s.gauge_lowpass_hz = 5000;
+  const double lambda = 2 * M_PI * s.gauge_lowpass_hz;
+  SimOptions o = Quiet();
+  o.integrator = Integrator::kRk4;
+  ASSERT_GT(o.rk4_step_s * lambda, 2.785);
+  const SimResult r = SimulateGrasp(DefaultModel(), Gains{}, s, o);
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(r.rk4_step_too_large);
+  EXPECT_NE(r.message.find("CVODE BDF runs the same grasp to t = 3 s"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("RK4 step (0.2 ms) is too large"), std::string::npos) << r.message;
+  EXPECT_EQ(r.message.find("gains are probably unstable"), std::string::npos) << r.message;
+  // Without the check the message keeps the generic hint (the tuner's candidates run this way).
+  o.diagnose_rk4 = false;
+  const SimResult quiet = SimulateGrasp(DefaultModel(), Gains{}, s, o);
+  EXPECT_FALSE(quiet.ok());
+  EXPECT_FALSE(quiet.rk4_step_too_large);
+  EXPECT_NE(quiet.message.find("gains are probably unstable"), std::string::npos) << quiet.message;
+  // Inside the limit RK4 runs it and agrees with CVODE on the contact instants.
+  o.rk4_step_s = 5e-5;
+  ASSERT_LT(o.rk4_step_s * lambda, 2.785);
+  const SimResult rk = SimulateGrasp(DefaultModel(), Gains{}, s, o);
+  ASSERT_TRUE(rk.ok()) << rk.message;
+  const SimResult cv = SimulateGrasp(DefaultModel(), Gains{}, s, Quiet());
+  ASSERT_TRUE(cv.ok()) << cv.message;
+  EXPECT_NEAR(rk.metrics.t_contact1_s, cv.metrics.t_contact1_s, 1e-6);
+  EXPECT_NEAR(rk.metrics.t_contact2_s, cv.metrics.t_contact2_s, 1e-6);
 }
 
 TEST(GraspSim, NonsenseScenariosAreRefused) {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "graspkit/control/tune_run.hpp"
+#include "graspkit/models/error.hpp"
 
 using namespace graspkit::control;
 
@@ -91,4 +92,57 @@ TEST(TuneGains, BeatsHandSetGainsOnHeldOutScenarios) {
   EXPECT_EQ(again.result.tuned.cost, run.result.tuned.cost);
 #endif
   std::filesystem::remove(rq.out);
+}
+
+// The tuner's fixed RK4 step is halved until it is inside RK4's stability limit on every scenario:
+// with a 5 kHz gauge filter (λ = −2π·5000 s⁻¹, limit h·|λ| < 2.785, h < 88.7 µs) 0.2 ms → 0.1 → 0.05 ms.
+TEST(StableTuningSim, HalvesTheRk4StepUntilEveryScenarioRuns) {
+  Scenario plain, fast;
+  fast.name = "fast-gauge";
+  fast.gauge_lowpass_hz = 5000;
+  SimOptions rk4;
+  rk4.integrator = Integrator::kRk4;
+  std::string note;
+  EXPECT_EQ(StableTuningSim(Model(), Gains{}, {plain}, rk4, 2, &note).rk4_step_s, 2e-4);
+  EXPECT_TRUE(note.empty()) << note;
+  const SimOptions got = StableTuningSim(Model(), Gains{}, {plain, fast}, rk4, 2, &note);
+  EXPECT_EQ(got.rk4_step_s, 5e-5);
+  EXPECT_LT(got.rk4_step_s * 2 * M_PI * 5000, 2.785);
+  EXPECT_GT(2 * got.rk4_step_s * 2 * M_PI * 5000, 2.785);
+  EXPECT_NE(note.find("scenario fast-gauge"), std::string::npos) << note;
+  EXPECT_NE(note.find("tuned with 0.05 ms"), std::string::npos) << note;
+  EXPECT_EQ(got.output_dt_s, rk4.output_dt_s);
+  // CVODE needs no such check; a filter 1/32 of the step cannot follow is refused by name.
+  SimOptions bdf;
+  EXPECT_EQ(StableTuningSim(Model(), Gains{}, {fast}, bdf, 2).integrator, Integrator::kCvodeBdf);
+  Scenario absurd = fast;
+  absurd.name = "absurd-gauge";
+  absurd.gauge_lowpass_hz = 1e6;
+  try {
+    StableTuningSim(Model(), Gains{}, {plain, absurd}, rk4, 2);
+    ADD_FAILURE() << "no error";
+  } catch (const graspkit::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scenario absurd-gauge"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("even at a step of 0.00625 ms"), std::string::npos) << e.what();
+  }
+}
+
+// TuneGains tunes with the step it checked, and says so in gains.yaml's provenance.
+TEST(TuneGains, TunesAStiffScenarioWithAStableRk4Step) {
+  Scenario fast;
+  fast.name = "fast-gauge";
+  fast.gauge_lowpass_hz = 5000;
+  TuneOptions o;
+  o.max_evaluations = 21;
+  o.jobs = 2;
+  o.envelope_max_offset_mm = 2;
+  const TuneResult r = TuneGains(Model(), Gains{}, {fast}, o);
+  EXPECT_EQ(r.sim.rk4_step_s, 5e-5);
+  EXPECT_FALSE(r.sim_note.empty());
+  EXPECT_EQ(r.gains.provenance.at("rk4_step_s"), "5e-05");
+  // The hand-set gains simulate to the end once the step is stable (at 0.2 ms every candidate
+  // would have scored "simulation solver_failed"); on this object their first impact still
+  // exceeds the sliding limit.
+  EXPECT_EQ(r.initial.per_scenario[0].why, "first finger above the sliding limit");
+  EXPECT_EQ(r.tuned.per_scenario[0].why.find("simulation"), std::string::npos) << r.tuned.per_scenario[0].why;
 }

@@ -79,6 +79,9 @@ struct SimOptions {
   double max_wall_s = 120.0;     ///< wall-clock cap of one run
   double stroke_mm = 80.0;       ///< a finger beyond this travel has diverged
   double impact_window_s = 0.1;  ///< impact peak: from contact to this long after the finger switched law
+  /// When an RK4 run fails or diverges, run the same grasp under CVODE BDF to tell a step beyond
+  /// RK4's stability limit (SimResult::rk4_step_too_large) from unstable gains, and say which.
+  bool diagnose_rk4 = true;
   bool IsValid(std::string* why) const;
 };
 
@@ -148,6 +151,9 @@ struct SimResult {
   SolverStats stats;
   std::vector<TimeSample> series;  ///< every output_dt_s (empty if output_dt_s = 0)
   std::vector<SimEvent> events;
+  /// RK4 failed where CVODE BDF did not (SimOptions::diagnose_rk4): the fixed step, not the
+  /// gains, is the cause.
+  bool rk4_step_too_large = false;
   bool ok() const { return status == SimStatus::kOk; }
 };
 

@@ -96,8 +96,19 @@ Evaluation EvaluateGains(const GraspModel& model, const Gains& gains, const std:
 double RobustnessEnvelopeMm(const GraspModel& model, const Gains& gains, const Scenario& base,
                             const TuneOptions& options);
 
+/// The simulation options to tune with. For RK4 (the tuner's default) the fixed step is halved,
+/// up to five times, until `gains` run every scenario wherever CVODE BDF runs them too: a finger
+/// model stiffer than the thesis's or a fast gauge filter needs a smaller step than 0.2 ms. `note`
+/// (if given) says what was changed, and stays empty when nothing was. Throws InputError naming
+/// the scenario when even 1/32 of the step fails.
+SimOptions StableTuningSim(const GraspModel& model, const Gains& gains,
+                           const std::vector<Scenario>& scenarios, const SimOptions& sim, int jobs,
+                           std::string* note = nullptr);
+
 struct TuneResult {
   Gains gains;                 ///< tuned, with provenance and the hand-off tolerance filled in
+  SimOptions sim;              ///< what the candidates were simulated with (StableTuningSim)
+  std::string sim_note;        ///< non-empty when the RK4 step had to be reduced
   Evaluation initial, tuned;   ///< on the tuning scenarios
   double envelope_mm = 0;
   std::int64_t evaluations = 0;

@@ -28,6 +28,7 @@ struct TuneRun {
   std::string hold_source;
   std::size_t scenarios = 0, holdout_scenarios = 0;
   Evaluation holdout_start, holdout_tuned;  ///< on the held-out set (if any)
+  std::string holdout_sim_note;             ///< non-empty when the held-out set needed a smaller RK4 step
 };
 
 /// Throws InputError for unreadable inputs.
