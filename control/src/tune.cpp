@@ -126,6 +126,7 @@ bool TuneOptions::IsValid(std::string* why) const {
   if (jobs < 0) return fail("jobs must be >= 0");
   if (!(envelope_step_mm > 0) || !(envelope_max_offset_mm > 0)) return fail("envelope step and max offset must be > 0");
   if (!(envelope_max_disp_mm > 0) || !(envelope_max_lag_s > 0)) return fail("envelope limits must be > 0");
+  if (!(rk4_score_tolerance > 0)) return fail("rk4_score_tolerance must be > 0");
   return sim.IsValid(why);
 }
 
@@ -169,30 +170,56 @@ std::vector<Scenario> LoadScenarioSet(const std::filesystem::path& path, const S
 }
 
 SimOptions StableTuningSim(const GraspModel& model, const Gains& gains,
-                           const std::vector<Scenario>& scenarios, const SimOptions& sim, int jobs,
+                           const std::vector<Scenario>& scenarios, const TuneOptions& options,
                            std::string* note) {
+  const SimOptions& sim = options.sim;
+  const TuneWeights& weights = options.weights;
+  const int jobs = options.jobs;
   if (sim.integrator != Integrator::kRk4) return sim;
-  SimOptions o = sim;
-  o.output_dt_s = 0.0;
-  o.diagnose_rk4 = true;
-  constexpr int kMaxHalvings = 5;
-  for (int halvings = 0;; ++halvings) {
-    std::vector<SimResult> runs(scenarios.size());
-    tbb::task_arena arena(jobs > 0 ? jobs : tbb::task_arena::automatic);
+  const std::size_t n = scenarios.size();
+  tbb::task_arena arena(jobs > 0 ? jobs : tbb::task_arena::automatic);
+  auto run_all = [&](const SimOptions& o) {
+    std::vector<SimResult> runs(n);
     arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, scenarios.size(),
+      tbb::parallel_for(std::size_t{0}, n,
                         [&](std::size_t i) { runs[i] = SimulateGrasp(model, gains, scenarios[i], o); });
     });
-    const auto bad =
-        std::find_if(runs.begin(), runs.end(), [](const SimResult& r) { return r.rk4_step_too_large; });
-    if (bad == runs.end()) break;
+    return runs;
+  };
+  // CVODE BDF gives the scores the fixed step must reproduce. At rtol 1e-8: at its default 1e-6 its
+  // own score error (up to 4e-3 on the generated sets) is as large as RK4's at 0.2 ms.
+  SimOptions o = QuietSim(sim);
+  SimOptions bdf = o;
+  bdf.integrator = Integrator::kCvodeBdf;
+  bdf.rtol = 1e-8;
+  const std::vector<SimResult> ref = run_all(bdf);
+  std::vector<ScenarioScore> ref_score(n);
+  for (std::size_t i = 0; i < n; ++i) ref_score[i] = Score(ref[i], scenarios[i], gains, weights);
+  constexpr int kMaxHalvings = 5;
+  for (int halvings = 0;; ++halvings) {
+    const std::vector<SimResult> rk = run_all(o);
+    std::string why;  // the first scenario the step gets wrong
+    for (std::size_t i = 0; i < n && why.empty(); ++i) {
+      if (!ref[i].ok()) continue;  // CVODE itself failed or hit a cap there: no reference
+      if (!rk[i].ok()) {
+        why = "diverged on scenario " + scenarios[i].name + " where CVODE BDF does not";
+        continue;
+      }
+      const ScenarioScore sc = Score(rk[i], scenarios[i], gains, weights);
+      const double tol = options.rk4_score_tolerance * (1.0 + std::abs(ref_score[i].cost));
+      if (sc.why != ref_score[i].why || std::abs(sc.cost - ref_score[i].cost) > tol)
+        why = "scores scenario " + scenarios[i].name + " " + FormatNumber(sc.cost) +
+              (sc.why.empty() ? "" : " (" + sc.why + ")") + " where CVODE BDF scores " +
+              FormatNumber(ref_score[i].cost) +
+              (ref_score[i].why.empty() ? "" : " (" + ref_score[i].why + ")");
+    }
+    if (why.empty()) break;
     if (halvings == kMaxHalvings)
-      throw InputError("scenario " + bad->scenario, 0, "",
-                       "the tuner's RK4 fails even at a step of " + FormatNumber(1e3 * o.rk4_step_s) +
-                           " ms: " + bad->message);
-    if (note != nullptr)
-      *note = "RK4 step " + FormatNumber(1e3 * sim.rk4_step_s) + " ms diverged on scenario " + bad->scenario +
-              " where CVODE BDF does not";
+      throw InputError(
+          "tune scenarios", 0, "",
+          "the tuner's RK4 at a step of " + FormatNumber(1e3 * o.rk4_step_s) + " ms still " + why);
+    if (note != nullptr && note->empty())
+      *note = "RK4 step " + FormatNumber(1e3 * sim.rk4_step_s) + " ms " + why;
     o.rk4_step_s *= 0.5;
   }
   if (note != nullptr && !note->empty()) *note += "; tuned with " + FormatNumber(1e3 * o.rk4_step_s) + " ms";
@@ -268,7 +295,7 @@ TuneResult TuneGains(const GraspModel& model, const Gains& start, const std::vec
   const auto t0 = std::chrono::steady_clock::now();
   TuneResult res;
   TuneOptions o = options;
-  o.sim = StableTuningSim(model, start, scenarios, options.sim, options.jobs, &res.sim_note);
+  o.sim = StableTuningSim(model, start, scenarios, options, &res.sim_note);
   res.sim = o.sim;
   res.initial = EvaluateGains(model, start, scenarios, o.weights, o.sim, o.jobs);
 

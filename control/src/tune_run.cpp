@@ -41,8 +41,9 @@ TuneRun RunTune(const TuneRequest& rq) {
     const std::vector<Scenario> held = MakeScenarioSet(Scenario{}, hs);
     run.holdout_scenarios = held.size();
     // The step the tuner settled on, checked on these scenarios too (they are new to it).
-    const SimOptions sim =
-        StableTuningSim(model, start, held, run.result.sim, opt.jobs, &run.holdout_sim_note);
+    TuneOptions checked = opt;
+    checked.sim = run.result.sim;
+    const SimOptions sim = StableTuningSim(model, start, held, checked, &run.holdout_sim_note);
     run.holdout_start = EvaluateGains(model, start, held, opt.weights, sim, opt.jobs);
     run.holdout_tuned = EvaluateGains(model, run.result.gains, held, opt.weights, sim, opt.jobs);
     run.result.gains.provenance["holdout_scenarios"] = std::to_string(held.size());

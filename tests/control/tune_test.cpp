@@ -100,31 +100,54 @@ TEST(StableTuningSim, HalvesTheRk4StepUntilEveryScenarioRuns) {
   Scenario plain, fast;
   fast.name = "fast-gauge";
   fast.gauge_lowpass_hz = 5000;
-  SimOptions rk4;
-  rk4.integrator = Integrator::kRk4;
+  TuneOptions rk4;
+  rk4.jobs = 2;
+  ASSERT_EQ(rk4.sim.integrator, Integrator::kRk4);
   std::string note;
-  EXPECT_EQ(StableTuningSim(Model(), Gains{}, {plain}, rk4, 2, &note).rk4_step_s, 2e-4);
+  EXPECT_EQ(StableTuningSim(Model(), Gains{}, {plain}, rk4, &note).rk4_step_s, 2e-4);
   EXPECT_TRUE(note.empty()) << note;
-  const SimOptions got = StableTuningSim(Model(), Gains{}, {plain, fast}, rk4, 2, &note);
+  const SimOptions got = StableTuningSim(Model(), Gains{}, {plain, fast}, rk4, &note);
   EXPECT_EQ(got.rk4_step_s, 5e-5);
   EXPECT_LT(got.rk4_step_s * 2 * M_PI * 5000, 2.785);
   EXPECT_GT(2 * got.rk4_step_s * 2 * M_PI * 5000, 2.785);
-  EXPECT_NE(note.find("scenario fast-gauge"), std::string::npos) << note;
+  EXPECT_NE(note.find("diverged on scenario fast-gauge where CVODE BDF does not"), std::string::npos) << note;
   EXPECT_NE(note.find("tuned with 0.05 ms"), std::string::npos) << note;
-  EXPECT_EQ(got.output_dt_s, rk4.output_dt_s);
+  EXPECT_EQ(got.output_dt_s, rk4.sim.output_dt_s);
   // CVODE needs no such check; a filter 1/32 of the step cannot follow is refused by name.
-  SimOptions bdf;
-  EXPECT_EQ(StableTuningSim(Model(), Gains{}, {fast}, bdf, 2).integrator, Integrator::kCvodeBdf);
+  TuneOptions bdf = rk4;
+  bdf.sim.integrator = Integrator::kCvodeBdf;
+  EXPECT_EQ(StableTuningSim(Model(), Gains{}, {fast}, bdf).integrator, Integrator::kCvodeBdf);
   Scenario absurd = fast;
   absurd.name = "absurd-gauge";
   absurd.gauge_lowpass_hz = 1e6;
   try {
-    StableTuningSim(Model(), Gains{}, {plain, absurd}, rk4, 2);
+    StableTuningSim(Model(), Gains{}, {plain, absurd}, rk4);
     ADD_FAILURE() << "no error";
   } catch (const graspkit::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("scenario absurd-gauge"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("even at a step of 0.00625 ms"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at a step of 0.00625 ms still diverged on scenario absurd-gauge"),
+              std::string::npos)
+        << e.what();
   }
+}
+
+// The step must also reproduce CVODE's scores, not only run. On the tuner's own generated sets
+// (16 scenarios, seeds 1 and 1000004) RK4 at 0.2 ms scores within 1.5e-4 × (1 + |J_s|) of BDF at
+// rtol 1e-8 (tune-1-6: 36.0257 against 36.0202): the default tolerance of 1e-2 keeps 0.2 ms with a
+// wide margin. At 1e-4 that scenario needs 0.1 ms. A tolerance below what either resolves is
+// refused, with both scores.
+TEST(StableTuningSim, KeepsTheStepWhereRk4ScoresAsCvodeDoes) {
+  ScenarioSetOptions set;
+  TuneOptions o;
+  o.jobs = 2;
+  std::string note;
+  EXPECT_EQ(StableTuningSim(Model(), Gains{}, MakeScenarioSet(Scenario{}, set), o, &note).rk4_step_s, 2e-4);
+  EXPECT_TRUE(note.empty()) << note;
+  o.rk4_score_tolerance = 1e-4;  // the other 7 differ by at most 5.5e-5 × (1 + |J_s|)
+  EXPECT_EQ(StableTuningSim(Model(), Gains{}, MakeScenarioSet(Scenario{}, set), o, &note).rk4_step_s, 1e-4);
+  EXPECT_NE(note.find("RK4 step 0.2 ms scores scenario tune-1-6 "), std::string::npos) << note;
+  EXPECT_NE(note.find(" where CVODE BDF scores "), std::string::npos) << note;
+  o.rk4_score_tolerance = 1e-12;
+  EXPECT_THROW(StableTuningSim(Model(), Gains{}, {Scenario{}}, o), graspkit::InputError);
 }
 
 // TuneGains tunes with the step it checked, and says so in gains.yaml's provenance.

@@ -62,6 +62,9 @@ struct TuneOptions {
   double envelope_max_lag_s = 0.05;
   double envelope_step_mm = 0.5;
   double envelope_max_offset_mm = 25.0;
+  /// How closely the tuner's RK4 must reproduce CVODE BDF's score of each scenario with the
+  /// starting gains (|ΔJ_s| ≤ this × (1 + |J_s|), and the same violations); see StableTuningSim.
+  double rk4_score_tolerance = 0.01;
   /// output_dt_s is forced to 0 (no time series while tuning). RK4 at 0.2 ms by default: on this
   /// mildly stiff plant it is ~5× faster than CVODE at matching event accuracy (bench/simulate_bench).
   SimOptions sim = [] {
@@ -96,13 +99,16 @@ Evaluation EvaluateGains(const GraspModel& model, const Gains& gains, const std:
 double RobustnessEnvelopeMm(const GraspModel& model, const Gains& gains, const Scenario& base,
                             const TuneOptions& options);
 
-/// The simulation options to tune with. For RK4 (the tuner's default) the fixed step is halved,
-/// up to five times, until `gains` run every scenario wherever CVODE BDF runs them too: a finger
-/// model stiffer than the thesis's or a fast gauge filter needs a smaller step than 0.2 ms. `note`
-/// (if given) says what was changed, and stays empty when nothing was. Throws InputError naming
-/// the scenario when even 1/32 of the step fails.
+/// The simulation options to tune with. For RK4 (the tuner's default) the fixed step is checked
+/// against CVODE BDF on the starting `gains`: it is halved, up to five times, until RK4 scores
+/// every scenario as BDF does (the same violations, the cost within options.rk4_score_tolerance,
+/// 1 %, of 1 + |J_s|), with `options.weights` and `options.sim.rk4_step_s` to start from. A finger
+/// model stiffer than the thesis's, a fast gauge filter or a very light object needs a smaller step
+/// than 0.2 ms, for stability or for accuracy. Scenarios where BDF itself fails are skipped. `note`
+/// (if given) says what was changed and stays empty when nothing was. Throws InputError naming the
+/// scenario when even 1/32 of the step disagrees.
 SimOptions StableTuningSim(const GraspModel& model, const Gains& gains,
-                           const std::vector<Scenario>& scenarios, const SimOptions& sim, int jobs,
+                           const std::vector<Scenario>& scenarios, const TuneOptions& options,
                            std::string* note = nullptr);
 
 struct TuneResult {
