@@ -65,8 +65,9 @@ struct TuneOptions {
   /// How closely the tuner's RK4 must reproduce CVODE BDF's score of each scenario with the
   /// starting gains (|ΔJ_s| ≤ this × (1 + |J_s|), and the same violations); see StableTuningSim.
   double rk4_score_tolerance = 0.01;
-  /// output_dt_s is forced to 0 (no time series while tuning). RK4 at 0.2 ms by default: on this
-  /// mildly stiff plant it is ~5× faster than CVODE at matching event accuracy (bench/simulate_bench).
+  /// output_dt_s is forced to 0 (no time series while tuning). RK4 at 0.2 ms by default: on the
+  /// thesis's plant it is ≈ 8× faster than CVODE BDF at matching accuracy (bench/simulate_bench);
+  /// TuneGains checks the step against CVODE first (StableTuningSim).
   SimOptions sim = [] {
     SimOptions o;
     o.integrator = Integrator::kRk4;
