@@ -1440,18 +1440,19 @@ SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scena
   bdf.integrator = Integrator::kCvodeBdf;
   bdf.output_dt_s = 0.0;
   const SimResult check = SimulateOnce(model, gains, sc, bdf);
-  const std::size_t hint = res.message.rfind(kUnstableHint);
-  if (hint != std::string::npos) res.message.erase(hint);
   res.rk4_step_too_large = check.ok();
+  if (!res.rk4_step_too_large && !failed(check)) {  // a work cap: no verdict, the hint stays
+    res.message += " (the CVODE BDF check stopped: " + check.message + ")";
+    return res;
+  }
+  if (const std::size_t h = res.message.rfind(kUnstableHint); h != std::string::npos) res.message.erase(h);
   if (res.rk4_step_too_large)
     res.message += "; CVODE BDF runs the same grasp to t = " + FormatNumber(check.t_reached_s) +
                    " s, so the RK4 step (" + FormatNumber(1e3 * opt.rk4_step_s) +
                    " ms) is too large for this plant: take a smaller step or another integrator";
-  else if (failed(check))
+  else
     res.message += "; CVODE BDF fails too (at t = " + FormatNumber(check.t_reached_s) +
                    " s): the gains are probably unstable";
-  else  // a work cap: no verdict
-    res.message += std::string(kUnstableHint) + " (the CVODE BDF check stopped: " + check.message + ")";
   return res;
 }
 
