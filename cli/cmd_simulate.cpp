@@ -22,7 +22,9 @@ void setup_simulate(CLI::App& app) {
       "simulate",
       "Simulate a two-finger grasp (approach, first contact, grip) with SUNDIALS (CVODE by default)");
   auto& r = opt->request;
-  sub->add_option("--model", r.model, "finger_model.yaml for both fingers (default: built-in = control/defaults/finger_model.yaml)")
+  sub->add_option("--model", r.model,
+                  "finger_model.yaml for both fingers (default: built-in = the FingerParams defaults of "
+                  "models/finger.hpp)")
       ->check(CLI::ExistingFile);
   sub->add_option("--model2", r.model2, "finger_model.yaml for finger 2 only (default: same as --model)")
       ->check(CLI::ExistingFile);

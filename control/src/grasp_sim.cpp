@@ -1095,7 +1095,7 @@ bool SimOptions::IsValid(std::string* why) const {
 namespace {
 
 // Appended to every failure of the integration or of the state checks; SimulateGrasp replaces it
-// for RK4 once it knows whether the gains or the fixed step are to blame.
+// once it knows what is to blame (SimOptions::diagnose).
 constexpr const char* kUnstableHint = "; the gains are probably unstable";
 
 SimResult SimulateOnce(const GraspModel& model, const Gains& gains, const Scenario& sc,
@@ -1288,6 +1288,24 @@ SimResult SimulateOnce(const GraspModel& model, const Gains& gains, const Scenar
   // Main loop over the merged sequence of controller ticks and camera frames.
   bool running = true;
   std::size_t ctl_events_seen = 0;
+  // Work caps: checked at every discrete instant and every 256 advances between two (a step size
+  // collapsing toward zero inside one tick must not hang the run).
+  auto over_caps = [&]() -> bool {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    if (wall > opt.max_wall_s) {
+      fail(SimStatus::kWorkLimit,
+           "wall-clock cap of " + FormatNumber(opt.max_wall_s) + " s reached at " + At(t));
+      return true;
+    }
+    stepper->AddStats(&res.stats);
+    if (res.stats.steps > opt.max_steps) {
+      fail(SimStatus::kWorkLimit,
+           "more than " + std::to_string(opt.max_steps) + " integrator steps by " + At(t));
+      return true;
+    }
+    return false;
+  };
+  long advances = 0;
   while (running) {
     const double t_tick = tick_time(tick), t_frame = frame_time(frame);
     double t_stop = std::min(t_tick, t_frame);
@@ -1319,7 +1337,7 @@ SimResult SimulateOnce(const GraspModel& model, const Gains& gains, const Scenar
         running = false;
         break;
       }
-      if (!check_state()) {
+      if (!check_state() || (++advances % 256 == 0 && over_caps())) {
         running = false;
         break;
       }
@@ -1390,17 +1408,7 @@ SimResult SimulateOnce(const GraspModel& model, const Gains& gains, const Scenar
       if (changed && opt.reinit_at_ticks) stepper->Reset(t_stop, y.data());  // ZOH input jumps here
       ++tick;
     }
-    // Work caps, checked once per discrete instant.
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    if (wall > opt.max_wall_s) {
-      fail(SimStatus::kWorkLimit, "wall-clock cap of " + FormatNumber(opt.max_wall_s) + " s reached at " + At(t));
-      break;
-    }
-    stepper->AddStats(&res.stats);
-    if (res.stats.steps > opt.max_steps) {
-      fail(SimStatus::kWorkLimit, "more than " + std::to_string(opt.max_steps) + " integrator steps by " + At(t));
-      break;
-    }
+    if (over_caps()) break;
   }
   stepper->AddStats(&res.stats);
   res.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -1426,34 +1434,114 @@ SimResult SimulateOnce(const GraspModel& model, const Gains& gains, const Scenar
 
 }  // namespace
 
+namespace {
+
+bool Failed(const SimResult& r) {
+  return r.status == SimStatus::kSolverFailed || r.status == SimStatus::kDiverged;
+}
+// The parts of the gains the grasp uses (not the provenance, not the positioning module's).
+bool SameGraspGains(const Gains& a, const Gains& b) {
+  return a.period_s == b.period_s && a.u_max_V == b.u_max_V && a.approach == b.approach &&
+         a.first_contact == b.first_contact && a.grip == b.grip;
+}
+bool SameScenario(Scenario a, const Scenario& b) {
+  a.name = b.name;
+  return a == b;
+}
+std::string AtReached(const SimResult& r) { return "at " + At(r.t_reached_s); }
+
+}  // namespace
+
+const char* FailureCauseName(FailureCause c) {
+  switch (c) {
+    case FailureCause::kUnknown:
+      return "unknown";
+    case FailureCause::kIntegrator:
+      return "integrator";
+    case FailureCause::kGains:
+      return "gains";
+    case FailureCause::kScenario:
+      return "scenario";
+    case FailureCause::kModel:
+      return "model";
+  }
+  return "unknown";
+}
+
 SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scenario& sc,
                         const SimOptions& opt) {
   SimResult res = SimulateOnce(model, gains, sc, opt);
-  const auto failed = [](const SimResult& r) {
-    return r.status == SimStatus::kSolverFailed || r.status == SimStatus::kDiverged;
-  };
-  if (opt.integrator != Integrator::kRk4 || !opt.diagnose_rk4 || !failed(res)) return res;
-  // A fixed step has no error control: past its stability limit (h·|λ| ≈ 2.8 for RK4) a stiffer
-  // plant (a stiff finger model, a fast gauge filter) blows up exactly as unstable gains do. The
-  // same grasp under CVODE BDF, which picks its own steps, tells the two apart.
+  if (!opt.diagnose || !Failed(res)) return res;
+  // Each check re-runs the grasp under CVODE BDF, which picks its own steps, with one thing changed.
   SimOptions bdf = opt;
   bdf.integrator = Integrator::kCvodeBdf;
   bdf.output_dt_s = 0.0;
-  const SimResult check = SimulateOnce(model, gains, sc, bdf);
-  res.rk4_step_too_large = check.ok();
-  if (!res.rk4_step_too_large && !failed(check)) {  // a work cap: no verdict, the hint stays
-    res.message += " (the CVODE BDF check stopped: " + check.message + ")";
+  const auto no_verdict = [&](const std::string& check, const SimResult& r) {  // a work cap: the hint stays
+    res.message += " (the check " + check + " stopped: " + r.message + ")";
     return res;
+  };
+  std::string msg = res.message;  // a verdict replaces the generic hint
+  if (const std::size_t h = msg.rfind(kUnstableHint); h != std::string::npos) msg.erase(h);
+  const auto verdict = [&](FailureCause cause, const std::string& why) {
+    res.cause = cause;
+    res.message = msg + why;
+    return res;
+  };
+
+  // 1. The time stepper. A fixed step has no error control: past its stability limit (h·|λ| ≈ 2.8
+  // for RK4) a stiffer plant (a stiff finger model, a fast gauge filter) blows up exactly as
+  // unstable gains do; Adams with fixed-point iteration and ERK likewise fail on stiff modes.
+  SimResult own = res;  // the failure with the user's gains, as CVODE BDF sees it
+  if (opt.integrator != Integrator::kCvodeBdf) {
+    own = SimulateOnce(model, gains, sc, bdf);
+    if (own.ok()) {
+      const std::string which =
+          opt.integrator == Integrator::kRk4
+              ? "the RK4 step (" + FormatNumber(1e3 * opt.rk4_step_s) + " ms) is too large"
+              : std::string(IntegratorName(opt.integrator)) + " is not stable";
+      return verdict(FailureCause::kIntegrator,
+                     "; CVODE BDF runs the same grasp to t = " + FormatNumber(own.t_reached_s) + " s, so " +
+                         which + " for this plant: take a smaller step or another integrator");
+    }
+    if (!Failed(own)) return no_verdict("under CVODE BDF", own);
+    msg += "; CVODE BDF fails too (" + AtReached(own) + ")";
   }
-  if (const std::size_t h = res.message.rfind(kUnstableHint); h != std::string::npos) res.message.erase(h);
-  if (res.rk4_step_too_large)
-    res.message += "; CVODE BDF runs the same grasp to t = " + FormatNumber(check.t_reached_s) +
-                   " s, so the RK4 step (" + FormatNumber(1e3 * opt.rk4_step_s) +
-                   " ms) is too large for this plant: take a smaller step or another integrator";
-  else
-    res.message += "; CVODE BDF fails too (at t = " + FormatNumber(check.t_reached_s) +
-                   " s): the gains are probably unstable";
-  return res;
+
+  // 2. The gains, the scenario or the finger model: the shipped default gains run the shipped
+  // model on the default scenario (GraspSim.FailuresAreBlamedOnWhatCausesThem keeps it so).
+  const Gains g0;
+  const GraspModel m0 = MakeGraspModel(models::FingerModelFile{});
+  const Scenario s0;
+  const SimResult a = SameGraspGains(gains, g0) ? own : SimulateOnce(model, g0, sc, bdf);
+  if (a.ok())
+    return verdict(FailureCause::kGains,
+                   "; the shipped default gains run the same grasp to t = " + FormatNumber(a.t_reached_s) +
+                       " s: the gains are probably unstable");
+  if (!Failed(a)) return no_verdict("with the shipped default gains", a);
+  const bool shipped = SameGraspGains(gains, g0) && model.fingers == m0.fingers;
+  const SimResult b = model.fingers == m0.fingers ? a : SimulateOnce(m0, g0, sc, bdf);
+  if (Failed(b))
+    return verdict(
+        FailureCause::kScenario,
+        (shipped ? std::string("; these are the shipped default gains and finger model")
+                 : "; the shipped default gains and finger model fail on this scenario as well (" +
+                       AtReached(b) + ")") +
+            ", which run the default scenario: this scenario is out of the simulator's reach, check "
+            "it for an extreme value");
+  if (!b.ok()) return no_verdict("with the shipped gains and model", b);
+  const SimResult c = SameScenario(sc, s0) ? a : SimulateOnce(model, g0, s0, bdf);
+  if (Failed(c))
+    return verdict(FailureCause::kModel,
+                   "; with the shipped default gains this finger model fails on the default scenario (" +
+                       AtReached(c) +
+                       "), where the shipped model runs: check the model for an extreme "
+                       "value, or tune gains for it (grasp tune)");
+  if (!c.ok()) return no_verdict("on the default scenario", c);
+  return verdict(FailureCause::kUnknown,
+                 "; the shipped default gains fail here too (" + AtReached(a) +
+                     "), though they run this scenario with the shipped finger model and "
+                     "the default scenario with this model: check the two together for "
+                     "extreme values");
 }
 
 }  // namespace graspkit::control

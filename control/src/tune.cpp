@@ -111,7 +111,7 @@ ScenarioScore Score(const SimResult& r, const Scenario& s, const Gains& g, const
 
 SimOptions QuietSim(SimOptions o) {
   o.output_dt_s = 0.0;
-  o.diagnose_rk4 = false;  // StableTuningSim has checked the step; failing candidates cost no BDF rerun
+  o.diagnose = false;  // StableTuningSim has checked the step; failing candidates cost no diagnosing reruns
   return o;
 }
 

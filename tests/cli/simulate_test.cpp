@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "run_grasp.hpp"
+
 namespace {
 
 int RunGrasp(const std::string& args) {
@@ -87,6 +89,34 @@ TEST(SimulateCli, NonsenseScenarioIsAnInputError) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "bad.yaml") << "format: grasp-scenario/1\nobject: {mass_g: -50}\n";
   EXPECT_EQ(RunGrasp("simulate --no-figures --scenario " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string()), 3);
+}
+
+// A valid but absurd scenario (a 1e-200 g object) makes CVODE fail at the first contact: the
+// message must blame the scenario, which the shipped gains and model cannot run either, not the
+// gains; exit 1 and metrics.csv holds the same message.
+TEST(SimulateCli, AFailureIsBlamedOnTheScenarioWhenTheShippedGainsFailOnItToo) {
+  const auto dir = std::filesystem::temp_directory_path() / "graspkit_cli_simulate_feather";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "feather.yaml")
+      << "format: grasp-scenario/1\nname: feather\nobject: {mass_g: 1e-200}\n";
+  int rc = -1;
+  const std::string out =
+      graspkit::test::RunGrasp("simulate --no-figures --scenario " + (dir / "feather.yaml").string() +
+                                   " --out " + (dir / "out").string(),
+                               &rc);
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(out.find("feather: solver_failed: CVODE CV_CONV_FAILURE"), std::string::npos) << out;
+  EXPECT_NE(out.find("at t = 0.7198"), std::string::npos) << out;  // the first contact (0.719808 s)
+  EXPECT_NE(
+      out.find(" s (of 3 s); these are the shipped default gains and finger model, which run "
+               "the default scenario: this scenario is out of the simulator's reach, check it for an extreme "
+               "value"),
+      std::string::npos)
+      << out;
+  EXPECT_EQ(out.find("gains are probably unstable"), std::string::npos) << out;
+  EXPECT_NE(Slurp(dir / "out" / "metrics.csv").find("this scenario is out of the simulator's reach"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -286,14 +286,87 @@ TEST(GraspSim, UnstableGainsEndWithAClearMessageAndTheTimeReached) {
     EXPECT_LT(r.t_reached_s, Scenario{}.duration_s) << IntegratorName(integrator);
     EXPECT_GT(r.t_reached_s, 0.5) << IntegratorName(integrator);  // the approach was fine; the grip blew up
     EXPECT_NE(r.message.find("t = "), std::string::npos) << r.message;
-    EXPECT_NE(r.message.find("unstable"), std::string::npos) << r.message;
-    EXPECT_FALSE(r.rk4_step_too_large);
+    // The shipped default gains run the same grasp: the failure is the gains'.
+    EXPECT_EQ(r.cause, FailureCause::kGains) << r.message;
+    EXPECT_NE(r.message.find(
+                  "the shipped default gains run the same grasp to t = 3 s: the gains are probably unstable"),
+              std::string::npos)
+        << r.message;
+    // The other integrators have checked their failure against CVODE BDF, which fails too.
+    EXPECT_EQ(r.message.find("CVODE BDF fails too") != std::string::npos, integrator != Integrator::kCvodeBdf)
+        << r.message;
   }
-  // RK4 has checked its failure against CVODE BDF, which fails too.
-  SimOptions o = Quiet();
-  o.integrator = Integrator::kRk4;
-  const SimResult r = SimulateGrasp(DefaultModel(), g, Scenario{}, o);
+}
+
+// A failure CVODE BDF shares is blamed by re-running with one thing changed: the shipped default
+// gains (do they run this grasp?), then the shipped finger model (do they run this scenario?) or
+// the default scenario (do they run this model?). The values below are absurd on purpose: each
+// makes BDF's step collapse (CV_CONV_FAILURE at h ≈ 1e-107 s), whatever the gains.
+TEST(GraspSim, FailuresAreBlamedOnWhatCausesThem) {
+  // What the diagnosis rests on: the shipped gains and model run the default scenario.
+  ASSERT_TRUE(SimulateGrasp(DefaultModel(), Gains{}, Scenario{}, Quiet()).ok());
+  Scenario feather;
+  feather.mass_g = 1e-200;
+  const SimResult s = SimulateGrasp(DefaultModel(), Gains{}, feather, Quiet());
+  ASSERT_EQ(s.status, SimStatus::kSolverFailed) << s.message;
+  EXPECT_EQ(s.cause, FailureCause::kScenario) << s.message;
+  EXPECT_NE(s.message.find("these are the shipped default gains and finger model, which run the default "
+                           "scenario: this scenario is out of the simulator's reach"),
+            std::string::npos)
+      << s.message;
+  EXPECT_EQ(s.message.find("gains are probably unstable"), std::string::npos) << s.message;
+  // With other gains (fine ones) the default gains are tried on it and fail as well.
+  Gains other;
+  other.approach.pid.kp = 300;
+  ASSERT_TRUE(SimulateGrasp(DefaultModel(), other, Scenario{}, Quiet()).ok());
+  const SimResult s2 = SimulateGrasp(DefaultModel(), other, feather, Quiet());
+  EXPECT_EQ(s2.cause, FailureCause::kScenario) << s2.message;
+  EXPECT_NE(
+      s2.message.find("the shipped default gains and finger model fail on this scenario as well (at t = 0.7"),
+      std::string::npos)
+      << s2.message;
+  // A fingertip of 1e-200 kg: the shipped gains fail with this model on the default scenario.
+  models::FingerModelFile weightless;
+  weightless.params.m_tip_kg = 1e-200;
+  const SimResult m = SimulateGrasp(MakeGraspModel(weightless), Gains{}, Scenario{}, Quiet());
+  ASSERT_EQ(m.status, SimStatus::kSolverFailed) << m.message;
+  EXPECT_EQ(m.cause, FailureCause::kModel) << m.message;
+  EXPECT_NE(m.message.find("this finger model fails on the default scenario"), std::string::npos)
+      << m.message;
+  EXPECT_EQ(m.message.find("gains are probably unstable"), std::string::npos) << m.message;
+  // RK4 first asks CVODE BDF, which fails too, then the same chain.
+  SimOptions rk4 = Quiet();
+  rk4.integrator = Integrator::kRk4;
+  const SimResult r = SimulateGrasp(DefaultModel(), Gains{}, feather, rk4);
+  EXPECT_EQ(r.cause, FailureCause::kScenario) << r.message;
   EXPECT_NE(r.message.find("CVODE BDF fails too"), std::string::npos) << r.message;
+  // Undiagnosed (how the tuner's candidates run): the generic hint.
+  SimOptions quiet = Quiet();
+  quiet.diagnose = false;
+  const SimResult q = SimulateGrasp(DefaultModel(), Gains{}, feather, quiet);
+  EXPECT_EQ(q.cause, FailureCause::kUnknown);
+  EXPECT_NE(q.message.find("gains are probably unstable"), std::string::npos) << q.message;
+}
+
+// A Coulomb friction of 1e200 N makes the steps collapse within one controller tick (t stays at
+// 0.040006 s). The work caps are checked between ticks and every 256 steps, so the run ends at its
+// cap instead of hanging inside the tick (it used to run for hours).
+TEST(GraspSim, AStepCollapseInsideATickEndsAtTheWorkCap) {
+  models::FingerModelFile sticky;
+  sticky.params.F_c_N = 1e200;
+  SimOptions o = Quiet();
+  o.max_steps = 20'000;
+  const SimResult r = SimulateGrasp(MakeGraspModel(sticky), Gains{}, Scenario{}, o);
+  EXPECT_EQ(r.status, SimStatus::kWorkLimit) << r.message;
+  EXPECT_LT(r.t_reached_s, 0.05);
+  EXPECT_LE(r.stats.steps, o.max_steps + 256);
+  EXPECT_NE(r.message.find("more than 20000 integrator steps"), std::string::npos) << r.message;
+  o.max_steps = 1'000'000'000;
+  o.max_wall_s = 0.2;
+  const SimResult w = SimulateGrasp(MakeGraspModel(sticky), Gains{}, Scenario{}, o);
+  EXPECT_EQ(w.status, SimStatus::kWorkLimit) << w.message;
+  EXPECT_NE(w.message.find("wall-clock cap of 0.2 s reached"), std::string::npos) << w.message;
+  EXPECT_LT(w.stats.wall_s, 5.0);  // a generous bound: without the check inside the tick it never returns
 }
 
 // A gauge low-pass of 5 kHz is a real mode at λ = −2π·5000 s⁻¹, far faster than the finger's (≈ 2.6e3
@@ -308,15 +381,15 @@ TEST(GraspSim, Rk4StepBeyondItsStabilityLimitIsToldFromUnstableGains) {
   ASSERT_GT(o.rk4_step_s * lambda, 2.785);
   const SimResult r = SimulateGrasp(DefaultModel(), Gains{}, s, o);
   EXPECT_FALSE(r.ok());
-  EXPECT_TRUE(r.rk4_step_too_large);
+  EXPECT_EQ(r.cause, FailureCause::kIntegrator);
   EXPECT_NE(r.message.find("CVODE BDF runs the same grasp to t = 3 s"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("RK4 step (0.2 ms) is too large"), std::string::npos) << r.message;
   EXPECT_EQ(r.message.find("gains are probably unstable"), std::string::npos) << r.message;
   // Without the check the message keeps the generic hint (the tuner's candidates run this way).
-  o.diagnose_rk4 = false;
+  o.diagnose = false;
   const SimResult quiet = SimulateGrasp(DefaultModel(), Gains{}, s, o);
   EXPECT_FALSE(quiet.ok());
-  EXPECT_FALSE(quiet.rk4_step_too_large);
+  EXPECT_EQ(quiet.cause, FailureCause::kUnknown);
   EXPECT_NE(quiet.message.find("gains are probably unstable"), std::string::npos) << quiet.message;
   // Inside the limit RK4 runs it and agrees with CVODE on the contact instants.
   o.rk4_step_s = 5e-5;

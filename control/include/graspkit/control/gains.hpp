@@ -42,12 +42,14 @@ struct ApproachGains {
   double aim_mm = 2.0;        ///< the set-point lies this far inside the object face, so the
                               ///< fingers arrive with a finite speed instead of creeping in
   double voltage_V = 1.5;     ///< command of the constant-voltage mode
+  bool operator==(const ApproachGains&) const = default;
 };
 
 struct FirstContactGains {
   double threshold_N = 0.16;  ///< contact detected when the filtered gauge force exceeds it (§6.2.3)
   double hold_N = 0.16;       ///< force the first finger keeps until the second touches (§6.2.1)
   PidGains pid{0.5, 1.0, 0.0};  ///< force PID of the hold [V/N, V/(N·s), V·s/N]
+  bool operator==(const FirstContactGains&) const = default;
 };
 
 enum class GripPosition {
@@ -70,6 +72,7 @@ struct GripGains {
   double tolerance = 0.1;     ///< |f − target| ≤ tolerance·target counts as "gripped" (table
                               ///< stiction lets the two forces differ by up to μ_s m g)
   double settle_s = 0.1;      ///< ... held for this long on both fingers ends the grasp ("done")
+  bool operator==(const GripGains&) const = default;
 };
 
 /// Read by the positioning helper (simplex visual servoing, ch. 3–4); kept generic here.

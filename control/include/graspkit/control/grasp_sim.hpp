@@ -79,9 +79,12 @@ struct SimOptions {
   double max_wall_s = 120.0;     ///< wall-clock cap of one run
   double stroke_mm = 80.0;       ///< a finger beyond this travel has diverged
   double impact_window_s = 0.1;  ///< impact peak: from contact to this long after the finger switched law
-  /// When an RK4 run fails or diverges, run the same grasp under CVODE BDF to tell a step beyond
-  /// RK4's stability limit (SimResult::rk4_step_too_large) from unstable gains, and say which.
-  bool diagnose_rk4 = true;
+  /// When a run fails or diverges, find what is to blame (SimResult::cause) and say it in the
+  /// message. RK4: the same grasp under CVODE BDF tells a step beyond RK4's stability limit from
+  /// the rest. A failure CVODE BDF shares is re-run under BDF with the shipped default gains, then
+  /// with the shipped finger model or the default scenario, which tells unstable gains from a
+  /// scenario or finger model out of the simulator's reach. Costs a few extra runs, only on failure.
+  bool diagnose = true;
   bool IsValid(std::string* why) const;
 };
 
@@ -93,6 +96,16 @@ enum class SimStatus {
   kInputError,    ///< (sweeps only) the entry's scenario or gains could not be used
 };
 const char* SimStatusName(SimStatus s);
+
+/// What a failed run is blamed on, by re-running it with one thing changed (SimOptions::diagnose).
+enum class FailureCause {
+  kUnknown,     ///< not diagnosed, a check hit a work cap, or no single culprit
+  kIntegrator,  ///< CVODE BDF runs the same grasp: RK4's step is too large (or Adams/ERK not stable)
+  kGains,       ///< the shipped default gains run the same grasp: the gains are probably unstable
+  kScenario,    ///< the shipped default gains and finger model fail on this scenario as well
+  kModel,  ///< the shipped default gains run the default scenario with the shipped model, not with this one
+};
+const char* FailureCauseName(FailureCause c);
 
 enum class GraspMode { kApproach = 0, kFirstContact = 1, kGrip = 2, kDone = 3 };
 const char* GraspModeName(GraspMode m);
@@ -151,9 +164,8 @@ struct SimResult {
   SolverStats stats;
   std::vector<TimeSample> series;  ///< every output_dt_s (empty if output_dt_s = 0)
   std::vector<SimEvent> events;
-  /// RK4 failed where CVODE BDF did not (SimOptions::diagnose_rk4): the fixed step, not the
-  /// gains, is the cause.
-  bool rk4_step_too_large = false;
+  /// What a failure is blamed on (SimOptions::diagnose); kUnknown when ok or undiagnosed.
+  FailureCause cause = FailureCause::kUnknown;
   bool ok() const { return status == SimStatus::kOk; }
 };
 

@@ -16,6 +16,7 @@ struct PidGains {
   double kp = 0.0;  ///< proportional gain [output unit / error unit]
   double ki = 0.0;  ///< integral gain [output unit / (error unit · s)]
   double kd = 0.0;  ///< derivative gain [output unit · s / error unit]
+  bool operator==(const PidGains&) const = default;
 };
 
 class Pid {

@@ -64,6 +64,7 @@ struct Scenario {
   /// False with the reason for nonsense: non-positive mass/width, fingers touching or inside the
   /// object, μ_k > μ_s, negative noise, unknown pad, duration outside (0, 600] s...
   bool IsValid(std::string* why) const;
+  bool operator==(const Scenario&) const = default;
 };
 
 Scenario LoadScenario(const std::filesystem::path& path);

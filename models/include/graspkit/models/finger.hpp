@@ -39,6 +39,7 @@ struct PadParams {
   double k_N_per_m_n = 2.0e5;  ///< stiffness coefficient [N/m^n]
   double n = 1.5;              ///< exponent (1.5 = Hertz sphere on flat)
   double alpha_s_per_m = 0.6;  ///< Hunt–Crossley damping [s/m]
+  bool operator==(const PadParams&) const = default;
 };
 
 /// Named pads with the defaults used by the simulator and the generator.
@@ -70,6 +71,7 @@ struct FingerParams {
   double FreeSpeed_m_per_s(double u_V) const;
   /// Throws std::invalid_argument naming the first non-physical parameter.
   void Validate() const;
+  bool operator==(const FingerParams&) const = default;
 };
 
 inline constexpr int kFingerStateSize = 5;
