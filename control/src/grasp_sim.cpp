@@ -1083,7 +1083,9 @@ bool SimOptions::IsValid(std::string* why) const {
     return false;
   };
   if (!(rtol >= 1e-14 && rtol <= 1e-2)) return fail("rtol must be in [1e-14, 1e-2]");
-  if (!(rk4_step_s > 0.0 && rk4_step_s <= 1e-2)) return fail("rk4_step_s must be in (0, 0.01]");
+  // Below 0.1 µs a 3 s grasp takes 3e7 steps, past the default step cap, and a step under the
+  // round-off of t (≈ 4e-16 s at t = 3 s) would not advance at all: refused, not a hang.
+  if (!(rk4_step_s >= 1e-7 && rk4_step_s <= 1e-2)) return fail("rk4_step_s must be in [1e-7, 0.01] s");
   if (!(output_dt_s >= 0.0)) return fail("output_dt_s must be >= 0");
   if (output_dt_s > 0.0 && output_dt_s < 1e-6) return fail("output_dt_s below 1 µs is refused");
   if (max_steps <= 0 || max_events <= 0 || !(max_wall_s > 0.0)) return fail("work caps must be positive");

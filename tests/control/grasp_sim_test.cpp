@@ -412,6 +412,13 @@ TEST(GraspSim, NonsenseScenariosAreRefused) {
   Gains g;
   g.period_s = 0;
   EXPECT_THROW(SimulateGrasp(DefaultModel(), g, Scenario{}, Quiet()), InputError);
+  // An RK4 step below round-off of t would never advance (it used to hang inside the first tick).
+  SimOptions o = Quiet();
+  o.integrator = Integrator::kRk4;
+  for (double h : {1e-300, 1e-8, 0.0, 0.02}) {
+    o.rk4_step_s = h;
+    EXPECT_THROW(SimulateGrasp(DefaultModel(), Gains{}, Scenario{}, o), InputError) << h;
+  }
 }
 
 TEST(GraspSim, Rk4BaselineAgreesWithCvode) {
