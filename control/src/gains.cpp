@@ -38,7 +38,9 @@ bool PidValid(const PidGains& g, const std::string& name, std::string* why) {
 const char* ApproachModeName(ApproachMode m) { return m == ApproachMode::kSyncPid ? "sync_pid" : "constant_voltage"; }
 
 bool Gains::IsValid(std::string* why) const {
-  if (!(period_s > 0.0 && period_s <= 1.0)) return Fail(why, "controller.period_s must be in (0, 1] s");
+  // Each tick restarts the integrator; a 10 µs period (100 kHz) already takes ≈ 8e5 steps per 3 s
+  // grasp (4 s), and below ~1 µs ticks merge with the 1 ns event resolution: refused.
+  if (!(period_s >= 1e-5 && period_s <= 1.0)) return Fail(why, "controller.period_s must be in [1e-5, 1] s");
   if (!(u_max_V > 0.0) || !std::isfinite(u_max_V)) return Fail(why, "controller.u_max_V must be positive and finite");
   if (!PidValid(approach.pid, "approach", why) || !PidValid(first_contact.pid, "first_contact", why) ||
       !PidValid(grip.pid, "grip", why))

@@ -100,6 +100,10 @@ TEST(Gains, BadInputNamesFileLineAndField) {
   }
   EXPECT_THROW(LoadGains(TempFile("fmt.yaml", "format: grasp-gains/2\n")), InputError);
   EXPECT_THROW(LoadGains(TempFile("neg.yaml", "format: grasp-gains/1\ncontroller: {period_s: -1}\n")), InputError);
+  // A 1e-300 s period would tick 3e300 times per grasp (it ran into the 120 s wall-clock cap).
+  EXPECT_THROW(LoadGains(TempFile("tiny.yaml", "format: grasp-gains/1\ncontroller: {period_s: 1e-300}\n")),
+               InputError);
+  EXPECT_NO_THROW(LoadGains(TempFile("fast.yaml", "format: grasp-gains/1\ncontroller: {period_s: 1e-5}\n")));
   EXPECT_THROW(LoadGains(TempFile("mode.yaml", "format: grasp-gains/1\napproach: {mode: warp}\n")), InputError);
 }
 
