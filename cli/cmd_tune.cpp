@@ -42,6 +42,9 @@ void setup_tune(CLI::App& app) {
     std::cout << "tuning set (" << run.scenarios << " scenarios): cost " << FormatNumber(t.initial.cost)
               << " -> " << FormatNumber(t.tuned.cost) << ", violations " << t.initial.violations << " -> "
               << t.tuned.violations << "\n";
+    for (const std::string& f : t.failures) std::cout << "tuning set: the tuned gains fail on " << f << "\n";
+    for (const std::string& f : run.holdout_failures)
+      std::cout << "held-out set: the tuned gains fail on " << f << "\n";
     if (run.holdout_scenarios > 0)
       std::cout << "held-out set (" << run.holdout_scenarios << " scenarios): start cost " << FormatNumber(run.holdout_start.cost)
                 << " (" << run.holdout_start.violations << " violations), tuned " << FormatNumber(run.holdout_tuned.cost)

@@ -73,6 +73,7 @@ double Uniform(std::mt19937_64& rng, double lo, double hi) {
 
 ScenarioScore Score(const SimResult& r, const Scenario& s, const Gains& g, const TuneWeights& w) {
   ScenarioScore sc;
+  sc.status = r.status;
   auto violate = [&](const std::string& why) {
     ++sc.violations;
     if (!sc.why.empty()) sc.why += ", ";
@@ -252,6 +253,22 @@ Evaluation EvaluateGains(const GraspModel& model, const Gains& gains, const std:
   return ev;
 }
 
+std::vector<std::string> DiagnoseFailures(const GraspModel& model, const Gains& gains,
+                                          const std::vector<Scenario>& scenarios, const Evaluation& ev,
+                                          const SimOptions& sim) {
+  SimOptions o = sim;
+  o.output_dt_s = 0.0;
+  o.diagnose = true;
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < scenarios.size() && i < ev.per_scenario.size(); ++i) {
+    const SimStatus st = ev.per_scenario[i].status;
+    if (st != SimStatus::kSolverFailed && st != SimStatus::kDiverged) continue;
+    out.push_back("scenario " + scenarios[i].name + ": " +
+                  SimulateGrasp(model, gains, scenarios[i], o).message);
+  }
+  return out;
+}
+
 double RobustnessEnvelopeMm(const GraspModel& model, const Gains& gains, const Scenario& base,
                             const TuneOptions& options) {
   std::vector<double> offsets;
@@ -336,6 +353,7 @@ TuneResult TuneGains(const GraspModel& model, const Gains& start, const std::vec
   base.offset_mm = 0.0;
   base.k_t_scale = base.R_scale = base.friction_scale = 1.0;
   base.d1_mm = base.d2_mm = 0.5 * (scenarios.front().d1_mm + scenarios.front().d2_mm);
+  res.failures = DiagnoseFailures(model, best, scenarios, res.tuned, o.sim);
   res.envelope_mm = RobustnessEnvelopeMm(model, best, base, o);
   if (res.envelope_mm > 0) best.positioning.handoff_tolerance_mm = res.envelope_mm;
   best.provenance["envelope_mm"] = FormatNumber(res.envelope_mm);

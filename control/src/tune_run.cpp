@@ -46,6 +46,7 @@ TuneRun RunTune(const TuneRequest& rq) {
     const SimOptions sim = StableTuningSim(model, start, held, checked, &run.holdout_sim_note);
     run.holdout_start = EvaluateGains(model, start, held, opt.weights, sim, opt.jobs);
     run.holdout_tuned = EvaluateGains(model, run.result.gains, held, opt.weights, sim, opt.jobs);
+    run.holdout_failures = DiagnoseFailures(model, run.result.gains, held, run.holdout_tuned, sim);
     run.result.gains.provenance["holdout_scenarios"] = std::to_string(held.size());
     run.result.gains.provenance["holdout_cost_start"] = FormatNumber(run.holdout_start.cost);
     run.result.gains.provenance["holdout_cost_tuned"] = FormatNumber(run.holdout_tuned.cost);

@@ -169,3 +169,27 @@ TEST(TuneGains, TunesAStiffScenarioWithAStableRk4Step) {
   EXPECT_EQ(r.initial.per_scenario[0].why, "first finger above the sliding limit");
   EXPECT_EQ(r.tuned.per_scenario[0].why.find("simulation"), std::string::npos) << r.tuned.per_scenario[0].why;
 }
+
+// A scenario no gains can simulate (a 1e-200 g object collapses CVODE's step at the first
+// contact) fails for every candidate. The tuner says which scenario and why, with the failure
+// diagnosed (SimOptions::diagnose) instead of counting it silently.
+TEST(TuneGains, NamesTheScenariosItsGainsStillFailOnAndWhatIsToBlame) {
+  Scenario plain, feather;
+  feather.name = "feather";
+  feather.mass_g = 1e-200;
+  TuneOptions o;
+  o.max_evaluations = 21;
+  o.jobs = 2;
+  o.envelope_max_offset_mm = 2;
+  const TuneResult r = TuneGains(Model(), Gains{}, {plain, feather}, o);
+  EXPECT_EQ(r.tuned.per_scenario[0].status, SimStatus::kOk);
+  EXPECT_EQ(r.tuned.per_scenario[1].status, SimStatus::kSolverFailed);  // RK4: the state became non-finite
+  ASSERT_EQ(r.failures.size(), 1u);
+  EXPECT_EQ(r.failures[0].rfind("scenario feather: RK4 state became non-finite at t = 0.7198", 0), 0u)
+      << r.failures[0];
+  EXPECT_NE(r.failures[0].find("CVODE BDF fails too"), std::string::npos) << r.failures[0];
+  EXPECT_NE(r.failures[0].find("this scenario is out of the simulator's reach"), std::string::npos)
+      << r.failures[0];
+  // Nothing to say when every scenario runs.
+  EXPECT_TRUE(TuneGains(Model(), Gains{}, {plain}, o).failures.empty());
+}

@@ -80,6 +80,7 @@ struct ScenarioScore {
   double cost = 0;
   int violations = 0;
   std::string why;  ///< the violated constraints, comma-separated
+  SimStatus status = SimStatus::kOk;  ///< how the simulation ended
 };
 
 struct Evaluation {
@@ -97,6 +98,14 @@ Evaluation EvaluateGains(const GraspModel& model, const Gains& gains, const std:
 /// Largest |object offset| such that every offset of at most that size (both signs, in steps)
 /// keeps the max displacement and the contact lag within the limits. 0 if even a centred object
 /// fails.
+/// One line per scenario whose simulation failed or diverged in `ev` (EvaluateGains of `gains`),
+/// "scenario NAME: <message>", the run repeated with SimOptions::diagnose to say what is to blame:
+/// the gains, or a scenario or finger model no gains would rescue (the tuner's candidates run
+/// undiagnosed). Empty when none failed.
+std::vector<std::string> DiagnoseFailures(const GraspModel& model, const Gains& gains,
+                                          const std::vector<Scenario>& scenarios, const Evaluation& ev,
+                                          const SimOptions& sim);
+
 double RobustnessEnvelopeMm(const GraspModel& model, const Gains& gains, const Scenario& base,
                             const TuneOptions& options);
 
@@ -117,6 +126,7 @@ struct TuneResult {
   SimOptions sim;              ///< what the candidates were simulated with (StableTuningSim)
   std::string sim_note;        ///< non-empty when the RK4 step had to be reduced
   Evaluation initial, tuned;   ///< on the tuning scenarios
+  std::vector<std::string> failures;  ///< DiagnoseFailures of the tuned gains on the tuning scenarios
   double envelope_mm = 0;
   std::int64_t evaluations = 0;
   int iterations = 0;

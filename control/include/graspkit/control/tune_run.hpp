@@ -3,6 +3,7 @@
 // held-out set, write gains.yaml with provenance.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "graspkit/control/tune.hpp"
 
@@ -29,6 +30,7 @@ struct TuneRun {
   std::size_t scenarios = 0, holdout_scenarios = 0;
   Evaluation holdout_start, holdout_tuned;  ///< on the held-out set (if any)
   std::string holdout_sim_note;             ///< non-empty when the held-out set needed a smaller RK4 step
+  std::vector<std::string> holdout_failures;  ///< DiagnoseFailures of the tuned gains on the held-out set
 };
 
 /// Throws InputError for unreadable inputs.
