@@ -13,12 +13,7 @@ using graspkit::test::RunGrasp;
 
 namespace {
 
-std::string Slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using graspkit::test::Slurp;
 
 TEST(PositionCli, DefaultMethodIsBAndMeetsTheTargetOnTheFourDots) {
   const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_position_default";

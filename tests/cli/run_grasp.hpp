@@ -1,10 +1,13 @@
-// Runs the real `grasp` binary for the golden CLI tests.
+// Runs the real `grasp` binary for the golden CLI tests, and reads what it wrote.
 #pragma once
 
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 namespace graspkit::test {
@@ -21,6 +24,12 @@ inline std::string RunGrasp(const std::string& args, int* rc, const std::string&
   const int st = p ? pclose(p) : -1;
   *rc = st >= 0 && WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   return out;
+}
+
+/// The whole file as bytes ("" if it cannot be read).
+inline std::string Slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 }  // namespace graspkit::test

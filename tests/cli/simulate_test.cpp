@@ -20,12 +20,7 @@ int RunGrasp(const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string Slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using graspkit::test::Slurp;
 
 TEST(SimulateCli, ShippedDefaultsRunAndWriteTheOutputs) {
   const auto out = std::filesystem::temp_directory_path() / "graspkit_cli_simulate";

@@ -1,5 +1,6 @@
-// Golden CLI test of `grasp tune`: the real binary on a scenario set with one scenario the
-// default RK4 step cannot follow (a 5 kHz gauge filter, λ = −2π·5 kHz, stable only for h < 89 µs).
+// Golden CLI tests of `grasp tune`: the real binary on small scenario sets, one with a scenario the
+// default RK4 step cannot follow (a 5 kHz gauge filter, λ = −2π·5 kHz, stable only for h < 89 µs),
+// one with a scenario no gains can simulate.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,43 +12,45 @@
 
 namespace {
 
-TEST(TuneCli, ReducesTheRk4StepForAStiffScenarioAndSaysSo) {
-  const auto dir = std::filesystem::temp_directory_path() / "graspkit_cli_tune";
+// Runs `grasp tune` (budget 21, no held-out set) on the scenario list `entries` in a fresh folder
+// `name` under the temp directory; returns what it printed, *rc the exit code.
+std::string TuneOn(const std::string& name, const std::string& entries, int* rc) {
+  const auto dir = std::filesystem::temp_directory_path() / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "scenarios.yaml") << "format: grasp-scenarios/1\nscenarios:\n"
-                                           "  - {name: fast-gauge, sensors: {gauge_lowpass_hz: 5000}}\n"
-                                           "  - {name: plain}\n";
+  std::ofstream(dir / "scenarios.yaml") << "format: grasp-scenarios/1\nscenarios:\n" << entries;
+  return graspkit::test::RunGrasp("tune --scenarios " + (dir / "scenarios.yaml").string() +
+                                      " --budget 21 --holdout 0 --jobs 2 --out " +
+                                      (dir / "gains.yaml").string(),
+                                  rc);
+}
+
+using graspkit::test::Slurp;
+
+TEST(TuneCli, ReducesTheRk4StepForAStiffScenarioAndSaysSo) {
   int rc = -1;
-  const std::string out =
-      graspkit::test::RunGrasp("tune --scenarios " + (dir / "scenarios.yaml").string() +
-                                   " --budget 21 --holdout 0 --jobs 2 --out " + (dir / "gains.yaml").string(),
-                               &rc);
+  const std::string out = TuneOn("graspkit_cli_tune",
+                                 "  - {name: fast-gauge, sensors: {gauge_lowpass_hz: 5000}}\n"
+                                 "  - {name: plain}\n",
+                                 &rc);
   ASSERT_EQ(rc, 0) << out;
   EXPECT_NE(out.find("tuning set: RK4 step 0.2 ms diverged on scenario fast-gauge where CVODE BDF does not; "
                      "tuned with 0.05 ms\n"),
             std::string::npos)
       << out;
-  std::ifstream in(dir / "gains.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  EXPECT_NE(ss.str().find("rk4_step_s: 5e-05"), std::string::npos) << ss.str();
+  const std::string gains =
+      Slurp(std::filesystem::temp_directory_path() / "graspkit_cli_tune" / "gains.yaml");
+  EXPECT_NE(gains.find("rk4_step_s: 5e-05"), std::string::npos) << gains;
 }
 
 // A scenario that fails for any gains is named, with what the failure is blamed on; the tune still
 // writes its gains (exit 0): the other scenarios were tuned.
 TEST(TuneCli, NamesAScenarioTheTunedGainsFailOn) {
-  const auto dir = std::filesystem::temp_directory_path() / "graspkit_cli_tune_feather";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "scenarios.yaml") << "format: grasp-scenarios/1\nscenarios:\n"
-                                           "  - {name: plain}\n"
-                                           "  - {name: feather, object: {mass_g: 1.0e-200}}\n";
   int rc = -1;
-  const std::string out =
-      graspkit::test::RunGrasp("tune --scenarios " + (dir / "scenarios.yaml").string() +
-                                   " --budget 21 --holdout 0 --jobs 2 --out " + (dir / "gains.yaml").string(),
-                               &rc);
+  const std::string out = TuneOn("graspkit_cli_tune_feather",
+                                 "  - {name: plain}\n"
+                                 "  - {name: feather, object: {mass_g: 1.0e-200}}\n",
+                                 &rc);
   ASSERT_EQ(rc, 0) << out;
   EXPECT_NE(out.find("tuning set: the tuned gains fail on scenario feather: RK4 state became non-finite"),
             std::string::npos)
@@ -56,7 +59,8 @@ TEST(TuneCli, NamesAScenarioTheTunedGainsFailOn) {
             std::string::npos)
       << out;
   EXPECT_EQ(out.find("scenario plain:"), std::string::npos) << out;
-  EXPECT_TRUE(std::filesystem::exists(dir / "gains.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::temp_directory_path() / "graspkit_cli_tune_feather" /
+                                      "gains.yaml"));
 }
 
 }  // namespace

@@ -28,10 +28,7 @@ int RunGrasp(const std::string& args) {
   return WEXITSTATUS(std::system(cmd.c_str()));
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
+using graspkit::test::Slurp;
 
 fs::path Temp(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("graspkit_golden_" + name + "_" + std::to_string(::getpid()));
