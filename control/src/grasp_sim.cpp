@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <deque>
 #include <memory>
 #include <random>
@@ -146,6 +147,15 @@ struct Advance {
   std::array<int, kRoots> roots{};  // +1 rising, −1 falling, 0 none
   std::string message;
 };
+
+// SUNDIALS's CVodeGetReturnFlagName / ERKStepGetReturnFlagName malloc() the name they return;
+// the caller frees it (LeakSanitizer caught every solver failure leaking 24 bytes).
+std::string FlagName(char* (*get)(long int), int flag) {
+  char* name = get(flag);
+  std::string out = name ? name : "flag " + std::to_string(flag);
+  std::free(name);
+  return out;
+}
 
 class Stepper {
  public:
@@ -412,7 +422,8 @@ class CvodeStepper final : public Stepper {
       // Translate the SUNDIALS code at the boundary.
       CVodeGetCurrentTime(mem_, &r.t);
       r.kind = Advance::kFailed;
-      r.message = std::string("CVODE ") + CVodeGetReturnFlagName(flag) + (last_error_.empty() ? "" : ": " + last_error_);
+      r.message =
+          "CVODE " + FlagName(CVodeGetReturnFlagName, flag) + (last_error_.empty() ? "" : ": " + last_error_);
     }
     return r;
   }
@@ -472,7 +483,8 @@ class CvodeStepper final : public Stepper {
     CVodeGetNumGEvals(mem_, &taken_.root_evals);
   }
   static void Check(int flag, const char* what) {
-    if (flag < 0) throw std::runtime_error(std::string(what) + " failed: " + CVodeGetReturnFlagName(flag));
+    if (flag < 0)
+      throw std::runtime_error(std::string(what) + " failed: " + FlagName(CVodeGetReturnFlagName, flag));
   }
   static int RhsFn(sunrealtype, N_Vector y, N_Vector ydot, void* ud) {
     auto* self = static_cast<CvodeStepper*>(ud);
@@ -564,7 +576,7 @@ class ArkErkStepper final : public Stepper {
     } else if (flag < 0) {
       ERKStepGetCurrentTime(mem_, &r.t);
       r.kind = Advance::kFailed;
-      r.message = std::string("ARKODE ") + ERKStepGetReturnFlagName(flag) +
+      r.message = "ARKODE " + FlagName(ERKStepGetReturnFlagName, flag) +
                   (last_error_.empty() ? "" : ": " + last_error_);
     }
     return r;
@@ -595,7 +607,8 @@ class ArkErkStepper final : public Stepper {
 
  private:
   static void Check(int flag, const char* what) {
-    if (flag < 0) throw std::runtime_error(std::string(what) + " failed: " + ERKStepGetReturnFlagName(flag));
+    if (flag < 0)
+      throw std::runtime_error(std::string(what) + " failed: " + FlagName(ERKStepGetReturnFlagName, flag));
   }
   static int RhsFn(sunrealtype, N_Vector y, N_Vector ydot, void* ud) {
     auto* self = static_cast<ArkErkStepper*>(ud);
