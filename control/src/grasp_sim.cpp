@@ -1467,22 +1467,6 @@ std::string AtReached(const SimResult& r) { return "at " + At(r.t_reached_s); }
 
 }  // namespace
 
-const char* FailureCauseName(FailureCause c) {
-  switch (c) {
-    case FailureCause::kUnknown:
-      return "unknown";
-    case FailureCause::kIntegrator:
-      return "integrator";
-    case FailureCause::kGains:
-      return "gains";
-    case FailureCause::kScenario:
-      return "scenario";
-    case FailureCause::kModel:
-      return "model";
-  }
-  return "unknown";
-}
-
 SimResult SimulateGrasp(const GraspModel& model, const Gains& gains, const Scenario& sc,
                         const SimOptions& opt) {
   SimResult res = SimulateOnce(model, gains, sc, opt);

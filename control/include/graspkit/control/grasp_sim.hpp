@@ -90,7 +90,7 @@ struct SimOptions {
 
 enum class SimStatus {
   kOk,
-  kSolverFailed,  ///< CVODE (or RK4) could not continue: typically unstable gains
+  kSolverFailed,  ///< CVODE (or RK4) could not continue; SimResult::cause says what is to blame
   kDiverged,      ///< a finger left its stroke or a state became non-finite
   kWorkLimit,     ///< step, event or wall-clock cap reached
   kInputError,    ///< (sweeps only) the entry's scenario or gains could not be used
@@ -105,7 +105,6 @@ enum class FailureCause {
   kScenario,    ///< the shipped default gains and finger model fail on this scenario as well
   kModel,  ///< the shipped default gains run the default scenario with the shipped model, not with this one
 };
-const char* FailureCauseName(FailureCause c);
 
 enum class GraspMode { kApproach = 0, kFirstContact = 1, kGrip = 2, kDone = 3 };
 const char* GraspModeName(GraspMode m);

@@ -95,9 +95,6 @@ struct Evaluation {
 Evaluation EvaluateGains(const GraspModel& model, const Gains& gains, const std::vector<Scenario>& scenarios,
                          const TuneWeights& weights, const SimOptions& sim, int jobs);
 
-/// Largest |object offset| such that every offset of at most that size (both signs, in steps)
-/// keeps the max displacement and the contact lag within the limits. 0 if even a centred object
-/// fails.
 /// One line per scenario whose simulation failed or diverged in `ev` (EvaluateGains of `gains`),
 /// "scenario NAME: <message>", the run repeated with SimOptions::diagnose to say what is to blame:
 /// the gains, or a scenario or finger model no gains would rescue (the tuner's candidates run
@@ -106,6 +103,9 @@ std::vector<std::string> DiagnoseFailures(const GraspModel& model, const Gains& 
                                           const std::vector<Scenario>& scenarios, const Evaluation& ev,
                                           const SimOptions& sim);
 
+/// Largest |object offset| such that every offset of at most that size (both signs, in steps)
+/// keeps the max displacement and the contact lag within the limits. 0 if even a centred object
+/// fails.
 double RobustnessEnvelopeMm(const GraspModel& model, const Gains& gains, const Scenario& base,
                             const TuneOptions& options);
 
