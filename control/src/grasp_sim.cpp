@@ -1447,10 +1447,6 @@ SimResult SimulateOnce(const GraspModel& model, const Gains& gains, const Scenar
   return res;
 }
 
-}  // namespace
-
-namespace {
-
 bool Failed(const SimResult& r) {
   return r.status == SimStatus::kSolverFailed || r.status == SimStatus::kDiverged;
 }

@@ -347,13 +347,13 @@ TuneResult TuneGains(const GraspModel& model, const Gains& start, const std::vec
     best = start;
     res.tuned = res.initial;
   }
+  res.failures = DiagnoseFailures(model, best, scenarios, res.tuned, o.sim);
   // The envelope is measured on the nominal grasp the positioning hands over: matched motors, the
   // first scenario's object and pads, both fingers starting the same distance from a centred object.
   Scenario base = scenarios.front();
   base.offset_mm = 0.0;
   base.k_t_scale = base.R_scale = base.friction_scale = 1.0;
   base.d1_mm = base.d2_mm = 0.5 * (scenarios.front().d1_mm + scenarios.front().d2_mm);
-  res.failures = DiagnoseFailures(model, best, scenarios, res.tuned, o.sim);
   res.envelope_mm = RobustnessEnvelopeMm(model, best, base, o);
   if (res.envelope_mm > 0) best.positioning.handoff_tolerance_mm = res.envelope_mm;
   best.provenance["envelope_mm"] = FormatNumber(res.envelope_mm);
