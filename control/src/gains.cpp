@@ -23,41 +23,55 @@ void WritePid(YAML::Node& sec, const PidGains& g) {
   sec["kd"] = Num(g.kd);
 }
 
-bool Fail(std::string* why, const std::string& msg) {
-  if (why) *why = msg;
+// The reason is "<field>: <what>" (as Scenario::IsValid's); readers add the field's line.
+bool Fail(std::string* why, std::string* field, const std::string& path, const std::string& what) {
+  if (why) *why = path + ": " + what;
+  if (field) *field = path;
   return false;
 }
 
-bool PidValid(const PidGains& g, const std::string& name, std::string* why) {
+bool PidValid(const PidGains& g, const std::string& name, std::string* why, std::string* field) {
   for (auto [v, k] : {std::pair{g.kp, "kp"}, {g.ki, "ki"}, {g.kd, "kd"}})
-    if (!(v >= 0.0) || !std::isfinite(v)) return Fail(why, name + "." + k + " must be >= 0 and finite");
+    if (!(v >= 0.0) || !std::isfinite(v)) return Fail(why, field, name + "." + k, "must be finite and >= 0");
   return true;
 }
 }  // namespace
 
 const char* ApproachModeName(ApproachMode m) { return m == ApproachMode::kSyncPid ? "sync_pid" : "constant_voltage"; }
 
-bool Gains::IsValid(std::string* why) const {
+bool Gains::IsValid(std::string* why, std::string* field) const {
+  auto fail = [&](const std::string& path, const std::string& what) { return Fail(why, field, path, what); };
   // Each tick restarts the integrator; a 10 µs period (100 kHz) already takes ≈ 8e5 steps per 3 s
   // grasp (4 s), and below ~1 µs ticks merge with the 1 ns event resolution: refused.
-  if (!(period_s >= 1e-5 && period_s <= 1.0)) return Fail(why, "controller.period_s must be in [1e-5, 1] s");
-  if (!(u_max_V > 0.0) || !std::isfinite(u_max_V)) return Fail(why, "controller.u_max_V must be positive and finite");
-  if (!PidValid(approach.pid, "approach", why) || !PidValid(first_contact.pid, "first_contact", why) ||
-      !PidValid(grip.pid, "grip", why))
+  if (!(period_s >= 1e-5 && period_s <= 1.0)) return fail("controller.period_s", "must be in [1e-5, 1] s");
+  if (!(u_max_V > 0.0) || !std::isfinite(u_max_V))
+    return fail("controller.u_max_V", "must be finite and > 0");
+  if (!PidValid(approach.pid, "approach", why, field) ||
+      !PidValid(first_contact.pid, "first_contact", why, field) || !PidValid(grip.pid, "grip", why, field))
     return false;
-  if (!(approach.alpha_d >= 0.0) || !(approach.alpha_v >= 0.0))
-    return Fail(why, "approach.alpha_d and alpha_v must be >= 0 (eq. 6.7: positive coupling weights)");
-  if (!std::isfinite(approach.aim_mm) || approach.aim_mm < 0.0) return Fail(why, "approach.aim_mm must be >= 0");
-  if (!std::isfinite(approach.voltage_V)) return Fail(why, "approach.voltage_V must be finite");
-  if (!(first_contact.threshold_N > 0.0)) return Fail(why, "first_contact.threshold_N must be > 0");
-  if (!(first_contact.hold_N > 0.0)) return Fail(why, "first_contact.hold_N must be > 0");
-  if (!(grip.target_N > 0.0) || !std::isfinite(grip.target_N)) return Fail(why, "grip.target_N must be > 0");
-  if (!(grip.beta_d >= 0.0) || !(grip.beta_f > 0.0))
-    return Fail(why, "grip.beta_d must be >= 0 and grip.beta_f > 0 (eq. 6.8)");
-  if (!(grip.tolerance > 0.0 && grip.tolerance < 1.0)) return Fail(why, "grip.tolerance must be in (0, 1)");
-  if (!(grip.settle_s >= 0.0)) return Fail(why, "grip.settle_s must be >= 0");
-  if (!(positioning.handoff_tolerance_mm > 0.0)) return Fail(why, "positioning.handoff_tolerance_mm must be > 0");
-  if (positioning.max_moves <= 0) return Fail(why, "positioning.max_moves must be > 0");
+  if (!(approach.alpha_d >= 0.0) || !std::isfinite(approach.alpha_d))
+    return fail("approach.alpha_d", "must be finite and >= 0 (eq. 6.7: a positive coupling weight)");
+  if (!(approach.alpha_v >= 0.0) || !std::isfinite(approach.alpha_v))
+    return fail("approach.alpha_v", "must be finite and >= 0 (eq. 6.7: a positive coupling weight)");
+  if (!std::isfinite(approach.aim_mm) || approach.aim_mm < 0.0)
+    return fail("approach.aim_mm", "must be finite and >= 0");
+  if (!std::isfinite(approach.voltage_V)) return fail("approach.voltage_V", "must be finite");
+  if (!(first_contact.threshold_N > 0.0) || !std::isfinite(first_contact.threshold_N))
+    return fail("first_contact.threshold_N", "must be finite and > 0");
+  if (!(first_contact.hold_N > 0.0) || !std::isfinite(first_contact.hold_N))
+    return fail("first_contact.hold_N", "must be finite and > 0");
+  if (!(grip.target_N > 0.0) || !std::isfinite(grip.target_N))
+    return fail("grip.target_N", "must be finite and > 0");
+  if (!(grip.beta_d >= 0.0) || !std::isfinite(grip.beta_d))
+    return fail("grip.beta_d", "must be finite and >= 0 (eq. 6.8)");
+  if (!(grip.beta_f > 0.0) || !std::isfinite(grip.beta_f))
+    return fail("grip.beta_f", "must be finite and > 0 (eq. 6.8)");
+  if (!(grip.tolerance > 0.0 && grip.tolerance < 1.0)) return fail("grip.tolerance", "must be in (0, 1)");
+  if (!(grip.settle_s >= 0.0) || !std::isfinite(grip.settle_s))
+    return fail("grip.settle_s", "must be finite and >= 0");
+  if (!(positioning.handoff_tolerance_mm > 0.0) || !std::isfinite(positioning.handoff_tolerance_mm))
+    return fail("positioning.handoff_tolerance_mm", "must be finite and > 0");
+  if (positioning.max_moves <= 0) return fail("positioning.max_moves", "must be > 0");
   return true;
 }
 
@@ -129,8 +143,8 @@ Gains GainsFromYaml(const YAML::Node& doc, const std::string& file, const Gains&
       (*map)[key] = kv.second.as<std::string>();
     }
   }
-  std::string why;
-  if (!g.IsValid(&why)) throw InputError(file, 0, "", why);
+  std::string why, field;
+  if (!g.IsValid(&why, &field)) throw RangeError(file, doc, field, ReasonWithoutField(why, field));
   return g;
 }
 

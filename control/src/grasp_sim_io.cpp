@@ -49,18 +49,26 @@ std::vector<SweepEntry> LoadSweep(const std::filesystem::path& path, const Scena
                        "'" + entry.name + "' must be letters, digits, '-', '_' or '.' (it names an output folder)");
     if (!seen.insert(entry.name).second)
       throw InputError(file, LineOf(e), "scenarios[" + std::to_string(k) + "].name", "duplicate name '" + entry.name + "'");
+    // Overlaid nodes lose their marks, so a bad value is located in the entry itself.
+    const bool has_gains = static_cast<bool>(e["gains"]);
+    YAML::Node over = YAML::Clone(e);
+    if (has_gains) over.remove("gains");
+    auto locate = [&](const InputError& err, const std::string& prefix) {
+      const std::string key = prefix + err.field();
+      entry.error = InputError(file, LineOfPath(e, key, LineOf(e)), key, err.message());
+    };
     try {
-      YAML::Node over = YAML::Clone(e);
-      const bool has_gains = static_cast<bool>(e["gains"]);
-      const YAML::Node gains_over = has_gains ? YAML::Clone(e["gains"]) : YAML::Node();
-      if (has_gains) over.remove("gains");
       entry.scenario = ScenarioFromYaml(detail::Overlay(base_s, over), file);
       entry.scenario.name = entry.name;
-      entry.gains = has_gains ? GainsFromYaml(detail::Overlay(base_g, gains_over), file) : base_gains;
     } catch (const InputError& err) {
-      // Overlaid nodes lose their marks: name the entry instead of a line.
-      entry.error = "scenario " + entry.name + " (line " + std::to_string(LineOf(e)) + "): " +
-                    (err.field().empty() ? "" : err.field() + ": ") + err.message();
+      locate(err, "");
+    }
+    try {
+      if (!entry.error)
+        entry.gains =
+            has_gains ? GainsFromYaml(detail::Overlay(base_g, YAML::Clone(e["gains"])), file) : base_gains;
+    } catch (const InputError& err) {
+      locate(err, "gains.");
     }
     out.push_back(std::move(entry));
   }
@@ -73,10 +81,10 @@ std::vector<SimResult> RunSweep(const GraspModel& model, const std::vector<Sweep
   Progress progress("simulate", entries.size(), show_progress ? -1 : 0);
   auto run_one = [&](std::size_t k) {
     const SweepEntry& e = entries[k];
-    if (!e.error.empty()) {
+    if (e.error) {
       results[k].status = SimStatus::kInputError;
       results[k].scenario = e.name;
-      results[k].message = e.error;
+      results[k].message = e.error->what();
     } else {
       try {
         results[k] = SimulateGrasp(model, e.gains, e.scenario, options);
@@ -211,7 +219,7 @@ SimulateRun RunSimulate(const SimulateRequest& req) {
     run.names.push_back(entries[k].name);
     if (!run.results[k].ok()) ++run.failed;
     const std::filesystem::path dir = req.sweep.empty() ? req.out : req.out / entries[k].name;
-    if (!entries[k].error.empty()) continue;
+    if (entries[k].error) continue;
     WriteTimeseriesCsv(dir / "timeseries.csv", run.results[k]);
     WriteEventsCsv(dir / "events.csv", run.results[k]);
     run.written.push_back(dir / "timeseries.csv");

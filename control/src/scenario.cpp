@@ -11,41 +11,59 @@ using detail::Num;
 using detail::Read;
 using detail::RequireMap;
 
-bool Fail(std::string* why, const std::string& m) {
-  if (why) *why = m;
+// The reason is "<field>: <what>", so callers without a file still read one line; readers put the
+// field's own line in front of it instead (RangeError).
+bool Fail(std::string* why, std::string* field, const std::string& path, const std::string& what) {
+  if (why) *why = path + ": " + what;
+  if (field) *field = path;
   return false;
 }
 bool KnownPad(const std::string& p) { return p == "acrylic" || p == "rubber" || p == "gel" || p == "model"; }
 }  // namespace
 
-bool Scenario::IsValid(std::string* why) const {
+bool Scenario::IsValid(std::string* why, std::string* field) const {
   auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
-  if (!positive(mass_g)) return Fail(why, "object.mass_g must be > 0");
-  if (!positive(width_mm)) return Fail(why, "object.width_mm must be > 0");
-  if (!positive(height_mm)) return Fail(why, "object.height_mm must be > 0");
+  auto nonneg = [](double v) { return v >= 0.0 && std::isfinite(v); };
+  auto fail = [&](const std::string& path, const std::string& what) { return Fail(why, field, path, what); };
+  if (!positive(mass_g)) return fail("object.mass_g", "must be finite and > 0");
+  if (!positive(width_mm)) return fail("object.width_mm", "must be finite and > 0");
+  if (!positive(height_mm)) return fail("object.height_mm", "must be finite and > 0");
   if (!(contact_height_mm >= 0.0 && contact_height_mm <= height_mm))
-    return Fail(why, "object.contact_height_mm must be within [0, height_mm]");
-  if (!std::isfinite(offset_mm)) return Fail(why, "object.offset_mm must be finite");
-  if (!(mu_static >= 0.0 && std::isfinite(mu_static))) return Fail(why, "table.mu_static must be >= 0");
-  if (!(mu_kinetic >= 0.0 && mu_kinetic <= mu_static)) return Fail(why, "table.mu_kinetic must be in [0, mu_static]");
-  if (!std::isfinite(d1_mm) || !std::isfinite(d2_mm)) return Fail(why, "start.d1_mm and d2_mm must be finite");
+    return fail("object.contact_height_mm", "must be within [0, height_mm]");
+  if (!std::isfinite(offset_mm)) return fail("object.offset_mm", "must be finite");
+  if (!nonneg(mu_static)) return fail("table.mu_static", "must be finite and >= 0");
+  if (!(mu_kinetic >= 0.0 && mu_kinetic <= mu_static))
+    return fail("table.mu_kinetic", "must be in [0, mu_static]");
+  if (!std::isfinite(d1_mm)) return fail("start.d1_mm", "must be finite");
+  if (!std::isfinite(d2_mm)) return fail("start.d2_mm", "must be finite");
+  // A finger inside (or 500 mm from) the object is blamed on the offset when the gap alone is fine.
+  const std::string gap1 =
+      d1_mm > 0.0 && d1_mm <= 500.0 && offset_mm != 0.0 ? "object.offset_mm" : "start.d1_mm";
+  const std::string gap2 =
+      d2_mm > 0.0 && d2_mm <= 500.0 && offset_mm != 0.0 ? "object.offset_mm" : "start.d2_mm";
   if (!(d1_effective_mm() > 0.0))
-    return Fail(why, "finger 1 starts touching or inside the object (d1_mm + offset_mm = " +
-                         FormatNumber(d1_effective_mm()) + " mm, must be > 0)");
+    return fail(gap1, "finger 1 starts touching or inside the object (d1_mm + offset_mm = " +
+                          FormatNumber(d1_effective_mm()) + " mm, must be > 0)");
   if (!(d2_effective_mm() > 0.0))
-    return Fail(why, "finger 2 starts touching or inside the object (d2_mm - offset_mm = " +
-                         FormatNumber(d2_effective_mm()) + " mm, must be > 0)");
-  if (d1_effective_mm() > 500.0 || d2_effective_mm() > 500.0) return Fail(why, "start gaps above 500 mm are not a grasp");
-  if (!KnownPad(pad1)) return Fail(why, "pads.finger1 '" + pad1 + "' unknown (acrylic, rubber, gel or model)");
-  if (!KnownPad(pad2)) return Fail(why, "pads.finger2 '" + pad2 + "' unknown (acrylic, rubber, gel or model)");
-  if (!positive(k_t_scale) || !positive(R_scale) || !(friction_scale >= 0.0 && std::isfinite(friction_scale)))
-    return Fail(why, "motor_mismatch scales must be > 0 (friction_scale >= 0)");
-  if (!positive(gauge_lowpass_hz)) return Fail(why, "sensors.gauge_lowpass_hz must be > 0");
-  if (!(gauge_noise_N >= 0.0 && std::isfinite(gauge_noise_N))) return Fail(why, "sensors.gauge_noise_N must be >= 0");
-  if (!positive(vision_rate_hz) || vision_rate_hz > 10000.0) return Fail(why, "sensors.vision_rate_hz must be in (0, 10000]");
-  if (!(vision_latency_s >= 0.0 && vision_latency_s < 1.0)) return Fail(why, "sensors.vision_latency_s must be in [0, 1)");
-  if (!(vision_noise_mm >= 0.0 && std::isfinite(vision_noise_mm))) return Fail(why, "sensors.vision_noise_mm must be >= 0");
-  if (!(duration_s > 0.0 && duration_s <= 600.0)) return Fail(why, "duration_s must be in (0, 600]");
+    return fail(gap2, "finger 2 starts touching or inside the object (d2_mm - offset_mm = " +
+                          FormatNumber(d2_effective_mm()) + " mm, must be > 0)");
+  if (d1_effective_mm() > 500.0)
+    return fail(gap1, "finger 1 starts more than 500 mm from the object: not a grasp");
+  if (d2_effective_mm() > 500.0)
+    return fail(gap2, "finger 2 starts more than 500 mm from the object: not a grasp");
+  if (!KnownPad(pad1)) return fail("pads.finger1", "'" + pad1 + "' unknown (acrylic, rubber, gel or model)");
+  if (!KnownPad(pad2)) return fail("pads.finger2", "'" + pad2 + "' unknown (acrylic, rubber, gel or model)");
+  if (!positive(k_t_scale)) return fail("motor_mismatch.k_t_scale", "must be finite and > 0");
+  if (!positive(R_scale)) return fail("motor_mismatch.R_scale", "must be finite and > 0");
+  if (!nonneg(friction_scale)) return fail("motor_mismatch.friction_scale", "must be finite and >= 0");
+  if (!positive(gauge_lowpass_hz)) return fail("sensors.gauge_lowpass_hz", "must be finite and > 0");
+  if (!nonneg(gauge_noise_N)) return fail("sensors.gauge_noise_N", "must be finite and >= 0");
+  if (!positive(vision_rate_hz) || vision_rate_hz > 10000.0)
+    return fail("sensors.vision_rate_hz", "must be in (0, 10000]");
+  if (!(vision_latency_s >= 0.0 && vision_latency_s < 1.0))
+    return fail("sensors.vision_latency_s", "must be in [0, 1)");
+  if (!nonneg(vision_noise_mm)) return fail("sensors.vision_noise_mm", "must be finite and >= 0");
+  if (!(duration_s > 0.0 && duration_s <= 600.0)) return fail("duration_s", "must be in (0, 600]");
   return true;
 }
 
@@ -92,8 +110,8 @@ Scenario ScenarioFromYaml(const YAML::Node& doc, const std::string& file, const 
     }
   }
   Read(doc, "", "duration_s", file, s.duration_s);
-  std::string why;
-  if (!s.IsValid(&why)) throw InputError(file, LineOf(doc), s.name == "default" ? "" : "scenario " + s.name, why);
+  std::string why, field;
+  if (!s.IsValid(&why, &field)) throw RangeError(file, doc, field, ReasonWithoutField(why, field));
   return s;
 }
 

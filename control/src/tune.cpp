@@ -163,7 +163,7 @@ std::vector<Scenario> MakeScenarioSet(const Scenario& base, const ScenarioSetOpt
 std::vector<Scenario> LoadScenarioSet(const std::filesystem::path& path, const Scenario& base) {
   std::vector<Scenario> out;
   for (const SweepEntry& e : LoadSweep(path, base, Gains{})) {
-    if (!e.error.empty()) throw InputError(path.string(), 0, "scenarios." + e.name, e.error);
+    if (e.error) throw *e.error;
     out.push_back(e.scenario);
   }
   if (out.empty()) throw InputError(path.string(), 0, "scenarios", "no scenarios in the file");

@@ -24,30 +24,42 @@ double FingerParams::FreeSpeed_m_per_s(double u_V) const {
   return u_V >= 0 ? v : -v;
 }
 
+bool FingerParams::IsValid(std::string* why, std::string* field) const {
+  struct Check {
+    double v;
+    const char* name;
+    bool zero_ok;
+  };
+  const Check checks[] = {{R_ohm, "R_ohm", false},
+                          {L_H, "L_H", false},
+                          {k_t_Nm_per_A, "k_t_Nm_per_A", false},
+                          {J_kgm2, "J_kgm2", false},
+                          {lead_m, "lead_m", false},
+                          {m_carriage_kg, "m_carriage_kg", true},
+                          {c_N_s_per_m, "c_N_s_per_m", true},
+                          {F_c_N, "F_c_N", true},
+                          {F_s_N, "F_s_N", true},
+                          {v_s_m_per_s, "v_s_m_per_s", false},
+                          {v_eps_m_per_s, "v_eps_m_per_s", false},
+                          {k_f_N_per_m, "k_f_N_per_m", false},
+                          {c_f_N_s_per_m, "c_f_N_s_per_m", true},
+                          {m_tip_kg, "m_tip_kg", false},
+                          {pad.k_N_per_m_n, "pad.k_N_per_m_n", false},
+                          {pad.n, "pad.n", false},
+                          {pad.alpha_s_per_m, "pad.alpha_s_per_m", true}};
+  for (const Check& c : checks) {
+    if (std::isfinite(c.v) && (c.zero_ok ? c.v >= 0.0 : c.v > 0.0)) continue;
+    if (why)
+      *why = std::string(c.name) + (c.zero_ok ? ": must be finite and >= 0" : ": must be finite and > 0");
+    if (field) *field = c.name;
+    return false;
+  }
+  return true;
+}
+
 void FingerParams::Validate() const {
-  auto pos = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string(name) + " must be positive and finite");
-  };
-  auto nonneg = [](double v, const char* name) {
-    if (!(v >= 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string(name) + " must be >= 0 and finite");
-  };
-  pos(R_ohm, "R_ohm");
-  pos(L_H, "L_H");
-  pos(k_t_Nm_per_A, "k_t_Nm_per_A");
-  pos(J_kgm2, "J_kgm2");
-  pos(lead_m, "lead_m");
-  nonneg(m_carriage_kg, "m_carriage_kg");
-  nonneg(c_N_s_per_m, "c_N_s_per_m");
-  nonneg(F_c_N, "F_c_N");
-  nonneg(F_s_N, "F_s_N");
-  pos(v_s_m_per_s, "v_s_m_per_s");
-  pos(v_eps_m_per_s, "v_eps_m_per_s");
-  pos(k_f_N_per_m, "k_f_N_per_m");
-  nonneg(c_f_N_s_per_m, "c_f_N_s_per_m");
-  pos(m_tip_kg, "m_tip_kg");
-  pos(pad.k_N_per_m_n, "pad.k_N_per_m_n");
-  pos(pad.n, "pad.n");
-  nonneg(pad.alpha_s_per_m, "pad.alpha_s_per_m");
+  std::string why;
+  if (!IsValid(&why)) throw std::invalid_argument(why);
 }
 
 }  // namespace graspkit::models

@@ -85,10 +85,12 @@ FingerModelFile LoadFingerModel(const std::filesystem::path& path) {
   if (const YAML::Node prov = doc["provenance"]) {
     for (const auto& kv : prov) m.provenance[kv.first.as<std::string>()] = kv.second.as<std::string>("");
   }
-  try {
-    m.params.Validate();
-  } catch (const std::invalid_argument& e) {
-    throw InputError(file, 0, "parameters", e.what());
+  std::string why, field;
+  if (!m.params.IsValid(&why, &field)) {
+    // Parameters sit under parameters: as a number or {value, std}; the pad under pad:.
+    std::string key = field.rfind("pad.", 0) == 0 ? field : "parameters." + field;
+    if (params[field] && params[field].IsMap()) key += ".value";
+    throw RangeError(file, doc, key, ReasonWithoutField(why, field));
   }
   return m;
 }

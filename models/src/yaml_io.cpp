@@ -143,6 +143,58 @@ T GetOr(const YAML::Node& node, const std::string& key, const std::string& file,
   return Get<T>(node, key, file);
 }
 
+namespace {
+struct Step {
+  YAML::Node node;
+  std::size_t line;  ///< the key's line (a block mapping's own mark is its first key's), 0 if unknown
+};
+// The nodes met walking the dotted `path` down from `root`, root first; it stops at the first
+// key absent.
+std::vector<Step> Walk(const YAML::Node& root, const std::string& path) {
+  std::vector<Step> chain{{root, root && root.Mark().line >= 0 ? LineOf(root) : 0}};
+  for (std::size_t start = 0; start <= path.size();) {
+    const YAML::Node node = chain.back().node;  // a handle copy: push_back may reallocate
+    if (!node || !node.IsMap()) break;
+    const std::size_t dot = std::min(path.find('.', start), path.size());
+    const std::string key = path.substr(start, dot - start);
+    bool found = false;
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar() || kv.first.Scalar() != key) continue;
+      chain.push_back({kv.second, kv.first.Mark().line >= 0 ? LineOf(kv.first) : 0});
+      found = true;
+      break;
+    }
+    if (!found) break;
+    start = dot + 1;
+  }
+  return chain;
+}
+}  // namespace
+
+std::size_t LineOfPath(const YAML::Node& root, const std::string& path, std::size_t fallback) {
+  const std::vector<Step> chain = Walk(root, path);
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+    if (it->line > 0) return it->line;
+  return fallback;
+}
+
+InputError RangeError(const std::string& file, const YAML::Node& root, const std::string& path,
+                      const std::string& message, std::size_t fallback_line) {
+  std::string m = message;
+  if (m.rfind("must", 0) == 0) {
+    const std::vector<Step> chain = Walk(root, path);
+    const auto depth = static_cast<std::size_t>(std::count(path.begin(), path.end(), '.')) + 2;
+    if (chain.size() == depth && chain.back().node.IsScalar()) m += ", got " + chain.back().node.Scalar();
+  }
+  return InputError(file, LineOfPath(root, path, fallback_line), path, m);
+}
+
+std::string ReasonWithoutField(const std::string& why, const std::string& field) {
+  const std::string head = field + ": ";
+  if (!field.empty() && why.compare(0, head.size(), head) == 0) return why.substr(head.size());
+  return why;
+}
+
 template double Get<double>(const YAML::Node&, const std::string&, const std::string&);
 template int Get<int>(const YAML::Node&, const std::string&, const std::string&);
 template bool Get<bool>(const YAML::Node&, const std::string&, const std::string&);

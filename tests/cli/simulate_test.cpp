@@ -84,6 +84,15 @@ TEST(SimulateCli, NonsenseScenarioIsAnInputError) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "bad.yaml") << "format: grasp-scenario/1\nobject: {mass_g: -50}\n";
   EXPECT_EQ(RunGrasp("simulate --no-figures --scenario " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string()), 3);
+  // One line naming the file, the value's line, its key path and the value; nothing written.
+  std::ofstream(dir / "gains.yaml")
+      << "format: grasp-gains/1\ncontroller: {period_s: 0.01}\ngrip:\n  target_N: -1.6\n";
+  int rc = 0;
+  const std::string out =
+      graspkit::test::RunGrasp("simulate --no-figures --gains gains.yaml --out out2", &rc, dir.string());
+  EXPECT_EQ(rc, 3);
+  EXPECT_EQ(out, "grasp: gains.yaml:4: grip.target_N: must be finite and > 0, got -1.6\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out2"));
 }
 
 // A valid but absurd scenario (a 1e-200 g object) makes CVODE fail at the first contact: the

@@ -497,7 +497,10 @@ TEST(GraspSim, SweepGoesOnPastABadEntry) {
                                    "  - {name: short, duration_s: 0.2}\n";
   const auto entries = LoadSweep(dir / "s.yaml", Scenario{}, Gains{});
   ASSERT_EQ(entries.size(), 2u);
-  EXPECT_NE(entries[0].error.find("object.mass_g"), std::string::npos) << entries[0].error;
+  ASSERT_TRUE(entries[0].error);
+  EXPECT_EQ(entries[0].error->line(), 3u);  // the entry's own line: overlaid nodes have none
+  EXPECT_EQ(entries[0].error->field(), "object.mass_g");
+  EXPECT_EQ(entries[0].error->message(), "must be finite and > 0, got -1");
   const auto res = RunSweep(MakeGraspModel(models::FingerModelFile{}), entries, SimOptions{}, 1, false);
   EXPECT_EQ(res[0].status, SimStatus::kInputError);
   EXPECT_TRUE(res[1].ok()) << res[1].message;

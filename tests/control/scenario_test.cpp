@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "graspkit/control/tune.hpp"
 #include "graspkit/models/error.hpp"
 
 namespace graspkit::control {
@@ -64,6 +65,55 @@ TEST(Scenario, WriteReadRoundTripsExactly) {
   std::filesystem::create_directories(p.parent_path());
   WriteScenario(p, s);
   ExpectSame(LoadScenario(p), s);
+}
+
+// An out-of-range value is reported at its own line with the value as written; a finger put
+// inside the object by the offset is blamed on object.offset_mm, not on the gap it left default.
+TEST(Scenario, OutOfRangeNamesTheValuesLine) {
+  auto error_of = [](const std::string& name, const std::string& text) -> std::string {
+    try {
+      LoadScenario(TempFile(name, text));
+    } catch (const InputError& e) {
+      return std::string(e.what()).substr(e.file().size());
+    }
+    return "(accepted)";
+  };
+  EXPECT_EQ(
+      error_of("inf.yaml", "format: grasp-scenario/1\nname: odd\nobject:\n  width_mm: 40\n  mass_g: .inf\n"),
+      ":5: object.mass_g: must be finite and > 0, got .inf");
+  EXPECT_EQ(error_of("off.yaml", "format: grasp-scenario/1\n# comment\nobject: {offset_mm: 12}\n"),
+            ":3: object.offset_mm: finger 2 starts touching or inside the object (d2_mm - offset_mm = -2 mm, "
+            "must be > 0)");
+  EXPECT_EQ(error_of("gap.yaml", "format: grasp-scenario/1\nstart:\n  d2_mm: 0\n"),
+            ":3: start.d2_mm: finger 2 starts touching or inside the object (d2_mm - offset_mm = 0 mm, must "
+            "be > 0)");
+  // mu_kinetic is set, mu_static stays 0.5: the kinetic value is the one out of range.
+  EXPECT_EQ(error_of("mu.yaml", "format: grasp-scenario/1\ntable:\n  mu_kinetic: 0.6\n"),
+            ":3: table.mu_kinetic: must be in [0, mu_static], got 0.6");
+  // A check on a value the file leaves default points at its section.
+  EXPECT_EQ(error_of("ch.yaml", "format: grasp-scenario/1\nobject:\n  height_mm: 20\n  mass_g: 5\n"),
+            ":2: object.contact_height_mm: must be within [0, height_mm]");
+  Scenario s;
+  s.vision_noise_mm = -1;
+  std::string why, field;
+  EXPECT_FALSE(s.IsValid(&why, &field));
+  EXPECT_EQ(field, "sensors.vision_noise_mm");
+  EXPECT_EQ(why, "sensors.vision_noise_mm: must be finite and >= 0");
+}
+
+// A tuning set with a bad entry is refused at the entry's value, with the set file's line.
+TEST(Scenario, ATuningSetNamesTheLineOfABadEntry) {
+  try {
+    LoadScenarioSet(TempFile("set.yaml",
+                             "format: grasp-scenarios/1\nscenarios:\n  - {name: plain}\n"
+                             "  - name: heavy\n    object:\n      mass_g: -1\n"),
+                    Scenario{});
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 6u);
+    EXPECT_EQ(e.field(), "object.mass_g");
+    EXPECT_EQ(e.message(), "must be finite and > 0, got -1");
+  }
 }
 
 TEST(Scenario, NonsenseIsRefusedWithTheField) {

@@ -42,6 +42,36 @@ TEST(FingerModelIo, UnknownParameterNamesFileAndLine) {
   fs::remove(p);
 }
 
+TEST(FingerModelIo, OutOfRangeValueNamesItsLineAndValue) {
+  const fs::path p = fs::temp_directory_path() / ("fm_range_" + std::to_string(::getpid()) + ".yaml");
+  auto error_of = [&](const std::string& text) -> std::string {
+    WriteFileAtomic(p, text);
+    try {
+      LoadFingerModel(p);
+    } catch (const InputError& e) {
+      return std::string(e.what()).substr(p.string().size());
+    }
+    return "(accepted)";
+  };
+  const std::string head = "format: grasp-finger-model/1\nparameters:\n  R_ohm: 2\n";
+  EXPECT_EQ(error_of(head + "  k_f_N_per_m: -5\n"),
+            ":4: parameters.k_f_N_per_m: must be finite and > 0, got -5");
+  EXPECT_EQ(error_of(head + "  F_c_N:\n    value: -0.1\n    std: 0.01\n"),
+            ":5: parameters.F_c_N.value: must be finite and >= 0, got -0.1");
+  EXPECT_EQ(error_of(head + "  L_H: .inf\n"), ":4: parameters.L_H: must be finite and > 0, got .inf");
+  EXPECT_EQ(error_of(head + "pad: {material: gel, n: 0}\n"), ":4: pad.n: must be finite and > 0, got 0");
+  EXPECT_EQ(error_of(head), "(accepted)");
+  fs::remove(p);
+  // The in-memory check gives the same reason to callers without a file.
+  FingerParams bad;
+  bad.m_tip_kg = 0;
+  std::string why, field;
+  EXPECT_FALSE(bad.IsValid(&why, &field));
+  EXPECT_EQ(field, "m_tip_kg");
+  EXPECT_EQ(why, "m_tip_kg: must be finite and > 0");
+  EXPECT_THROW(bad.Validate(), std::invalid_argument);
+}
+
 TEST(FingerModel, FreeSpeedMatchesIntegratedSteadyState) {
   // Integrate the ODE with small explicit steps to steady state and compare with the closed form.
   FingerParams p;

@@ -80,3 +80,36 @@ TEST(YamlGuard, SizeLimitAndSyntaxErrorsNameTheFile) {
   EXPECT_NE(ErrorOf("a: 123456789012\n", small).find("over the limit of 10"), std::string::npos);
   EXPECT_EQ(ErrorOf("a: [1, 2\n").rfind("t.yaml:", 0), 0u);
 }
+
+namespace {
+
+// Range errors point at the value's own line, or at the deepest section present when the file
+// leaves the key at its default, and quote a value that "must" be something else.
+TEST(YamlRangeError, NamesTheLineOfTheKeyPathAndTheValue) {
+  const YAML::Node doc =
+      LoadYamlString("format: x\nobject:\n  width_mm: 50\n  mass_g: -5\nflow: {a: {b: 1}}\n", "f.yaml");
+  EXPECT_EQ(LineOfPath(doc, "object.mass_g"), 4u);
+  EXPECT_EQ(LineOfPath(doc, "object.height_mm"), 2u);  // absent: its section's line
+  EXPECT_EQ(LineOfPath(doc, "flow.a.b"), 5u);
+  EXPECT_EQ(LineOfPath(doc, "object.mass_g.deeper"), 4u);
+  EXPECT_EQ(LineOfPath(doc, "sensors.x"), 1u);  // no section: the document's first line
+  EXPECT_EQ(LineOfPath(YAML::Node(), "a.b", 7), 7u);
+  EXPECT_EQ(LineOfPath(YAML::Load("{a: 1}"), "a", 9), 1u);
+  YAML::Node built;  // nodes built in memory have no marks
+  built["a"]["b"] = 1;
+  EXPECT_EQ(LineOfPath(built, "a.b", 9), 9u);
+
+  const InputError e = RangeError("f.yaml", doc, "object.mass_g", "must be finite and > 0");
+  EXPECT_EQ(std::string(e.what()), "f.yaml:4: object.mass_g: must be finite and > 0, got -5");
+  EXPECT_EQ(e.field(), "object.mass_g");
+  // A default that fails a cross-check has no value to quote; a sentence is never appended to.
+  EXPECT_EQ(std::string(RangeError("f.yaml", doc, "object.height_mm", "must be > 0").what()),
+            "f.yaml:2: object.height_mm: must be > 0");
+  EXPECT_EQ(std::string(RangeError("f.yaml", doc, "object.mass_g", "finger 1 is inside").what()),
+            "f.yaml:4: object.mass_g: finger 1 is inside");
+  EXPECT_EQ(ReasonWithoutField("object.mass_g: must be > 0", "object.mass_g"), "must be > 0");
+  EXPECT_EQ(ReasonWithoutField("something else", "object.mass_g"), "something else");
+  EXPECT_EQ(ReasonWithoutField("object.mass_g_x: y", "object.mass_g"), "object.mass_g_x: y");
+}
+
+}  // namespace

@@ -102,8 +102,9 @@ struct Gains {
   PositioningGains positioning;
 
   /// False (with the reason in *why) for non-physical values: period ≤ 0, negative gains,
-  /// hold above the grip target, threshold ≤ 0...
-  bool IsValid(std::string* why) const;
+  /// threshold ≤ 0... The reason starts with the offending field's key path in gains.yaml
+  /// ("grip.target_N: must be ..."), which `field` receives alone.
+  bool IsValid(std::string* why, std::string* field = nullptr) const;
 };
 
 const char* ApproachModeName(ApproachMode m);

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "graspkit/control/grasp_sim.hpp"
+#include "graspkit/models/error.hpp"
 
 namespace graspkit {
 class CsvWriter;
@@ -33,7 +34,9 @@ struct SweepEntry {
   std::string name;
   Scenario scenario;
   Gains gains;
-  std::string error;  ///< non-empty: the entry could not be read (the sweep goes on without it)
+  /// Set when the entry could not be read (the sweep goes on without it): the scenarios.yaml line
+  /// and key path of the bad value, e.g. "s.yaml:3: object.mass_g: must be finite and > 0, got -1".
+  std::optional<InputError> error;
 };
 
 /// Reads scenarios.yaml; each entry overlays `base` / `base_gains`. An entry with bad values is

@@ -62,8 +62,10 @@ struct Scenario {
   double d1_effective_mm() const { return d1_mm + offset_mm; }
   double d2_effective_mm() const { return d2_mm - offset_mm; }
   /// False with the reason for nonsense: non-positive mass/width, fingers touching or inside the
-  /// object, μ_k > μ_s, negative noise, unknown pad, duration outside (0, 600] s...
-  bool IsValid(std::string* why) const;
+  /// object, μ_k > μ_s, negative noise, unknown pad, duration outside (0, 600] s... The reason
+  /// starts with the offending field's key path in the scenario file ("object.mass_g: must
+  /// be ..."), which `field` receives alone.
+  bool IsValid(std::string* why, std::string* field = nullptr) const;
   bool operator==(const Scenario&) const = default;
 };
 

@@ -69,7 +69,10 @@ struct FingerParams {
   double reflected_mass_kg() const { return J_kgm2 / (screw_r_m_per_rad() * screw_r_m_per_rad()) + m_carriage_kg; }
   /// Steady free-motion carriage speed at voltage u (no load, Coulomb included), m/s.
   double FreeSpeed_m_per_s(double u_V) const;
-  /// Throws std::invalid_argument naming the first non-physical parameter.
+  /// False for a non-physical parameter, the reason naming it ("k_f_N_per_m: must be ..."); `field`
+  /// receives the name alone (pad parameters as "pad.n").
+  bool IsValid(std::string* why, std::string* field = nullptr) const;
+  /// Throws std::invalid_argument with IsValid's reason.
   void Validate() const;
   bool operator==(const FingerParams&) const = default;
 };

@@ -8,6 +8,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "graspkit/models/error.hpp"
+
 namespace graspkit {
 
 struct YamlLimits {
@@ -29,5 +31,20 @@ template <class T>
 T Get(const YAML::Node& node, const std::string& key, const std::string& file);
 template <class T>
 T GetOr(const YAML::Node& node, const std::string& key, const std::string& file, T fallback);
+
+/// 1-based line of the key at the dotted path `path` under `root` ("object.mass_g"), or of its
+/// deepest ancestor's key when the file leaves it at its default (the document's first line when
+/// no section of it is present); `fallback` when no line is known (nodes built in memory have none).
+std::size_t LineOfPath(const YAML::Node& root, const std::string& path, std::size_t fallback = 0);
+
+/// The error for a value that parsed but fails a range check: file, the line from LineOfPath, the
+/// path as the field. A message starting "must" gets the value as written appended, so
+/// `{mass_g: -5}` reads "f.yaml:6: object.mass_g: must be finite and > 0, got -5".
+InputError RangeError(const std::string& file, const YAML::Node& root, const std::string& path,
+                      const std::string& message, std::size_t fallback_line = 0);
+
+/// A range check's reason "object.mass_g: must be ..." without its leading "field: " (`field` is
+/// what the check reported); a reason not starting with it is returned whole.
+std::string ReasonWithoutField(const std::string& why, const std::string& field);
 
 }  // namespace graspkit
