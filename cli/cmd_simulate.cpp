@@ -52,11 +52,21 @@ void setup_simulate(CLI::App& app) {
       const auto& m = res.metrics;
       std::cout << run.names[k] << ": " << control::SimStatusName(res.status);
       if (res.ok()) {
-        std::cout << "  lag " << FormatNumber(std::round(m.contact_lag_s * 1e5) / 1e2) << " ms"
-                  << "  dv " << FormatNumber(std::round(m.velocity_diff_mm_s * 100) / 100) << " mm/s"
-                  << "  object " << FormatNumber(std::round(m.max_object_disp_mm * 1000) / 1000) << " mm"
-                  << "  grip " << (std::isnan(m.time_to_grip_s) ? std::string("not reached")
-                                                                : FormatNumber(std::round(m.time_to_grip_s * 1000) / 1000) + " s")
+        if (std::isfinite(m.contact_lag_s))
+          std::cout << "  lag " << FormatNumber(std::round(m.contact_lag_s * 1e5) / 1e2) << " ms"
+                    << "  dv " << FormatNumber(std::round(m.velocity_diff_mm_s * 100) / 100) << " mm/s";
+        else if (m.first_finger != 0)
+          std::cout << "  finger " << m.first_finger << " touched at "
+                    << FormatNumber(
+                           std::round((m.first_finger == 1 ? m.t_contact1_s : m.t_contact2_s) * 1000) / 1000)
+                    << " s, finger " << 3 - m.first_finger << " did not touch";
+        else
+          std::cout << "  no contact";
+        std::cout << "  object " << FormatNumber(std::round(m.max_object_disp_mm * 1000) / 1000) << " mm"
+                  << "  grip "
+                  << (std::isnan(m.time_to_grip_s)
+                          ? std::string("not reached")
+                          : FormatNumber(std::round(m.time_to_grip_s * 1000) / 1000) + " s")
                   << (m.tipped ? "  TIPPED" : "") << "  (" << res.stats.steps << " steps)";
       } else {
         std::cout << ": " << res.message;

@@ -208,6 +208,9 @@ SimulateRun RunSimulate(const SimulateRequest& req) {
   const Scenario scenario = req.scenario.empty() ? Scenario{} : LoadScenario(req.scenario);
   std::string why;
   if (!req.options.IsValid(&why)) throw InputError("simulate options", why);
+  if (req.jobs < 0)
+    throw InputError("simulate options", 0, "jobs",
+                     "must be >= 0 (0 = all cores), got " + std::to_string(req.jobs));
   std::vector<SweepEntry> entries;
   if (req.sweep.empty()) entries.push_back({scenario.name, scenario, gains, {}});
   else entries = LoadSweep(req.sweep, scenario, gains);

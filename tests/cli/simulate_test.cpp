@@ -123,4 +123,30 @@ TEST(SimulateCli, AFailureIsBlamedOnTheScenarioWhenTheShippedGainsFailOnItToo) {
             std::string::npos);
 }
 
+// A run cut short before both fingers touch says so instead of printing an empty lag; the
+// default grasp's first contact is finger 2's at 0.7198 s, finger 1's at 0.7620 s.
+TEST(SimulateCli, ASweepSummarySaysWhichFingersTouched) {
+  const auto dir = std::filesystem::temp_directory_path() / "graspkit_cli_simulate_short";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "s.yaml")
+      << "format: grasp-scenarios/1\nscenarios:\n  - {name: none, duration_s: 0.5}\n"
+         "  - {name: one, duration_s: 0.74}\n  - {name: both, duration_s: 1}\n";
+  int rc = -1;
+  std::string out =
+      graspkit::test::RunGrasp("simulate --no-figures --sweep s.yaml --out out", &rc, dir.string());
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("none: ok  no contact  object 0 mm  grip not reached"), std::string::npos) << out;
+  EXPECT_NE(out.find("one: ok  finger 2 touched at 0.72 s, finger 1 did not touch  object 0 mm"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("both: ok  lag 42.22 ms  dv 4.13 mm/s"), std::string::npos) << out;
+  // --jobs below 0 is refused like the other options, before anything is written.
+  out = graspkit::test::RunGrasp("simulate --no-figures --sweep s.yaml --jobs -2 --out out2", &rc,
+                                 dir.string());
+  EXPECT_EQ(rc, 3);
+  EXPECT_EQ(out, "grasp: simulate options: jobs: must be >= 0 (0 = all cores), got -2\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out2"));
+}
+
 }  // namespace
