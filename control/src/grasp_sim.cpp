@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <memory>
@@ -1102,6 +1103,8 @@ bool SimOptions::IsValid(std::string* why) const {
   if (!(output_dt_s >= 0.0)) return fail("output_dt_s must be >= 0");
   if (output_dt_s > 0.0 && output_dt_s < 1e-6) return fail("output_dt_s below 1 µs is refused");
   if (max_steps <= 0 || max_events <= 0 || !(max_wall_s > 0.0)) return fail("work caps must be positive");
+  if (stall_steps <= 0 || !(stall_span_s >= 0.0) || !std::isfinite(stall_span_s))
+    return fail("stall_steps must be > 0 and stall_span_s finite and >= 0");
   if (!(stroke_mm > 0.0)) return fail("stroke_mm must be positive");
   if (!(impact_window_s >= 0.0)) return fail("impact_window_s must be >= 0");
   return true;
@@ -1304,7 +1307,10 @@ SimResult SimulateOnce(const GraspModel& model, const Gains& gains, const Scenar
   bool running = true;
   std::size_t ctl_events_seen = 0;
   // Work caps: checked at every discrete instant and every 256 advances between two (a step size
-  // collapsing toward zero inside one tick must not hang the run).
+  // collapsing toward zero inside one tick must not hang the run). The stall guard looks at
+  // consecutive windows of at least stall_steps steps; a stall is a solver failure, diagnosed as one.
+  long stall_steps0 = 0;
+  double stall_t0 = t;
   auto over_caps = [&]() -> bool {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     if (wall > opt.max_wall_s) {
@@ -1317,6 +1323,20 @@ SimResult SimulateOnce(const GraspModel& model, const Gains& gains, const Scenar
       fail(SimStatus::kWorkLimit,
            "more than " + std::to_string(opt.max_steps) + " integrator steps by " + At(t));
       return true;
+    }
+    if (res.stats.steps - stall_steps0 >= opt.stall_steps) {
+      if (t - stall_t0 < opt.stall_span_s) {  // the integrator cannot continue: a solver failure
+        char span[32];
+        std::snprintf(span, sizeof span, "%.2g", t - stall_t0);
+        fail(SimStatus::kSolverFailed,
+             "the step size collapsed (" + std::to_string(res.stats.steps - stall_steps0) + " steps " +
+                 (t > stall_t0 ? "advanced t by only " + std::string(span) + " s"
+                               : std::string("did not advance t")) +
+                 ") at " + At(t) + " (of " + FormatNumber(t_end) + " s)" + kUnstableHint);
+        return true;
+      }
+      stall_steps0 = res.stats.steps;
+      stall_t0 = t;
     }
     return false;
   };

@@ -363,10 +363,39 @@ TEST(GraspSim, AStepCollapseInsideATickEndsAtTheWorkCap) {
   EXPECT_NE(r.message.find("more than 20000 integrator steps"), std::string::npos) << r.message;
   o.max_steps = 1'000'000'000;
   o.max_wall_s = 0.2;
+  o.stall_steps = 1'000'000'000;  // the stall guard off: the wall-clock cap alone
   const SimResult w = SimulateGrasp(MakeGraspModel(sticky), Gains{}, Scenario{}, o);
   EXPECT_EQ(w.status, SimStatus::kWorkLimit) << w.message;
   EXPECT_NE(w.message.find("wall-clock cap of 0.2 s reached"), std::string::npos) << w.message;
   EXPECT_LT(w.stats.wall_s, 5.0);  // a generous bound: without the check inside the tick it never returns
+}
+
+// With the default caps the same collapse is caught by the stall guard: 1e5 steps that leave t
+// where it was (it took 5e6 steps and 12.5 s to reach the step cap). It is a solver failure, and
+// the diagnosis blames the finger model, which fails with the shipped gains too.
+TEST(GraspSim, AStepCollapseIsASolverFailureBlamedOnWhatCausesIt) {
+  models::FingerModelFile sticky;
+  sticky.params.F_c_N = 1e200;
+  const SimOptions o = Quiet();
+  const SimResult r = SimulateGrasp(MakeGraspModel(sticky), Gains{}, Scenario{}, o);
+  EXPECT_EQ(r.status, SimStatus::kSolverFailed) << r.message;
+  EXPECT_EQ(r.cause, FailureCause::kModel) << r.message;
+  EXPECT_NE(r.message.find("the step size collapsed ("), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find(" steps did not advance t) at t = 0.040006 s (of 3 s)"), std::string::npos)
+      << r.message;
+  EXPECT_NE(r.message.find("check the model for an extreme value"), std::string::npos) << r.message;
+  // Caught within two windows of stall_steps (the first holds the steps before the collapse).
+  EXPECT_LE(r.stats.steps, 2 * o.stall_steps + 512);
+  EXPECT_GE(r.stats.steps, o.stall_steps);
+  // A valid extreme does not stall: a 10 µs controller period restarts CVODE 1e5 times a second
+  // (762 990 steps in 3 s; here the first 1.2 s, through both contacts).
+  Gains fast;
+  fast.period_s = 1e-5;
+  Scenario first;
+  first.duration_s = 1.2;
+  const SimResult f = SimulateGrasp(DefaultModel(), fast, first, o);
+  EXPECT_TRUE(f.ok()) << f.message;
+  EXPECT_GT(f.stats.steps, 2 * o.stall_steps);
 }
 
 // A gauge low-pass of 5 kHz is a real mode at λ = −2π·5000 s⁻¹, far faster than the finger's (≈ 2.6e3

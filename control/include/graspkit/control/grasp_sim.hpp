@@ -77,6 +77,13 @@ struct SimOptions {
   long max_steps = 5'000'000;    ///< total integrator steps before giving up
   long max_events = 20'000;      ///< root-found events before giving up (chattering guard)
   double max_wall_s = 120.0;     ///< wall-clock cap of one run
+  /// Stall guard: `stall_steps` steps that together advance t by less than `stall_span_s` end the
+  /// run as a solver failure (kSolverFailed, diagnosed like one). A step size collapsed toward zero
+  /// (a finger model with F_c = 1e200 N: 1e5 steps do not move t at all) would otherwise take 12 s
+  /// to reach max_steps. A run resolving 1e11 Hz for 1e5 steps is not one that finishes (3 s of it
+  /// would take 3e11 steps); the valid extremes tried advance ≥ 0.08 s per 1e5 steps.
+  long stall_steps = 100'000;
+  double stall_span_s = 1e-6;
   double stroke_mm = 80.0;       ///< a finger beyond this travel has diverged
   double impact_window_s = 0.1;  ///< impact peak: from contact to this long after the finger switched law
   /// When a run fails or diverges, find what is to blame (SimResult::cause) and say it in the
