@@ -169,24 +169,29 @@ std::vector<Step> Walk(const YAML::Node& root, const std::string& path) {
   }
   return chain;
 }
-}  // namespace
 
-std::size_t LineOfPath(const YAML::Node& root, const std::string& path, std::size_t fallback) {
-  const std::vector<Step> chain = Walk(root, path);
+// The line of the deepest node of the chain that has one.
+std::size_t DeepestLine(const std::vector<Step>& chain, std::size_t fallback) {
   for (auto it = chain.rbegin(); it != chain.rend(); ++it)
     if (it->line > 0) return it->line;
   return fallback;
 }
+}  // namespace
+
+std::size_t LineOfPath(const YAML::Node& root, const std::string& path, std::size_t fallback) {
+  return DeepestLine(Walk(root, path), fallback);
+}
 
 InputError RangeError(const std::string& file, const YAML::Node& root, const std::string& path,
                       const std::string& message, std::size_t fallback_line) {
+  const std::vector<Step> chain = Walk(root, path);
+  const auto depth = static_cast<std::size_t>(std::count(path.begin(), path.end(), '.')) + 2;  // root + keys
   std::string m = message;
-  if (m.rfind("must", 0) == 0) {
-    const std::vector<Step> chain = Walk(root, path);
-    const auto depth = static_cast<std::size_t>(std::count(path.begin(), path.end(), '.')) + 2;
-    if (chain.size() == depth && chain.back().node.IsScalar()) m += ", got " + chain.back().node.Scalar();
+  if (chain.size() == depth && chain.back().node.IsScalar() && message.rfind("must", 0) == 0) {
+    const std::string& v = chain.back().node.Scalar();  // a number can be written with any digits
+    m += ", got " + (v.size() <= 40 ? v : v.substr(0, 40) + "...");
   }
-  return InputError(file, LineOfPath(root, path, fallback_line), path, m);
+  return InputError(file, DeepestLine(chain, fallback_line), path, m);
 }
 
 std::string ReasonWithoutField(const std::string& why, const std::string& field) {

@@ -107,6 +107,9 @@ TEST(YamlRangeError, NamesTheLineOfTheKeyPathAndTheValue) {
             "f.yaml:2: object.height_mm: must be > 0");
   EXPECT_EQ(std::string(RangeError("f.yaml", doc, "object.mass_g", "finger 1 is inside").what()),
             "f.yaml:4: object.mass_g: finger 1 is inside");
+  const YAML::Node longer = LoadYamlString("v: -0." + std::string(100, '0') + "1\n", "f.yaml");
+  EXPECT_EQ(std::string(RangeError("f.yaml", longer, "v", "must be > 0").what()),
+            "f.yaml:1: v: must be > 0, got -0." + std::string(37, '0') + "...");
   EXPECT_EQ(ReasonWithoutField("object.mass_g: must be > 0", "object.mass_g"), "must be > 0");
   EXPECT_EQ(ReasonWithoutField("something else", "object.mass_g"), "something else");
   EXPECT_EQ(ReasonWithoutField("object.mass_g_x: y", "object.mass_g"), "object.mass_g_x: y");
