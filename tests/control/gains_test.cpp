@@ -98,22 +98,19 @@ TEST(Gains, BadInputNamesFileLineAndField) {
     EXPECT_EQ(e.field(), "grip.kp");
     EXPECT_EQ(e.line(), 3u);
   }
-  try {
-    LoadGains(TempFile("range.yaml", "format: grasp-gains/1\ngrip:\n  kp: 0.5\n  target_N: -1.6\n"));
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 4u);
-    EXPECT_EQ(e.field(), "grip.target_N");
-    EXPECT_EQ(e.message(), "must be finite and > 0, got -1.6");
-  }
-  try {
-    LoadGains(TempFile("pid.yaml", "format: grasp-gains/1\napproach: {mode: sync_pid,\n  ki: -20}\n"));
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 3u);
-    EXPECT_EQ(e.field(), "approach.ki");
-    EXPECT_EQ(e.message(), "must be finite and >= 0, got -20");
-  }
+  // Out-of-range values: the value's own line, its key path and the value as written.
+  auto error_of = [](const std::string& name, const std::string& text) -> std::string {
+    try {
+      LoadGains(TempFile(name, text));
+    } catch (const InputError& e) {
+      return std::to_string(e.line()) + " " + e.field() + ": " + e.message();
+    }
+    return "(accepted)";
+  };
+  EXPECT_EQ(error_of("range.yaml", "format: grasp-gains/1\ngrip:\n  kp: 0.5\n  target_N: -1.6\n"),
+            "4 grip.target_N: must be finite and > 0, got -1.6");
+  EXPECT_EQ(error_of("pid.yaml", "format: grasp-gains/1\napproach: {mode: sync_pid,\n  ki: -20}\n"),
+            "3 approach.ki: must be finite and >= 0, got -20");
   EXPECT_THROW(LoadGains(TempFile("fmt.yaml", "format: grasp-gains/2\n")), InputError);
   EXPECT_THROW(LoadGains(TempFile("neg.yaml", "format: grasp-gains/1\ncontroller: {period_s: -1}\n")), InputError);
   // A 1e-300 s period would tick 3e300 times per grasp (it ran into the 120 s wall-clock cap).
