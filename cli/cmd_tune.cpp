@@ -24,7 +24,10 @@ void setup_tune(CLI::App& app) {
   sub->add_option("--out", r->out, "gains.yaml to write")->capture_default_str();
   sub->add_option("--count", r->set.count, "generated scenarios (offsets within ±max-offset, pads, motor mismatch, noise)")
       ->capture_default_str()->check(CLI::Range(1, 1000));
-  sub->add_option("--max-offset", r->set.max_offset_mm, "largest object offset of the generated set [mm]")->capture_default_str();
+  sub->add_option("--max-offset", r->set.max_offset_mm,
+                  "largest object offset of the generated set [mm], 0 to 245")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 245.0));
   sub->add_option("--holdout", r->holdout, "held-out generated scenarios to compare tuned and starting gains on (0 = none)")
       ->capture_default_str()->check(CLI::Range(0, 1000));
   sub->add_option("--budget", r->options.max_evaluations, "cost evaluations (each simulates every scenario)")->capture_default_str();

@@ -131,7 +131,33 @@ bool TuneOptions::IsValid(std::string* why) const {
   return sim.IsValid(why);
 }
 
+bool ScenarioSetOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  const auto show = [](double v) {  // FormatNumber writes NaN as "" (an empty CSV cell)
+    return std::isnan(v) ? std::string("nan") : FormatNumber(v);
+  };
+  if (count < 1) return fail("count must be >= 1, got " + std::to_string(count));
+  if (!(max_offset_mm >= 0.0 && max_offset_mm <= 245.0))
+    return fail("max_offset_mm must be in [0, 245] mm, got " + show(max_offset_mm));
+  if (!(max_mismatch >= 0.0 && max_mismatch < 1.0))
+    return fail("max_mismatch must be in [0, 1), got " + show(max_mismatch));
+  if (!(max_noise_scale >= 0.5) || !std::isfinite(max_noise_scale))
+    return fail("max_noise_scale must be finite and >= 0.5, got " + show(max_noise_scale));
+  if (pads.empty()) return fail("pads must name at least one pad");
+  for (const std::string& p : pads)
+    if (p != "acrylic" && p != "rubber" && p != "gel" && p != "model")
+      return fail("pads: '" + p + "' unknown (acrylic, rubber, gel or model)");
+  if (!(duration_s > 0.0 && duration_s <= 600.0))
+    return fail("duration_s must be in (0, 600], got " + show(duration_s));
+  return true;
+}
+
 std::vector<Scenario> MakeScenarioSet(const Scenario& base, const ScenarioSetOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw InputError("scenario set options", 0, "", why);
   std::mt19937_64 rng(o.seed);
   std::vector<Scenario> out;
   // Offsets are measured from a symmetric start (both fingers max_offset + 10 mm from a centred

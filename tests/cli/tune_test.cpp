@@ -63,4 +63,23 @@ TEST(TuneCli, NamesAScenarioTheTunedGainsFailOn) {
                                       "gains.yaml"));
 }
 
+// A generated set's largest offset outside [0, 245] mm is a usage error naming the option (a
+// negative one used to be taken as its absolute value); a bad entry of a tuning set names its line.
+TEST(TuneCli, RefusesASetItCannotDraw) {
+  const auto out = std::filesystem::temp_directory_path() / "graspkit_cli_tune_bad" / "gains.yaml";
+  int rc = -1;
+  std::string said = graspkit::test::RunGrasp("tune --max-offset -5 --out " + out.string(), &rc);
+  EXPECT_EQ(rc, 2) << said;
+  EXPECT_NE(said.find("--max-offset: Value -5 not in range"), std::string::npos) << said;
+  said = graspkit::test::RunGrasp("tune --max-offset nan --out " + out.string(), &rc);
+  EXPECT_EQ(rc, 3) << said;
+  EXPECT_EQ(said, "grasp: scenario set options: max_offset_mm must be in [0, 245] mm, got nan\n");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  said = TuneOn("graspkit_cli_tune_badset", "  - {name: plain}\n  - name: heavy\n    object: {mass_g: -1}\n",
+                &rc);
+  EXPECT_EQ(rc, 3) << said;
+  EXPECT_NE(said.find("scenarios.yaml:5: object.mass_g: must be finite and > 0, got -1\n"), std::string::npos)
+      << said;
+}
+
 }  // namespace

@@ -36,6 +36,51 @@ TEST(ScenarioSet, DeterministicStratifiedAndValid) {
   EXPECT_NE(MakeScenarioSet(Scenario{}, o)[0].offset_mm, a[0].offset_mm);
 }
 
+// Options that cannot be drawn are refused with the reason (a negative --max-offset used to be
+// taken as its absolute value, a NaN one blamed on the first generated scenario); the bounds of
+// the range give valid scenarios.
+TEST(ScenarioSet, RefusesOptionsItCannotDraw) {
+  auto error_of = [](auto change) -> std::string {
+    ScenarioSetOptions o;
+    change(o);
+    try {
+      MakeScenarioSet(Scenario{}, o);
+    } catch (const graspkit::InputError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  EXPECT_EQ(error_of([](ScenarioSetOptions& o) { o.max_offset_mm = -5; }),
+            "scenario set options: max_offset_mm must be in [0, 245] mm, got -5");
+  EXPECT_EQ(error_of([](ScenarioSetOptions& o) { o.max_offset_mm = NAN; }),
+            "scenario set options: max_offset_mm must be in [0, 245] mm, got nan");
+  EXPECT_EQ(error_of([](ScenarioSetOptions& o) { o.max_offset_mm = 245.5; }),
+            "scenario set options: max_offset_mm must be in [0, 245] mm, got 245.5");
+  EXPECT_EQ(error_of([](ScenarioSetOptions& o) { o.count = 0; }),
+            "scenario set options: count must be >= 1, got 0");
+  EXPECT_EQ(error_of([](ScenarioSetOptions& o) { o.max_mismatch = 1; }),
+            "scenario set options: max_mismatch must be in [0, 1), got 1");
+  EXPECT_EQ(error_of([](ScenarioSetOptions& o) { o.max_noise_scale = 0.4; }),
+            "scenario set options: max_noise_scale must be finite and >= 0.5, got 0.4");
+  EXPECT_EQ(error_of([](ScenarioSetOptions& o) { o.pads.clear(); }),
+            "scenario set options: pads must name at least one pad");
+  EXPECT_EQ(error_of([](ScenarioSetOptions& o) {
+              o.pads = {"gel", "velvet"};
+            }),
+            "scenario set options: pads: 'velvet' unknown (acrylic, rubber, gel or model)");
+  EXPECT_EQ(error_of([](ScenarioSetOptions& o) { o.duration_s = 0; }),
+            "scenario set options: duration_s must be in (0, 600], got 0");
+  for (const double max : {0.0, 245.0}) {
+    ScenarioSetOptions o;
+    o.max_offset_mm = max;
+    for (const Scenario& s : MakeScenarioSet(Scenario{}, o)) {
+      std::string why;
+      EXPECT_TRUE(s.IsValid(&why)) << max << ": " << why;
+      EXPECT_LE(std::abs(s.offset_mm), max);
+    }
+  }
+}
+
 TEST(EvaluateGains, IndependentOfThreadCount) {
   ScenarioSetOptions o;
   o.count = 3;

@@ -44,9 +44,15 @@ struct ScenarioSetOptions {
   std::vector<std::string> pads = {"acrylic", "rubber", "gel"};
   std::uint64_t seed = 1;
   double duration_s = 3.0;
+  /// False (with the reason) for a set that cannot be drawn: count < 1, max_offset_mm outside
+  /// [0, 245] mm (the fingers start max_offset + 10 mm away, and 2·245 + 10 = 500 mm is the
+  /// furthest a scenario may start), max_mismatch outside [0, 1), max_noise_scale below 0.5, an
+  /// unknown or no pad, duration outside (0, 600] s.
+  bool IsValid(std::string* why) const;
 };
 
-/// Deterministic for the seed. Offsets are stratified over [−max, +max] so a small set covers it.
+/// Deterministic for the seed; throws InputError for invalid options. Offsets are stratified over [−max,
+/// +max] so a small set covers it.
 std::vector<Scenario> MakeScenarioSet(const Scenario& base, const ScenarioSetOptions& options);
 /// Reads a scenarios list (grasp-scenarios/1, as `grasp simulate --sweep`) overlaying `base`.
 std::vector<Scenario> LoadScenarioSet(const std::filesystem::path& path, const Scenario& base);
