@@ -63,12 +63,13 @@ std::vector<SweepEntry> LoadSweep(const std::filesystem::path& path, const Scena
     } catch (const InputError& err) {
       locate(err, "");
     }
-    try {
-      if (!entry.error)
-        entry.gains =
-            has_gains ? GainsFromYaml(detail::Overlay(base_g, YAML::Clone(e["gains"])), file) : base_gains;
-    } catch (const InputError& err) {
-      locate(err, "gains.");
+    entry.gains = base_gains;
+    if (!entry.error && has_gains) {
+      try {
+        entry.gains = GainsFromYaml(detail::Overlay(base_g, YAML::Clone(e["gains"])), file);
+      } catch (const InputError& err) {
+        locate(err, "gains.");
+      }
     }
     out.push_back(std::move(entry));
   }

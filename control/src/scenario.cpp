@@ -18,8 +18,9 @@ bool Fail(std::string* why, std::string* field, const std::string& path, const s
   if (field) *field = path;
   return false;
 }
-bool KnownPad(const std::string& p) { return p == "acrylic" || p == "rubber" || p == "gel" || p == "model"; }
 }  // namespace
+
+bool IsPadName(const std::string& p) { return p == "acrylic" || p == "rubber" || p == "gel" || p == "model"; }
 
 bool Scenario::IsValid(std::string* why, std::string* field) const {
   auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
@@ -51,8 +52,8 @@ bool Scenario::IsValid(std::string* why, std::string* field) const {
     return fail(gap1, "finger 1 starts more than 500 mm from the object: not a grasp");
   if (d2_effective_mm() > 500.0)
     return fail(gap2, "finger 2 starts more than 500 mm from the object: not a grasp");
-  if (!KnownPad(pad1)) return fail("pads.finger1", "'" + pad1 + "' unknown (acrylic, rubber, gel or model)");
-  if (!KnownPad(pad2)) return fail("pads.finger2", "'" + pad2 + "' unknown (acrylic, rubber, gel or model)");
+  if (!IsPadName(pad1)) return fail("pads.finger1", "'" + pad1 + "' unknown (" + kPadNames + ")");
+  if (!IsPadName(pad2)) return fail("pads.finger2", "'" + pad2 + "' unknown (" + kPadNames + ")");
   if (!positive(k_t_scale)) return fail("motor_mismatch.k_t_scale", "must be finite and > 0");
   if (!positive(R_scale)) return fail("motor_mismatch.R_scale", "must be finite and > 0");
   if (!nonneg(friction_scale)) return fail("motor_mismatch.friction_scale", "must be finite and >= 0");

@@ -69,6 +69,11 @@ struct Scenario {
   bool operator==(const Scenario&) const = default;
 };
 
+/// Whether `pad` names a pad a scenario may put on a finger: acrylic, rubber, gel, or model (the
+/// finger model's own pad); kPadNames lists them for messages.
+bool IsPadName(const std::string& pad);
+inline constexpr const char* kPadNames = "acrylic, rubber, gel or model";
+
 Scenario LoadScenario(const std::filesystem::path& path);
 Scenario ScenarioFromYaml(const YAML::Node& doc, const std::string& file, const Scenario& base = Scenario{});
 YAML::Node ScenarioToYaml(const Scenario& s);
