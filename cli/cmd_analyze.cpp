@@ -8,6 +8,7 @@
 #include <string>
 #include <tuple>
 
+#include "checks.hpp"
 #include "command.hpp"
 #include "graspkit/analysis/analyze.hpp"
 #include "graspkit/reports/trial_figures.hpp"
@@ -45,7 +46,9 @@ void setup_analyze(CLI::App& app) {
   sub->add_option("STUDY", o->study, "Study folder (holding study.yaml); never written to")->required();
   sub->add_option("--out", o->out, "Output folder for trials.csv, first_finger_counts.csv, patterns.csv, "
                                    "first_force.csv")->required();
-  sub->add_option("--jobs", o->lib.jobs, "Worker threads (0 = all cores)")->capture_default_str();
+  sub->add_option("--jobs", o->lib.jobs, "Worker threads (0 = all cores)")
+      ->capture_default_str()
+      ->check(AtLeast(0));
   sub->add_option("--shard", o->shard, "Analyse only trials i with i % N == I (I/N, 0-based), for job arrays; join with `grasp merge`");
   sub->add_flag("--no-report", o->no_report, "Write the tables only (no figures, no index.html)");
   sub->add_flag("--no-video", o->no_video, "Ignore videos and markers.csv (force analysis only)");

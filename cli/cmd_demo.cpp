@@ -2,7 +2,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "checks.hpp"
 #include "command.hpp"
+#include "graspkit/control/tune.hpp"
 #include "graspkit/reports/demo.hpp"
 
 namespace graspkit::cli {
@@ -14,10 +16,12 @@ void setup_demo(CLI::App& app) {
                                          "position -> grasp, with one HTML report");
   sub->add_option("--out", o->out, "Results folder")->capture_default_str();
   sub->add_option("--data", o->data, "The shipped datasets/ folder (default: the source tree's)")->check(CLI::ExistingDirectory);
-  sub->add_option("--budget", o->tune_budget, "Tuning evaluations")->capture_default_str()->check(CLI::Range(21, 100000));
+  sub->add_option("--budget", o->tune_budget, "Tuning evaluations")
+      ->capture_default_str()
+      ->check(CLI::Range(static_cast<int>(control::kMinTuneEvaluations), 100000));
   sub->add_option("--scenarios", o->tune_scenarios, "Tuning (and held-out) scenarios")->capture_default_str()->check(CLI::Range(1, 1000));
   sub->add_option("--start", o->start, "Table 4.3 start pose of the positioning")->capture_default_str()->check(CLI::Range(1, 4));
-  sub->add_option("--jobs", o->jobs, "Threads (0 = all cores)")->capture_default_str();
+  sub->add_option("--jobs", o->jobs, "Threads (0 = all cores)")->capture_default_str()->check(AtLeast(0));
   sub->callback([o] {
     const reports::DemoResult r = reports::RunDemo(*o);
     for (const auto& s : r.stages) std::cout << s.name << ": " << s.summary << " (" << s.seconds << " s)\n";

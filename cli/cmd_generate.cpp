@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "checks.hpp"
 #include "command.hpp"
 #include "graspkit/datasets/gripper_logs.hpp"
 #include "graspkit/datasets/study_generator.hpp"
@@ -42,7 +43,7 @@ void setup_generate(CLI::App& app) {
   sub->add_option("--subjects", opt->study.subjects, "Number of subjects (0 = the thesis design: 3 or 5)")->check(CLI::Range(0, 99));
   sub->add_option("--trials", opt->study.trials, "Trials per subject, cycling through the condition cells (0 = one per cell)")
       ->check(CLI::Range(0, 999));
-  sub->add_option("--seed", opt->study.seed, "Random seed (same seed, same bytes)");
+  sub->add_option("--seed", opt->study.seed, "Random seed (same seed, same bytes)")->check(AtLeast(0));
   sub->add_option("--out", opt->out, "Output folder (created; never an existing non-generated folder)")->required();
   sub->add_option("--fps", opt->study.fps, "Camera frame rate")->check(CLI::Range(5.0, 240.0));
   sub->add_option("--noise-scale", opt->study.noise_scale, "Multiplies every sensor noise level")->check(CLI::Range(0.0, 20.0));
@@ -52,7 +53,7 @@ void setup_generate(CLI::App& app) {
   sub->add_option("--width", opt->study.width_px, "Image width [px] (field of view fixed)");
   sub->add_option("--height", opt->study.height_px, "Image height [px]");
   sub->add_flag("!--no-video", opt->study.video, "Skip the video files (truth CSVs are still written)");
-  sub->add_option("--threads", opt->study.threads, "Parallel trials (0 = all cores)");
+  sub->add_option("--threads", opt->study.threads, "Parallel trials (0 = all cores)")->check(AtLeast(0));
   sub->callback([opt] { RunGenerate(*opt); });
 }
 

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <map>
 
+#include "checks.hpp"
 #include "command.hpp"
 #include "graspkit/reports/figure.hpp"
 #include "graspkit/world/servo/position_job.hpp"
@@ -68,9 +69,11 @@ void setup_position(CLI::App& app) {
   sub->add_option("--space", job->space, "joints | camera (default: joints; camera for goals24)");
   sub->add_option("--start", job->starts, "Table 4.3 start(s) 1..4, or goal(s) 1..24 (default: all)");
   sub->add_option("--gains", job->gains, "gains.yaml whose positioning section to use")->check(CLI::ExistingFile);
-  sub->add_option("--runs", job->runs, "Repetitions for table4.1/table4.2 (default 11/5, as in the thesis)");
-  sub->add_option("--max-moves", job->max_moves, "Robot-move budget per run (default: the task's)");
-  sub->add_option("--seed", job->seed, "Seed of the start perturbations");
+  sub->add_option("--runs", job->runs, "Repetitions for table4.1/table4.2 (default 11/5, as in the thesis)")
+      ->check(AtLeast(0));
+  sub->add_option("--max-moves", job->max_moves, "Robot-move budget per run (default: the task's)")
+      ->check(AtLeast(0));
+  sub->add_option("--seed", job->seed, "Seed of the start perturbations")->check(AtLeast(0));
   sub->add_flag("--quick", job->quick, "Fewer runs and moves (smoke test)");
   sub->add_option("--out", *out, "Output folder")->required();
   sub->callback([job, out] {

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "checks.hpp"
 #include "command.hpp"
 #include "graspkit/models/file_io.hpp"
 #include "graspkit/reports/grasp_figures.hpp"
@@ -33,16 +34,24 @@ void setup_simulate(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--sweep", r.sweep, "scenarios.yaml: run each overlay of the scenario in parallel")->check(CLI::ExistingFile);
   sub->add_option("--out", r.out, "output folder")->capture_default_str();
-  sub->add_option("--jobs", r.jobs, "parallel simulations for --sweep (0 = all cores)")->capture_default_str();
-  sub->add_option("--output-dt", r.options.output_dt_s, "time-series spacing [s]")->capture_default_str();
+  sub->add_option("--jobs", r.jobs, "parallel simulations for --sweep (0 = all cores)")
+      ->capture_default_str()
+      ->check(AtLeast(0));
+  sub->add_option("--output-dt", r.options.output_dt_s,
+                  "time-series spacing [s] (0 = timeseries.csv holds only its header)")
+      ->capture_default_str()
+      ->check(ZeroOrAtLeast(1e-6));
   sub->add_option("--integrator", opt->integrator,
                   "bdf (CVODE BDF, the default), adams (CVODE Adams), erk (ARKODE explicit RK 5(4)) or rk4 "
                   "(fixed step)")
       ->check(CLI::IsMember({"bdf", "adams", "erk", "rk4"}))
       ->capture_default_str();
   sub->add_option("--rtol", r.options.rtol, "relative tolerance of bdf, adams and erk")
-      ->capture_default_str();
-  sub->add_option("--rk4-step", r.options.rk4_step_s, "step of rk4 [s]")->capture_default_str();
+      ->capture_default_str()
+      ->check(Within(1e-14, 1e-2));
+  sub->add_option("--rk4-step", r.options.rk4_step_s, "step of rk4 [s]")
+      ->capture_default_str()
+      ->check(Within(1e-7, 1e-2));
   sub->add_flag("--no-figures", opt->no_figures, "write only the CSV files");
   sub->callback([opt] {
     opt->request.options.integrator = control::IntegratorFromName(opt->integrator);

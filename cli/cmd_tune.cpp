@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "checks.hpp"
 #include "command.hpp"
 #include "graspkit/analysis/human_targets.hpp"
 #include "graspkit/control/tune_run.hpp"
@@ -24,15 +25,22 @@ void setup_tune(CLI::App& app) {
   sub->add_option("--out", r->out, "gains.yaml to write")->capture_default_str();
   sub->add_option("--count", r->set.count, "generated scenarios (offsets within ±max-offset, pads, motor mismatch, noise)")
       ->capture_default_str()->check(CLI::Range(1, 1000));
-  sub->add_option("--max-offset", r->set.max_offset_mm,
-                  "largest object offset of the generated set [mm], 0 to 245")
+  sub->add_option("--max-offset", r->set.max_offset_mm, "largest object offset of the generated set [mm]")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 245.0));
+      ->check(Within(0, 245));
   sub->add_option("--holdout", r->holdout, "held-out generated scenarios to compare tuned and starting gains on (0 = none)")
       ->capture_default_str()->check(CLI::Range(0, 1000));
-  sub->add_option("--budget", r->options.max_evaluations, "cost evaluations (each simulates every scenario)")->capture_default_str();
-  sub->add_option("--seed", r->seed, "seed of the scenario set and the optimizer")->capture_default_str();
-  sub->add_option("--jobs", r->options.jobs, "threads over scenarios (0 = all cores)")->capture_default_str();
+  sub->add_option(
+         "--budget", r->options.max_evaluations,
+         "cost evaluations (each simulates every scenario); at least 2n + 1 for the n = 10 tuned gains")
+      ->capture_default_str()
+      ->check(AtLeast(static_cast<double>(control::kMinTuneEvaluations)));
+  sub->add_option("--seed", r->seed, "seed of the scenario set and the optimizer")
+      ->capture_default_str()
+      ->check(AtLeast(0));
+  sub->add_option("--jobs", r->options.jobs, "threads over scenarios (0 = all cores)")
+      ->capture_default_str()
+      ->check(AtLeast(0));
   sub->callback([r] {
     control::TuneRequest rq = *r;
     if (!rq.human.empty()) rq.human_hold_N = analysis::ReadHumanFirstContactForceN(rq.human, &rq.human_source);

@@ -33,6 +33,7 @@ constexpr Var kVars[] = {
     {"approach.aim_mm", 0.2, 5.0, false},
 };
 constexpr int kNumVars = sizeof(kVars) / sizeof(kVars[0]);
+static_assert(kMinTuneEvaluations == 2 * kNumVars + 1, "tune.hpp names the fewest evaluations");
 
 double* Field(Gains& g, int i) {
   switch (i) {
@@ -123,7 +124,8 @@ bool TuneOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (max_evaluations < 2 * kNumVars + 1) return fail("max_evaluations must be at least 2n + 1 = 21 (the complex's first vertices)");
+  if (max_evaluations < kMinTuneEvaluations)
+    return fail("max_evaluations must be at least 2n + 1 = 21 (the complex's first vertices)");
   if (jobs < 0) return fail("jobs must be >= 0");
   if (!(envelope_step_mm > 0) || !(envelope_max_offset_mm > 0)) return fail("envelope step and max offset must be > 0");
   if (!(envelope_max_disp_mm > 0) || !(envelope_max_lag_s > 0)) return fail("envelope limits must be > 0");

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "run_grasp.hpp"
@@ -141,12 +143,39 @@ TEST(SimulateCli, ASweepSummarySaysWhichFingersTouched) {
             std::string::npos)
       << out;
   EXPECT_NE(out.find("both: ok  lag 42.22 ms  dv 4.13 mm/s"), std::string::npos) << out;
-  // --jobs below 0 is refused like the other options, before anything is written.
-  out = graspkit::test::RunGrasp("simulate --no-figures --sweep s.yaml --jobs -2 --out out2", &rc,
-                                 dir.string());
-  EXPECT_EQ(rc, 3);
-  EXPECT_EQ(out, "grasp: simulate options: jobs: must be >= 0 (0 = all cores), got -2\n");
-  EXPECT_FALSE(std::filesystem::exists(dir / "out2"));
+}
+
+// An option value out of its range is a usage error (exit 2, as the README says) naming the option,
+// its value and the bounds as written, before anything is read or written; the bounds are the
+// library's own (SimOptions::IsValid), which still refuses them with exit 3 for a caller of the API.
+TEST(SimulateCli, OptionValuesOutOfRangeAreUsageErrorsNamingTheOption) {
+  const auto dir = std::filesystem::temp_directory_path() / "graspkit_cli_simulate_options";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::pair<const char*, const char*> cases[] = {
+      {"--jobs -2", "--jobs: Value -2 is below 0"},
+      {"--rtol 0.1", "--rtol: Value 0.1 not in [1e-14, 0.01]"},
+      {"--rtol nan", "--rtol: Value nan not in [1e-14, 0.01]"},
+      {"--rk4-step 0", "--rk4-step: Value 0 not in [1e-07, 0.01]"},
+      {"--output-dt 1e-9", "--output-dt: Value 1e-9 is neither 0 nor at least 1e-06"},
+      {"--output-dt -0.001", "--output-dt: Value -0.001 is neither 0 nor at least 1e-06"},
+  };
+  for (const auto& [option, said] : cases) {
+    int rc = -1;
+    const std::string out = graspkit::test::RunGrasp(
+        std::string("simulate --no-figures ") + option + " --out out", &rc, dir.string());
+    EXPECT_EQ(rc, 2) << option << ": " << out;
+    EXPECT_EQ(out.substr(0, out.find('\n')), said) << option;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  // The bounds themselves are accepted, and 0 writes a timeseries.csv of its header alone.
+  int rc = -1;
+  const std::string out = graspkit::test::RunGrasp(
+      "simulate --no-figures --output-dt 0 --rtol 0.01 --out out", &rc, dir.string());
+  EXPECT_EQ(rc, 0) << out;
+  const std::string series = Slurp(dir / "out" / "timeseries.csv");
+  EXPECT_EQ(std::count(series.begin(), series.end(), '\n'), 1) << series.substr(0, 200);
+  EXPECT_EQ(series.rfind("t_s,mode,", 0), 0u);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "run_grasp.hpp"
 
@@ -70,10 +71,21 @@ TEST(TuneCli, RefusesASetItCannotDraw) {
   int rc = -1;
   std::string said = graspkit::test::RunGrasp("tune --max-offset -5 --out " + out.string(), &rc);
   EXPECT_EQ(rc, 2) << said;
-  EXPECT_NE(said.find("--max-offset: Value -5 not in range"), std::string::npos) << said;
-  said = graspkit::test::RunGrasp("tune --max-offset nan --out " + out.string(), &rc);
-  EXPECT_EQ(rc, 3) << said;
-  EXPECT_EQ(said, "grasp: scenario set options: max_offset_mm must be in [0, 245] mm, got nan\n");
+  EXPECT_NE(said.find("--max-offset: Value -5 not in [0, 245]\n"), std::string::npos) << said;
+  // So are a NaN offset (it was blamed on the first generated scenario, then on the set's options
+  // with exit 3), a negative seed (it wrapped to 2^64 - 1), a budget below the complex's 2n + 1
+  // vertices and negative jobs (both exit 3 with the library's field names).
+  const std::pair<const char*, const char*> cases[] = {
+      {"--max-offset nan", "--max-offset: Value nan not in [0, 245]"},
+      {"--seed -1", "--seed: Value -1 is below 0"},
+      {"--budget 20", "--budget: Value 20 is below 21"},
+      {"--jobs -1", "--jobs: Value -1 is below 0"},
+  };
+  for (const auto& [option, expected] : cases) {
+    said = graspkit::test::RunGrasp(std::string("tune ") + option + " --out " + out.string(), &rc);
+    EXPECT_EQ(rc, 2) << option << ": " << said;
+    EXPECT_EQ(said.substr(0, said.find('\n')), expected) << option;
+  }
   EXPECT_FALSE(std::filesystem::exists(out));
   said = TuneOn("graspkit_cli_tune_badset", "  - {name: plain}\n  - name: heavy\n    object: {mass_g: -1}\n",
                 &rc);

@@ -57,6 +57,10 @@ std::vector<Scenario> MakeScenarioSet(const Scenario& base, const ScenarioSetOpt
 /// Reads a scenarios list (grasp-scenarios/1, as `grasp simulate --sweep`) overlaying `base`.
 std::vector<Scenario> LoadScenarioSet(const std::filesystem::path& path, const Scenario& base);
 
+/// The fewest cost evaluations a tuning can take: 2n + 1 for the n = 10 tuned gains (the Box
+/// complex's first vertices, eq. 3.17).
+inline constexpr std::int64_t kMinTuneEvaluations = 21;
+
 struct TuneOptions {
   TuneWeights weights;
   std::int64_t max_evaluations = 150;  ///< cost evaluations (each = one simulation per scenario)
