@@ -961,6 +961,12 @@ models::FingerParams ApplyPad(models::FingerParams p, const std::string& pad) {
 }
 
 std::string At(double t) { return "t = " + FormatNumber(std::round(t * 1e6) / 1e6) + " s"; }
+// Two significant digits ("3e+07", "6e-07", "0.00012"), for sizes quoted in messages.
+std::string Sig2(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2g", v);
+  return b;
+}
 
 // The fingers of the plant: the model with the scenario's pads and finger 2's motor mismatch.
 std::array<models::FingerParams, 2> PlantFingers(const GraspModel& model, const Scenario& sc) {
@@ -1097,8 +1103,9 @@ bool SimOptions::IsValid(std::string* why) const {
     return false;
   };
   if (!(rtol >= 1e-14 && rtol <= 1e-2)) return fail("rtol must be in [1e-14, 1e-2]");
-  // Below 0.1 µs a 3 s grasp takes 3e7 steps, past the default step cap, and a step under the
-  // round-off of t (≈ 4e-16 s at t = 3 s) would not advance at all: refused, not a hang.
+  // A step under the round-off of t (≈ 4e-16 s at t = 3 s) would not advance at all: refused, not
+  // a hang. Whether a valid step finishes within max_steps depends on the duration: SimulateGrasp
+  // checks that before it starts (a 3 s grasp needs at least 6e-7 s under the default cap).
   if (!(rk4_step_s >= 1e-7 && rk4_step_s <= 1e-2)) return fail("rk4_step_s must be in [1e-7, 0.01] s");
   if (!(output_dt_s >= 0.0)) return fail("output_dt_s must be >= 0");
   if (output_dt_s > 0.0 && output_dt_s < 1e-6) return fail("output_dt_s below 1 µs is refused");
@@ -1314,23 +1321,21 @@ SimResult SimulateOnce(const GraspModel& model, const Gains& gains, const Scenar
   auto over_caps = [&]() -> bool {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     if (wall > opt.max_wall_s) {
-      fail(SimStatus::kWorkLimit,
-           "wall-clock cap of " + FormatNumber(opt.max_wall_s) + " s reached at " + At(t));
+      fail(SimStatus::kWorkLimit, "wall-clock cap of " + FormatNumber(opt.max_wall_s) + " s reached at " +
+                                      At(t) + " (of " + FormatNumber(t_end) + " s)");
       return true;
     }
     stepper->AddStats(&res.stats);
     if (res.stats.steps > opt.max_steps) {
-      fail(SimStatus::kWorkLimit,
-           "more than " + std::to_string(opt.max_steps) + " integrator steps by " + At(t));
+      fail(SimStatus::kWorkLimit, "more than " + std::to_string(opt.max_steps) + " integrator steps by " +
+                                      At(t) + " (of " + FormatNumber(t_end) + " s)");
       return true;
     }
     if (res.stats.steps - stall_steps0 >= opt.stall_steps) {
       if (t - stall_t0 < opt.stall_span_s) {  // the integrator cannot continue: a solver failure
-        char span[32];
-        std::snprintf(span, sizeof span, "%.2g", t - stall_t0);
         fail(SimStatus::kSolverFailed,
              "the step size collapsed (" + std::to_string(res.stats.steps - stall_steps0) + " steps " +
-                 (t > stall_t0 ? "advanced t by only " + std::string(span) + " s"
+                 (t > stall_t0 ? "advanced t by only " + Sig2(t - stall_t0) + " s"
                                : std::string("did not advance t")) +
                  ") at " + At(t) + " (of " + FormatNumber(t_end) + " s)" + kUnstableHint);
         return true;
@@ -1340,6 +1345,16 @@ SimResult SimulateOnce(const GraspModel& model, const Gains& gains, const Scenar
     }
     return false;
   };
+  // A fixed step takes at least duration / step steps: past the step cap the run cannot finish,
+  // so it is not started (a 1e-7 s RK4 step used to run 5e6 steps to t = 0.5 s first).
+  if (opt.integrator == Integrator::kRk4 && t_end / opt.rk4_step_s > static_cast<double>(opt.max_steps)) {
+    fail(SimStatus::kWorkLimit, "the RK4 step of " + Sig2(opt.rk4_step_s) + " s takes at least " +
+                                    Sig2(t_end / opt.rk4_step_s) + " steps for the " + FormatNumber(t_end) +
+                                    " s grasp, more than the cap of " + std::to_string(opt.max_steps) +
+                                    ": the step must be above " +
+                                    Sig2(t_end / static_cast<double>(opt.max_steps)) + " s");
+    running = false;
+  }
   long advances = 0;
   while (running) {
     const double t_tick = tick_time(tick), t_frame = frame_time(frame);
@@ -1403,7 +1418,7 @@ SimResult SimulateOnce(const GraspModel& model, const Gains& gains, const Scenar
         start_slip_if_inconsistent();
         if (res.stats.events > opt.max_events) {
           fail(SimStatus::kWorkLimit, "more than " + std::to_string(opt.max_events) + " events by " + At(t) +
-                                          " (stick–slip chattering?)");
+                                          " (of " + FormatNumber(t_end) + " s; stick–slip chattering?)");
           running = false;
           break;
         }

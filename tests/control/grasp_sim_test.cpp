@@ -360,14 +360,41 @@ TEST(GraspSim, AStepCollapseInsideATickEndsAtTheWorkCap) {
   EXPECT_EQ(r.status, SimStatus::kWorkLimit) << r.message;
   EXPECT_LT(r.t_reached_s, 0.05);
   EXPECT_LE(r.stats.steps, o.max_steps + 256);
-  EXPECT_NE(r.message.find("more than 20000 integrator steps"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("more than 20000 integrator steps by t = 0.040006 s (of 3 s)"), std::string::npos)
+      << r.message;
   o.max_steps = 1'000'000'000;
   o.max_wall_s = 0.2;
   o.stall_steps = 1'000'000'000;  // the stall guard off: the wall-clock cap alone
   const SimResult w = SimulateGrasp(MakeGraspModel(sticky), Gains{}, Scenario{}, o);
   EXPECT_EQ(w.status, SimStatus::kWorkLimit) << w.message;
-  EXPECT_NE(w.message.find("wall-clock cap of 0.2 s reached"), std::string::npos) << w.message;
+  EXPECT_NE(w.message.find("wall-clock cap of 0.2 s reached at t = 0.040006 s (of 3 s)"), std::string::npos)
+      << w.message;
   EXPECT_LT(w.stats.wall_s, 5.0);  // a generous bound: without the check inside the tick it never returns
+}
+
+// A fixed step takes at least duration / step steps. Past the step cap the run is not started: it
+// could only end at the cap (a 1e-7 s step ran 5e6 steps to t = 0.5 s first). Within the cap it runs.
+TEST(GraspSim, AnRk4StepThatCannotFinishWithinTheStepCapIsNotStarted) {
+  SimOptions o = Quiet();
+  o.integrator = Integrator::kRk4;
+  o.rk4_step_s = 1e-6;
+  o.max_steps = 100'000;
+  const SimResult r = SimulateGrasp(DefaultModel(), Gains{}, Scenario{}, o);
+  EXPECT_EQ(r.status, SimStatus::kWorkLimit) << r.message;
+  EXPECT_EQ(
+      r.message,
+      "the RK4 step of 1e-06 s takes at least 3e+06 steps for the 3 s grasp, more than the cap of 100000: "
+      "the step must be above 3e-05 s");
+  EXPECT_EQ(r.stats.steps, 0);
+  EXPECT_EQ(r.t_reached_s, 0.0);
+  EXPECT_EQ(r.cause, FailureCause::kUnknown);  // a work cap, not a failure to diagnose
+  // 0.09 s at 1 µs: 90 000 steps and the cuts at ticks and grid points, within the cap.
+  Scenario brief;
+  brief.duration_s = 0.09;
+  const SimResult b = SimulateGrasp(DefaultModel(), Gains{}, brief, o);
+  EXPECT_TRUE(b.ok()) << b.message;
+  EXPECT_GE(b.stats.steps, 90'000);
+  EXPECT_LE(b.stats.steps, o.max_steps);
 }
 
 // With the default caps the same collapse is caught by the stall guard: 1e5 steps that leave t
