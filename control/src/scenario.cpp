@@ -30,11 +30,13 @@ bool Scenario::IsValid(std::string* why, std::string* field) const {
   if (!positive(width_mm)) return fail("object.width_mm", "must be finite and > 0");
   if (!positive(height_mm)) return fail("object.height_mm", "must be finite and > 0");
   if (!(contact_height_mm >= 0.0 && contact_height_mm <= height_mm))
-    return fail("object.contact_height_mm", "must be within [0, height_mm]");
+    return fail("object.contact_height_mm", "must be within [0, height_mm = " + FormatNumber(height_mm) +
+                                                "], got " + FormatNumber(contact_height_mm));
   if (!std::isfinite(offset_mm)) return fail("object.offset_mm", "must be finite");
   if (!nonneg(mu_static)) return fail("table.mu_static", "must be finite and >= 0");
   if (!(mu_kinetic >= 0.0 && mu_kinetic <= mu_static))
-    return fail("table.mu_kinetic", "must be in [0, mu_static]");
+    return fail("table.mu_kinetic", "must be in [0, mu_static = " + FormatNumber(mu_static) + "], got " +
+                                        FormatNumber(mu_kinetic));
   if (!std::isfinite(d1_mm)) return fail("start.d1_mm", "must be finite");
   if (!std::isfinite(d2_mm)) return fail("start.d2_mm", "must be finite");
   // A finger inside (or 500 mm from) the object is blamed on the offset when the gap alone is fine.

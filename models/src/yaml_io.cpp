@@ -187,7 +187,10 @@ InputError RangeError(const std::string& file, const YAML::Node& root, const std
   const std::vector<Step> chain = Walk(root, path);
   const auto depth = static_cast<std::size_t>(std::count(path.begin(), path.end(), '.')) + 2;  // root + keys
   std::string m = message;
-  if (chain.size() == depth && chain.back().node.IsScalar() && message.rfind("must", 0) == 0) {
+  // A check that relates two values quotes both itself (the other one may come from a default or a
+  // sweep's base scenario): nothing is added then.
+  if (chain.size() == depth && chain.back().node.IsScalar() && message.rfind("must", 0) == 0 &&
+      message.find(", got ") == std::string::npos) {
     const std::string& v = chain.back().node.Scalar();  // a number can be written with any digits
     m += ", got " + (v.size() <= 40 ? v : v.substr(0, 40) + "...");
   }

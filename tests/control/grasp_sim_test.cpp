@@ -550,9 +550,16 @@ TEST(GraspSim, SweepGoesOnPastABadEntry) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "s.yaml") << "format: grasp-scenarios/1\nscenarios:\n"
                                    "  - {name: heavy-nonsense, object: {mass_g: -1}}\n"
-                                   "  - {name: short, duration_s: 0.2}\n";
+                                   "  - {name: short, duration_s: 0.2}\n"
+                                   "  - {name: slick, table: {mu_static: 0.3}}\n";
   const auto entries = LoadSweep(dir / "s.yaml", Scenario{}, Gains{});
-  ASSERT_EQ(entries.size(), 2u);
+  ASSERT_EQ(entries.size(), 3u);
+  // An entry that breaks a relation with the base scenario's value quotes both values: the base's
+  // mu_kinetic 0.4 is above the entry's mu_static.
+  ASSERT_TRUE(entries[2].error);
+  EXPECT_EQ(entries[2].error->line(), 5u);
+  EXPECT_EQ(entries[2].error->field(), "table.mu_kinetic");
+  EXPECT_EQ(entries[2].error->message(), "must be in [0, mu_static = 0.3], got 0.4");
   ASSERT_TRUE(entries[0].error);
   EXPECT_EQ(entries[0].error->line(), 3u);  // the entry's own line: overlaid nodes have none
   EXPECT_EQ(entries[0].error->field(), "object.mass_g");

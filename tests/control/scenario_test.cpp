@@ -87,12 +87,13 @@ TEST(Scenario, OutOfRangeNamesTheValuesLine) {
   EXPECT_EQ(error_of("gap.yaml", "format: grasp-scenario/1\nstart:\n  d2_mm: 0\n"),
             ":3: start.d2_mm: finger 2 starts touching or inside the object (d2_mm - offset_mm = 0 mm, must "
             "be > 0)");
-  // mu_kinetic is set, mu_static stays 0.5: the kinetic value is the one out of range.
+  // mu_kinetic is set, mu_static stays 0.5: the kinetic value is the one out of range. A check that
+  // relates two values quotes both, once.
   EXPECT_EQ(error_of("mu.yaml", "format: grasp-scenario/1\ntable:\n  mu_kinetic: 0.6\n"),
-            ":3: table.mu_kinetic: must be in [0, mu_static], got 0.6");
-  // A check on a value the file leaves default points at its section.
+            ":3: table.mu_kinetic: must be in [0, mu_static = 0.5], got 0.6");
+  // A check on a value the file leaves default points at its section, and quotes the default.
   EXPECT_EQ(error_of("ch.yaml", "format: grasp-scenario/1\nobject:\n  height_mm: 20\n  mass_g: 5\n"),
-            ":2: object.contact_height_mm: must be within [0, height_mm]");
+            ":2: object.contact_height_mm: must be within [0, height_mm = 20], got 30");
   Scenario s;
   s.vision_noise_mm = -1;
   std::string why, field;
