@@ -4,48 +4,44 @@
 // ("0.000000 to 0.010000", "0.000000 to 1797…" for no upper bound) and have no "0 or at least".
 #include <CLI/CLI.hpp>
 #include <string>
+#include <utility>
 
 #include "graspkit/models/file_io.hpp"
 
 namespace graspkit::cli {
 
+/// A number check: `ok(v)` accepts the value; a refusal reads "Value <input> <refusal>".
+template <class Ok>
+CLI::Validator NumberCheck(std::string description, std::string name, Ok ok, std::string refusal) {
+  return CLI::Validator(
+      [ok, refusal](std::string& input) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(input, v)) return "Value " + input + " is not a number";
+        return ok(v) ? std::string() : "Value " + input + " " + refusal;
+      },
+      std::move(description), std::move(name));
+}
+
 /// The value is a number >= `min`.
 inline CLI::Validator AtLeast(double min) {
   const std::string m = FormatNumber(min);
-  return CLI::Validator(
-      [min, m](std::string& input) -> std::string {
-        double v = 0.0;
-        if (!CLI::detail::lexical_cast(input, v)) return "Value " + input + " is not a number";
-        if (!(v >= min)) return "Value " + input + " is below " + m;
-        return {};
-      },
-      "NUMBER >= " + m, "AtLeast");
+  return NumberCheck(
+      "NUMBER >= " + m, "AtLeast", [min](double v) { return v >= min; }, "is below " + m);
 }
 
 /// The value is a number in [lo, hi].
 inline CLI::Validator Within(double lo, double hi) {
-  const std::string l = FormatNumber(lo), h = FormatNumber(hi);
-  return CLI::Validator(
-      [lo, hi, l, h](std::string& input) -> std::string {
-        double v = 0.0;
-        if (!CLI::detail::lexical_cast(input, v)) return "Value " + input + " is not a number";
-        if (!(v >= lo && v <= hi)) return "Value " + input + " not in [" + l + ", " + h + "]";
-        return {};
-      },
-      "NUMBER in [" + l + ", " + h + "]", "Within");
+  const std::string range = "[" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]";
+  return NumberCheck(
+      "NUMBER in " + range, "Within", [lo, hi](double v) { return v >= lo && v <= hi; }, "not in " + range);
 }
 
-/// The value is 0 (a documented "off" / "every step") or a number >= `min`.
+/// The value is 0 (a documented "off") or a number >= `min`.
 inline CLI::Validator ZeroOrAtLeast(double min) {
   const std::string m = FormatNumber(min);
-  return CLI::Validator(
-      [min, m](std::string& input) -> std::string {
-        double v = 0.0;
-        if (!CLI::detail::lexical_cast(input, v)) return "Value " + input + " is not a number";
-        if (!(v == 0.0 || v >= min)) return "Value " + input + " is neither 0 nor at least " + m;
-        return {};
-      },
-      "0 or >= " + m, "ZeroOrAtLeast");
+  return NumberCheck(
+      "0 or >= " + m, "ZeroOrAtLeast", [min](double v) { return v == 0.0 || v >= min; },
+      "is neither 0 nor at least " + m);
 }
 
 }  // namespace graspkit::cli
