@@ -29,6 +29,13 @@ inline CLI::Validator AtLeast(double min) {
       "NUMBER >= " + m, "AtLeast", [min](double v) { return v >= min; }, "is below " + m);
 }
 
+/// The value is a number > `min`.
+inline CLI::Validator Above(double min) {
+  const std::string m = FormatNumber(min);
+  return NumberCheck(
+      "NUMBER > " + m, "Above", [min](double v) { return v > min; }, "is not above " + m);
+}
+
 /// The value is a number in [lo, hi].
 inline CLI::Validator Within(double lo, double hi) {
   const std::string range = "[" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]";

@@ -53,26 +53,42 @@ void setup_analyze(CLI::App& app) {
   sub->add_flag("--no-report", o->no_report, "Write the tables only (no figures, no index.html)");
   sub->add_flag("--no-video", o->no_video, "Ignore videos and markers.csv (force analysis only)");
   sub->add_option("--group-by", o->lib.group_by, "Condition keys for first_finger_counts.csv")->capture_default_str();
-  sub->add_option("--lowpass-hz", o->lowpass_hz, "Override study.yaml forces.lowpass_hz");
-  sub->add_option("--lowpass-order", o->lowpass_order, "Override study.yaml forces.lowpass_order");
-  sub->add_option("--baseline-s", f.baseline_s, "Longest quiet pre-contact window for the baseline")->capture_default_str();
-  sub->add_option("--onset-k", f.onset_k, "Contact threshold in sigma of the filtered noise")->capture_default_str();
-  sub->add_option("--band-k", f.band_k, "Noise band for back-tracking, in sigma")->capture_default_str();
+  sub->add_option("--lowpass-hz", o->lowpass_hz, "Override study.yaml forces.lowpass_hz")->check(Above(0));
+  sub->add_option("--lowpass-order", o->lowpass_order, "Override study.yaml forces.lowpass_order")
+      ->check(CLI::Range(1, 12));
+  sub->add_option("--baseline-s", f.baseline_s, "Longest quiet pre-contact window for the baseline")
+      ->capture_default_str()
+      ->check(Above(0));
+  sub->add_option("--onset-k", f.onset_k, "Contact threshold in sigma of the filtered noise")
+      ->capture_default_str()
+      ->check(Above(0));
+  sub->add_option("--band-k", f.band_k, "Noise band for back-tracking, in sigma (below --onset-k)")
+      ->capture_default_str()
+      ->check(AtLeast(0));
   sub->add_option("--min-duration-s", f.min_duration_s, "A contact must stay above threshold this long")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(AtLeast(0));
   sub->add_option("--simultaneity-window-s", f.simultaneity_window_s, "'both' when contacts are this close")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(AtLeast(0));
   sub->add_option("--pattern-ii-max-lag-s", f.pattern_ii_max_lag_s, "Pattern II when t2 - t1 is at most this")
-      ->capture_default_str();
-  sub->add_option("--pattern-settle-fraction", f.pattern_settle_fraction, "Part of t1..t2 skipped before judging dF/dt")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(AtLeast(0));
+  sub->add_option("--pattern-settle-fraction", f.pattern_settle_fraction,
+                  "Part of t1..t2 skipped before judging dF/dt")
+      ->capture_default_str()
+      ->check(NumberCheck(
+          "NUMBER in [0, 1)", "Fraction", [](double v) { return v >= 0 && v < 1; }, "not in [0, 1)"));
   sub->add_option("--pattern-rise-k", f.pattern_rise_k, "Pattern I rise significance, in standard errors")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(AtLeast(0));
   sub->add_option("--pattern-min-slope-N-per-s", f.pattern_min_slope_N_per_s,
                   "Smallest mean dF/dt over the settled phase for pattern I")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(AtLeast(0));
   sub->add_option("--liftoff-k", f.liftoff_k, "Lift-off level above zero, in sigma of the filtered load sum")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(Above(0));
   sub->callback([o] {
     if (o->lowpass_hz > 0) o->lib.force.lowpass_hz = o->lowpass_hz;
     if (o->lowpass_order > 0) o->lib.force.lowpass_order = o->lowpass_order;

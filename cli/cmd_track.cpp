@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "checks.hpp"
 #include "command.hpp"
 #include "graspkit/analysis/study_io.hpp"
 #include "graspkit/analysis/video_trial.hpp"
@@ -30,9 +31,16 @@ void setup_track(CLI::App& app) {
   sub->add_option("--study", opt->study, "Study folder or study.yaml giving the camera spec (for a single video)");
   sub->add_option("--polarity", opt->track.polarity, "bright | dark | auto (default: study.yaml camera.polarity)")
       ->check(CLI::IsMember({"bright", "dark", "auto"}));
-  sub->add_option("--gate-px", opt->track.gate_px, "Largest predicted-to-detected distance, px")->capture_default_str();
-  sub->add_option("--min-radius-px", opt->track.min_radius_px, "Smallest marker radius, px")->capture_default_str();
-  sub->add_option("--max-radius-px", opt->track.max_radius_px, "Largest marker radius, px")->capture_default_str();
+  sub->add_option("--gate-px", opt->track.gate_px, "Largest predicted-to-detected distance, px")
+      ->capture_default_str()
+      ->check(Above(0));
+  sub->add_option("--min-radius-px", opt->track.min_radius_px, "Smallest marker radius, px")
+      ->capture_default_str()
+      ->check(Above(0));
+  sub->add_option("--max-radius-px", opt->track.max_radius_px,
+                  "Largest marker radius, px (above --min-radius-px)")
+      ->capture_default_str()
+      ->check(Above(0));
   sub->add_flag("--frame-times", opt->no_container_time, "Time frames as k / fps even when the container has timestamps");
   sub->callback([opt] {
     opt->track.use_container_timestamps = !opt->no_container_time;

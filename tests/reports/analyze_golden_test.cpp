@@ -9,8 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
-#include <vector>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "graspkit/reports/html.hpp"
 
@@ -193,6 +194,41 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
   EXPECT_EQ(RunGrasp("analyze " + study.string() + " --shard 2/2 --out " + Temp("bad").string()), 3);
   EXPECT_EQ(RunGrasp("analyze " + study.string() + " --shard x --out " + Temp("bad2").string()), 2);
   for (const auto& d : {all, s0, s1, merged, Temp("mixed")}) fs::remove_all(d);
+}
+
+// An option value outside its range is a usage error (exit 2) naming the option, before anything
+// is written; `--lowpass-hz -5` and `--lowpass-order -2` used to be ignored (taken as "not given").
+// Options that contradict each other are refused by the analysis itself (exit 3, its field names).
+TEST(GraspAnalyzeGolden, OptionValuesOutOfRangeAreUsageErrorsNamingTheOption) {
+  const fs::path study = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "contact_force";
+  const fs::path out = Temp("badopt");
+  const std::pair<const char*, const char*> cases[] = {
+      {"--lowpass-hz -5", "--lowpass-hz: Value -5 is not above 0"},
+      {"--lowpass-order -2", "--lowpass-order: Value -2 not in range 1 to 12"},
+      {"--onset-k 0", "--onset-k: Value 0 is not above 0"},
+      {"--pattern-settle-fraction 1", "--pattern-settle-fraction: Value 1 not in [0, 1)"},
+      {"--jobs -1", "--jobs: Value -1 is below 0"},
+  };
+  for (const auto& [option, expected] : cases) {
+    int rc = -1;
+    const std::string said = graspkit::test::RunGrasp(
+        "analyze " + study.string() + " --no-report " + option + " --out " + out.string(), &rc);
+    EXPECT_EQ(rc, 2) << option << ": " << said;
+    EXPECT_EQ(said.substr(0, said.find('\n')), expected) << option;
+  }
+  int rc = -1;
+  std::string said = graspkit::test::RunGrasp(
+      "analyze " + study.string() + " --no-report --onset-k 4 --band-k 5 --out " + out.string(), &rc);
+  EXPECT_EQ(rc, 3) << said;
+  EXPECT_EQ(said, "grasp: options: band_k: must be >= 0 and below onset_k\n");
+  EXPECT_FALSE(fs::exists(out));
+  said = graspkit::test::RunGrasp(
+      "track " + (fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "finger_motion").string() +
+          " --gate-px 0 --out " + out.string(),
+      &rc);
+  EXPECT_EQ(rc, 2) << said;
+  EXPECT_EQ(said.substr(0, said.find('\n')), "--gate-px: Value 0 is not above 0");
+  EXPECT_FALSE(fs::exists(out));
 }
 
 // A markers.csv from another tracker that misnames a marker: the trial fails with the one-line
