@@ -1,11 +1,13 @@
 // `grasp position` golden tests: the default method is B (as gains.yaml and control::Gains), the
-// help says so, the NLopt baseline is a --method, and a bad method is an input error.
+// help says so, the NLopt baseline is a --method, and a bad method, task or experiment is a usage
+// error naming the option and the names it takes.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "run_grasp.hpp"
 
@@ -35,7 +37,7 @@ TEST(PositionCli, HelpStatesTheDefaultMethod) {
   EXPECT_NE(out.find("NLopt"), std::string::npos) << out;
 }
 
-TEST(PositionCli, NloptBaselineRunsAndABadMethodIsAnInputError) {
+TEST(PositionCli, NloptBaselineRunsAndABadMethodIsAUsageError) {
   const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_position_nlopt";
   std::filesystem::remove_all(dir);
   int rc = -1;
@@ -43,8 +45,25 @@ TEST(PositionCli, NloptBaselineRunsAndABadMethodIsAnInputError) {
       RunGrasp("position --task approach5 --target four_dots --start 3 --method NLopt --max-moves 30 --out '" + dir.string() + "'", &rc);
   EXPECT_EQ(rc, 1) << out;  // Nelder–Mead does not get there in 30 moves: a failed run, not an error
   EXPECT_NE(Slurp(dir / "summary.csv").find("approach5_NLopt_start3,approach5,NLopt,"), std::string::npos);
-  RunGrasp("position --task approach5 --method Q --out '" + dir.string() + "'", &rc);
-  EXPECT_EQ(rc, 3);
+  // Exit 2 like every other option value outside its set (it was exit 3, "method: method: unknown
+  // strategy 'Q' (expected S, …, MiB)", without NLopt and IBVS); nothing is written.
+  const auto bad = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_position_bad";
+  std::filesystem::remove_all(bad);
+  const std::pair<const char*, const char*> cases[] = {
+      {"--task approach5 --method Q", "--method: Q not in {S,M,Si,Mi,GN,H,Hi,B,MB,MiB,NLopt,IBVS}"},
+      {"--task approach6", "--task: approach6 not in {center2,center6,position6,approach5,goals24}"},
+      {"--experiment table4.4",
+       "--experiment: table4.4 not in {table3.1,table4.1,table4.2,table4.3,goals24}"},
+      {"--task center2 --space world", "--space: world not in {joints,camera}"},
+      {"--task center2 --seed -1", "--seed: Value -1 is below 0"},
+  };
+  for (const auto& [option, expected] : cases) {
+    const std::string said =
+        RunGrasp(std::string("position ") + option + " --out '" + bad.string() + "'", &rc);
+    EXPECT_EQ(rc, 2) << option << ": " << said;
+    EXPECT_EQ(said.substr(0, said.find('\n')), expected) << option;
+  }
+  EXPECT_FALSE(std::filesystem::exists(bad));
 }
 
 }  // namespace
