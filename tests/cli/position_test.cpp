@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "run_grasp.hpp"
+#include "usage_errors.hpp"
 
 using graspkit::test::RunGrasp;
 
@@ -49,20 +50,17 @@ TEST(PositionCli, NloptBaselineRunsAndABadMethodIsAUsageError) {
   // strategy 'Q' (expected S, …, MiB)", without NLopt and IBVS); nothing is written.
   const auto bad = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_position_bad";
   std::filesystem::remove_all(bad);
-  const std::pair<const char*, const char*> cases[] = {
-      {"--task approach5 --method Q", "--method: Q not in {S,M,Si,Mi,GN,H,Hi,B,MB,MiB,NLopt,IBVS}"},
-      {"--task approach6", "--task: approach6 not in {center2,center6,position6,approach5,goals24}"},
-      {"--experiment table4.4",
-       "--experiment: table4.4 not in {table3.1,table4.1,table4.2,table4.3,goals24}"},
-      {"--task center2 --space world", "--space: world not in {joints,camera}"},
-      {"--task center2 --seed -1", "--seed: Value -1 is below 0"},
-  };
-  for (const auto& [option, expected] : cases) {
-    const std::string said =
-        RunGrasp(std::string("position ") + option + " --out '" + bad.string() + "'", &rc);
-    EXPECT_EQ(rc, 2) << option << ": " << said;
-    EXPECT_EQ(said.substr(0, said.find('\n')), expected) << option;
-  }
+  graspkit::test::ExpectUsageErrors(
+      "position",
+      {
+          {"--task approach5 --method Q", "--method: Q not in {S,M,Si,Mi,GN,H,Hi,B,MB,MiB,NLopt,IBVS}"},
+          {"--task approach6", "--task: approach6 not in {center2,center6,position6,approach5,goals24}"},
+          {"--experiment table4.4",
+           "--experiment: table4.4 not in {table3.1,table4.1,table4.2,table4.3,goals24}"},
+          {"--task center2 --space world", "--space: world not in {joints,camera}"},
+          {"--task center2 --seed -1", "--seed: Value -1 is below 0"},
+      },
+      "--out \'" + bad.string() + "\'");
   EXPECT_FALSE(std::filesystem::exists(bad));
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "run_grasp.hpp"
+#include "usage_errors.hpp"
 
 namespace {
 
@@ -152,21 +153,17 @@ TEST(SimulateCli, OptionValuesOutOfRangeAreUsageErrorsNamingTheOption) {
   const auto dir = std::filesystem::temp_directory_path() / "graspkit_cli_simulate_options";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  const std::pair<const char*, const char*> cases[] = {
-      {"--jobs -2", "--jobs: Value -2 is below 0"},
-      {"--rtol 0.1", "--rtol: Value 0.1 not in [1e-14, 0.01]"},
-      {"--rtol nan", "--rtol: Value nan not in [1e-14, 0.01]"},
-      {"--rk4-step 0", "--rk4-step: Value 0 not in [1e-07, 0.01]"},
-      {"--output-dt 1e-9", "--output-dt: Value 1e-9 is neither 0 nor at least 1e-06"},
-      {"--output-dt -0.001", "--output-dt: Value -0.001 is neither 0 nor at least 1e-06"},
-  };
-  for (const auto& [option, said] : cases) {
-    int rc = -1;
-    const std::string out = graspkit::test::RunGrasp(
-        std::string("simulate --no-figures ") + option + " --out out", &rc, dir.string());
-    EXPECT_EQ(rc, 2) << option << ": " << out;
-    EXPECT_EQ(out.substr(0, out.find('\n')), said) << option;
-  }
+  graspkit::test::ExpectUsageErrors(
+      "simulate --no-figures",
+      {
+          {"--jobs -2", "--jobs: Value -2 is below 0"},
+          {"--rtol 0.1", "--rtol: Value 0.1 not in [1e-14, 0.01]"},
+          {"--rtol nan", "--rtol: Value nan not in [1e-14, 0.01]"},
+          {"--rk4-step 0", "--rk4-step: Value 0 not in [1e-07, 0.01]"},
+          {"--output-dt 1e-9", "--output-dt: Value 1e-9 is neither 0 nor at least 1e-06"},
+          {"--output-dt -0.001", "--output-dt: Value -0.001 is neither 0 nor at least 1e-06"},
+      },
+      "--out out", dir.string());
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
   // The bounds themselves are accepted, and 0 writes a timeseries.csv of its header alone.
   int rc = -1;

@@ -16,6 +16,7 @@
 #include "graspkit/reports/html.hpp"
 
 #include "../cli/run_grasp.hpp"
+#include "../cli/usage_errors.hpp"
 #include "page_refs.hpp"
 
 namespace fs = std::filesystem;
@@ -202,20 +203,16 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
 TEST(GraspAnalyzeGolden, OptionValuesOutOfRangeAreUsageErrorsNamingTheOption) {
   const fs::path study = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "contact_force";
   const fs::path out = Temp("badopt");
-  const std::pair<const char*, const char*> cases[] = {
-      {"--lowpass-hz -5", "--lowpass-hz: Value -5 is not above 0"},
-      {"--lowpass-order -2", "--lowpass-order: Value -2 not in range 1 to 12"},
-      {"--onset-k 0", "--onset-k: Value 0 is not above 0"},
-      {"--pattern-settle-fraction 1", "--pattern-settle-fraction: Value 1 not in [0, 1)"},
-      {"--jobs -1", "--jobs: Value -1 is below 0"},
-  };
-  for (const auto& [option, expected] : cases) {
-    int rc = -1;
-    const std::string said = graspkit::test::RunGrasp(
-        "analyze " + study.string() + " --no-report " + option + " --out " + out.string(), &rc);
-    EXPECT_EQ(rc, 2) << option << ": " << said;
-    EXPECT_EQ(said.substr(0, said.find('\n')), expected) << option;
-  }
+  graspkit::test::ExpectUsageErrors(
+      "analyze " + study.string() + " --no-report",
+      {
+          {"--lowpass-hz -5", "--lowpass-hz: Value -5 is not above 0"},
+          {"--lowpass-order -2", "--lowpass-order: Value -2 not in range 1 to 12"},
+          {"--onset-k 0", "--onset-k: Value 0 is not above 0"},
+          {"--pattern-settle-fraction 1", "--pattern-settle-fraction: Value 1 not in [0, 1)"},
+          {"--jobs -1", "--jobs: Value -1 is below 0"},
+      },
+      "--out " + out.string());
   int rc = -1;
   std::string said = graspkit::test::RunGrasp(
       "analyze " + study.string() + " --no-report --onset-k 4 --band-k 5 --out " + out.string(), &rc);
