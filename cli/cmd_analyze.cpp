@@ -55,7 +55,7 @@ void setup_analyze(CLI::App& app) {
   sub->add_option("--group-by", o->lib.group_by, "Condition keys for first_finger_counts.csv")->capture_default_str();
   sub->add_option("--lowpass-hz", o->lowpass_hz, "Override study.yaml forces.lowpass_hz")->check(Above(0));
   sub->add_option("--lowpass-order", o->lowpass_order, "Override study.yaml forces.lowpass_order")
-      ->check(CLI::Range(1, 12));
+      ->check(CLI::Range(1, analysis::kMaxLowpassOrder));
   sub->add_option("--baseline-s", f.baseline_s, "Longest quiet pre-contact window for the baseline")
       ->capture_default_str()
       ->check(Above(0));

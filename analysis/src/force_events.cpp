@@ -13,7 +13,8 @@ namespace graspkit::analysis {
 void ForceAnalysisOptions::Validate() const {
   auto bad = [](const std::string& field, const std::string& what) { throw InputError("options", 0, field, what); };
   if (lowpass_hz && !(*lowpass_hz > 0)) bad("lowpass_hz", "must be > 0 Hz");
-  if (lowpass_order && (*lowpass_order < 1 || *lowpass_order > 12)) bad("lowpass_order", "must be 1..12");
+  if (lowpass_order && (*lowpass_order < 1 || *lowpass_order > kMaxLowpassOrder))
+    bad("lowpass_order", "must be 1.." + std::to_string(kMaxLowpassOrder) + " (as study.yaml's)");
   if (!(baseline_s > 0)) bad("baseline_s", "must be > 0 s");
   if (baseline_min_samples < 3) bad("baseline_min_samples", "must be >= 3");
   if (!(onset_k > 0)) bad("onset_k", "must be > 0");

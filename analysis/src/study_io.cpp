@@ -164,7 +164,10 @@ ForcesSpec ParseForces(const Yaml& y, const YAML::Node& n, Problems& pr) {
         y.Fail(cols, "forces.columns", "the time column '" + f.time_column + "' cannot also be a force channel");
   });
   pr.Try([&] { if (n["lowpass_hz"]) f.lowpass_hz = y.Positive(n["lowpass_hz"], "forces.lowpass_hz"); });
-  pr.Try([&] { if (n["lowpass_order"]) f.lowpass_order = y.Integer(n["lowpass_order"], "forces.lowpass_order", 1, 8); });
+  pr.Try([&] {
+    if (n["lowpass_order"])
+      f.lowpass_order = y.Integer(n["lowpass_order"], "forces.lowpass_order", 1, kMaxLowpassOrder);
+  });
   pr.Try([&] {
     if (f.lowpass_hz >= f.rate_hz / 2)
       y.Fail(n["lowpass_hz"] ? n["lowpass_hz"] : n, "forces.lowpass_hz",

@@ -207,7 +207,9 @@ TEST(GraspAnalyzeGolden, OptionValuesOutOfRangeAreUsageErrorsNamingTheOption) {
       "analyze " + study.string() + " --no-report",
       {
           {"--lowpass-hz -5", "--lowpass-hz: Value -5 is not above 0"},
-          {"--lowpass-order -2", "--lowpass-order: Value -2 not in range 1 to 12"},
+          {"--lowpass-order -2", "--lowpass-order: Value -2 not in range 1 to 8"},
+          {"--lowpass-order 9",
+           "--lowpass-order: Value 9 not in range 1 to 8"},  // study.yaml's 1..8 (was 12)
           {"--onset-k 0", "--onset-k: Value 0 is not above 0"},
           {"--pattern-settle-fraction 1", "--pattern-settle-fraction: Value 1 not in [0, 1)"},
           {"--jobs -1", "--jobs: Value -1 is below 0"},

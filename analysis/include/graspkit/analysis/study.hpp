@@ -19,6 +19,10 @@ struct ChannelSpec {
   double offset_V = 0.0;
 };
 
+/// Highest Butterworth order study.yaml (forces.lowpass_order) and `grasp analyze --lowpass-order`
+/// take; the filter itself goes to 12.
+inline constexpr int kMaxLowpassOrder = 8;
+
 struct ForcesSpec {
   double rate_hz = 200.0;
   std::string time_column = "t_s";
