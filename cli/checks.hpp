@@ -3,6 +3,7 @@
 // bounds as written. CLI11 2.1's own Range / NonNegativeNumber print a double bound with %f
 // ("0.000000 to 0.010000", "0.000000 to 1797…" for no upper bound) and have no "0 or at least".
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -10,13 +11,16 @@
 
 namespace graspkit::cli {
 
-/// A number check: `ok(v)` accepts the value; a refusal reads "Value <input> <refusal>".
+/// A number check: `ok(v)` accepts the value; a refusal reads "Value <input> <refusal>". No option
+/// here has a meaning for inf or nan (an `inf` output step would write only the header, an `inf`
+/// cut-off no filter), so a non-finite value is refused before `ok` sees it.
 template <class Ok>
 CLI::Validator NumberCheck(std::string description, std::string name, Ok ok, std::string refusal) {
   return CLI::Validator(
       [ok, refusal](std::string& input) -> std::string {
         double v = 0.0;
         if (!CLI::detail::lexical_cast(input, v)) return "Value " + input + " is not a number";
+        if (!std::isfinite(v)) return "Value " + input + " is not a finite number";
         return ok(v) ? std::string() : "Value " + input + " " + refusal;
       },
       std::move(description), std::move(name));

@@ -1107,7 +1107,8 @@ bool SimOptions::IsValid(std::string* why) const {
   // a hang. Whether a valid step finishes within max_steps depends on the duration: SimulateGrasp
   // checks that before it starts (a 3 s grasp needs at least 6e-7 s under the default cap).
   if (!(rk4_step_s >= 1e-7 && rk4_step_s <= 1e-2)) return fail("rk4_step_s must be in [1e-7, 0.01] s");
-  if (!(output_dt_s >= 0.0)) return fail("output_dt_s must be >= 0");
+  if (!(output_dt_s >= 0.0) || !std::isfinite(output_dt_s))
+    return fail("output_dt_s must be finite and >= 0");
   if (output_dt_s > 0.0 && output_dt_s < 1e-6) return fail("output_dt_s below 1 µs is refused");
   if (max_steps <= 0 || max_events <= 0 || !(max_wall_s > 0.0)) return fail("work caps must be positive");
   if (stall_steps <= 0 || !(stall_span_s >= 0.0) || !std::isfinite(stall_span_s))

@@ -120,12 +120,13 @@ SimOptions QuietSim(SimOptions o) {
 }  // namespace
 
 bool TuneOptions::IsValid(std::string* why) const {
-  auto fail = [&](const char* m) {
+  auto fail = [&](const std::string& m) {
     if (why) *why = m;
     return false;
   };
   if (max_evaluations < kMinTuneEvaluations)
-    return fail("max_evaluations must be at least 2n + 1 = 21 (the complex's first vertices)");
+    return fail("max_evaluations must be at least 2n + 1 = " + std::to_string(kMinTuneEvaluations) +
+                " (the complex's first vertices), got " + std::to_string(max_evaluations));
   if (jobs < 0) return fail("jobs must be >= 0");
   if (!(envelope_step_mm > 0) || !(envelope_max_offset_mm > 0)) return fail("envelope step and max offset must be > 0");
   if (!(envelope_max_disp_mm > 0) || !(envelope_max_lag_s > 0)) return fail("envelope limits must be > 0");

@@ -158,10 +158,13 @@ TEST(SimulateCli, OptionValuesOutOfRangeAreUsageErrorsNamingTheOption) {
       {
           {"--jobs -2", "--jobs: Value -2 is below 0"},
           {"--rtol 0.1", "--rtol: Value 0.1 not in [1e-14, 0.01]"},
-          {"--rtol nan", "--rtol: Value nan not in [1e-14, 0.01]"},
+          {"--rtol nan", "--rtol: Value nan is not a finite number"},
           {"--rk4-step 0", "--rk4-step: Value 0 not in [1e-07, 0.01]"},
           {"--output-dt 1e-9", "--output-dt: Value 1e-9 is neither 0 nor at least 1e-06"},
           {"--output-dt -0.001", "--output-dt: Value -0.001 is neither 0 nor at least 1e-06"},
+          // inf passed ">= 1e-6" and wrote a timeseries.csv of its header alone, like 0.
+          {"--output-dt inf", "--output-dt: Value inf is not a finite number"},
+          {"--jobs inf", "--jobs: Value inf is not a finite number"},
       },
       "--out out", dir.string());
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));

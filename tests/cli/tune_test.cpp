@@ -76,14 +76,15 @@ TEST(TuneCli, RefusesASetItCannotDraw) {
   // So are a NaN offset (it was blamed on the first generated scenario, then on the set's options
   // with exit 3), a negative seed (it wrapped to 2^64 - 1), a budget below the complex's 2n + 1
   // vertices and negative jobs (both exit 3 with the library's field names).
-  graspkit::test::ExpectUsageErrors("tune",
-                                    {
-                                        {"--max-offset nan", "--max-offset: Value nan not in [0, 245]"},
-                                        {"--seed -1", "--seed: Value -1 is below 0"},
-                                        {"--budget 20", "--budget: Value 20 is below 21"},
-                                        {"--jobs -1", "--jobs: Value -1 is below 0"},
-                                    },
-                                    "--out " + out.string());
+  graspkit::test::ExpectUsageErrors(
+      "tune",
+      {
+          {"--max-offset nan", "--max-offset: Value nan is not a finite number"},
+          {"--seed -1", "--seed: Value -1 is below 0"},
+          {"--budget 20", "--budget: Value 20 is below 21"},
+          {"--jobs -1", "--jobs: Value -1 is below 0"},
+      },
+      "--out " + out.string());
   EXPECT_FALSE(std::filesystem::exists(out));
   said = TuneOn("graspkit_cli_tune_badset", "  - {name: plain}\n  - name: heavy\n    object: {mass_g: -1}\n",
                 &rc);

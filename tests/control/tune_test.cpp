@@ -106,6 +106,22 @@ TEST(EvaluateGains, NeverTouchingIsWorseThanAnyGrasp) {
   EXPECT_GE(bad.violations, 2 * static_cast<int>(set.size()));
 }
 
+// The options a library caller gets wrong are named with the value given (the CLI refuses them
+// earlier, with exit 2); the fewest evaluations is the constant the CLI checks with.
+TEST(TuneOptions, RefusalsNameTheFieldAndTheValue) {
+  TuneOptions t;
+  std::string why;
+  EXPECT_TRUE(t.IsValid(&why)) << why;
+  t.max_evaluations = kMinTuneEvaluations - 1;
+  EXPECT_FALSE(t.IsValid(&why));
+  EXPECT_EQ(why, "max_evaluations must be at least 2n + 1 = 21 (the complex's first vertices), got 20");
+  t.max_evaluations = kMinTuneEvaluations;
+  EXPECT_TRUE(t.IsValid(&why)) << why;
+  t.sim.output_dt_s = INFINITY;
+  EXPECT_FALSE(t.IsValid(&why));
+  EXPECT_EQ(why, "output_dt_s must be finite and >= 0");
+}
+
 // Issue #9 "must show": tuned gains beat the thesis's hand-set ones (α_d 0.75, α_v 0.1, fixed
 // PIDs) on a held-out set the tuner never saw, by >= 30 % in cost, with no constraint violated.
 TEST(TuneGains, BeatsHandSetGainsOnHeldOutScenarios) {
