@@ -71,8 +71,14 @@ void setup_position(CLI::App& app) {
                   "knows the model) (default: the --gains file's method, else B, the strategy that meets the "
                   "Table 4.3 target)")
       ->check(CLI::IsMember({"S", "M", "Si", "Mi", "GN", "H", "Hi", "B", "MB", "MiB", "NLopt", "IBVS"}));
-  sub->add_option("--cost", job->cost, "centering | illustrative | ssd | combined | dots (default: the task's)");
-  sub->add_option("--target", job->target, "cup | screw | four_dots | teapot (default: the task's)");
+  sub->add_option(
+         "--cost", job->cost,
+         "centering | illustrative (ill) | ssd | combined (cmb) | dots | points | moments (default: the "
+         "task's)")
+      ->check(CLI::IsMember(
+          {"centering", "illustrative", "ill", "ssd", "combined", "cmb", "dots", "points", "moments"}));
+  sub->add_option("--target", job->target, "cup | screw | four_dots | teapot (default: the task's)")
+      ->check(CLI::IsMember({"cup", "screw", "four_dots", "teapot"}));
   sub->add_option("--space", job->space, "joints | camera (default: joints; camera for goals24)")
       ->check(CLI::IsMember({"joints", "camera"}));
   sub->add_option("--start", job->starts, "Table 4.3 start(s) 1..4, or goal(s) 1..24 (default: all)");

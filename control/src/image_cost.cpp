@@ -305,8 +305,9 @@ CostKind ParseCostKind(std::string_view name) {
   if (name == "dots") return CostKind::kDots;
   if (name == "points") return CostKind::kPoints;
   if (name == "moments") return CostKind::kMoments;
-  throw InputError("cost", 0, "cost", "unknown cost '" + std::string(name) +
-                                         "' (expected centering, illustrative, ssd, combined, dots, points, moments)");
+  throw InputError("options", 0, "cost",
+                   "unknown cost '" + std::string(name) +
+                       "' (expected centering, illustrative, ssd, combined, dots, points, moments)");
 }
 
 std::string CostKindName(CostKind kind) {

@@ -22,8 +22,9 @@ Strategy ParseStrategy(std::string_view name) {
   if (name == "B") return {Method::kModifiedSimplex, false, "B", false, true};
   if (name == "MB") return {Method::kModifiedSimplex, false, "MB", true, true};
   if (name == "MiB") return {Method::kModifiedSimplex, true, "MiB", true, true};
-  throw InputError("method", 0, "method",
-                   "unknown strategy '" + std::string(name) + "' (expected S, M, Si, Mi, GN, H, Hi, B, MB, MiB)");
+  throw InputError(
+      "options", 0, "method",
+      "unknown strategy '" + std::string(name) + "' (expected S, M, Si, Mi, GN, H, Hi, B, MB, MiB)");
 }
 
 void PositionerOptions::Validate() const {

@@ -59,6 +59,10 @@ TEST(PositionCli, NloptBaselineRunsAndABadMethodIsAUsageError) {
            "--experiment: table4.4 not in {table3.1,table4.1,table4.2,table4.3,goals24}"},
           {"--task center2 --space world", "--space: world not in {joints,camera}"},
           {"--task center2 --seed -1", "--seed: Value -1 is below 0"},
+          // These two were exit 3 ("cost: cost: unknown cost 'zz' …", "position: target: …").
+          {"--task center2 --cost zz",
+           "--cost: zz not in {centering,illustrative,ill,ssd,combined,cmb,dots,points,moments}"},
+          {"--task center2 --target mug", "--target: mug not in {cup,screw,four_dots,teapot}"},
       },
       "--out \'" + bad.string() + "\'");
   EXPECT_FALSE(std::filesystem::exists(bad));

@@ -11,12 +11,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "graspkit/control/image_cost.hpp"
+#include "graspkit/control/positioning.hpp"
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
-#include "graspkit/world/sim_arm.hpp"
 #include "graspkit/world/servo/position_job.hpp"
 #include "graspkit/world/servo/tasks.hpp"
 #include "graspkit/world/servo/visp_ibvs.hpp"
+#include "graspkit/world/sim_arm.hpp"
 
 namespace graspkit::world {
 namespace {
@@ -352,6 +353,30 @@ TEST(Settings, GainsSectionIsReadWithFileAndLineInErrors) {
   EXPECT_EQ(s.max_restarts, 2);
   EXPECT_FALSE(s.servo.has_value());  // no servo section: the task's own servo settings
   ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  centering_gain: 7\n"), "centering_gain");
+}
+
+// An API caller's unknown name says which option and lists the names (the messages began with
+// the field twice, "task: task: unknown task …"; the CLI refuses these names earlier, exit 2).
+TEST(Settings, UnknownNamesSayWhichOptionOnce) {
+  auto what = [](auto parse) {
+    try {
+      parse();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(
+      what([] { ParseTask("center3"); }),
+      "options: task: unknown task 'center3' (expected center2, center6, position6, approach5, goals24)");
+  EXPECT_EQ(what([] { control::ParseStrategy("Q"); }),
+            "options: method: unknown strategy 'Q' (expected S, M, Si, Mi, GN, H, Hi, B, MB, MiB)");
+  EXPECT_EQ(
+      what([] { control::ParseCostKind("zz"); }),
+      "options: cost: unknown cost 'zz' (expected centering, illustrative, ssd, combined, dots, points, "
+      "moments)");
+  EXPECT_EQ(ParseTask("goals24"), Task::kGoals24);
+  EXPECT_EQ(control::ParseCostKind("cmb"), control::CostKind::kCombined);
 }
 
 TEST(Settings, ServoSectionSetsTheBroydenServoAndReachesIt) {

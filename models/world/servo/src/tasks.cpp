@@ -66,8 +66,9 @@ Task ParseTask(std::string_view name) {
   if (name == "position6") return Task::kPosition6;
   if (name == "approach5") return Task::kApproach5;
   if (name == "goals24") return Task::kGoals24;
-  throw InputError("task", 0, "task", "unknown task '" + std::string(name) +
-                                         "' (expected center2, center6, position6, approach5, goals24)");
+  throw InputError(
+      "options", 0, "task",
+      "unknown task '" + std::string(name) + "' (expected center2, center6, position6, approach5, goals24)");
 }
 
 std::string TaskName(Task task) {
@@ -271,7 +272,9 @@ control::PositionerOptions MakePositionerOptions(const TaskSetup& setup, const P
   // B alone servoes the camera pose itself; the simplex strategies search only its orientation
   // and need the centering loop for the translations.
   if (p.space == control::VariableSpace::kCameraPose && !p.strategy.centering && p.strategy.simplex)
-    throw InputError("method", 0, "method", "the camera-pose variables need the centering loop (Si, Mi, Hi, MiB) or the servo alone (B)");
+    throw InputError(
+        "position", 0, "method",
+        "the camera-pose variables need the centering loop (Si, Mi, Hi, MiB) or the servo alone (B)");
   if (!p.strategy.centering && setup.task != Task::kApproach5 && p.space == control::VariableSpace::kJoints &&
       setup.task == Task::kGoals24) {
     p.simplex_joints = {0, 1, 2, 4, 5};
