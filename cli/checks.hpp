@@ -47,6 +47,15 @@ inline CLI::Validator Within(double lo, double hi) {
       "NUMBER in " + range, "Within", [lo, hi](double v) { return v >= lo && v <= hi; }, "not in " + range);
 }
 
+/// The value is an even whole number in [lo, hi] (a video frame size).
+inline CLI::Validator EvenWithin(int lo, int hi) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return NumberCheck(
+      "EVEN NUMBER in " + range, "EvenWithin",
+      [lo, hi](double v) { return v >= lo && v <= hi && std::fmod(v, 2.0) == 0.0; },
+      "is not an even number in " + range);
+}
+
 /// The value is 0 (a documented "off") or a number >= `min`.
 inline CLI::Validator ZeroOrAtLeast(double min) {
   const std::string m = FormatNumber(min);

@@ -45,13 +45,20 @@ void setup_generate(CLI::App& app) {
       ->check(CLI::Range(0, 999));
   sub->add_option("--seed", opt->study.seed, "Random seed (same seed, same bytes)")->check(AtLeast(0));
   sub->add_option("--out", opt->out, "Output folder (created; never an existing non-generated folder)")->required();
-  sub->add_option("--fps", opt->study.fps, "Camera frame rate")->check(CLI::Range(5.0, 240.0));
-  sub->add_option("--noise-scale", opt->study.noise_scale, "Multiplies every sensor noise level")->check(CLI::Range(0.0, 20.0));
+  // The bounds are StudyGeneratorOptions::IsValid's, refused here as usage errors (exit 2).
+  sub->add_option("--fps", opt->study.fps, "Camera frame rate")->capture_default_str()->check(Within(5, 240));
+  sub->add_option("--noise-scale", opt->study.noise_scale, "Multiplies every sensor noise level")
+      ->capture_default_str()
+      ->check(Within(0, 20));
   sub->add_option("--codec", opt->study.codec, "mjpg (video.avi) or ffv1 (video.mkv, lossless)")
       ->check(CLI::IsMember({"mjpg", "ffv1"}));
   sub->add_flag("--raw-volts", opt->study.raw_volts, "Write forces in amplifier volts (scale/offset in study.yaml)");
-  sub->add_option("--width", opt->study.width_px, "Image width [px] (field of view fixed)");
-  sub->add_option("--height", opt->study.height_px, "Image height [px]");
+  sub->add_option("--width", opt->study.width_px, "Image width [px] (field of view fixed)")
+      ->capture_default_str()
+      ->check(EvenWithin(160, 1920));
+  sub->add_option("--height", opt->study.height_px, "Image height [px]")
+      ->capture_default_str()
+      ->check(EvenWithin(120, 1440));
   sub->add_flag("!--no-video", opt->study.video, "Skip the video files (truth CSVs are still written)");
   sub->add_option("--threads", opt->study.threads, "Parallel trials (0 = all cores)")->check(AtLeast(0));
   sub->callback([opt] { RunGenerate(*opt); });

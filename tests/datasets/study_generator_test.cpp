@@ -18,6 +18,8 @@
 #include <opencv2/videoio.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "../cli/usage_errors.hpp"
+
 #include "graspkit/datasets/overhead_camera.hpp"
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
@@ -404,6 +406,22 @@ TEST(GenerateCli, GripperLogsEqualTheShippedOnesAndStudyRuns) {
   EXPECT_TRUE(fs::exists(out / "study" / "S1-01" / "truth.yaml"));
   const int rc_bad = std::system((exe + " generate --experiment nope --out " + out.string() + " 2>/dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(rc_bad), 2);
+  // Values outside StudyGeneratorOptions' ranges are usage errors naming the option and bounds
+  // (they were exit 3 "grasp generate: width/height: expected even sizes …", and CLI11's Range
+  // printed "5.000000 to 240.000000"); nothing is written.
+  const fs::path bad = out / "bad";
+  graspkit::test::ExpectUsageErrors(
+      "generate --experiment displacement --subjects 1 --trials 1",
+      {
+          {"--fps 2", "--fps: Value 2 not in [5, 240]"},
+          {"--fps nan", "--fps: Value nan is not a finite number"},
+          {"--noise-scale 21", "--noise-scale: Value 21 not in [0, 20]"},
+          {"--width -5", "--width: Value -5 is not an even number in [160, 1920]"},
+          {"--width 321", "--width: Value 321 is not an even number in [160, 1920]"},
+          {"--height 2000", "--height: Value 2000 is not an even number in [120, 1440]"},
+      },
+      "--out " + bad.string());
+  EXPECT_FALSE(fs::exists(bad));
   fs::remove_all(out);
 }
 
