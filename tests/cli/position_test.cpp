@@ -63,8 +63,18 @@ TEST(PositionCli, NloptBaselineRunsAndABadMethodIsAUsageError) {
           {"--task center2 --cost zz",
            "--cost: zz not in {centering,illustrative,ill,ssd,combined,cmb,dots,points,moments}"},
           {"--task center2 --target mug", "--target: mug not in {cup,screw,four_dots,teapot}"},
+          {"--task goals24 --start 0", "--start: Value 0 not in range 1 to 24"},
       },
       "--out \'" + bad.string() + "\'");
+  EXPECT_FALSE(std::filesystem::exists(bad));
+  // A start the option allows but the task has not (center2 has Table 4.3's four) is refused with
+  // the task's range, before anything runs.
+  rc = -1;
+  const std::string said = RunGrasp("position --task center2 --start 7 --out '" + bad.string() + "'", &rc);
+  EXPECT_EQ(rc, 3) << said;
+  EXPECT_NE(said.find("position: start: start 7 is not in 1..4 for task center2 (Table 4.3's starts)\n"),
+            std::string::npos)
+      << said;
   EXPECT_FALSE(std::filesystem::exists(bad));
 }
 

@@ -414,8 +414,12 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
       for (int i = 1; i <= count; ++i) starts.push_back(i);
     std::vector<RunRow> runs;
     for (int s : starts) {
-      if (s < 1 || s > (task == Task::kGoals24 ? 24 : 4))
-        throw InputError("position", 0, "start", "start " + std::to_string(s) + " out of range");
+      const int last = task == Task::kGoals24 ? 24 : 4;
+      if (s < 1 || s > last)
+        throw InputError("position", 0, "start",
+                         "start " + std::to_string(s) + " is not in 1.." + std::to_string(last) +
+                             " for task " + TaskName(task) +
+                             (task == Task::kGoals24 ? " (its goals)" : " (Table 4.3's starts)"));
       TaskOptions t = BaseTask(job, task);
       t.index = s - 1;
       const PositioningSettings st = BaseSettings(job);
