@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "run_grasp.hpp"
 #include "usage_errors.hpp"
@@ -75,6 +76,21 @@ TEST(PositionCli, NloptBaselineRunsAndABadMethodIsAUsageError) {
   EXPECT_NE(said.find("position: start: start 7 is not in 1..4 for task center2 (Table 4.3's starts)\n"),
             std::string::npos)
       << said;
+  EXPECT_FALSE(std::filesystem::exists(bad));
+  // Options the run would not use were ignored silently; they contradict the run (exit 3).
+  for (const auto& [args, line] : std::vector<std::pair<std::string, std::string>>{
+           {"--experiment table4.3 --start 2",
+            "position: start: applies to --task runs; experiment table4.3 runs its own starts"},
+           {"--task approach5 --runs 3",
+            "position: runs: repeats the runs of experiment table4.1 or table4.2 only (a --task runs each "
+            "start once)"},
+           {"--experiment goals24 --runs 2",
+            "position: runs: repeats the runs of experiment table4.1 or table4.2 only, not goals24"},
+       }) {
+    const std::string s = RunGrasp("position " + args + " --out '" + bad.string() + "'", &rc);
+    EXPECT_EQ(rc, 3) << args << ": " << s;
+    EXPECT_NE(s.find(line + "\n"), std::string::npos) << args << ": " << s;
+  }
   EXPECT_FALSE(std::filesystem::exists(bad));
 }
 

@@ -398,6 +398,16 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
       throw InputError("position", 0, "target", e.what());
     }
   }
+  // Options that the chosen run would not use are refused rather than ignored: an experiment
+  // fixes its starts (Table 4.3's four, or the 24 goals), and only table4.1/table4.2 repeat runs.
+  if (!job.experiment.empty() && !job.starts.empty())
+    throw InputError("position", 0, "start",
+                     "applies to --task runs; experiment " + job.experiment + " runs its own starts");
+  if (job.runs > 0 && job.experiment != "table4.1" && job.experiment != "table4.2")
+    throw InputError("position", 0, "runs",
+                     "repeats the runs of experiment table4.1 or table4.2 only" +
+                         (job.experiment.empty() ? std::string(" (a --task runs each start once)")
+                                                 : ", not " + job.experiment));
   PositionJobResult out;
   if (!job.experiment.empty()) {
     if (job.experiment == "table3.1") Table31(job, out);
