@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "graspkit/models/file_io.hpp"
+#include "graspkit/models/names.hpp"
 
 namespace graspkit::cli {
 
@@ -63,5 +64,12 @@ inline CLI::Validator ZeroOrAtLeast(double min) {
       "0 or >= " + m, "ZeroOrAtLeast", [min](double v) { return v == 0.0 || v >= min; },
       "is neither 0 nor at least " + m);
 }
+
+/// A choice among a library's name list (graspkit/models/names.hpp), so the CLI accepts exactly
+/// what the parser behind it does: "--cost: zz not in {centering,illustrative,…}" (exit 2).
+inline CLI::Validator OneOf(const NameList& names) { return CLI::IsMember(names); }
+
+/// The names for an option's help text: "a | b | c".
+inline std::string Choices(const NameList& names) { return JoinNames(names, " | "); }
 
 }  // namespace graspkit::cli

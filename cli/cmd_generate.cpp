@@ -37,9 +37,15 @@ void RunGenerate(GenerateCli& opt) {
 void setup_generate(CLI::App& app) {
   auto opt = std::make_shared<GenerateCli>();
   auto* sub = app.add_subcommand("generate", "Generate a sample study (forces, video, ground truth) from the human grasp model");
-  sub->add_option("--experiment", opt->study.experiment, "displacement | contact_force | finger_motion | gripper")
+  // A study (datasets::StudyExperiments()), or the gripper logs of `grasp identify`.
+  static const NameList experiments = [] {
+    NameList v = datasets::StudyExperiments();
+    v.push_back("gripper");
+    return v;
+  }();
+  sub->add_option("--experiment", opt->study.experiment, Choices(experiments))
       ->required()
-      ->check(CLI::IsMember({"displacement", "contact_force", "finger_motion", "gripper"}));
+      ->check(OneOf(experiments));
   sub->add_option("--subjects", opt->study.subjects, "Number of subjects (0 = the thesis design: 3 or 5)")->check(CLI::Range(0, 99));
   sub->add_option("--trials", opt->study.trials, "Trials per subject, cycling through the condition cells (0 = one per cell)")
       ->check(CLI::Range(0, 999));
@@ -51,7 +57,7 @@ void setup_generate(CLI::App& app) {
       ->capture_default_str()
       ->check(Within(0, 20));
   sub->add_option("--codec", opt->study.codec, "mjpg (video.avi) or ffv1 (video.mkv, lossless)")
-      ->check(CLI::IsMember({"mjpg", "ffv1"}));
+      ->check(OneOf(datasets::VideoCodecNames()));
   sub->add_flag("--raw-volts", opt->study.raw_volts, "Write forces in amplifier volts (scale/offset in study.yaml)");
   sub->add_option("--width", opt->study.width_px, "Image width [px] (field of view fixed)")
       ->capture_default_str()

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "checks.hpp"
 #include "command.hpp"
 #include "graspkit/models/identify.hpp"
 #include "graspkit/reports/identify_figures.hpp"
@@ -31,10 +32,13 @@ void setup_identify(CLI::App& app) {
                   "finger_model.yaml with the fixed (datasheet) values and start values; default: built-in")
       ->check(CLI::ExistingFile);
   sub->add_option("--fit", opt->fit, "Comma-separated parameters to estimate (default L_H,k_t_Nm_per_A,J_kgm2,F_c_N[,k_f_N_per_m])");
-  sub->add_option("--pad", opt->pad, "Pad on the fingertip in the logs (acrylic, rubber, gel); ignored with --prior")
-      ->check(CLI::IsMember({"acrylic", "rubber", "gel"}));
-  sub->add_option("--loss", opt->run.options.loss, "none, huber or cauchy (robust to outlier samples)")
-      ->check(CLI::IsMember({"none", "huber", "cauchy"}));
+  sub->add_option(
+         "--pad", opt->pad,
+         "Pad on the fingertip in the logs: " + Choices(models::PadNames()) + "; ignored with --prior")
+      ->check(OneOf(models::PadNames()));
+  sub->add_option("--loss", opt->run.options.loss,
+                  Choices(models::LossNames()) + " (huber, cauchy: robust to outlier samples)")
+      ->check(OneOf(models::LossNames()));
   sub->add_option("--substeps", opt->run.options.substeps, "RK4 steps per sample")->check(CLI::Range(1, 100));
   sub->add_option("--threads", opt->run.options.num_threads, "Ceres threads")->check(CLI::Range(1, 64));
   sub->callback([opt] {

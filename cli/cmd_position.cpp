@@ -61,26 +61,23 @@ void setup_position(CLI::App& app) {
   auto job = std::make_shared<world::PositionJob>();
   auto out = std::make_shared<std::string>();
   auto* sub = app.add_subcommand("position", "Uncalibrated positioning by simplex visual servoing (simulated arm)");
-  sub->add_option("--task", job->task, "center2 | center6 | position6 | approach5 | goals24")
-      ->check(CLI::IsMember({"center2", "center6", "position6", "approach5", "goals24"}));
+  sub->add_option("--task", job->task, Choices(world::TaskNames()))->check(OneOf(world::TaskNames()));
   sub->add_option("--experiment", job->experiment,
-                  "Rerun a thesis experiment: table3.1 | table4.1 | table4.2 | table4.3 | goals24")
-      ->check(CLI::IsMember({"table3.1", "table4.1", "table4.2", "table4.3", "goals24"}));
+                  "Rerun a thesis experiment: " + Choices(world::PositionExperimentNames()))
+      ->check(OneOf(world::PositionExperimentNames()));
   sub->add_option("--method", job->method,
-                  "S | M | Si | Mi | GN | H | Hi | B | MB | MiB, NLopt (Nelder-Mead baseline) or IBVS (ViSP, "
-                  "knows the model) (default: the --gains file's method, else B, the strategy that meets the "
-                  "Table 4.3 target)")
-      ->check(CLI::IsMember({"S", "M", "Si", "Mi", "GN", "H", "Hi", "B", "MB", "MiB", "NLopt", "IBVS"}));
-  sub->add_option(
-         "--cost", job->cost,
-         "centering | illustrative (ill) | ssd | combined (cmb) | dots | points | moments (default: the "
-         "task's)")
-      ->check(CLI::IsMember(
-          {"centering", "illustrative", "ill", "ssd", "combined", "cmb", "dots", "points", "moments"}));
-  sub->add_option("--target", job->target, "cup | screw | four_dots | teapot (default: the task's)")
-      ->check(CLI::IsMember({"cup", "screw", "four_dots", "teapot"}));
-  sub->add_option("--space", job->space, "joints | camera (default: joints; camera for goals24)")
-      ->check(CLI::IsMember({"joints", "camera"}));
+                  Choices(world::PositionMethodNames()) +
+                      " (NLopt: the Nelder-Mead baseline; IBVS: ViSP, knows the model; default: the --gains "
+                      "file's method, else B, the strategy that meets the Table 4.3 target)")
+      ->check(OneOf(world::PositionMethodNames()));
+  sub->add_option("--cost", job->cost,
+                  Choices(control::CostKindSpellings()) + " (ill, cmb: short forms; default: the task's)")
+      ->check(OneOf(control::CostKindSpellings()));
+  sub->add_option("--target", job->target, Choices(world::TargetNames()) + " (default: the task's)")
+      ->check(OneOf(world::TargetNames()));
+  sub->add_option("--space", job->space,
+                  Choices(world::PositionSpaceNames()) + " (default: joints; camera for goals24)")
+      ->check(OneOf(world::PositionSpaceNames()));
   sub->add_option("--start", job->starts, "Table 4.3 start(s) 1..4, or goal(s) 1..24 (default: all)")
       ->check(CLI::Range(1, 24));
   sub->add_option("--gains", job->gains, "gains.yaml whose positioning section to use")->check(CLI::ExistingFile);

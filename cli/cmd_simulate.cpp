@@ -44,7 +44,7 @@ void setup_simulate(CLI::App& app) {
   sub->add_option("--integrator", opt->integrator,
                   "bdf (CVODE BDF, the default), adams (CVODE Adams), erk (ARKODE explicit RK 5(4)) or rk4 "
                   "(fixed step)")
-      ->check(CLI::IsMember({"bdf", "adams", "erk", "rk4"}))
+      ->check(OneOf(control::IntegratorNames()))
       ->capture_default_str();
   sub->add_option("--rtol", r.options.rtol, "relative tolerance of bdf, adams and erk")
       ->capture_default_str()

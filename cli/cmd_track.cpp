@@ -29,8 +29,9 @@ void setup_track(CLI::App& app) {
   sub->add_option("INPUT", opt->input, "A video file (with --study), or a study folder")->required();
   sub->add_option("--out", opt->out, "Output folder")->required();
   sub->add_option("--study", opt->study, "Study folder or study.yaml giving the camera spec (for a single video)");
-  sub->add_option("--polarity", opt->track.polarity, "bright | dark | auto (default: study.yaml camera.polarity)")
-      ->check(CLI::IsMember({"bright", "dark", "auto"}));
+  sub->add_option("--polarity", opt->track.polarity,
+                  Choices(analysis::PolarityNames()) + " (default: study.yaml camera.polarity)")
+      ->check(OneOf(analysis::PolarityNames()));
   sub->add_option("--gate-px", opt->track.gate_px, "Largest predicted-to-detected distance, px")
       ->capture_default_str()
       ->check(Above(0));

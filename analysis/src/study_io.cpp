@@ -17,6 +17,17 @@
 
 namespace graspkit::analysis {
 namespace fs = std::filesystem;
+
+const NameList& StudyExperimentNames() {
+  static const NameList names = {"displacement", "contact_force", "finger_motion"};
+  return names;
+}
+
+const NameList& PolarityNames() {
+  static const NameList names = {"bright", "dark", "auto"};
+  return names;
+}
+
 namespace {
 
 // Collects problems (ValidateStudy) or throws the first one (LoadStudy).
@@ -62,9 +73,9 @@ class Yaml {
     if (!n.IsMap()) Fail(n, field, "expected a mapping (key: value lines)");
   }
   YAML::Node Required(const YAML::Node& parent, const std::string& key, const std::string& field,
-                      const char* what) const {
+                      const std::string& what) const {
     const YAML::Node v = parent[key];
-    if (!v || v.IsNull()) Fail(parent, field, std::string("missing; expected ") + what);
+    if (!v || v.IsNull()) Fail(parent, field, "missing; expected " + what);
     return v;
   }
   double Number(const YAML::Node& v, const std::string& field) const {
@@ -103,9 +114,7 @@ class Yaml {
   std::string OneOf(const YAML::Node& v, const std::string& field, const std::vector<std::string>& allowed) const {
     const std::string s = String(v, field);
     if (std::find(allowed.begin(), allowed.end(), s) != allowed.end()) return s;
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : " | ") + a;
-    Fail(v, field, "expected one of " + list + ", got '" + s + "'");
+    Fail(v, field, "expected one of " + JoinNames(allowed, " | ") + ", got '" + s + "'");
   }
   std::vector<std::string> Names(const YAML::Node& v, const std::string& field) const {
     if (!v.IsSequence()) Fail(v, field, "expected a list of names, e.g. [o1, o2]");
@@ -223,7 +232,9 @@ CameraSpec ParseCamera(const Yaml& y, const YAML::Node& n, Problems& pr) {
     pr.Try([&] { if (m["index"]) c.index_markers = y.Names(m["index"], "camera.markers.index"); });
     pr.Try([&] { if (m["thumb"]) c.thumb_markers = y.Names(m["thumb"], "camera.markers.thumb"); });
   });
-  pr.Try([&] { if (n["polarity"]) c.polarity = y.OneOf(n["polarity"], "camera.polarity", {"bright", "dark", "auto"}); });
+  pr.Try([&] {
+    if (n["polarity"]) c.polarity = y.OneOf(n["polarity"], "camera.polarity", PolarityNames());
+  });
   return c;
 }
 
@@ -272,8 +283,9 @@ StudyLoad ParseStudyYaml(const fs::path& file, Problems& pr) {
   });
   pr.Try([&] { if (root["name"]) out.spec.name = y.String(root["name"], "name"); });
   pr.Try([&] {
-    out.spec.experiment = y.OneOf(y.Required(root, "experiment", "experiment", "displacement | contact_force | finger_motion"),
-                                  "experiment", {"displacement", "contact_force", "finger_motion"});
+    out.spec.experiment =
+        y.OneOf(y.Required(root, "experiment", "experiment", JoinNames(StudyExperimentNames(), " | ")),
+                "experiment", StudyExperimentNames());
   });
   if (const YAML::Node o = root["object"]; o && !o.IsNull())
     pr.Try([&] { out.spec.object = ParseObject(y, o, pr); });

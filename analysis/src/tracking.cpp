@@ -141,8 +141,8 @@ std::string TrackOptions::Validate() const {
   if (!(led_hysteresis_fraction >= 0 && led_hysteresis_fraction < 0.5)) return "led_hysteresis_fraction: must be in [0, 0.5)";
   if (!(led_min_contrast > 0)) return "led_min_contrast: must be > 0";
   if (max_frames < 1) return "max_frames: must be >= 1";
-  if (!polarity.empty() && polarity != "bright" && polarity != "dark" && polarity != "auto")
-    return "polarity: expected bright, dark or auto";
+  if (!polarity.empty() && !IsOneOf(PolarityNames(), polarity))
+    return "polarity: expected " + JoinNames(PolarityNames(), ", ", " or ");
   return {};
 }
 
@@ -511,8 +511,10 @@ MarkerTracker::MarkerTracker(TrackTargets targets, TrackOptions options, std::st
     : targets_(std::move(targets)), options_(std::move(options)), source_(std::move(source)) {
   if (const auto err = options_.Validate(); !err.empty()) throw InputError(source_, 0, "options", err);
   if (options_.polarity.empty()) options_.polarity = targets_.polarity;
-  if (options_.polarity != "bright" && options_.polarity != "dark" && options_.polarity != "auto")
-    throw InputError(targets_.source, 0, "camera.polarity", "expected bright, dark or auto, got '" + options_.polarity + "'");
+  if (!IsOneOf(PolarityNames(), options_.polarity))
+    throw InputError(
+        targets_.source, 0, "camera.polarity",
+        "expected " + JoinNames(PolarityNames(), ", ", " or ") + ", got '" + options_.polarity + "'");
   if (targets_.count() == 0)
     throw InputError(targets_.source, 0, "camera.markers", "no markers to track (object.markers or camera.markers)");
   for (const auto& [name, s] : targets_.leds) led_levels_[name];

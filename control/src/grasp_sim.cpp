@@ -1069,11 +1069,25 @@ const char* IntegratorName(Integrator i) {
   return "?";
 }
 
+namespace {
+constexpr Integrator kIntegrators[] = {Integrator::kCvodeBdf, Integrator::kCvodeAdams, Integrator::kArkodeErk,
+                                       Integrator::kRk4};
+}  // namespace
+
+const NameList& IntegratorNames() {
+  static const NameList names = [] {
+    NameList v;
+    for (Integrator i : kIntegrators) v.push_back(IntegratorName(i));
+    return v;
+  }();
+  return names;
+}
+
 Integrator IntegratorFromName(const std::string& name) {
-  for (Integrator i :
-       {Integrator::kCvodeBdf, Integrator::kCvodeAdams, Integrator::kArkodeErk, Integrator::kRk4})
+  for (Integrator i : kIntegrators)
     if (name == IntegratorName(i)) return i;
-  throw std::invalid_argument("unknown integrator '" + name + "' (expected bdf, adams, erk or rk4)");
+  throw std::invalid_argument("unknown integrator '" + name + "' (expected " +
+                              JoinNames(IntegratorNames(), ", ", " or ") + ")");
 }
 
 const char* SimStatusName(SimStatus s) {

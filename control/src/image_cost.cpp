@@ -297,29 +297,48 @@ double AlignMomentsRoll(const MomentFeatures& current, const MomentFeatures& goa
   return std::remainder(best, 2 * pi);
 }
 
+namespace {
+struct CostSpelling {
+  const char* name;
+  CostKind kind;
+  bool short_form;  ///< a second spelling of the name before it
+};
+// The one list of cost names: the enum's order, each short form after its name.
+constexpr CostSpelling kCostSpellings[] = {
+    {"centering", CostKind::kCentering, false}, {"illustrative", CostKind::kIllustrative, false},
+    {"ill", CostKind::kIllustrative, true},     {"ssd", CostKind::kSsd, false},
+    {"combined", CostKind::kCombined, false},   {"cmb", CostKind::kCombined, true},
+    {"dots", CostKind::kDots, false},           {"points", CostKind::kPoints, false},
+    {"moments", CostKind::kMoments, false}};
+
+NameList CostSpellingNames(bool with_short_forms) {
+  NameList v;
+  for (const auto& s : kCostSpellings)
+    if (with_short_forms || !s.short_form) v.push_back(s.name);
+  return v;
+}
+}  // namespace
+
+const NameList& CostKindNames() {
+  static const NameList names = CostSpellingNames(false);
+  return names;
+}
+
+const NameList& CostKindSpellings() {
+  static const NameList names = CostSpellingNames(true);
+  return names;
+}
+
 CostKind ParseCostKind(std::string_view name) {
-  if (name == "centering") return CostKind::kCentering;
-  if (name == "illustrative" || name == "ill") return CostKind::kIllustrative;
-  if (name == "ssd") return CostKind::kSsd;
-  if (name == "combined" || name == "cmb") return CostKind::kCombined;
-  if (name == "dots") return CostKind::kDots;
-  if (name == "points") return CostKind::kPoints;
-  if (name == "moments") return CostKind::kMoments;
+  for (const auto& s : kCostSpellings)
+    if (name == s.name) return s.kind;
   throw InputError("options", 0, "cost",
-                   "unknown cost '" + std::string(name) +
-                       "' (expected centering, illustrative, ssd, combined, dots, points, moments)");
+                   "unknown cost '" + std::string(name) + "' (expected " + JoinNames(CostKindNames()) + ")");
 }
 
 std::string CostKindName(CostKind kind) {
-  switch (kind) {
-    case CostKind::kCentering: return "centering";
-    case CostKind::kIllustrative: return "illustrative";
-    case CostKind::kSsd: return "ssd";
-    case CostKind::kCombined: return "combined";
-    case CostKind::kDots: return "dots";
-    case CostKind::kPoints: return "points";
-    case CostKind::kMoments: return "moments";
-  }
+  for (const auto& s : kCostSpellings)
+    if (s.kind == kind && !s.short_form) return s.name;
   return "?";
 }
 

@@ -10,21 +10,40 @@
 
 namespace graspkit::control {
 
-Strategy ParseStrategy(std::string_view name) {
+namespace {
+// The one list of strategies (a function-local table: StrategyNames() may be called from other
+// files' static initializers).
+const std::vector<Strategy>& Strategies() {
   using optim::Method;
-  if (name == "S") return {Method::kNelderMead, false, "S"};
-  if (name == "M") return {Method::kModifiedSimplex, false, "M"};
-  if (name == "Si") return {Method::kNelderMead, true, "Si"};
-  if (name == "Mi") return {Method::kModifiedSimplex, true, "Mi"};
-  if (name == "GN") return {Method::kGaussNewton, false, "GN"};
-  if (name == "H") return {Method::kHybrid, false, "H"};
-  if (name == "Hi") return {Method::kHybrid, true, "Hi"};
-  if (name == "B") return {Method::kModifiedSimplex, false, "B", false, true};
-  if (name == "MB") return {Method::kModifiedSimplex, false, "MB", true, true};
-  if (name == "MiB") return {Method::kModifiedSimplex, true, "MiB", true, true};
+  static const std::vector<Strategy> all = {{Method::kNelderMead, false, "S"},
+                                            {Method::kModifiedSimplex, false, "M"},
+                                            {Method::kNelderMead, true, "Si"},
+                                            {Method::kModifiedSimplex, true, "Mi"},
+                                            {Method::kGaussNewton, false, "GN"},
+                                            {Method::kHybrid, false, "H"},
+                                            {Method::kHybrid, true, "Hi"},
+                                            {Method::kModifiedSimplex, false, "B", false, true},
+                                            {Method::kModifiedSimplex, false, "MB", true, true},
+                                            {Method::kModifiedSimplex, true, "MiB", true, true}};
+  return all;
+}
+}  // namespace
+
+const NameList& StrategyNames() {
+  static const NameList names = [] {
+    NameList v;
+    for (const auto& s : Strategies()) v.push_back(s.name);
+    return v;
+  }();
+  return names;
+}
+
+Strategy ParseStrategy(std::string_view name) {
+  for (const auto& s : Strategies())
+    if (s.name == name) return s;
   throw InputError(
       "options", 0, "method",
-      "unknown strategy '" + std::string(name) + "' (expected S, M, Si, Mi, GN, H, Hi, B, MB, MiB)");
+      "unknown strategy '" + std::string(name) + "' (expected " + JoinNames(StrategyNames()) + ")");
 }
 
 void PositionerOptions::Validate() const {

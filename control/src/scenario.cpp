@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "graspkit/models/finger.hpp"
 #include "yaml_helpers.hpp"
 
 namespace graspkit::control {
@@ -20,7 +21,18 @@ bool Fail(std::string* why, std::string* field, const std::string& path, const s
 }
 }  // namespace
 
-bool IsPadName(const std::string& p) { return p == "acrylic" || p == "rubber" || p == "gel" || p == "model"; }
+const NameList& ScenarioPadNames() {
+  static const NameList names = [] {
+    NameList v = models::PadNames();
+    v.push_back("model");
+    return v;
+  }();
+  return names;
+}
+
+bool IsPadName(const std::string& p) { return IsOneOf(ScenarioPadNames(), p); }
+
+std::string PadNameList() { return JoinNames(ScenarioPadNames(), ", ", " or "); }
 
 bool Scenario::IsValid(std::string* why, std::string* field) const {
   auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
@@ -54,8 +66,8 @@ bool Scenario::IsValid(std::string* why, std::string* field) const {
     return fail(gap1, "finger 1 starts more than 500 mm from the object: not a grasp");
   if (d2_effective_mm() > 500.0)
     return fail(gap2, "finger 2 starts more than 500 mm from the object: not a grasp");
-  if (!IsPadName(pad1)) return fail("pads.finger1", "'" + pad1 + "' unknown (" + kPadNames + ")");
-  if (!IsPadName(pad2)) return fail("pads.finger2", "'" + pad2 + "' unknown (" + kPadNames + ")");
+  if (!IsPadName(pad1)) return fail("pads.finger1", "'" + pad1 + "' unknown (" + PadNameList() + ")");
+  if (!IsPadName(pad2)) return fail("pads.finger2", "'" + pad2 + "' unknown (" + PadNameList() + ")");
   if (!positive(k_t_scale)) return fail("motor_mismatch.k_t_scale", "must be finite and > 0");
   if (!positive(R_scale)) return fail("motor_mismatch.R_scale", "must be finite and > 0");
   if (!nonneg(friction_scale)) return fail("motor_mismatch.friction_scale", "must be finite and >= 0");

@@ -151,7 +151,7 @@ bool ScenarioSetOptions::IsValid(std::string* why) const {
     return fail("max_noise_scale must be finite and >= 0.5, got " + show(max_noise_scale));
   if (pads.empty()) return fail("pads must name at least one pad");
   for (const std::string& p : pads)
-    if (!IsPadName(p)) return fail("pads: '" + p + "' unknown (" + kPadNames + ")");
+    if (!IsPadName(p)) return fail("pads: '" + p + "' unknown (" + PadNameList() + ")");
   if (!(duration_s > 0.0 && duration_s <= 600.0))
     return fail("duration_s must be in (0, 600], got " + show(duration_s));
   return true;

@@ -21,6 +21,7 @@
 #include <tbb/parallel_for.h>
 #include <yaml-cpp/yaml.h>
 
+#include "graspkit/analysis/study.hpp"
 #include "graspkit/datasets/frame_renderer.hpp"
 #include "graspkit/datasets/overhead_camera.hpp"
 #include "graspkit/models/error.hpp"
@@ -690,9 +691,11 @@ std::vector<std::array<double, 2>> ObjectMarkerLayout(const std::string& experim
   return v;
 }
 
-const std::vector<std::string>& StudyExperiments() {
-  static const std::vector<std::string> v = {"displacement", "contact_force", "finger_motion"};
-  return v;
+const std::vector<std::string>& StudyExperiments() { return analysis::StudyExperimentNames(); }
+
+const NameList& VideoCodecNames() {
+  static const NameList names = {"mjpg", "ffv1"};
+  return names;
 }
 
 bool StudyGeneratorOptions::Validate(std::string* why) const {
@@ -700,15 +703,16 @@ bool StudyGeneratorOptions::Validate(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  const auto& ex = StudyExperiments();
-  if (std::find(ex.begin(), ex.end(), experiment) == ex.end())
-    return fail("experiment: expected displacement, contact_force or finger_motion, got '" + experiment + "'");
+  if (!IsOneOf(StudyExperiments(), experiment))
+    return fail("experiment: expected " + JoinNames(StudyExperiments(), ", ", " or ") + ", got '" +
+                experiment + "'");
   if (subjects < 0 || subjects > 99) return fail("subjects: expected 1..99 (0 = the thesis design)");
   if (trials < 0 || trials > 999) return fail("trials: expected 1..999 per subject (0 = one per condition cell)");
   if (out.empty()) return fail("out: an output folder is required");
   if (!(fps >= 5 && fps <= 240)) return fail("fps: expected 5..240");
   if (!(noise_scale >= 0 && noise_scale <= 20)) return fail("noise_scale: expected 0..20");
-  if (codec != "mjpg" && codec != "ffv1") return fail("codec: expected mjpg or ffv1, got '" + codec + "'");
+  if (!IsOneOf(VideoCodecNames(), codec))
+    return fail("codec: expected " + JoinNames(VideoCodecNames(), " or ") + ", got '" + codec + "'");
   if (width_px < 160 || width_px > 1920 || height_px < 120 || height_px > 1440 || width_px % 2 || height_px % 2)
     return fail("width/height: expected even sizes within 160x120..1920x1440");
   if (threads < 0) return fail("threads: expected >= 0");

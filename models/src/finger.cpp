@@ -2,16 +2,35 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace graspkit::models {
 
+namespace {
+// Stiffness falls and damping rises from bare acrylic to the gel sack (thesis Fig. 6.4: the
+// gel sack gave the smallest impact peak, bare acrylic the largest).
+// (A function-local table: PadNames() may be called from other files' static initializers.)
+const std::vector<PadParams>& Pads() {
+  static const std::vector<PadParams> pads = {
+      {"acrylic", 2.0e6, 1.5, 0.2}, {"rubber", 2.0e5, 1.5, 0.6}, {"gel", 2.0e4, 1.5, 2.0}};
+  return pads;
+}
+}  // namespace
+
+const NameList& PadNames() {
+  static const NameList names = [] {
+    NameList v;
+    for (const auto& p : Pads()) v.push_back(p.material);
+    return v;
+  }();
+  return names;
+}
+
 PadParams PadByName(const std::string& material) {
-  // Stiffness falls and damping rises from bare acrylic to the gel sack (thesis Fig. 6.4: the
-  // gel sack gave the smallest impact peak, bare acrylic the largest).
-  if (material == "acrylic") return {"acrylic", 2.0e6, 1.5, 0.2};
-  if (material == "rubber") return {"rubber", 2.0e5, 1.5, 0.6};
-  if (material == "gel") return {"gel", 2.0e4, 1.5, 2.0};
-  throw std::invalid_argument("unknown pad material '" + material + "' (expected acrylic, rubber or gel)");
+  for (const auto& p : Pads())
+    if (p.material == material) return p;
+  throw std::invalid_argument("unknown pad material '" + material + "' (expected " +
+                              JoinNames(PadNames(), ", ", " or ") + ")");
 }
 
 double FingerParams::FreeSpeed_m_per_s(double u_V) const {

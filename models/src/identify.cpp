@@ -300,7 +300,7 @@ Channels Simulate(const Setup& su, const double* th, const LogData& ld, const do
   return {tr.x_m, tr.f_N};
 }
 
-std::string JoinNames(const std::vector<GripperLog>& logs) {
+std::string LogNames(const std::vector<GripperLog>& logs) {
   std::string s;
   for (const auto& l : logs) s += (s.empty() ? "" : ", ") + l.name;
   return s;
@@ -328,6 +328,11 @@ const std::vector<std::string>& FittableFingerParams() {
   return names;
 }
 
+const NameList& LossNames() {
+  static const NameList names = {"none", "huber", "cauchy"};
+  return names;
+}
+
 std::vector<std::string> DefaultFittedParams(bool any_contact) {
   std::vector<std::string> v = {"L_H", "k_t_Nm_per_A", "J_kgm2", "F_c_N"};
   if (any_contact) v.push_back("k_f_N_per_m");
@@ -341,14 +346,10 @@ bool IdentifyOptions::Validate(std::string* why) const {
   };
   const auto& names = FittableFingerParams();
   for (const auto& n : fit)
-    if (std::find(names.begin(), names.end(), n) == names.end()) {
-      std::string all;
-      for (const auto& a : names) all += (all.empty() ? "" : ", ") + a;
-      return fail("cannot fit '" + n + "' (fittable: " + all + ")");
-    }
+    if (!IsOneOf(names, n)) return fail("cannot fit '" + n + "' (fittable: " + JoinNames(names) + ")");
   if (!(segment_s > 0)) return fail("segment_s must be > 0");
   if (substeps < 1 || substeps > 100) return fail("substeps must be in 1..100");
-  if (loss != "none" && loss != "huber" && loss != "cauchy") return fail("loss must be none, huber or cauchy");
+  if (!IsOneOf(LossNames(), loss)) return fail("loss must be " + JoinNames(LossNames(), ", ", " or "));
   if (!(loss_scale > 0)) return fail("loss_scale must be > 0");
   if (!(bound_factor > 1)) return fail("bound_factor must be > 1");
   if (!(max_relative_std > 0)) return fail("max_relative_std must be > 0");
@@ -507,7 +508,7 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
     ceres::Solve(so, &pb, &sum);
     res.iterations += static_cast<int>(sum.iterations.size());
     res.report += "multiple shooting: " + sum.BriefReport() + Timing(sum) + "\n";
-    if (!sum.IsSolutionUsable()) throw InputError(JoinNames(logs), "the fit failed: " + sum.message);
+    if (!sum.IsSolutionUsable()) throw InputError(LogNames(logs), "the fit failed: " + sum.message);
   }
 
   // ---- Stage 2: single shooting over whole logs, reweighted ------------------------------------
@@ -612,7 +613,7 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
     ceres::Solve(so2, ss.get(), &sum);
     res.iterations += static_cast<int>(sum.iterations.size());
     res.report += "single shooting: " + sum.BriefReport() + Timing(sum) + "\n";
-    if (!sum.IsSolutionUsable()) throw InputError(JoinNames(logs), "the fit failed: " + sum.message);
+    if (!sum.IsSolutionUsable()) throw InputError(LogNames(logs), "the fit failed: " + sum.message);
   }
 
   // ---- Uncertainty and identifiability ---------------------------------------------------------
@@ -620,7 +621,7 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
   const int nfree = static_cast<int>(free_idx.size());
   std::size_t p_count = static_cast<std::size_t>(nfree) + free_z;
   for (std::size_t l = 0; l < logs.size(); ++l) p_count += data[l].contact ? 1 : 0;
-  if (n_data <= p_count) throw InputError(JoinNames(logs), "fewer samples than parameters");
+  if (n_data <= p_count) throw InputError(LogNames(logs), "fewer samples than parameters");
   double cost = 0;
   {
     ceres::Problem::EvaluateOptions eo;
@@ -727,13 +728,13 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
                    "datasheet or an ohmmeter);";
       if (reasons.empty()) reasons = " the inputs do not excite these parameters separately;";
       reasons.pop_back();
-      throw IdentifiabilityError(JoinNames(logs),
+      throw IdentifiabilityError(LogNames(logs),
                                  "not identifiable from these logs: " + msg.str() + ". Why:" + reasons +
                                      ". Fix them in the prior or log richer inputs (chirp, PRBS, pressing).",
                                  bad);
     }
   }
-  if (!full_rank) throw InputError(JoinNames(logs), "the covariance of the fit could not be computed");
+  if (!full_rank) throw InputError(LogNames(logs), "the covariance of the fit could not be computed");
   // Unscaled covariance of the multipliers, I⁻¹ = diag(θ) I_rel⁻¹ diag(θ).
   Eigen::VectorXd inv_mu = ei.eigenvalues().cwiseInverse();
   const Eigen::MatrixXd cov_theta =

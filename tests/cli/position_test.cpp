@@ -94,4 +94,22 @@ TEST(PositionCli, NloptBaselineRunsAndABadMethodIsAUsageError) {
   EXPECT_FALSE(std::filesystem::exists(bad));
 }
 
+// The help text and the choice check come from the parser's own list (--cost's help once listed
+// 5 of the 7 costs and neither short form).
+TEST(PositionCli, HelpListsEveryNameTheOptionsAccept) {
+  int rc = -1;
+  const std::string help = RunGrasp("position --help", &rc);
+  EXPECT_EQ(rc, 0) << help;
+  for (const std::string line : {
+           "centering | illustrative | ill | ssd | combined | cmb | dots | points | moments",
+           "--cost TEXT:{centering,illustrative,ill,ssd,combined,cmb,dots,points,moments}",
+           "S | M | Si | Mi | GN | H | Hi | B | MB | MiB | NLopt | IBVS",
+           "center2 | center6 | position6 | approach5 | goals24",
+           "table3.1 | table4.1 | table4.2 | table4.3 | goals24",
+           "cup | screw | four_dots | teapot",
+           "joints | camera",
+       })
+    EXPECT_NE(help.find(line), std::string::npos) << line << "\n" << help;
+}
+
 }  // namespace

@@ -379,6 +379,52 @@ TEST(Settings, UnknownNamesSayWhichOptionOnce) {
   EXPECT_EQ(control::ParseCostKind("cmb"), control::CostKind::kCombined);
 }
 
+// One list per name set: every name parses to what it names and back, and a PositionJob refuses
+// a name outside its lists with the whole list (its methods are the strategies plus the two
+// baselines; it said "unknown strategy 'Q' (expected S, …, MiB)", without NLopt and IBVS).
+TEST(Settings, NameListsRoundTripAndAJobRefusesOtherNamesWithTheList) {
+  EXPECT_EQ(TaskNames(), (NameList{"center2", "center6", "position6", "approach5", "goals24"}));
+  for (const auto& n : TaskNames()) EXPECT_EQ(TaskName(ParseTask(n)), n);
+  EXPECT_EQ(TargetNames(), (NameList{"cup", "screw", "four_dots", "teapot"}));
+  for (const auto& n : TargetNames()) EXPECT_EQ(TargetName(ParseTargetKind(n)), n);
+  EXPECT_THROW(ParseTargetKind("mug"), std::invalid_argument);
+  EXPECT_EQ(PositionExperimentNames(), (NameList{"table3.1", "table4.1", "table4.2", "table4.3", "goals24"}));
+  NameList methods = control::StrategyNames();
+  methods.push_back("NLopt");
+  methods.push_back("IBVS");
+  EXPECT_EQ(PositionMethodNames(), methods);
+  EXPECT_EQ(PositionSpaceNames(), (NameList{"joints", "camera"}));
+  const auto out = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out" / "position_job_bad_names";
+  std::filesystem::remove_all(out);
+  auto refusal = [&](auto edit) {
+    PositionJob job;
+    job.task = "center2";
+    job.out = out;
+    edit(job);
+    try {
+      RunPositionJob(job);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(
+      refusal([](PositionJob& j) { j.method = "Q"; }),
+      "position: method: unknown method 'Q' (expected S, M, Si, Mi, GN, H, Hi, B, MB, MiB, NLopt, IBVS)");
+  EXPECT_EQ(refusal([](PositionJob& j) { j.space = "world"; }),
+            "position: space: expected joints or camera, got 'world'");
+  EXPECT_EQ(
+      refusal([](PositionJob& j) {
+        j.task.clear();
+        j.experiment = "table4.4";
+      }),
+      "position: experiment: unknown experiment 'table4.4' (expected table3.1, table4.1, table4.2, table4.3, "
+      "goals24)");
+  EXPECT_EQ(refusal([](PositionJob& j) { j.target = "mug"; }),
+            "position: target: unknown target 'mug' (expected cup, screw, four_dots, teapot)");
+  EXPECT_FALSE(std::filesystem::exists(out / "summary.csv"));
+}
+
 TEST(Settings, ServoSectionSetsTheBroydenServoAndReachesIt) {
   const PositioningSettings s = LoadPositioningSettings(GainsFile(
       "gains_servo.yaml",

@@ -106,12 +106,25 @@ float TableAlbedo(TargetKind k) {
 }
 }  // namespace
 
+namespace {
+constexpr TargetKind kTargets[] = {TargetKind::kCup, TargetKind::kScrew, TargetKind::kFourDots,
+                                   TargetKind::kTeapot};
+}  // namespace
+
+const NameList& TargetNames() {
+  static const NameList names = [] {
+    NameList v;
+    for (TargetKind k : kTargets) v.push_back(TargetName(k));
+    return v;
+  }();
+  return names;
+}
+
 TargetKind ParseTargetKind(std::string_view name) {
-  if (name == "cup") return TargetKind::kCup;
-  if (name == "screw") return TargetKind::kScrew;
-  if (name == "four_dots") return TargetKind::kFourDots;
-  if (name == "teapot") return TargetKind::kTeapot;
-  throw std::invalid_argument("unknown target '" + std::string(name) + "' (expected cup, screw, four_dots, teapot)");
+  for (TargetKind k : kTargets)
+    if (name == TargetName(k)) return k;
+  throw std::invalid_argument("unknown target '" + std::string(name) + "' (expected " +
+                              JoinNames(TargetNames()) + ")");
 }
 
 std::string TargetName(TargetKind kind) {

@@ -8,7 +8,14 @@
 #include <utility>
 #include <vector>
 
+#include "graspkit/models/names.hpp"
+
 namespace graspkit::analysis {
+
+/// The experiments a study.yaml may name: displacement, contact_force, finger_motion.
+const NameList& StudyExperimentNames();
+/// camera.polarity's values: bright (markers lighter than the background), dark, auto.
+const NameList& PolarityNames();
 
 /// One force channel: a column of forces.csv, either in newtons or raw volts.
 /// N = (V − offset_V) · scale_N_per_V for a raw channel.
@@ -43,7 +50,7 @@ struct CameraSpec {
   std::pair<std::string, std::string> spacing_between;
   std::map<std::string, LedSpot> leds;               ///< object_table, index_object, thumb_object
   std::vector<std::string> object_markers, index_markers, thumb_markers;
-  std::string polarity = "auto";                     ///< bright | dark | auto
+  std::string polarity = "auto";  ///< one of PolarityNames()
 };
 
 struct ObjectSpec {
@@ -55,7 +62,7 @@ struct ObjectSpec {
 struct StudySpec {
   std::filesystem::path folder;
   std::string name;
-  std::string experiment;  ///< displacement | contact_force | finger_motion
+  std::string experiment;  ///< one of StudyExperimentNames()
   ObjectSpec object;
   std::optional<ForcesSpec> forces;
   std::optional<CameraSpec> camera;

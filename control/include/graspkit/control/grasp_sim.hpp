@@ -56,8 +56,9 @@ enum class Integrator {
   kArkodeErk,   ///< ARKODE ERKStep, adaptive explicit Cash–Karp 5(4): a one-step method with error control
   kRk4,  ///< fixed-step classical Runge–Kutta (rk4_step_s; no error control): the benchmark's baseline
 };
-/// "bdf", "adams", "erk", "rk4".
+/// "bdf", "adams", "erk", "rk4" (IntegratorNames(), in the enum's order).
 const char* IntegratorName(Integrator i);
+const NameList& IntegratorNames();
 /// Inverse of IntegratorName; throws std::invalid_argument naming the accepted values.
 Integrator IntegratorFromName(const std::string& name);
 

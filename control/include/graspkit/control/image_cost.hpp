@@ -11,6 +11,8 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "graspkit/models/names.hpp"
+
 namespace graspkit::control {
 
 /// Is the object brighter (white cup on black, teapot) or darker (screw, dots on white) than
@@ -81,9 +83,15 @@ enum class CostKind {
   /// teapot of §4.3.2).
   kMoments,
 };
-/// "centering" | "illustrative" | "ssd" | "combined" | "dots" | "points" | "moments"; throws InputError otherwise.
+/// One of CostKindSpellings(); throws InputError otherwise.
 CostKind ParseCostKind(std::string_view name);
+/// The cost's name, one of CostKindNames().
 std::string CostKindName(CostKind kind);
+/// The costs' names in the enum's order: centering, illustrative, ssd, combined, dots, points, moments.
+const NameList& CostKindNames();
+/// Every spelling ParseCostKind accepts: CostKindNames() with each short form after its name
+/// (ill = illustrative, cmb = combined, as the thesis's tables write them).
+const NameList& CostKindSpellings();
 
 struct CostOptions {
   CostKind kind = CostKind::kCombined;

@@ -44,8 +44,10 @@ struct Strategy {
   bool simplex = true;  ///< run the optimizer (false: B, the servo alone)
   bool servo = false;   ///< finish with the Broyden Gauss–Newton servo (B, MB)
 };
-/// "S", "M", "Si", "Mi", "GN", "H", "Hi", "B", "MB", "MiB"; throws InputError otherwise.
+/// One of StrategyNames(); throws InputError otherwise.
 Strategy ParseStrategy(std::string_view name);
+/// The strategies' names: S, M, Si, Mi, GN, H, Hi, B, MB, MiB.
+const NameList& StrategyNames();
 
 /// The image-based centering loop (§4.3.1): a proportional law on the centroid error (and, in
 /// camera-pose space, on the size error) through an image Jacobian estimated from the robot's

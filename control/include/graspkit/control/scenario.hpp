@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "graspkit/models/names.hpp"
+
 namespace YAML {
 class Node;
 }
@@ -69,10 +71,13 @@ struct Scenario {
   bool operator==(const Scenario&) const = default;
 };
 
-/// Whether `pad` names a pad a scenario may put on a finger: acrylic, rubber, gel, or model (the
-/// finger model's own pad); kPadNames lists them for messages.
+/// The pads a scenario may put on a finger: models::PadNames() (acrylic, rubber, gel), then model
+/// (the finger model's own pad).
+const NameList& ScenarioPadNames();
+/// Whether `pad` is one of ScenarioPadNames().
 bool IsPadName(const std::string& pad);
-inline constexpr const char* kPadNames = "acrylic, rubber, gel or model";
+/// ScenarioPadNames() for messages: "acrylic, rubber, gel or model".
+std::string PadNameList();
 
 Scenario LoadScenario(const std::filesystem::path& path);
 Scenario ScenarioFromYaml(const YAML::Node& doc, const std::string& file, const Scenario& base = Scenario{});

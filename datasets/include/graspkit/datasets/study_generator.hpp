@@ -22,17 +22,20 @@
 #include <string>
 #include <vector>
 
+#include "graspkit/models/names.hpp"
+
 namespace graspkit::datasets {
 
 struct StudyGeneratorOptions {
-  std::string experiment = "contact_force";  ///< displacement | contact_force | finger_motion
+  std::string experiment = "contact_force";  ///< one of StudyExperiments()
   int subjects = 0;        ///< 0: the thesis design (3 for displacement, 5 otherwise)
   int trials = 0;          ///< per subject; 0: one pass through the condition cells
   std::uint64_t seed = 1;
   std::filesystem::path out;
   double fps = 30.0;       ///< camera frame rate (the thesis camera: 30 Hz)
   double noise_scale = 1.0;  ///< multiplies every sensor noise level (0 = noise-free sensors)
-  std::string codec = "mjpg";  ///< mjpg → video.avi (lossy, fast to decode); ffv1 → video.mkv (lossless)
+  /// One of VideoCodecNames(): mjpg → video.avi (lossy, fast to decode); ffv1 → video.mkv (lossless).
+  std::string codec = "mjpg";
   bool raw_volts = false;  ///< forces.csv in amplifier volts, scale/offset in study.yaml
   bool video = true;       ///< false: no video (truth CSVs are still written)
   int width_px = 640, height_px = 480;  ///< image size; the field of view stays that of 640 × 480
@@ -64,7 +67,10 @@ GenerateStudyResult GenerateStudy(const StudyGeneratorOptions& options);
 /// the subject], in drawing order (not yet named left to right).
 std::vector<std::array<double, 2>> ObjectMarkerLayout(const std::string& experiment);
 
-/// The experiment names accepted by GenerateStudy.
+/// The experiment names accepted by GenerateStudy: analysis::StudyExperimentNames(), the
+/// experiments a study.yaml may name.
 const std::vector<std::string>& StudyExperiments();
+/// The video codecs GenerateStudy writes: mjpg, ffv1.
+const NameList& VideoCodecNames();
 
 }  // namespace graspkit::datasets

@@ -28,6 +28,8 @@
 
 #include <ceres/jet.h>
 
+#include "graspkit/models/names.hpp"
+
 namespace graspkit::models {
 
 /// Pad contact model: Hunt–Crossley nonlinear spring–damper on the penetration δ ≥ 0:
@@ -42,9 +44,10 @@ struct PadParams {
   bool operator==(const PadParams&) const = default;
 };
 
-/// Named pads with the defaults used by the simulator and the generator.
+/// Named pads with the defaults used by the simulator and the generator, one of PadNames():
 /// "acrylic" (bare finger), "rubber", "gel". Throws std::invalid_argument for other names.
 PadParams PadByName(const std::string& material);
+const NameList& PadNames();
 
 /// Finger parameters in SI units. Defaults are a plausible small lab gripper: 2.3 Ω motor,
 /// 1 mm-lead screw, ~10 mm/s per volt of free speed.

@@ -37,6 +37,8 @@ namespace graspkit::models {
 /// Stribeck pair F_s, v_s is taken from the prior (F_s = F_c there means no Stribeck effect):
 /// resolving it needs slow velocity reversals a 1 kHz, 0.5 µm log does not see.
 const std::vector<std::string>& FittableFingerParams();
+/// The robust losses IdentifyOptions::loss accepts: none, huber, cauchy.
+const NameList& LossNames();
 
 /// The default set: L, k_t, J, F_c, and k_f when some log presses against an obstacle. R is
 /// fixed (the scaling family above). c is fixed too: the back-EMF damping K²/R (≈ 7·10³ N·s/m
@@ -57,9 +59,9 @@ struct IdentifyOptions {
   /// and ≈ 0.8 for the tip on a rubber pad) keeps the discretisation error below 1e-5 relative in
   /// the estimates (checked against a 40-substep truth); raise it for stiffer pads (acrylic).
   int substeps = 2;
-  /// "none" (least squares), "huber" or "cauchy": per-sample robust loss (ceres::HuberLoss /
-  /// ceres::CauchyLoss) applied by iteratively reweighted least squares, because a whole log is
-  /// one Ceres residual block in the single-shooting stage.
+  /// One of LossNames(): "none" (least squares), "huber" or "cauchy": per-sample robust loss
+  /// (ceres::HuberLoss / ceres::CauchyLoss) applied by iteratively reweighted least squares, because a whole
+  /// log is one Ceres residual block in the single-shooting stage.
   std::string loss = "none";
   /// Loss scale in noise standard deviations (a residual above ~this many σ is down-weighted).
   double loss_scale = 3.0;

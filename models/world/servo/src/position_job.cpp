@@ -383,13 +383,53 @@ void WriteAll(const PositionJob& job, PositionJobResult& out) {
   }
 }
 
+// The one list of experiments, in the thesis's order.
+using ExperimentRun = void (*)(const PositionJob&, PositionJobResult&);
+const std::vector<std::pair<std::string, ExperimentRun>>& Experiments() {
+  static const std::vector<std::pair<std::string, ExperimentRun>> all = {{"table3.1", Table31},
+                                                                         {"table4.1", Table41},
+                                                                         {"table4.2", Table42},
+                                                                         {"table4.3", Table43},
+                                                                         {"goals24", Goals24}};
+  return all;
+}
+
 }  // namespace
+
+const NameList& PositionExperimentNames() {
+  static const NameList names = [] {
+    NameList v;
+    for (const auto& e : Experiments()) v.push_back(e.first);
+    return v;
+  }();
+  return names;
+}
+
+const NameList& PositionMethodNames() {
+  static const NameList names = [] {
+    NameList v = control::StrategyNames();
+    v.push_back("NLopt");
+    v.push_back("IBVS");
+    return v;
+  }();
+  return names;
+}
+
+const NameList& PositionSpaceNames() {
+  static const NameList names = {"joints", "camera"};
+  return names;
+}
 
 PositionJobResult RunPositionJob(const PositionJob& job) {
   if (job.out.empty()) throw InputError("position", 0, "out", "an output folder is required");
-  if (!job.space.empty() && job.space != "joints" && job.space != "camera")
-    throw InputError("position", 0, "space", "expected joints or camera, got '" + job.space + "'");
-  if (!job.method.empty() && job.method != "IBVS" && job.method != "NLopt") control::ParseStrategy(job.method);
+  if (!job.space.empty() && !IsOneOf(PositionSpaceNames(), job.space))
+    throw InputError(
+        "position", 0, "space",
+        "expected " + JoinNames(PositionSpaceNames(), ", ", " or ") + ", got '" + job.space + "'");
+  if (!job.method.empty() && !IsOneOf(PositionMethodNames(), job.method))
+    throw InputError(
+        "position", 0, "method",
+        "unknown method '" + job.method + "' (expected " + JoinNames(PositionMethodNames()) + ")");
   if (!job.cost.empty()) control::ParseCostKind(job.cost);
   if (!job.target.empty()) {
     try {
@@ -410,12 +450,14 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
                                                  : ", not " + job.experiment));
   PositionJobResult out;
   if (!job.experiment.empty()) {
-    if (job.experiment == "table3.1") Table31(job, out);
-    else if (job.experiment == "table4.1") Table41(job, out);
-    else if (job.experiment == "table4.2") Table42(job, out);
-    else if (job.experiment == "goals24") Goals24(job, out);
-    else if (job.experiment == "table4.3") Table43(job, out);
-    else throw InputError("position", 0, "experiment", "unknown experiment '" + job.experiment + "' (expected table3.1, table4.1, table4.2, table4.3, goals24)");
+    const auto& all = Experiments();
+    const auto it =
+        std::find_if(all.begin(), all.end(), [&](const auto& e) { return e.first == job.experiment; });
+    if (it == all.end())
+      throw InputError("position", 0, "experiment",
+                       "unknown experiment '" + job.experiment + "' (expected " +
+                           JoinNames(PositionExperimentNames()) + ")");
+    it->second(job, out);
   } else {
     const Task task = ParseTask(job.task);
     const int count = task == Task::kGoals24 ? 24 : (task == Task::kApproach5 || task == Task::kPosition6 ? 4 : 1);

@@ -60,15 +60,25 @@ bool SolveFromSeeds(const ArmModel& arm, const Eigen::Isometry3d& goal, Joints& 
 }
 }  // namespace
 
+namespace {
+constexpr Task kTasks[] = {Task::kCenter2, Task::kCenter6, Task::kPosition6, Task::kApproach5,
+                           Task::kGoals24};
+}  // namespace
+
+const NameList& TaskNames() {
+  static const NameList names = [] {
+    NameList v;
+    for (Task t : kTasks) v.push_back(TaskName(t));
+    return v;
+  }();
+  return names;
+}
+
 Task ParseTask(std::string_view name) {
-  if (name == "center2") return Task::kCenter2;
-  if (name == "center6") return Task::kCenter6;
-  if (name == "position6") return Task::kPosition6;
-  if (name == "approach5") return Task::kApproach5;
-  if (name == "goals24") return Task::kGoals24;
-  throw InputError(
-      "options", 0, "task",
-      "unknown task '" + std::string(name) + "' (expected center2, center6, position6, approach5, goals24)");
+  for (Task t : kTasks)
+    if (name == TaskName(t)) return t;
+  throw InputError("options", 0, "task",
+                   "unknown task '" + std::string(name) + "' (expected " + JoinNames(TaskNames()) + ")");
 }
 
 std::string TaskName(Task task) {

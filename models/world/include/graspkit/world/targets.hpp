@@ -9,15 +9,18 @@
 #include <string_view>
 #include <vector>
 
+#include "graspkit/models/names.hpp"
 #include "graspkit/world/render.hpp"
 
 namespace graspkit::world {
 
 enum class TargetKind { kCup, kScrew, kFourDots, kTeapot };
 
-/// Parses "cup" | "screw" | "four_dots" | "teapot"; throws std::invalid_argument otherwise.
+/// Parses one of TargetNames(); throws std::invalid_argument otherwise.
 TargetKind ParseTargetKind(std::string_view name);
 std::string TargetName(TargetKind kind);
+/// The targets' names in the enum's order: cup, screw, four_dots, teapot.
+const NameList& TargetNames();
 
 /// The object mesh alone, in its own frame.
 Mesh MakeTargetMesh(TargetKind kind);

@@ -20,15 +20,23 @@
 
 namespace graspkit::world {
 
+/// The thesis experiments a PositionJob reruns: table3.1, table4.1, table4.2, table4.3, goals24.
+const NameList& PositionExperimentNames();
+/// The methods a PositionJob runs: control::StrategyNames(), then NLopt (the Nelder–Mead
+/// baseline) and IBVS (ViSP, knows the model).
+const NameList& PositionMethodNames();
+/// The spaces the simplex searches: joints, camera.
+const NameList& PositionSpaceNames();
+
 struct PositionJob {
-  std::string task;        ///< center2 | center6 | position6 | approach5 | goals24 (when no experiment)
-  std::string experiment;  ///< "" | table3.1 | table4.1 | table4.2 | table4.3 | goals24
+  std::string task;        ///< one of TaskNames() (when no experiment)
+  std::string experiment;  ///< "" or one of PositionExperimentNames()
   /// "" = the gains file's method, else B (PositioningSettings' default: the strategy that meets
-  /// the Table 4.3 target). S | M | Si | Mi | GN | H | Hi | B | MB | MiB | NLopt | IBVS.
+  /// the Table 4.3 target); else one of PositionMethodNames().
   std::string method;
-  std::string cost;        ///< "" = the task's default
-  std::string target;      ///< "" = the task's default
-  std::string space;       ///< "" (task default) | joints | camera
+  std::string cost;        ///< "" = the task's default; else one of control::CostKindSpellings()
+  std::string target;      ///< "" = the task's default; else one of TargetNames()
+  std::string space;       ///< "" (task default) or one of PositionSpaceNames()
   std::vector<int> starts; ///< Table 4.3 starts 1..4 / goals 1..24 (1-based); empty = all
   std::string gains;       ///< gains.yaml to read the positioning section from ("" = none)
   std::filesystem::path out;

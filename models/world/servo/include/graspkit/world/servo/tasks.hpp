@@ -27,8 +27,10 @@
 namespace graspkit::world {
 
 enum class Task { kCenter2, kCenter6, kPosition6, kApproach5, kGoals24 };
-Task ParseTask(std::string_view name);  ///< throws InputError
+Task ParseTask(std::string_view name);  ///< one of TaskNames(); throws InputError otherwise
 std::string TaskName(Task task);
+/// The tasks' names in the enum's order: center2, center6, position6, approach5, goals24.
+const NameList& TaskNames();
 
 /// Table 4.3: the four initial base positions X_1 (rad) of the thesis's experiment.
 const std::array<Joints, 4>& Table43Starts();
