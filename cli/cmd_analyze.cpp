@@ -94,6 +94,7 @@ void setup_analyze(CLI::App& app) {
     if (o->lowpass_order > 0) o->lib.force.lowpass_order = o->lowpass_order;
     if (!o->shard.empty()) std::tie(o->lib.shard_index, o->lib.shard_count) = ParseShard(o->shard);
     o->lib.use_video = !o->no_video;
+    analysis::CheckResultsFolder(o->out, o->study);  // at once, not after the last trial
     const analysis::StudyResult r = analysis::AnalyzeStudy(o->study, o->lib);
     analysis::WriteStudyTables(r, o->out);
     if (!o->no_report) reports::WriteAnalysisReport(r, o->out);

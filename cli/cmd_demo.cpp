@@ -23,6 +23,7 @@ void setup_demo(CLI::App& app) {
   sub->add_option("--start", o->start, "Table 4.3 start pose of the positioning")->capture_default_str()->check(CLI::Range(1, 4));
   sub->add_option("--jobs", o->jobs, "Threads (0 = all cores)")->capture_default_str()->check(AtLeast(0));
   sub->callback([o] {
+    CheckOutputFolder(o->out, "--out");
     const reports::DemoResult r = reports::RunDemo(*o);
     for (const auto& s : r.stages) std::cout << s.name << ": " << s.summary << " (" << s.seconds << " s)\n";
     std::cout << "demo finished in " << r.seconds << " s; open " << r.page.string() << "\n";

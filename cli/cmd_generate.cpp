@@ -18,6 +18,7 @@ struct GenerateCli {
 };
 
 void RunGenerate(GenerateCli& opt) {
+  CheckOutputFolder(opt.out, "--out");
   if (opt.study.experiment == "gripper") {
     // Gripper logs (t_s,u_V,x_mm,f_N at 1 kHz) from the finger model, with truth.yaml.
     datasets::GripperLogOptions g;

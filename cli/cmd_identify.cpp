@@ -46,6 +46,8 @@ void setup_identify(CLI::App& app) {
     // to a non-identifiability refusal, a rejected trial step) reaches the user through the
     // library's result or its one-line error instead.
     FLAGS_minloglevel = google::GLOG_FATAL;
+    CheckOutputFile(opt->run.out, "--out");
+    if (!opt->run.plot_dir.empty()) CheckOutputFolder(opt->run.plot_dir, "--plot");
     models::IdentifyRun run = opt->run;
     run.options.prior.pad = models::PadByName(opt->pad);
     std::string f = opt->fit;

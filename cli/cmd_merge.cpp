@@ -5,6 +5,7 @@
 
 #include "command.hpp"
 #include "graspkit/analysis/analyze.hpp"
+#include "graspkit/models/file_io.hpp"
 #include "graspkit/reports/trial_figures.hpp"
 
 namespace graspkit::cli {
@@ -23,6 +24,7 @@ void setup_merge(CLI::App& app) {
   sub->add_option("--out", o->out, "Merged results folder")->required();
   sub->add_flag("--no-report", o->no_report, "Write the tables only");
   sub->callback([o] {
+    CheckOutputFolder(o->out, "--out");
     std::vector<std::filesystem::path> dirs(o->shards.begin(), o->shards.end());
     const analysis::StudyResult r = analysis::MergeShards(dirs);
     analysis::WriteStudyTables(r, o->out);

@@ -95,6 +95,7 @@ void setup_position(CLI::App& app) {
       return;
     }
     job->out = *out;
+    CheckOutputFolder(job->out, "--out");
     const world::PositionJobResult r = world::RunPositionJob(*job);
     WriteFigures(*job, r);
     std::printf("%-40s %-8s %10s %9s %7s %s\n", "run", "method", "error_mm", "error_deg", "moves", "status");

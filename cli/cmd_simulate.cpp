@@ -54,6 +54,7 @@ void setup_simulate(CLI::App& app) {
       ->check(Within(1e-7, 1e-2));
   sub->add_flag("--no-figures", opt->no_figures, "write only the CSV files");
   sub->callback([opt] {
+    CheckOutputFolder(opt->request.out, "--out");
     opt->request.options.integrator = control::IntegratorFromName(opt->integrator);
     const control::SimulateRun run = reports::SimulateWithFigures(opt->request, !opt->no_figures);
     for (std::size_t k = 0; k < run.results.size(); ++k) {

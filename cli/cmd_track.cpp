@@ -50,6 +50,7 @@ void setup_track(CLI::App& app) {
     std::error_code ec;
     if (fs::exists(out, ec) && fs::exists(in, ec) && fs::equivalent(in, out, ec))
       throw InputError(out.string(), "--out must not be the input folder (inputs are never written to)");
+    CheckOutputFolder(out, "--out");  // once, rather than once per trial
     if (fs::is_directory(in, ec)) {
       const auto res = analysis::TrackStudy(in, out, opt->track);
       int bad = 0;

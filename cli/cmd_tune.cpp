@@ -42,8 +42,10 @@ void setup_tune(CLI::App& app) {
       ->capture_default_str()
       ->check(AtLeast(0));
   sub->callback([r] {
+    CheckOutputFile(r->out, "--out");
     control::TuneRequest rq = *r;
-    if (!rq.human.empty()) rq.human_hold_N = analysis::ReadHumanFirstContactForceN(rq.human, &rq.human_source);
+    if (!rq.human.empty())
+      rq.human_hold_N = analysis::ReadHumanFirstContactForceN(rq.human, &rq.human_source);
     const control::TuneRun run = control::RunTune(rq);
     const auto& t = run.result;
     std::cout << "first-contact threshold/hold " << FormatNumber(run.hold_N) << " N (" << run.hold_source

@@ -180,10 +180,17 @@ bool Inside(const std::filesystem::path& child, const std::filesystem::path& par
 
 }  // namespace
 
+void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesystem::path& study_dir,
+                        const std::string& field) {
+  if (!study_dir.empty() && Inside(out_dir, study_dir))
+    throw InputError(
+        out_dir.string(), 0, field,
+        "is inside the study folder " + study_dir.string() + "; outputs never go into an input folder");
+  CheckOutputFolder(out_dir, field);
+}
+
 std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const std::filesystem::path& out_dir) {
-  if (!r.study_dir.empty() && Inside(out_dir, r.study_dir))
-    throw InputError(out_dir.string(), 0, "--out",
-                     "is inside the study folder " + r.study_dir.string() + "; outputs never go into an input folder");
+  CheckResultsFolder(out_dir, r.study_dir);
   std::vector<std::filesystem::path> written;
 
   // trials.csv: FORMATS.md column order; a condition key that collides with a fixed column is

@@ -6,6 +6,7 @@
 
 #include <set>
 
+#include "graspkit/models/file_io.hpp"
 #include "graspkit/models/progress.hpp"
 #include "yaml_helpers.hpp"
 
@@ -216,9 +217,10 @@ SimulateRun RunSimulate(const SimulateRequest& req) {
   if (req.sweep.empty()) entries.push_back({scenario.name, scenario, gains, {}});
   else entries = LoadSweep(req.sweep, scenario, gains);
 
+  CheckOutputFolder(req.out, "out");  // before the simulations, not after them
   SimulateRun run;
   run.results = RunSweep(model, entries, req.options, req.jobs, !req.sweep.empty());
-  std::filesystem::create_directories(req.out);
+  CreateOutputFolder(req.out, "out");
   for (std::size_t k = 0; k < entries.size(); ++k) {
     run.names.push_back(entries[k].name);
     if (!run.results[k].ok()) ++run.failed;

@@ -195,6 +195,7 @@ Generated Run(const LogSpec& spec, const FingerParams& truth, Rng& rng, double n
 
 std::vector<std::filesystem::path> GenerateGripperLogs(const GripperLogOptions& options) {
   if (options.out.empty()) throw std::invalid_argument("gripper logs: no output folder");
+  CheckOutputFolder(options.out, "out");
   if (!(options.noise_scale >= 0) || !std::isfinite(options.noise_scale))
     throw std::invalid_argument("gripper logs: noise_scale must be >= 0");
   if (!(options.duration_scale > 0) || options.duration_scale > 100)

@@ -723,15 +723,15 @@ GenerateStudyResult GenerateStudy(const StudyGeneratorOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   std::string why;
   if (!o.Validate(&why)) throw InputError("grasp generate", why);
+  CheckOutputFolder(o.out, "out");
   if (fs::exists(o.out)) {
-    if (!fs::is_directory(o.out)) throw InputError(o.out.string(), "out: exists and is not a folder");
     const bool empty = fs::is_empty(o.out);
     bool generated = false;
     if (!empty && fs::exists(o.out / "study.yaml")) generated = ReadFile(o.out / "study.yaml").find("generated_by:") != std::string::npos;
     if (!empty && !generated)
       throw InputError(o.out.string(), "out: folder exists, is not empty and is not a generated study (refusing to write into it)");
   }
-  fs::create_directories(o.out);
+  CreateOutputFolder(o.out, "out");
   // Trials run in parallel; OpenCV's own thread pool inside blur/colour conversion only adds
   // waiting on a loaded machine. Restored on exit.
   struct CvThreads {

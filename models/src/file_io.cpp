@@ -3,9 +3,11 @@
 #include <unistd.h>
 
 #include <cassert>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -31,7 +33,13 @@ std::string ReadFile(const fs::path& path, std::size_t max_bytes) {
 }
 
 void WriteFileAtomic(const fs::path& path, std::string_view content) {
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  if (path.has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(path.parent_path(), ec);
+    if (ec)
+      throw InputError(path.string(),
+                       "cannot create its folder " + path.parent_path().string() + ": " + ec.message());
+  }
   fs::path tmp = path;
   tmp += ".tmp." + std::to_string(::getpid());
   {
@@ -129,6 +137,54 @@ fs::path ResolveInside(const fs::path& folder, const std::string& name, const st
     if (part == "..") throw InputError(yaml_file, 0, field, "path '" + name + "' escapes its folder ('..' is not allowed)");
   }
   return folder / norm;
+}
+
+void CheckOutputFolder(const fs::path& folder, const std::string& field) {
+  std::error_code ec;
+  if (folder.empty()) throw InputError("options", 0, field, "an output folder is required");
+  const auto status = fs::status(folder, ec);
+  if (fs::exists(status)) {
+    if (!fs::is_directory(status)) throw InputError(folder.string(), 0, field, "exists and is not a folder");
+    if (::access(folder.c_str(), W_OK | X_OK) != 0)
+      throw InputError(folder.string(), 0, field,
+                       std::string("cannot write into it (") + std::strerror(errno) + ")");
+    return;
+  }
+  // The nearest existing path above: create_directories would have to make the rest.
+  // Named as the user gave the path (relative stays relative; "" is the working folder).
+  fs::path above = folder.parent_path();
+  while (!above.empty() && above.has_relative_path() && !fs::exists(above, ec)) above = above.parent_path();
+  if (above.empty()) above = ".";
+  if (!fs::exists(above, ec)) return;  // nothing above exists: CreateOutputFolder says why
+  if (!fs::is_directory(above, ec))
+    throw InputError(folder.string(), 0, field, above.string() + " is a file, not a folder");
+  if (::access(above.c_str(), W_OK | X_OK) != 0)
+    throw InputError(folder.string(), 0, field,
+                     "cannot write into " + above.string() + " (" + std::strerror(errno) + ")");
+}
+
+void CreateOutputFolder(const fs::path& folder, const std::string& field) {
+  CheckOutputFolder(folder, field);
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) throw InputError(folder.string(), 0, field, "cannot create the folder: " + ec.message());
+}
+
+void CheckOutputFile(const fs::path& file, const std::string& field) {
+  std::error_code ec;
+  if (file.empty()) throw InputError("options", 0, field, "an output file is required");
+  if (fs::is_directory(file, ec))
+    throw InputError(file.string(), 0, field, "is a folder; expected a file name");
+  const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  // The folder's problems are the file's: name the file the user gave.
+  try {
+    CheckOutputFolder(folder, field);
+  } catch (const InputError& e) {
+    throw InputError(file.string(), 0, field,
+                     e.message() == "exists and is not a folder"
+                         ? folder.string() + " is a file, not a folder"
+                         : e.message());
+  }
 }
 
 }  // namespace graspkit

@@ -57,7 +57,7 @@ DemoResult RunDemo(const DemoOptions& o) {
   const fs::path study = data / "contact_force", gripper = data / "gripper";
   for (const auto& p : {study / "study.yaml", gripper / "chirp.csv"})
     if (!fs::exists(p)) throw InputError(p.string(), "shipped sample data not found (give --data DATASETS_DIR)");
-  fs::create_directories(o.out);
+  CreateOutputFolder(o.out, "out");
   HtmlPage page("graspkit demo: human data to a tuned, positioned grasp");
   page.KeyValues({{"data", data.string()}, {"toolkit", ToolkitId()}});
 

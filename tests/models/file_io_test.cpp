@@ -46,3 +46,44 @@ TEST(ResolveInside, RefusesEscapes) {
   EXPECT_THROW(ResolveInside("/s/t1", "/etc/passwd", "trial.yaml", "forces"), InputError);
   EXPECT_THROW(ResolveInside("/s/t1", "a/../../b", "trial.yaml", "forces"), InputError);
 }
+
+// Output paths are checked before any work, without creating anything, and a path that cannot be
+// a folder is an InputError naming the path as given, the field and the obstacle.
+TEST(OutputPaths, AFileInTheWayIsNamedAndNothingIsCreated) {
+  const fs::path dir = fs::temp_directory_path() / ("graspkit_outpaths_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  WriteFileAtomic(dir / "afile", "x");
+  auto refusal = [](auto check) {
+    try {
+      check();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string d = dir.string();
+  // Fine: an existing folder, a new folder, a new folder several levels below an existing one.
+  EXPECT_NO_THROW(CheckOutputFolder(dir, "--out"));
+  EXPECT_NO_THROW(CheckOutputFolder(dir / "new" / "deeper", "--out"));
+  EXPECT_NO_THROW(CheckOutputFile(dir / "new" / "gains.yaml", "--out"));
+  EXPECT_FALSE(fs::exists(dir / "new"));  // checking creates nothing
+  EXPECT_EQ(refusal([&] { CheckOutputFolder(dir / "afile", "--out"); }),
+            d + "/afile: --out: exists and is not a folder");
+  EXPECT_EQ(refusal([&] { CheckOutputFolder(dir / "afile" / "sub" / "x", "--out"); }),
+            d + "/afile/sub/x: --out: " + d + "/afile is a file, not a folder");
+  EXPECT_EQ(refusal([&] { CheckOutputFile(dir, "--out"); }),
+            d + ": --out: is a folder; expected a file name");
+  EXPECT_EQ(refusal([&] { CheckOutputFile(dir / "afile" / "g.yaml", "out"); }),
+            d + "/afile/g.yaml: out: " + d + "/afile is a file, not a folder");
+  EXPECT_EQ(refusal([&] { CheckOutputFolder("", "out"); }), "options: out: an output folder is required");
+  // Creating: the same refusals, and the folder when it can be made.
+  EXPECT_EQ(refusal([&] { CreateOutputFolder(dir / "afile" / "s", "out"); }),
+            d + "/afile/s: out: " + d + "/afile is a file, not a folder");
+  CreateOutputFolder(dir / "made" / "here", "out");
+  EXPECT_TRUE(fs::is_directory(dir / "made" / "here"));
+  // A write below a file says which path could not get its folder (it was a std::filesystem error).
+  EXPECT_EQ(refusal([&] { WriteFileAtomic(dir / "afile" / "t.csv", "y"); }),
+            d + "/afile/t.csv: cannot create its folder " + d + "/afile: Not a directory");
+  fs::remove_all(dir);
+}

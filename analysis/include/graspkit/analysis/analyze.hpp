@@ -39,8 +39,15 @@ StudyResult AnalyzeStudy(const std::filesystem::path& study_dir, const AnalyzeOp
 
 /// Writes trials.csv, first_finger_counts.csv, patterns.csv, first_force.csv, displacement.csv
 /// (when any trial has a displacement) and run.yaml (the study and shard) into out_dir
-/// (created; each file atomically). Refuses an out_dir inside the study folder. Returns the paths.
+/// (created; each file atomically). Refuses an out_dir inside the study folder (CheckResultsFolder).
+/// Returns the paths.
 std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& result, const std::filesystem::path& out_dir);
+
+/// Throws InputError (naming `field`) unless `out_dir` can hold results: CheckOutputFolder, and not
+/// inside `study_dir` (outputs never go into an input folder; "" = no study). The CLI calls it
+/// before the analysis, so a bad --out is told at once rather than after the last trial.
+void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesystem::path& study_dir,
+                        const std::string& field = "--out");
 
 /// Reads a trials.csv written by WriteStudyTables back into results (for `grasp merge`).
 /// Condition keys are the columns between `subject` and `status`.

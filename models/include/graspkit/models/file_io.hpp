@@ -17,8 +17,20 @@ inline constexpr std::size_t kDefaultMaxInputBytes = std::size_t{1} << 30;  // 1
 std::string ReadFile(const std::filesystem::path& path, std::size_t max_bytes = kDefaultMaxInputBytes);
 
 /// Writes `content` to `path` atomically: into `path.tmp.<pid>` in the same folder, then rename.
-/// Creates parent folders. Throws std::runtime_error naming the path on failure.
+/// Creates parent folders (a parent that cannot be one, e.g. a file in the way, is an InputError
+/// naming `path`). Throws std::runtime_error naming the path on other failures.
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view content);
+
+/// Checks, before any work and without creating anything, that `folder` can be an output folder:
+/// it is a folder or does not exist yet, and the nearest existing folder above it is a folder we
+/// may write into. Throws InputError(folder, field, …): "exists and is not a folder",
+/// "<ancestor> is a file, not a folder", "cannot write into <ancestor> (<reason>)".
+void CheckOutputFolder(const std::filesystem::path& folder, const std::string& field);
+/// CheckOutputFolder, then creates the folder (and those above it); a failure is an InputError
+/// ("cannot create the folder: <reason>").
+void CreateOutputFolder(const std::filesystem::path& folder, const std::string& field);
+/// The same for an output file: `file` is not a folder, and its folder passes CheckOutputFolder.
+void CheckOutputFile(const std::filesystem::path& file, const std::string& field);
 
 /// Shortest decimal text that parses back to exactly `v` (std::to_chars); "" for NaN.
 std::string FormatNumber(double v);

@@ -448,6 +448,7 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
                      "repeats the runs of experiment table4.1 or table4.2 only" +
                          (job.experiment.empty() ? std::string(" (a --task runs each start once)")
                                                  : ", not " + job.experiment));
+  CheckOutputFolder(job.out, "out");  // before the runs, not after them
   PositionJobResult out;
   if (!job.experiment.empty()) {
     const auto& all = Experiments();

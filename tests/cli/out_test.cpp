@@ -1,0 +1,61 @@
+// An --out that cannot be written is refused by every command that writes, at once (before any
+// work: the same check used to come after the analysis, the simulations or the tuning, or once
+// per trial in `track`, as "grasp: error: filesystem error: cannot create directories: Not a
+// directory [afile]"), with one line naming the path, the option and the obstacle; nothing is
+// written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "run_grasp.hpp"
+
+namespace {
+
+using graspkit::test::RunGrasp;
+
+TEST(OutCli, AnOutThatCannotBeWrittenIsRefusedBeforeAnyWork) {
+  const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_out_blocked";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir / "afile") << "not a folder\n"; }
+  const std::string data = std::string(GRASPKIT_SOURCE_DIR) + "/datasets";
+  const std::string study = "'" + data + "/contact_force'";
+  const std::string chirp = "'" + data + "/gripper/chirp.csv'";
+  for (const auto& [args, line] : std::vector<std::pair<std::string, std::string>>{
+           {"analyze " + study + " --out afile", "grasp: afile: --out: exists and is not a folder"},
+           {"analyze " + study + " --out afile/results",
+            "grasp: afile/results: --out: afile is a file, not a folder"},
+           {"track " + study + " --out afile", "grasp: afile: --out: exists and is not a folder"},
+           {"merge . --out afile/m", "grasp: afile/m: --out: afile is a file, not a folder"},
+           {"simulate --out afile", "grasp: afile: --out: exists and is not a folder"},
+           {"simulate --out afile/sim", "grasp: afile/sim: --out: afile is a file, not a folder"},
+           {"tune --out afile/gains.yaml", "grasp: afile/gains.yaml: --out: afile is a file, not a folder"},
+           {"tune --out .", "grasp: .: --out: is a folder; expected a file name"},
+           {"identify " + chirp + " --out afile/m.yaml",
+            "grasp: afile/m.yaml: --out: afile is a file, not a folder"},
+           {"identify " + chirp + " --out m.yaml --plot afile",
+            "grasp: afile: --plot: exists and is not a folder"},
+           {"position --task center2 --out afile", "grasp: afile: --out: exists and is not a folder"},
+           {"generate --experiment contact_force --out afile",
+            "grasp: afile: --out: exists and is not a folder"},
+           {"generate --experiment gripper --out afile/g",
+            "grasp: afile/g: --out: afile is a file, not a folder"},
+           {"demo --out afile/demo", "grasp: afile/demo: --out: afile is a file, not a folder"},
+       }) {
+    int rc = -1;
+    const std::string said = RunGrasp(args, &rc, dir.string());
+    EXPECT_EQ(rc, 3) << args << ": " << said;
+    EXPECT_EQ(said, line + "\n") << args;
+    // No work was done: nothing else was printed (above) and nothing was written (below).
+    int entries = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) entries += e.path().filename() != "afile";
+    EXPECT_EQ(entries, 0) << args << " wrote into " << dir;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
