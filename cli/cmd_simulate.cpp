@@ -46,16 +46,24 @@ void setup_simulate(CLI::App& app) {
                   "(fixed step)")
       ->check(OneOf(control::IntegratorNames()))
       ->capture_default_str();
-  sub->add_option("--rtol", r.options.rtol, "relative tolerance of bdf, adams and erk")
-      ->capture_default_str()
-      ->check(Within(1e-14, 1e-2));
-  sub->add_option("--rk4-step", r.options.rk4_step_s, "step of rk4 [s]")
-      ->capture_default_str()
-      ->check(Within(1e-7, 1e-2));
+  CLI::Option* rtol = sub->add_option("--rtol", r.options.rtol, "relative tolerance of bdf, adams and erk")
+                          ->capture_default_str()
+                          ->check(Within(1e-14, 1e-2));
+  CLI::Option* rk4_step = sub->add_option("--rk4-step", r.options.rk4_step_s, "step of rk4 [s]")
+                              ->capture_default_str()
+                              ->check(Within(1e-7, 1e-2));
   sub->add_flag("--no-figures", opt->no_figures, "write only the CSV files");
-  sub->callback([opt] {
+  sub->callback([opt, rtol, rk4_step] {
     CheckOutputFolder(opt->request.out, "--out");
     opt->request.options.integrator = control::IntegratorFromName(opt->integrator);
+    // A step or tolerance the chosen integrator does not use is said, not refused: a scripted
+    // sweep over integrators may pass both.
+    const bool fixed_step = opt->request.options.integrator == control::Integrator::kRk4;
+    if (fixed_step && rtol->count() > 0)
+      std::cerr << "grasp: note: --rtol is not used by rk4 (a fixed step, --rk4-step)\n";
+    if (!fixed_step && rk4_step->count() > 0)
+      std::cerr << "grasp: note: --rk4-step is not used by " << opt->integrator
+                << " (its steps follow --rtol)\n";
     const control::SimulateRun run = reports::SimulateWithFigures(opt->request, !opt->no_figures);
     for (std::size_t k = 0; k < run.results.size(); ++k) {
       const auto& res = run.results[k];

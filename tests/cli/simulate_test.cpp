@@ -82,6 +82,31 @@ TEST(SimulateCli, IntegratorOptionSelectsTheStepperAndAgrees) {
   EXPECT_FALSE(std::filesystem::exists(out / "euler" / "metrics.csv"));
 }
 
+// A tolerance or step the chosen integrator does not use is said on stderr (it ran silently);
+// the run is the same as without it, and exits 0 (a scripted sweep over integrators may pass both).
+TEST(SimulateCli, AnOptionTheIntegratorDoesNotUseIsSaid) {
+  const auto out = std::filesystem::temp_directory_path() / "graspkit_cli_simulate_unused";
+  std::filesystem::remove_all(out);
+  int rc = -1;
+  const std::string rk4 = graspkit::test::RunGrasp(
+      "simulate --no-figures --integrator rk4 --rtol 1e-8 --out '" + (out / "rk4").string() + "'", &rc);
+  EXPECT_EQ(rc, 0) << rk4;
+  EXPECT_EQ(rk4.rfind("grasp: note: --rtol is not used by rk4 (a fixed step, --rk4-step)\n", 0), 0u) << rk4;
+  const std::string bdf = graspkit::test::RunGrasp(
+      "simulate --no-figures --rk4-step 1e-4 --out '" + (out / "bdf").string() + "'", &rc);
+  EXPECT_EQ(rc, 0) << bdf;
+  EXPECT_EQ(bdf.rfind("grasp: note: --rk4-step is not used by bdf (its steps follow --rtol)\n", 0), 0u)
+      << bdf;
+  const std::string plain = graspkit::test::RunGrasp(
+      "simulate --no-figures --rtol 1e-6 --out '" + (out / "plain").string() + "'", &rc);
+  EXPECT_EQ(rc, 0) << plain;
+  EXPECT_EQ(plain.find("note:"), std::string::npos) << plain;
+  // The unused value changed nothing: the same events and time series as the run without it.
+  EXPECT_EQ(Slurp(out / "bdf" / "events.csv"), Slurp(out / "plain" / "events.csv"));
+  EXPECT_EQ(Slurp(out / "bdf" / "timeseries.csv"), Slurp(out / "plain" / "timeseries.csv"));
+  std::filesystem::remove_all(out);
+}
+
 TEST(SimulateCli, NonsenseScenarioIsAnInputError) {
   const auto dir = std::filesystem::temp_directory_path() / "graspkit_cli_simulate_bad";
   std::filesystem::create_directories(dir);
