@@ -35,12 +35,18 @@ void setup_identify(CLI::App& app) {
   sub->add_option(
          "--pad", opt->pad,
          "Pad on the fingertip in the logs: " + Choices(models::PadNames()) + "; ignored with --prior")
-      ->check(OneOf(models::PadNames()));
+      ->check(OneOf(models::PadNames()))
+      ->capture_default_str();
   sub->add_option("--loss", opt->run.options.loss,
                   Choices(models::LossNames()) + " (huber, cauchy: robust to outlier samples)")
-      ->check(OneOf(models::LossNames()));
-  sub->add_option("--substeps", opt->run.options.substeps, "RK4 steps per sample")->check(CLI::Range(1, 100));
-  sub->add_option("--threads", opt->run.options.num_threads, "Ceres threads")->check(CLI::Range(1, 64));
+      ->check(OneOf(models::LossNames()))
+      ->capture_default_str();
+  sub->add_option("--substeps", opt->run.options.substeps, "RK4 steps per sample")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  sub->add_option("--threads", opt->run.options.num_threads, "Ceres threads")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   sub->callback([opt] {
     // Ceres reports through glog; every outcome it logs (a rank-deficient covariance on the way
     // to a non-identifiability refusal, a rejected trial step) reaches the user through the

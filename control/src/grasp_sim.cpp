@@ -1075,11 +1075,7 @@ constexpr Integrator kIntegrators[] = {Integrator::kCvodeBdf, Integrator::kCvode
 }  // namespace
 
 const NameList& IntegratorNames() {
-  static const NameList names = [] {
-    NameList v;
-    for (Integrator i : kIntegrators) v.push_back(IntegratorName(i));
-    return v;
-  }();
+  static const NameList names = NamesOf(kIntegrators, IntegratorName);
   return names;
 }
 

@@ -30,11 +30,7 @@ const std::vector<Strategy>& Strategies() {
 }  // namespace
 
 const NameList& StrategyNames() {
-  static const NameList names = [] {
-    NameList v;
-    for (const auto& s : Strategies()) v.push_back(s.name);
-    return v;
-  }();
+  static const NameList names = NamesOf(Strategies(), [](const Strategy& s) { return s.name; });
   return names;
 }
 

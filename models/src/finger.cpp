@@ -18,11 +18,7 @@ const std::vector<PadParams>& Pads() {
 }  // namespace
 
 const NameList& PadNames() {
-  static const NameList names = [] {
-    NameList v;
-    for (const auto& p : Pads()) v.push_back(p.material);
-    return v;
-  }();
+  static const NameList names = NamesOf(Pads(), [](const PadParams& p) { return p.material; });
   return names;
 }
 

@@ -112,11 +112,7 @@ constexpr TargetKind kTargets[] = {TargetKind::kCup, TargetKind::kScrew, TargetK
 }  // namespace
 
 const NameList& TargetNames() {
-  static const NameList names = [] {
-    NameList v;
-    for (TargetKind k : kTargets) v.push_back(TargetName(k));
-    return v;
-  }();
+  static const NameList names = NamesOf(kTargets, TargetName);
   return names;
 }
 

@@ -14,6 +14,14 @@ using NameList = std::vector<std::string>;
 /// Whether `name` is one of `names` (exact, case-sensitive, as the parsers compare).
 bool IsOneOf(const NameList& names, std::string_view name);
 
+/// The name of each of `items`: NamesOf(kTasks, TaskName), NamesOf(pads, [](auto& p) { return p.material; }).
+template <class Items, class Name>
+NameList NamesOf(const Items& items, Name name) {
+  NameList v;
+  for (const auto& item : items) v.emplace_back(name(item));
+  return v;
+}
+
 /// The names joined by `separator`, the last two by `last_separator` when one is given:
 /// JoinNames({"a", "b", "c"}) = "a, b, c"; JoinNames(…, " | ") = "a | b | c";
 /// JoinNames(…, ", ", " or ") = "a, b or c".

@@ -397,11 +397,7 @@ const std::vector<std::pair<std::string, ExperimentRun>>& Experiments() {
 }  // namespace
 
 const NameList& PositionExperimentNames() {
-  static const NameList names = [] {
-    NameList v;
-    for (const auto& e : Experiments()) v.push_back(e.first);
-    return v;
-  }();
+  static const NameList names = NamesOf(Experiments(), [](const auto& e) { return e.first; });
   return names;
 }
 

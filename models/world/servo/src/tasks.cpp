@@ -66,11 +66,7 @@ constexpr Task kTasks[] = {Task::kCenter2, Task::kCenter6, Task::kPosition6, Tas
 }  // namespace
 
 const NameList& TaskNames() {
-  static const NameList names = [] {
-    NameList v;
-    for (Task t : kTasks) v.push_back(TaskName(t));
-    return v;
-  }();
+  static const NameList names = NamesOf(kTasks, TaskName);
   return names;
 }
 
