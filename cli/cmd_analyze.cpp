@@ -2,10 +2,13 @@
 // first-contact force, pattern I/II/III, lift-off) and the study tables (README "Force analysis").
 // Exit 1 if any trial failed (each printed on stderr, and in trials.csv `status`).
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <tuple>
 
 #include "checks.hpp"
@@ -27,14 +30,20 @@ struct AnalyzeCliOptions {
 };
 
 // "I/N" -> (I, N).
-std::pair<int, int> ParseShard(const std::string& s) {
+// "I/N" with 0 <= I < N, both whole decimal numbers and nothing else ("1/2/3" and "0/1e9" were
+// read as 1/2 and 0/1); nullopt otherwise.
+std::optional<std::pair<int, int>> ParseShard(const std::string& s) {
   const auto slash = s.find('/');
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument(s);
-    return {std::stoi(s.substr(0, slash)), std::stoi(s.substr(slash + 1))};
-  } catch (const std::exception&) {
-    throw CLI::ValidationError("--shard", "expected I/N (e.g. 0/4), got '" + s + "'");
-  }
+  if (slash == std::string::npos) return std::nullopt;
+  auto whole = [](std::string_view t, int& v) {
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    return !t.empty() && ec == std::errc() && end == t.data() + t.size();
+  };
+  int i = 0, n = 0;
+  const std::string_view sv(s);
+  if (!whole(sv.substr(0, slash), i) || !whole(sv.substr(slash + 1), n) || i < 0 || i >= n)
+    return std::nullopt;
+  return std::pair{i, n};
 }
 
 void setup_analyze(CLI::App& app) {
@@ -49,7 +58,14 @@ void setup_analyze(CLI::App& app) {
   sub->add_option("--jobs", o->lib.jobs, "Worker threads (0 = all cores)")
       ->capture_default_str()
       ->check(AtLeast(0));
-  sub->add_option("--shard", o->shard, "Analyse only trials i with i % N == I (I/N, 0-based), for job arrays; join with `grasp merge`");
+  sub->add_option(
+         "--shard", o->shard,
+         "Analyse only trials i with i % N == I (I/N, 0 <= I < N), for job arrays; join with `grasp merge`")
+      ->check(CLI::Validator(
+          [](std::string& s) {
+            return ParseShard(s) ? std::string() : "expected I/N with 0 <= I < N (e.g. 0/4), got '" + s + "'";
+          },
+          "I/N"));
   sub->add_flag("--no-report", o->no_report, "Write the tables only (no figures, no index.html)");
   sub->add_flag("--no-video", o->no_video, "Ignore videos and markers.csv (force analysis only)");
   sub->add_option("--group-by", o->lib.group_by, "Condition keys for first_finger_counts.csv")->capture_default_str();
@@ -92,7 +108,7 @@ void setup_analyze(CLI::App& app) {
   sub->callback([o] {
     if (o->lowpass_hz > 0) o->lib.force.lowpass_hz = o->lowpass_hz;
     if (o->lowpass_order > 0) o->lib.force.lowpass_order = o->lowpass_order;
-    if (!o->shard.empty()) std::tie(o->lib.shard_index, o->lib.shard_count) = ParseShard(o->shard);
+    if (!o->shard.empty()) std::tie(o->lib.shard_index, o->lib.shard_count) = *ParseShard(o->shard);
     o->lib.use_video = !o->no_video;
     analysis::CheckResultsFolder(o->out, o->study);  // at once, not after the last trial
     const analysis::StudyResult r = analysis::AnalyzeStudy(o->study, o->lib);

@@ -192,7 +192,6 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
         << msg;
     EXPECT_FALSE(fs::exists(mixed / "trials.csv"));
   }
-  EXPECT_EQ(RunGrasp("analyze " + study.string() + " --shard 2/2 --out " + Temp("bad").string()), 3);
   EXPECT_EQ(RunGrasp("analyze " + study.string() + " --shard x --out " + Temp("bad2").string()), 2);
   for (const auto& d : {all, s0, s1, merged, Temp("mixed")}) fs::remove_all(d);
 }
@@ -213,6 +212,11 @@ TEST(GraspAnalyzeGolden, OptionValuesOutOfRangeAreUsageErrorsNamingTheOption) {
           {"--onset-k 0", "--onset-k: Value 0 is not above 0"},
           {"--pattern-settle-fraction 1", "--pattern-settle-fraction: Value 1 not in [0, 1)"},
           {"--jobs -1", "--jobs: Value -1 is below 0"},
+          // A shard outside 0 <= I < N was exit 3 from the analysis; "1/2/3" and "0/1e9" ran as
+          // shards 1/2 and 0/1 (the whole study).
+          {"--shard 2/2", "--shard: expected I/N with 0 <= I < N (e.g. 0/4), got '2/2'"},
+          {"--shard 1/2/3", "--shard: expected I/N with 0 <= I < N (e.g. 0/4), got '1/2/3'"},
+          {"--shard 0/1e9", "--shard: expected I/N with 0 <= I < N (e.g. 0/4), got '0/1e9'"},
       },
       "--out " + out.string());
   int rc = -1;
