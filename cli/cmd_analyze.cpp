@@ -30,22 +30,6 @@ struct AnalyzeCliOptions {
 };
 
 // "I/N" -> (I, N).
-// "I/N" with 0 <= I < N, both whole decimal numbers and nothing else ("1/2/3" and "0/1e9" were
-// read as 1/2 and 0/1); nullopt otherwise.
-std::optional<std::pair<int, int>> ParseShard(const std::string& s) {
-  const auto slash = s.find('/');
-  if (slash == std::string::npos) return std::nullopt;
-  auto whole = [](std::string_view t, int& v) {
-    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-    return !t.empty() && ec == std::errc() && end == t.data() + t.size();
-  };
-  int i = 0, n = 0;
-  const std::string_view sv(s);
-  if (!whole(sv.substr(0, slash), i) || !whole(sv.substr(slash + 1), n) || i < 0 || i >= n)
-    return std::nullopt;
-  return std::pair{i, n};
-}
-
 void setup_analyze(CLI::App& app) {
   auto o = std::make_shared<AnalyzeCliOptions>();
   auto& f = o->lib.force;
@@ -63,7 +47,8 @@ void setup_analyze(CLI::App& app) {
          "Analyse only trials i with i % N == I (I/N, 0 <= I < N), for job arrays; join with `grasp merge`")
       ->check(CLI::Validator(
           [](std::string& s) {
-            return ParseShard(s) ? std::string() : "expected I/N with 0 <= I < N (e.g. 0/4), got '" + s + "'";
+            return analysis::ParseShard(s) ? std::string()
+                                           : "expected I/N with 0 <= I < N (e.g. 0/4), got '" + s + "'";
           },
           "I/N"));
   sub->add_flag("--no-report", o->no_report, "Write the tables only (no figures, no index.html)");
@@ -108,7 +93,7 @@ void setup_analyze(CLI::App& app) {
   sub->callback([o] {
     if (o->lowpass_hz > 0) o->lib.force.lowpass_hz = o->lowpass_hz;
     if (o->lowpass_order > 0) o->lib.force.lowpass_order = o->lowpass_order;
-    if (!o->shard.empty()) std::tie(o->lib.shard_index, o->lib.shard_count) = *ParseShard(o->shard);
+    if (!o->shard.empty()) std::tie(o->lib.shard_index, o->lib.shard_count) = *analysis::ParseShard(o->shard);
     o->lib.use_video = !o->no_video;
     analysis::CheckResultsFolder(o->out, o->study);  // at once, not after the last trial
     const analysis::StudyResult r = analysis::AnalyzeStudy(o->study, o->lib);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <charconv>
 #include <exception>
+#include <limits>
 #include <system_error>
 
 #include "graspkit/analysis/csv.hpp"
@@ -374,10 +375,23 @@ StudyResult ReadTrialsCsv(const std::filesystem::path& trials_csv) {
   return out;
 }
 
-StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs) {
+std::optional<std::pair<int, int>> ParseShard(std::string_view s) {
+  const auto slash = s.find('/');
+  if (slash == std::string_view::npos) return std::nullopt;
+  auto whole = [](std::string_view t, int& v) {
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    return !t.empty() && ec == std::errc() && end == t.data() + t.size();
+  };
+  int i = 0, n = 0;
+  if (!whole(s.substr(0, slash), i) || !whole(s.substr(slash + 1), n) || i < 0 || i >= n) return std::nullopt;
+  return std::pair{i, n};
+}
+
+StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs, bool allow_partial) {
   if (dirs.empty()) throw InputError("grasp merge", "no shard folders given");
   StudyResult out;
-  std::vector<std::string> seen_shards;
+  std::vector<int> seen_shards;  // I of each shard, all of one split N = out.shard_count
+  std::filesystem::path first_run_yaml;
   for (std::size_t k = 0; k < dirs.size(); ++k) {
     const auto run_yaml = dirs[k] / "run.yaml";
     const YAML::Node run = LoadYamlFile(run_yaml);
@@ -390,7 +404,14 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs) {
       out.toolkit = toolkit;
       out.name = Get<std::string>(run, "name", run_yaml.string());
       out.experiment = Get<std::string>(run, "experiment", run_yaml.string());
-      out.object_mass_g = std::stod(Get<std::string>(run, "object_mass_g", run_yaml.string()));
+      // Written with FormatNumber: "" for an unknown mass.
+      const std::string mass = Get<std::string>(run, "object_mass_g", run_yaml.string());
+      out.object_mass_g = std::numeric_limits<double>::quiet_NaN();
+      if (!mass.empty()) {
+        const auto [end, ec] = std::from_chars(mass.data(), mass.data() + mass.size(), out.object_mass_g);
+        if (ec != std::errc() || end != mass.data() + mass.size())
+          throw InputError(run_yaml.string(), 0, "object_mass_g", "expected a number, got '" + mass + "'");
+      }
       if (const YAML::Node g = run["group_by"])
         for (const auto& v : g) out.group_by.push_back(v.as<std::string>());
     } else if (study != out.study_dir.string()) {
@@ -400,9 +421,21 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs) {
                        "shard analysed by '" + toolkit + "', the first shard by '" + out.toolkit + "'");
     }
     const std::string shard = GetOr<std::string>(run, "shard", run_yaml.string(), "0/1");
-    if (std::find(seen_shards.begin(), seen_shards.end(), shard) != seen_shards.end())
+    const auto in = ParseShard(shard);
+    if (!in)
+      throw InputError(run_yaml.string(), 0, "shard", "expected I/N with 0 <= I < N, got '" + shard + "'");
+    if (k == 0) {
+      out.shard_count = in->second;
+      first_run_yaml = run_yaml;
+    } else if (in->second != out.shard_count) {
+      throw InputError(run_yaml.string(), 0, "shard",
+                       "shard " + shard + " is one of " + std::to_string(in->second) + ", " +
+                           first_run_yaml.string() + "'s one of " + std::to_string(out.shard_count) +
+                           " (shards of different splits)");
+    }
+    if (std::find(seen_shards.begin(), seen_shards.end(), in->first) != seen_shards.end())
       throw InputError(run_yaml.string(), 0, "shard", "shard " + shard + " given twice");
-    seen_shards.push_back(shard);
+    seen_shards.push_back(in->first);
     for (const auto& key : part.condition_keys)
       if (std::find(out.condition_keys.begin(), out.condition_keys.end(), key) == out.condition_keys.end()) out.condition_keys.push_back(key);
     for (auto& t : part.trials) out.trials.push_back(std::move(t));
@@ -411,6 +444,21 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs) {
   for (std::size_t i = 1; i < out.trials.size(); ++i)
     if (out.trials[i].trial == out.trials[i - 1].trial)
       throw InputError((dirs.front() / "trials.csv").string(), 0, "trial", "trial '" + out.trials[i].trial + "' is in two shards");
+  if (static_cast<int>(seen_shards.size()) == out.shard_count) {
+    out.shard_index = 0;  // the whole run
+    out.shard_count = 1;
+  } else if (allow_partial && dirs.size() == 1) {
+    out.shard_index = seen_shards.front();
+  } else {
+    std::string missing;
+    for (int i = 0; i < out.shard_count; ++i)
+      if (std::find(seen_shards.begin(), seen_shards.end(), i) == seen_shards.end())
+        missing += (missing.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(out.shard_count);
+    throw InputError(
+        "grasp merge", 0, "shard",
+        "shard" + std::string(out.shard_count - static_cast<int>(seen_shards.size()) > 1 ? "s " : " ") +
+            missing + " missing: give all " + std::to_string(out.shard_count) + " shards of the run");
+  }
   return out;
 }
 

@@ -371,16 +371,8 @@ ReportSummary WriteReportFromResults(const std::filesystem::path& results_dir, c
   }
   // The results as `grasp merge` reads them (one folder = one shard), so the per-trial figures
   // can go back to the study's recordings named in run.yaml, when that folder is still there.
-  analysis::StudyResult r = analysis::MergeShards({results_dir});
-  const std::string shard = GetOr<std::string>(LoadYamlFile(run_yaml), "shard", run_yaml.string(), "0/1");
-  if (const auto slash = shard.find('/'); slash != std::string::npos) {
-    try {
-      r.shard_index = std::stoi(shard.substr(0, slash));
-      r.shard_count = std::stoi(shard.substr(slash + 1));
-    } catch (const std::exception&) {
-      throw InputError(run_yaml.string(), 0, "shard", "expected I/N, got '" + shard + "'");
-    }
-  }
+  // allow_partial: a shard's folder keeps its I/N.
+  const analysis::StudyResult r = analysis::MergeShards({results_dir}, /*allow_partial=*/true);
   ReportSummary s = WriteAnalysisReport(r, results_dir, title);
   return s;
 }

@@ -32,6 +32,16 @@ std::string ErrorOf(const ForceLog& log, const ForceAnalysisOptions& o = {}) {
 }
 bool OneLine(const std::string& s) { return !s.empty() && s.find('\n') == std::string::npos; }
 
+// --shard and run.yaml's shard: I/N, whole numbers, 0 <= I < N, nothing else (std::stoi read
+// "1/2/3" as 1/2 and "0/1e9" as 0/1).
+TEST(ParseShard, TakesWholeNumbersWithILessThanNOnly) {
+  EXPECT_EQ(ParseShard("0/1"), (std::pair{0, 1}));
+  EXPECT_EQ(ParseShard("3/16"), (std::pair{3, 16}));
+  for (const char* bad : {"", "/", "1", "1/", "/2", "2/2", "3/2", "-1/2", "0/0", "0/-1", "1/2/3", "0/1e9",
+                          " 1/2", "1/2 ", "+1/2", "1.0/2", "a/b", "0/99999999999"})
+    EXPECT_FALSE(ParseShard(bad).has_value()) << "'" << bad << "'";
+}
+
 TEST(ForceBadInput, NoContactAtAll) {
   auto log = Base();
   NoiseOnly(log.index_N, 1);

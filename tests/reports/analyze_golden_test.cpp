@@ -169,6 +169,27 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
   EXPECT_NE(Slurp(all / "index.html").find("figures/marker_disp_S1-01.png"), std::string::npos);
   // The same shard twice is refused (exit 3), and a bad shard spec is a usage error (exit 2).
   EXPECT_EQ(RunGrasp("merge " + s0.string() + " " + s0.string() + " --out " + Temp("dup").string()), 3);
+  // A set that is not the whole run is refused: merging shard 0/2 alone wrote half the study as
+  // "shard: 0/1", and 0/2 with 1/3 failed on a duplicate trial instead of the split.
+  {
+    int rc = -1;
+    const fs::path part = Temp("part"), s13 = Temp("s13");
+    std::string said = graspkit::test::RunGrasp("merge " + s0.string() + " --out " + part.string(), &rc);
+    EXPECT_EQ(rc, 3) << said;
+    EXPECT_EQ(said, "grasp: grasp merge: shard: shard 1/2 missing: give all 2 shards of the run\n");
+    EXPECT_FALSE(fs::exists(part));
+    ASSERT_EQ(RunGrasp("analyze " + study.string() + " --no-report --shard 1/3 --out " + s13.string()), 0);
+    said = graspkit::test::RunGrasp("merge " + s0.string() + " " + s13.string() + " --out " + part.string(),
+                                    &rc);
+    EXPECT_EQ(rc, 3) << said;
+    EXPECT_EQ(said, "grasp: " + (s13 / "run.yaml").string() + ": shard: shard 1/3 is one of 3, " +
+                        (s0 / "run.yaml").string() + "'s one of 2 (shards of different splits)\n");
+    EXPECT_FALSE(fs::exists(part));
+    // `grasp report` on one shard's folder is still a report of that shard.
+    ASSERT_EQ(RunGrasp("report " + s13.string()), 0);
+    EXPECT_TRUE(fs::exists(s13 / "index.html"));
+    fs::remove_all(s13);
+  }
   // run.yaml names the build that analysed the trials; the merged results keep it, the page shows
   // it, and shards from two builds are not merged (exit 3, naming the shard's file and the field).
   const std::string run0 = Slurp(s0 / "run.yaml");

@@ -2,7 +2,10 @@
 // `grasp analyze STUDY --out DIR`: analyse every trial of a study in parallel (TBB) and write the
 // study tables. One bad trial gets status = its error and the rest go on.
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "graspkit/analysis/force_events.hpp"
@@ -53,7 +56,14 @@ void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesys
 /// Condition keys are the columns between `subject` and `status`.
 StudyResult ReadTrialsCsv(const std::filesystem::path& trials_csv);
 /// Joins shard result folders (each with trials.csv and run.yaml) into one StudyResult, trials
-/// sorted by id; refuses shards of different studies and duplicate trials.
-StudyResult MergeShards(const std::vector<std::filesystem::path>& shard_dirs);
+/// sorted by id; refuses shards of different studies or builds, of different splits (0/2 with
+/// 1/3), a shard given twice, duplicate trials, and — unless `allow_partial` — a set that is not
+/// the whole run (0/4 and 1/4 without 2/4 and 3/4). The result is shard 0/1 when the set is whole;
+/// with allow_partial (`grasp report` reading one shard folder back) it keeps the shard's I/N.
+StudyResult MergeShards(const std::vector<std::filesystem::path>& shard_dirs, bool allow_partial = false);
+
+/// "I/N" → {I, N} for whole decimal numbers with 0 <= I < N and nothing else ("1/2/3", "0/1e9",
+/// " 1/2" are not shards); nullopt otherwise. `--shard` and run.yaml's `shard` are read by it.
+std::optional<std::pair<int, int>> ParseShard(std::string_view text);
 
 }  // namespace graspkit::analysis
