@@ -14,12 +14,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-#include <yaml-cpp/yaml.h>
 
 #include "graspkit/analysis/study.hpp"
 #include "graspkit/datasets/frame_renderer.hpp"
@@ -719,18 +720,10 @@ bool StudyGeneratorOptions::Validate(std::string* why) const {
   return true;
 }
 
-GenerateStudyResult GenerateStudy(const StudyGeneratorOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  std::string why;
-  if (!o.Validate(&why)) throw InputError("grasp generate", why);
-  CheckOutputFolder(o.out, "out");
-  if (fs::exists(o.out)) {
-    const bool empty = fs::is_empty(o.out);
-    bool generated = false;
-    if (!empty && fs::exists(o.out / "study.yaml")) generated = ReadFile(o.out / "study.yaml").find("generated_by:") != std::string::npos;
-    if (!empty && !generated)
-      throw InputError(o.out.string(), "out: folder exists, is not empty and is not a generated study (refusing to write into it)");
-  }
+namespace {
+// Writes the study into o.out (created; an existing generated study there is overwritten in
+// place, trial by trial).
+GenerateStudyResult GenerateInto(const StudyGeneratorOptions& o, std::chrono::steady_clock::time_point t0) {
   CreateOutputFolder(o.out, "out");
   // Trials run in parallel; OpenCV's own thread pool inside blur/colour conversion only adds
   // waiting on a loaded machine. Restored on exit.
@@ -784,6 +777,51 @@ GenerateStudyResult GenerateStudy(const StudyGeneratorOptions& o) {
   for (auto f : frames) result.frames += f;
   result.bytes = FolderBytes(o.out);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+}  // namespace
+
+GenerateStudyResult GenerateStudy(const StudyGeneratorOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string why;
+  if (!o.Validate(&why)) throw InputError("grasp generate", why);
+  CheckOutputFolder(o.out, "out");
+  if (!fs::exists(o.out) || fs::is_empty(o.out)) return GenerateInto(o, t0);
+  if (!fs::exists(o.out / "study.yaml") ||
+      ReadFile(o.out / "study.yaml").find("generated_by:") == std::string::npos)
+    throw InputError(
+        o.out.string(),
+        "out: folder exists, is not empty and is not a generated study (refusing to write into it)");
+  if (!o.only_trials.empty()) return GenerateInto(o, t0);  // a subset goes into the study in place
+  // Regenerating a whole study replaces it: the new one is written beside it and swapped in at
+  // the end, so no trial of the old run is left behind (a smaller run kept the old trial folders
+  // next to the new ones, with other truths) and a failure leaves the old study as it was.
+  fs::path target = o.out.lexically_normal();
+  if (!target.has_filename()) target = target.parent_path();
+  const std::string tag = "." + std::to_string(::getpid());
+  StudyGeneratorOptions fresh = o;
+  fresh.out = target.parent_path() / (target.filename().string() + ".generating" + tag);
+  const fs::path old = target.parent_path() / (target.filename().string() + ".replaced" + tag);
+  struct Cleanup {
+    fs::path path;
+    ~Cleanup() {
+      std::error_code ec;
+      if (!path.empty()) fs::remove_all(path, ec);
+    }
+  } cleanup{fresh.out};
+  fs::remove_all(fresh.out);
+  GenerateStudyResult result = GenerateInto(fresh, t0);
+  std::error_code ec;
+  fs::rename(target, old, ec);
+  if (ec) throw InputError(target.string(), 0, "out", "cannot move the old study aside: " + ec.message());
+  fs::rename(fresh.out, target, ec);
+  if (ec) {
+    std::error_code back;
+    fs::rename(old, target, back);
+    throw InputError(target.string(), 0, "out", "cannot move the new study into place: " + ec.message());
+  }
+  cleanup.path = old;  // the old study goes; the new one is in place
+  result.folder = o.out;
   return result;
 }
 

@@ -310,6 +310,49 @@ TEST(StudyGenerator, RefusesBadOptionsAndForeignFolders) {
   fs::remove_all(foreign);
 }
 
+// Regenerating a generated study replaces it whole: a smaller run used to leave the old trial
+// folders (other seed, other truths) beside its own, so the study held 20 trials of which 18 were
+// stale. Nothing of the swap is left beside it, and a regeneration that is refused leaves the old
+// study as it was.
+TEST(StudyGenerator, RegeneratingAStudyReplacesItWhole) {
+  const fs::path out = TempDir("replace");
+  auto o = Small("contact_force", out);
+  o.video = false;
+  o.subjects = 2;
+  GenerateStudy(o);
+  auto trials = [&] {
+    std::vector<std::string> ids;
+    for (const auto& e : fs::directory_iterator(out))
+      if (e.is_directory()) ids.push_back(e.path().filename().string());
+    std::sort(ids.begin(), ids.end());
+    return ids;
+  };
+  EXPECT_EQ(trials(), (std::vector<std::string>{"S1-01", "S1-02", "S2-01", "S2-02"}));
+  o.subjects = 1;
+  o.trials = 1;
+  o.seed = 9;
+  const GenerateStudyResult r = GenerateStudy(o);
+  EXPECT_EQ(r.trial_ids, (std::vector<std::string>{"S1-01"}));
+  EXPECT_EQ(trials(), (std::vector<std::string>{"S1-01"}));
+  // The same bytes as a generation into an empty folder.
+  const fs::path fresh = TempDir("replace_fresh");
+  o.out = fresh;
+  GenerateStudy(o);
+  const auto fa = FolderFiles(out), fb = FolderFiles(fresh);
+  ASSERT_EQ(fa.size(), fb.size());
+  for (const auto& [name, bytes] : fb) EXPECT_TRUE(fa.at(name) == bytes) << name;
+  for (const auto& e : fs::directory_iterator(out.parent_path()))
+    EXPECT_EQ(e.path().filename().string().rfind(out.filename().string() + ".", 0), std::string::npos)
+        << "left beside the study: " << e.path();
+  const std::string before = ReadFile(out / "study.yaml");
+  o.out = out;
+  o.fps = 1;  // refused: the old study stays
+  EXPECT_THROW(GenerateStudy(o), InputError);
+  EXPECT_EQ(ReadFile(out / "study.yaml"), before);
+  EXPECT_EQ(trials(), (std::vector<std::string>{"S1-01"}));
+  fs::remove_all(out), fs::remove_all(fresh);
+}
+
 // The shipped samples (datasets/<name>/) regenerate bit for bit from the command recorded in
 // their study.yaml (generated_by). Two trials per study are regenerated (first and last; every
 // trial has its own random streams, so a subset is identical to the full run); set
