@@ -24,7 +24,7 @@ void setup_merge(CLI::App& app) {
   sub->add_option("--out", o->out, "Merged results folder")->required();
   sub->add_flag("--no-report", o->no_report, "Write the tables only");
   sub->callback([o] {
-    CheckOutputFolder(o->out, "--out");
+    analysis::CheckResultsFolder(o->out, "");
     std::vector<std::filesystem::path> dirs(o->shards.begin(), o->shards.end());
     const analysis::StudyResult r = analysis::MergeShards(dirs);
     analysis::WriteStudyTables(r, o->out);

@@ -188,6 +188,13 @@ void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesys
         out_dir.string(), 0, field,
         "is inside the study folder " + study_dir.string() + "; outputs never go into an input folder");
   CheckOutputFolder(out_dir, field);
+  // The tables and figures replace an earlier run's; any other folder's files would be mixed in.
+  std::error_code ec;
+  if (std::filesystem::is_directory(out_dir, ec) && !std::filesystem::is_empty(out_dir, ec) &&
+      !std::filesystem::exists(out_dir / "run.yaml", ec))
+    throw InputError(
+        out_dir.string(), 0, field,
+        "folder exists, is not empty and holds no earlier results (run.yaml); refusing to write into it");
 }
 
 std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const std::filesystem::path& out_dir) {
@@ -279,6 +286,9 @@ std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const 
     }
     written.push_back(out_dir / "displacement.csv");
     WriteDisplacementCsv(written.back(), st, v);
+  } else {
+    std::error_code ec;  // not one of these results: an earlier run's table must not stay beside them
+    std::filesystem::remove(out_dir / "displacement.csv", ec);
   }
 
   // run.yaml: what these results are of, for `grasp report` and `grasp merge`.

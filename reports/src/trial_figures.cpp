@@ -349,8 +349,25 @@ std::vector<ReportFigure> WriteTrialFigures(const analysis::StudyResult& r, cons
 }  // namespace graspkit::reports
 
 namespace graspkit::reports {
+namespace {
+// The report owns results/figures/: the figures of an earlier report into the same folder go
+// first, so none is left that this one does not draw (an analysis of a displacement study, then
+// of a finger-motion study, kept the first one's displacement and per-trial figures).
+void ClearFigures(const std::filesystem::path& results_dir) {
+  std::error_code ec;
+  const auto dir = results_dir / "figures";
+  if (!std::filesystem::is_directory(dir, ec)) return;
+  std::vector<std::filesystem::path> old;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.is_regular_file() && (e.path().extension() == ".png" || e.path().extension() == ".svg"))
+      old.push_back(e.path());
+  for (const auto& p : old) std::filesystem::remove(p, ec);
+}
+}  // namespace
+
 ReportSummary WriteAnalysisReport(const analysis::StudyResult& r, const std::filesystem::path& results_dir,
                                   const std::string& title) {
+  ClearFigures(results_dir);
   ReportExtras extras;
   extras.title = !title.empty() ? title : "Study report: " + (r.name.empty() ? r.study_dir.filename().string() : r.name);
   extras.inputs = {{"study", r.study_dir.string()},
@@ -367,6 +384,7 @@ ReportSummary WriteReportFromResults(const std::filesystem::path& results_dir, c
   if (!std::filesystem::exists(run_yaml) || !std::filesystem::exists(results_dir / "trials.csv")) {
     ReportExtras extras;
     extras.title = title;
+    ClearFigures(results_dir);
     return WriteStudyReport(results_dir, extras);  // tables from another tool: summary figures only
   }
   // The results as `grasp merge` reads them (one folder = one shard), so the per-trial figures

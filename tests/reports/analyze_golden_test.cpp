@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -147,6 +148,42 @@ TEST(GraspAnalyzeGolden, EveryShippedSampleGivesItsFilesFiguresAndPage) {
     for (const auto& e : fs::directory_iterator(data / c.study)) EXPECT_NE(e.path().filename(), "index.html");
     fs::remove_all(out);
   }
+}
+
+// A results folder analysed again holds the new results only: the analysis of a displacement
+// study, then of a finger-motion study, into one --out kept the first one's displacement.csv
+// (Table 5.2 of the other study) and its figures. A non-empty folder that holds no earlier
+// results (run.yaml) is refused before any work, and nothing is written into it.
+TEST(GraspAnalyzeGolden, AnalysingAgainIntoAResultsFolderLeavesNothingOfTheEarlierRun) {
+  const fs::path data = fs::path(GRASPKIT_SOURCE_DIR) / "datasets";
+  const fs::path out = Temp("again");
+  ASSERT_EQ(RunGrasp("analyze " + (data / "displacement").string() + " --out " + out.string()), 0);
+  ASSERT_TRUE(fs::exists(out / "displacement.csv"));
+  ASSERT_TRUE(fs::exists(out / "figures" / "displacement.png"));
+  ASSERT_EQ(RunGrasp("analyze " + (data / "finger_motion").string() + " --out " + out.string()), 0);
+  EXPECT_FALSE(fs::exists(out / "displacement.csv"));
+  const fs::path fresh = Temp("again_fresh");
+  ASSERT_EQ(RunGrasp("analyze " + (data / "finger_motion").string() + " --out " + fresh.string()), 0);
+  auto names = [](const fs::path& d) {
+    std::vector<std::string> v;
+    for (const auto& e : fs::recursive_directory_iterator(d)) v.push_back(fs::relative(e.path(), d).string());
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  EXPECT_EQ(names(out), names(fresh));  // the same files as an analysis into a new folder
+  const fs::path foreign = Temp("foreign");
+  fs::create_directories(foreign);
+  std::ofstream(foreign / "notes.txt") << "mine\n";
+  int rc = -1;
+  const std::string said = graspkit::test::RunGrasp(
+      "analyze " + (data / "finger_motion").string() + " --out " + foreign.string(), &rc);
+  EXPECT_EQ(rc, 3) << said;
+  EXPECT_EQ(said,
+            "grasp: " + foreign.string() +
+                ": --out: folder exists, is not empty and holds no earlier results (run.yaml); refusing to "
+                "write into it\n");
+  EXPECT_EQ(names(foreign), (std::vector<std::string>{"notes.txt"}));
+  for (const auto& d : {out, fresh, foreign}) fs::remove_all(d);
 }
 
 TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {

@@ -46,9 +46,10 @@ StudyResult AnalyzeStudy(const std::filesystem::path& study_dir, const AnalyzeOp
 /// Returns the paths.
 std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& result, const std::filesystem::path& out_dir);
 
-/// Throws InputError (naming `field`) unless `out_dir` can hold results: CheckOutputFolder, and not
-/// inside `study_dir` (outputs never go into an input folder; "" = no study). The CLI calls it
-/// before the analysis, so a bad --out is told at once rather than after the last trial.
+/// Throws InputError (naming `field`) unless `out_dir` can hold results: CheckOutputFolder, not
+/// inside `study_dir` (outputs never go into an input folder; "" = no study), and new, empty or
+/// an earlier results folder (with run.yaml), whose tables and figures are replaced. The CLI calls
+/// it before the analysis, so a bad --out is told at once rather than after the last trial.
 void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesystem::path& study_dir,
                         const std::string& field = "--out");
 
