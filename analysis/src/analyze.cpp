@@ -192,9 +192,9 @@ void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesys
   std::error_code ec;
   if (std::filesystem::is_directory(out_dir, ec) && !std::filesystem::is_empty(out_dir, ec) &&
       !std::filesystem::exists(out_dir / "run.yaml", ec))
-    throw InputError(
-        out_dir.string(), 0, field,
-        "folder exists, is not empty and holds no earlier results (run.yaml); refusing to write into it");
+    throw InputError(out_dir.string(), 0, field,
+                     "folder exists, is not empty and holds no earlier results (run.yaml); refusing to write "
+                     "into it (give a new or empty one)");
 }
 
 std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const std::filesystem::path& out_dir) {

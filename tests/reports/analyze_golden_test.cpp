@@ -181,7 +181,7 @@ TEST(GraspAnalyzeGolden, AnalysingAgainIntoAResultsFolderLeavesNothingOfTheEarli
   EXPECT_EQ(said,
             "grasp: " + foreign.string() +
                 ": --out: folder exists, is not empty and holds no earlier results (run.yaml); refusing to "
-                "write into it\n");
+                "write into it (give a new or empty one)\n");
   EXPECT_EQ(names(foreign), (std::vector<std::string>{"notes.txt"}));
   for (const auto& d : {out, fresh, foreign}) fs::remove_all(d);
 }
