@@ -3,6 +3,7 @@
 // error naming the option and the names it takes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -110,6 +111,26 @@ TEST(PositionCli, HelpListsEveryNameTheOptionsAccept) {
            "joints | camera",
        })
     EXPECT_NE(help.find(line), std::string::npos) << line << "\n" << help;
+}
+
+// A folder positioned into again holds the new job's files only: a --start 1 job, then a
+// --start 2 job, left runs/center2_B_start1.csv beside the second summary.csv (and an
+// experiment's table beside a task's summary).
+TEST(PositionCli, PositioningAgainIntoAFolderLeavesNothingOfTheEarlierJob) {
+  const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_position_again";
+  std::filesystem::remove_all(dir);
+  int rc = -1;
+  std::string said = RunGrasp("position --experiment table3.1 --quick --out '" + dir.string() + "'", &rc);
+  ASSERT_TRUE(std::filesystem::exists(dir / "table3.1.csv")) << said;
+  said = RunGrasp("position --task center2 --start 2 --out '" + dir.string() + "'", &rc);
+  EXPECT_EQ(rc, 0) << said;
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files.push_back(std::filesystem::relative(e.path(), dir).string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"cost_per_move.png", "cost_per_move.svg",
+                                             "runs/center2_B_start2.csv", "summary.csv"}));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
