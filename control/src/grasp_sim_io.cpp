@@ -221,6 +221,20 @@ SimulateRun RunSimulate(const SimulateRequest& req) {
   SimulateRun run;
   run.results = RunSweep(model, entries, req.options, req.jobs, !req.sweep.empty());
   CreateOutputFolder(req.out, "out");
+  // The folder holds this run's results only: an earlier run's time series go first, at the top
+  // and in each sweep entry's folder (a sweep entry that now fails kept its earlier timeseries.csv;
+  // a single run after a sweep kept the sweep's folders). Only our files go; a folder left empty too.
+  {
+    std::error_code ec;
+    for (const char* f : {"timeseries.csv", "events.csv"}) std::filesystem::remove(req.out / f, ec);
+    std::vector<std::filesystem::path> dirs;
+    for (const auto& e : std::filesystem::directory_iterator(req.out, ec))
+      if (e.is_directory()) dirs.push_back(e.path());
+    for (const auto& d : dirs) {
+      for (const char* f : {"timeseries.csv", "events.csv"}) std::filesystem::remove(d / f, ec);
+      if (std::filesystem::is_empty(d, ec)) std::filesystem::remove(d, ec);
+    }
+  }
   for (std::size_t k = 0; k < entries.size(); ++k) {
     run.names.push_back(entries[k].name);
     if (!run.results[k].ok()) ++run.failed;

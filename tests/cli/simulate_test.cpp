@@ -171,6 +171,40 @@ TEST(SimulateCli, ASweepSummarySaysWhichFingersTouched) {
   EXPECT_NE(out.find("both: ok  lag 42.22 ms  dv 4.13 mm/s"), std::string::npos) << out;
 }
 
+// A folder simulated into again holds the new run's files only: after a sweep with figures, a
+// single run with --no-figures kept the sweep's folders and the figures of the sweep beside its
+// own CSV files. A sweep entry that now fails keeps no time series of an earlier run.
+TEST(SimulateCli, SimulatingAgainIntoAFolderLeavesNothingOfTheEarlierRun) {
+  const auto dir = std::filesystem::temp_directory_path() / "graspkit_cli_simulate_again";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "s.yaml") << "format: grasp-scenarios/1\nscenarios:\n  - {name: a, duration_s: 0.3}\n"
+                                   "  - {name: b, duration_s: 0.3}\n";
+  int rc = -1;
+  std::string said = graspkit::test::RunGrasp("simulate --sweep s.yaml --out out", &rc, dir.string());
+  ASSERT_EQ(rc, 0) << said;
+  ASSERT_TRUE(std::filesystem::exists(dir / "out" / "b" / "timeseries.csv"));
+  ASSERT_TRUE(std::filesystem::exists(dir / "out" / "forces.png"));
+  std::ofstream(dir / "out" / "notes.txt") << "mine\n";  // not ours: it stays
+  said = graspkit::test::RunGrasp("simulate --no-figures --out out", &rc, dir.string());
+  ASSERT_EQ(rc, 0) << said;
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir / "out"))
+    files.push_back(std::filesystem::relative(e.path(), dir / "out").string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"events.csv", "metrics.csv", "notes.txt", "timeseries.csv"}));
+  // A sweep whose entry b cannot run (a negative mass): b/ holds nothing of the first sweep.
+  said = graspkit::test::RunGrasp("simulate --no-figures --sweep s.yaml --out out2", &rc, dir.string());
+  ASSERT_EQ(rc, 0) << said;
+  std::ofstream(dir / "s.yaml") << "format: grasp-scenarios/1\nscenarios:\n  - {name: a, duration_s: 0.3}\n"
+                                   "  - {name: b, duration_s: 0.3, object: {mass_g: -1}}\n";
+  said = graspkit::test::RunGrasp("simulate --no-figures --sweep s.yaml --out out2", &rc, dir.string());
+  EXPECT_EQ(rc, 1) << said;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out2" / "a" / "timeseries.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out2" / "b")) << said;
+  std::filesystem::remove_all(dir);
+}
+
 // An option value out of its range is a usage error (exit 2, as the README says) naming the option,
 // its value and the bounds as written, before anything is read or written; the bounds are the
 // library's own (SimOptions::IsValid), which still refuses them with exit 3 for a caller of the API.
