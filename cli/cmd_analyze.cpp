@@ -36,7 +36,8 @@ void setup_analyze(CLI::App& app) {
   auto* sub = app.add_subcommand("analyze", "Analyse a study: force events (contact, first finger, first-contact "
                                             "force, patterns I/II/III, lift-off), video (displacement, finger "
                                             "motion); write the tables, figures and index.html");
-  sub->add_option("STUDY", o->study, "Study folder (holding study.yaml); never written to")->required();
+  sub->add_option("STUDY", o->study, "Study folder (holding study.yaml), or its study.yaml; never written to")
+      ->required();
   sub->add_option("--out", o->out, "Output folder for trials.csv, first_finger_counts.csv, patterns.csv, "
                                    "first_force.csv")->required();
   sub->add_option("--jobs", o->lib.jobs, "Worker threads (0 = all cores)")

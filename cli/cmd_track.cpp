@@ -26,7 +26,8 @@ struct TrackCliOptions {
 void setup_track(CLI::App& app) {
   auto opt = std::make_shared<TrackCliOptions>();
   auto* sub = app.add_subcommand("track", "Track markers and LED states in overhead videos → markers.csv, leds.csv");
-  sub->add_option("INPUT", opt->input, "A video file (with --study), or a study folder")->required();
+  sub->add_option("INPUT", opt->input, "A video file (with --study), or a study folder or its study.yaml")
+      ->required();
   sub->add_option("--out", opt->out, "Output folder")->required();
   sub->add_option("--study", opt->study, "Study folder or study.yaml giving the camera spec (for a single video)");
   sub->add_option("--polarity", opt->track.polarity,
@@ -46,7 +47,7 @@ void setup_track(CLI::App& app) {
   sub->callback([opt] {
     opt->track.use_container_timestamps = !opt->no_container_time;
     if (const auto e = opt->track.Validate(); !e.empty()) throw InputError("grasp track", 0, "options", e);
-    const fs::path in = opt->input, out = opt->out;
+    const fs::path in = analysis::StudyFolderOf(opt->input), out = opt->out;  // a study.yaml: its study
     std::error_code ec;
     if (fs::exists(out, ec) && fs::exists(in, ec) && fs::equivalent(in, out, ec))
       throw InputError(out.string(), "--out must not be the input folder (inputs are never written to)");

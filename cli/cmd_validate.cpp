@@ -19,7 +19,7 @@ void setup_validate(CLI::App& app) {
   auto opt = std::make_shared<ValidateOptions>();
   auto* sub = app.add_subcommand("validate", "Check a study folder (study.yaml, trial.yaml, forces/markers/leds CSV, "
                                              "videos) and list every problem");
-  sub->add_option("STUDY", opt->study, "Study folder (holding study.yaml)")->required();
+  sub->add_option("STUDY", opt->study, "Study folder (holding study.yaml), or its study.yaml")->required();
   sub->callback([opt] {
     const analysis::StudyValidation v = analysis::ValidateStudyFolder(opt->study);
     for (const auto& p : v.problems) std::cout << p << "\n";

@@ -102,7 +102,8 @@ TrialResult AnalyzeTrial(const StudySpec& study, const TrialSpec& trial, const A
   return r;
 }
 
-StudyResult AnalyzeStudy(const std::filesystem::path& study_dir, const AnalyzeOptions& options) {
+StudyResult AnalyzeStudy(const std::filesystem::path& study_path, const AnalyzeOptions& options) {
+  const std::filesystem::path study_dir = StudyFolderOf(study_path);  // the folder, or its study.yaml
   options.Validate();
   Study study = LoadStudy(study_dir);
   if (options.shard_count > 1) {
@@ -183,10 +184,11 @@ bool Inside(const std::filesystem::path& child, const std::filesystem::path& par
 
 void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesystem::path& study_dir,
                         const std::string& field) {
-  if (!study_dir.empty() && Inside(out_dir, study_dir))
+  const std::filesystem::path folder = study_dir.empty() ? study_dir : StudyFolderOf(study_dir);
+  if (!folder.empty() && Inside(out_dir, folder))
     throw InputError(
         out_dir.string(), 0, field,
-        "is inside the study folder " + study_dir.string() + "; outputs never go into an input folder");
+        "is inside the study folder " + folder.string() + "; outputs never go into an input folder");
   CheckOutputFolder(out_dir, field);
   // The tables and figures replace an earlier run's; any other folder's files would be mixed in.
   std::error_code ec;

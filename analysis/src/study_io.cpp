@@ -449,7 +449,14 @@ TrialSpec ReadTrial(const fs::path& trial_folder) {
   return ParseTrial(trial_folder, pr);
 }
 
-Study LoadStudy(const fs::path& folder) {
+fs::path StudyFolderOf(const fs::path& path) {
+  std::error_code ec;
+  if (path.filename() != "study.yaml" || !fs::is_regular_file(path, ec)) return path;
+  return path.has_parent_path() ? path.parent_path() : fs::path(".");
+}
+
+Study LoadStudy(const fs::path& study) {
+  const fs::path folder = StudyFolderOf(study);
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) throw InputError(folder.string(), "not a study folder (expected a folder holding study.yaml)");
   Problems pr(true);
@@ -459,7 +466,8 @@ Study LoadStudy(const fs::path& folder) {
   return s;
 }
 
-StudyValidation ValidateStudyFolder(const fs::path& folder) {
+StudyValidation ValidateStudyFolder(const fs::path& study_path) {
+  const fs::path folder = StudyFolderOf(study_path);
   StudyValidation v;
   Problems pr(false);
   std::error_code ec;

@@ -28,6 +28,22 @@ fs::path TempDir(const std::string& tag) {
   return d;
 }
 
+// A study may be named by its folder or by its study.yaml (`grasp analyze s/study.yaml` was
+// "not a study folder"); both read the same study, and anything else is left as given.
+TEST(LoadStudy, TheStudyYamlNamesItsFolder) {
+  const fs::path tiny = kData / "good" / "tiny";
+  EXPECT_EQ(StudyFolderOf(tiny / "study.yaml"), tiny);
+  EXPECT_EQ(StudyFolderOf(tiny), tiny);
+  EXPECT_EQ(StudyFolderOf(tiny / "nonexistent" / "study.yaml"), tiny / "nonexistent" / "study.yaml");
+  EXPECT_EQ(StudyFolderOf(tiny / "t01" / "trial.yaml"), tiny / "t01" / "trial.yaml");
+  const Study a = LoadStudy(tiny), b = LoadStudy(tiny / "study.yaml");
+  EXPECT_EQ(b.spec.folder, a.spec.folder);
+  ASSERT_EQ(b.trials.size(), a.trials.size());
+  for (std::size_t i = 0; i < a.trials.size(); ++i) EXPECT_EQ(b.trials[i].id, a.trials[i].id);
+  EXPECT_EQ(ValidateStudyFolder(tiny / "study.yaml").problems, ValidateStudyFolder(tiny).problems);
+  EXPECT_EQ(ValidateStudyFolder(tiny / "study.yaml").trials, a.trials.size());
+}
+
 TEST(LoadStudy, ReadsTheHandWrittenStudy) {
   const Study s = LoadStudy(kData / "good" / "tiny");
   EXPECT_EQ(s.spec.name, "tiny");

@@ -186,6 +186,24 @@ TEST(GraspAnalyzeGolden, AnalysingAgainIntoAResultsFolderLeavesNothingOfTheEarli
   for (const auto& d : {out, fresh, foreign}) fs::remove_all(d);
 }
 
+// `grasp analyze STUDY/study.yaml` is `grasp analyze STUDY` (it was "not a study folder"): the
+// same tables and run.yaml, and an --out inside that study is still refused.
+TEST(GraspAnalyzeGolden, AStudyMayBeNamedByItsStudyYaml) {
+  const fs::path study = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "contact_force";
+  const fs::path a = Temp("by_yaml"), b = Temp("by_folder");
+  ASSERT_EQ(RunGrasp("analyze " + (study / "study.yaml").string() + " --no-report --out " + a.string()), 0);
+  ASSERT_EQ(RunGrasp("analyze " + study.string() + " --no-report --out " + b.string()), 0);
+  for (const char* f : {"trials.csv", "first_force.csv", "run.yaml"})
+    EXPECT_EQ(Slurp(a / f), Slurp(b / f)) << f;
+  int rc = -1;
+  const std::string said = graspkit::test::RunGrasp(
+      "analyze " + (study / "study.yaml").string() + " --out " + (study / "results").string(), &rc);
+  EXPECT_EQ(rc, 3) << said;
+  EXPECT_NE(said.find("--out: is inside the study folder " + study.string()), std::string::npos) << said;
+  EXPECT_FALSE(fs::exists(study / "results"));
+  for (const auto& d : {a, b}) fs::remove_all(d);
+}
+
 TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
   const fs::path study = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "contact_force";
   const fs::path all = Temp("all"), s0 = Temp("s0"), s1 = Temp("s1"), merged = Temp("merged");

@@ -38,7 +38,8 @@ TrialResult AnalyzeTrial(const StudySpec& study, const TrialSpec& trial, const A
 
 /// Loads the study and analyses all trials. Throws InputError only for problems of the study as a
 /// whole (unreadable study.yaml, bad options, a cut-off override ≥ Nyquist).
-StudyResult AnalyzeStudy(const std::filesystem::path& study_dir, const AnalyzeOptions& options);
+/// `study` is the study folder or its study.yaml (StudyFolderOf).
+StudyResult AnalyzeStudy(const std::filesystem::path& study, const AnalyzeOptions& options);
 
 /// Writes trials.csv, first_finger_counts.csv, patterns.csv, first_force.csv, displacement.csv
 /// (when any trial has a displacement) and run.yaml (the study and shard) into out_dir

@@ -45,6 +45,10 @@ struct StudyValidation {
   std::string Summary(const std::filesystem::path& folder) const;
 };
 
+/// The study folder a path names: the folder itself, or the folder of a study.yaml given instead
+/// (`grasp analyze my-study/study.yaml` is `grasp analyze my-study`). Every reader below takes both.
+std::filesystem::path StudyFolderOf(const std::filesystem::path& path);
+
 /// Reads study.yaml (and each trial.yaml). Trials are the sub-folders holding a trial.yaml.
 Study LoadStudy(const std::filesystem::path& folder);
 /// Every problem in the study, one line each: `file:line: field: what was expected`.
