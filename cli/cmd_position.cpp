@@ -16,9 +16,9 @@ namespace {
 /// Figures: cost per move for every run (Fig. 4.17/4.18; log10 because the cost falls by decades)
 /// and, for the 24-goal test, the pose error per goal (Fig. 4.13/4.14).
 void WriteFigures(const world::PositionJob& job, const world::PositionJobResult& r) {
-  std::error_code ec;  // an earlier job's figures go first (the other kind would stay)
-  for (const char* stem : {"cost_per_move", "pose_error_position_per_goal", "pose_error_angle_per_goal"})
-    for (const char* ext : {".png", ".svg"}) std::filesystem::remove(job.out / (std::string(stem) + ext), ec);
+  // An earlier job's figures go first (the other kind would stay).
+  RemoveOwnFiles(job.out, {"cost_per_move", "pose_error_position_per_goal", "pose_error_angle_per_goal"},
+                 {".png", ".svg"});
   if (r.runs.empty()) return;
   const bool goals = job.experiment == "goals24" || (job.experiment.empty() && job.task == "goals24");
   if (!goals) {

@@ -226,12 +226,12 @@ SimulateRun RunSimulate(const SimulateRequest& req) {
   // a single run after a sweep kept the sweep's folders). Only our files go; a folder left empty too.
   {
     std::error_code ec;
-    for (const char* f : {"timeseries.csv", "events.csv"}) std::filesystem::remove(req.out / f, ec);
+    RemoveOwnFiles(req.out, {"timeseries", "events"}, {".csv"});
     std::vector<std::filesystem::path> dirs;
     for (const auto& e : std::filesystem::directory_iterator(req.out, ec))
       if (e.is_directory()) dirs.push_back(e.path());
     for (const auto& d : dirs) {
-      for (const char* f : {"timeseries.csv", "events.csv"}) std::filesystem::remove(d / f, ec);
+      RemoveOwnFiles(d, {"timeseries", "events"}, {".csv"});
       if (std::filesystem::is_empty(d, ec)) std::filesystem::remove(d, ec);
     }
   }

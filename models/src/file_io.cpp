@@ -139,28 +139,36 @@ fs::path ResolveInside(const fs::path& folder, const std::string& name, const st
   return folder / norm;
 }
 
-void CheckOutputFolder(const fs::path& folder, const std::string& field) {
+namespace {
+// What stops `folder` from being an output folder, "" if nothing; `it` names the folder itself in
+// the message ("it" for the folder the user gave, its path for the folder of a file they gave).
+std::string OutputFolderProblem(const fs::path& folder, const std::string& it) {
   std::error_code ec;
-  if (folder.empty()) throw InputError("options", 0, field, "an output folder is required");
   const auto status = fs::status(folder, ec);
   if (fs::exists(status)) {
-    if (!fs::is_directory(status)) throw InputError(folder.string(), 0, field, "exists and is not a folder");
+    if (!fs::is_directory(status))
+      return it.empty() ? "exists and is not a folder" : it + " is a file, not a folder";
     if (::access(folder.c_str(), W_OK | X_OK) != 0)
-      throw InputError(folder.string(), 0, field,
-                       std::string("cannot write into it (") + std::strerror(errno) + ")");
-    return;
+      return "cannot write into " + (it.empty() ? std::string("it") : it) + " (" + std::strerror(errno) + ")";
+    return "";
   }
   // The nearest existing path above: create_directories would have to make the rest.
   // Named as the user gave the path (relative stays relative; "" is the working folder).
   fs::path above = folder.parent_path();
   while (!above.empty() && above.has_relative_path() && !fs::exists(above, ec)) above = above.parent_path();
   if (above.empty()) above = ".";
-  if (!fs::exists(above, ec)) return;  // nothing above exists: CreateOutputFolder says why
-  if (!fs::is_directory(above, ec))
-    throw InputError(folder.string(), 0, field, above.string() + " is a file, not a folder");
+  if (!fs::exists(above, ec)) return "";  // nothing above exists: CreateOutputFolder says why
+  if (!fs::is_directory(above, ec)) return above.string() + " is a file, not a folder";
   if (::access(above.c_str(), W_OK | X_OK) != 0)
-    throw InputError(folder.string(), 0, field,
-                     "cannot write into " + above.string() + " (" + std::strerror(errno) + ")");
+    return "cannot write into " + above.string() + " (" + std::strerror(errno) + ")";
+  return "";
+}
+}  // namespace
+
+void CheckOutputFolder(const fs::path& folder, const std::string& field) {
+  if (folder.empty()) throw InputError("options", 0, field, "an output folder is required");
+  if (const std::string why = OutputFolderProblem(folder, ""); !why.empty())
+    throw InputError(folder.string(), 0, field, why);
 }
 
 void CreateOutputFolder(const fs::path& folder, const std::string& field) {
@@ -175,16 +183,27 @@ void CheckOutputFile(const fs::path& file, const std::string& field) {
   if (file.empty()) throw InputError("options", 0, field, "an output file is required");
   if (fs::is_directory(file, ec))
     throw InputError(file.string(), 0, field, "is a folder; expected a file name");
-  const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
   // The folder's problems are the file's: name the file the user gave.
-  try {
-    CheckOutputFolder(folder, field);
-  } catch (const InputError& e) {
-    throw InputError(file.string(), 0, field,
-                     e.message() == "exists and is not a folder"
-                         ? folder.string() + " is a file, not a folder"
-                         : e.message());
-  }
+  const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  if (const std::string why = OutputFolderProblem(folder, folder.string()); !why.empty())
+    throw InputError(file.string(), 0, field, why);
+}
+
+void RemoveOwnFiles(const fs::path& folder, std::initializer_list<std::string_view> names,
+                    std::initializer_list<std::string_view> extensions) {
+  std::error_code ec;
+  for (const auto name : names)
+    for (const auto ext : extensions) fs::remove(folder / (std::string(name) + std::string(ext)), ec);
+}
+
+void RemoveFilesWithExtensions(const fs::path& folder, std::initializer_list<std::string_view> extensions) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return;
+  std::vector<fs::path> old;  // collected first: removing while iterating is unspecified
+  for (const auto& e : fs::directory_iterator(folder, ec))
+    for (const auto ext : extensions)
+      if (e.is_regular_file(ec) && e.path().extension() == ext) old.push_back(e.path());
+  for (const auto& p : old) fs::remove(p, ec);
 }
 
 }  // namespace graspkit

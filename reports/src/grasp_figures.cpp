@@ -1,5 +1,7 @@
 #include "graspkit/reports/grasp_figures.hpp"
 
+#include "graspkit/models/file_io.hpp"
+
 #include <cmath>
 
 #include "graspkit/control/gains.hpp"
@@ -90,10 +92,8 @@ std::vector<std::filesystem::path> WriteGraspFigures(const std::filesystem::path
 control::SimulateRun SimulateWithFigures(const control::SimulateRequest& request, bool figures) {
   control::SimulateRun run = control::RunSimulate(request);
   // An earlier run's figures go too (with --no-figures they stayed beside the new CSV files).
-  std::error_code ec;
-  for (const char* stem : {"positions", "velocities", "forces", "object", "impact_peaks"})
-    for (const char* ext : {".png", ".svg"})
-      std::filesystem::remove(request.out / (std::string(stem) + ext), ec);
+  RemoveOwnFiles(request.out, {"positions", "velocities", "forces", "object", "impact_peaks"},
+                 {".png", ".svg"});
   if (figures) {
     const control::Gains gains = request.gains.empty() ? control::Gains{} : control::LoadGains(request.gains);
     for (auto& f : WriteGraspFigures(request.out, run.names, run.results, gains)) run.written.push_back(f);

@@ -354,14 +354,7 @@ namespace {
 // first, so none is left that this one does not draw (an analysis of a displacement study, then
 // of a finger-motion study, kept the first one's displacement and per-trial figures).
 void ClearFigures(const std::filesystem::path& results_dir) {
-  std::error_code ec;
-  const auto dir = results_dir / "figures";
-  if (!std::filesystem::is_directory(dir, ec)) return;
-  std::vector<std::filesystem::path> old;
-  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
-    if (e.is_regular_file() && (e.path().extension() == ".png" || e.path().extension() == ".svg"))
-      old.push_back(e.path());
-  for (const auto& p : old) std::filesystem::remove(p, ec);
+  RemoveFilesWithExtensions(results_dir / "figures", {".png", ".svg"});
 }
 }  // namespace
 

@@ -3,6 +3,7 @@
 // half-written), bounded reads, and a CSV writer with round-trip-exact numbers.
 #include <cstddef>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,6 +32,14 @@ void CheckOutputFolder(const std::filesystem::path& folder, const std::string& f
 void CreateOutputFolder(const std::filesystem::path& folder, const std::string& field);
 /// The same for an output file: `file` is not a folder, and its folder passes CheckOutputFolder.
 void CheckOutputFile(const std::filesystem::path& file, const std::string& field);
+
+/// An earlier run's outputs, so a folder written into again holds this run's files only (errors
+/// ignored; a file that is not there is fine): `folder/<name><ext>` for each name and extension.
+void RemoveOwnFiles(const std::filesystem::path& folder, std::initializer_list<std::string_view> names,
+                    std::initializer_list<std::string_view> extensions);
+/// Every regular file directly in `folder` whose extension (".png") is one of `extensions`.
+void RemoveFilesWithExtensions(const std::filesystem::path& folder,
+                               std::initializer_list<std::string_view> extensions);
 
 /// Shortest decimal text that parses back to exactly `v` (std::to_chars); "" for NaN.
 std::string FormatNumber(double v);

@@ -339,13 +339,8 @@ void WriteAll(const PositionJob& job, PositionJobResult& out) {
   // The folder holds this job's results only: an earlier job's traces and experiment tables go
   // first (a --start 1 job, then a --start 2 job, left runs/…_start1.csv beside the second's
   // summary.csv).
+  RemoveFilesWithExtensions(job.out / "runs", {".csv"});
   std::error_code ec;
-  if (std::filesystem::is_directory(job.out / "runs", ec)) {
-    std::vector<std::filesystem::path> old;
-    for (const auto& e : std::filesystem::directory_iterator(job.out / "runs", ec))
-      if (e.path().extension() == ".csv") old.push_back(e.path());
-    for (const auto& p : old) std::filesystem::remove(p, ec);
-  }
   for (const auto& name : PositionExperimentNames())
     if (name != job.experiment) std::filesystem::remove(job.out / (name + ".csv"), ec);
   CsvWriter summary({"label", "task", "method", "cost", "target", "space", "start", "status", "success",
