@@ -178,9 +178,17 @@ VideoForceAlignment AlignVideoToForces(const VideoTrialResult& v, std::optional<
 }
 
 namespace {
+// A trial that fails now must not show an earlier run's tables; a study's trial folder left
+// empty goes too (`remove_folder`; a single video's --out folder is the user's and stays).
+void RemoveTrack(const fs::path& out, bool remove_folder) {
+  RemoveOwnFiles(out, {"markers", "leds"}, {".csv"});
+  std::error_code ec;
+  if (remove_folder && fs::is_directory(out, ec) && fs::is_empty(out, ec)) fs::remove(out, ec);
+}
+
 TrackedTrial WriteTrack(const VideoTrack& v, const fs::path& out, const std::string& id) {
   // Both tables are built in memory first, then each written atomically: a failure never leaves
-  // a half-written file (a failed trial leaves none at all).
+  // a half-written file, and a failed trial leaves none at all (RemoveTrack).
   WriteMarkers(out / "markers.csv", v.markers);
   WriteLeds(out / "leds.csv", v.leds);
   TrackedTrial t;
@@ -193,8 +201,12 @@ TrackedTrial WriteTrack(const VideoTrack& v, const fs::path& out, const std::str
 }  // namespace
 
 TrackedTrial TrackOneVideo(const fs::path& video, const StudySpec& study, const fs::path& out, const TrackOptions& o) {
-  const auto v = TrackVideo(video, study, o);
-  return WriteTrack(v, out, video.stem().string());
+  try {
+    return WriteTrack(TrackVideo(video, study, o), out, video.stem().string());
+  } catch (...) {
+    RemoveTrack(out, false);
+    throw;
+  }
 }
 
 std::vector<TrackedTrial> TrackStudy(const fs::path& folder, const fs::path& out, const TrackOptions& o, bool progress) {
@@ -211,6 +223,7 @@ std::vector<TrackedTrial> TrackStudy(const fs::path& folder, const fs::path& out
       auto r = WriteTrack(TrackVideo(*t.video, study.spec, o), out / t.id, t.id);
       res.push_back(r);
     } catch (const std::exception& e) {
+      RemoveTrack(out / t.id, true);
       TrackedTrial bad;
       bad.trial = t.id;
       bad.status = e.what();

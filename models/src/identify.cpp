@@ -12,6 +12,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <numeric>
 #include <sstream>
@@ -21,6 +22,38 @@
 
 namespace graspkit::models {
 namespace {
+
+const std::vector<std::string> kPlotColumns = {"t_s", "u_V", "x_mm", "x_sim_mm", "f_N", "f_sim_N"};
+
+// An earlier `--plot` run's files in the folder, so it holds this run's logs only (a log fitted
+// before, and no longer, kept its curves; a log now without force kept its force figure). A set
+// is known by its CSV, `<log>_fit.csv` or `<log>_validation.csv` with this header; then it and
+// its figures `<log>_<suffix>_{x,f}.{png,svg}` go. Other files in the folder are not touched.
+void RemoveEarlierPlots(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  std::string header;
+  for (const auto& c : kPlotColumns) header += (header.empty() ? "" : ",") + c;
+  std::vector<fs::path> sets;  // collected first: removing while iterating is unspecified
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const fs::path& p = e.path();
+    const std::string stem = p.stem().string();
+    const bool named = stem.ends_with("_fit") || stem.ends_with("_validation");
+    if (!named || p.extension() != ".csv" || !e.is_regular_file(ec)) continue;
+    std::ifstream in(p);
+    std::string first;
+    std::getline(in, first);
+    if (!first.empty() && first.back() == '\r') first.pop_back();
+    if (first == header) sets.push_back(p);
+  }
+  for (const auto& csv : sets) {
+    const fs::path base = csv.parent_path() / csv.stem();
+    RemoveOwnFiles(base.parent_path(), {base.filename().string() + "_x", base.filename().string() + "_f"},
+                   {".png", ".svg"});
+    fs::remove(csv, ec);
+  }
+}
 
 constexpr int kTheta = 9;  // size of the parameter block (FittableFingerParams)
 constexpr int kZ = kFingerStateSize;
@@ -866,8 +899,9 @@ IdentifyResult RunIdentify(const IdentifyRun& run) {
                            std::to_string(opt.substeps) + ", loss " + opt.loss;
   WriteFingerModel(run.out, m);
   if (!run.plot_dir.empty()) {
+    RemoveEarlierPlots(run.plot_dir);
     auto write = [&](const LogFit& lf, const std::string& suffix) {
-      CsvWriter w({"t_s", "u_V", "x_mm", "x_sim_mm", "f_N", "f_sim_N"});
+      CsvWriter w(kPlotColumns);
       for (std::size_t k = 0; k < lf.t_s.size(); ++k) {
         w.Row().Add(lf.t_s[k]).Add(lf.u_V[k]).Add(lf.x_m[k] * 1e3).Add(lf.x_sim_m[k] * 1e3);
         if (lf.f_N.empty())

@@ -313,6 +313,16 @@ TEST(GraspTrack, StudyToMarkersAndLedsAndBadTrialSkipped) {
                           " --study " + d.string() + " --out " + (out / "one").string() + " > /dev/null 2>&1";
   EXPECT_EQ(WEXITSTATUS(std::system(one.c_str())), 0);
   EXPECT_TRUE(fs::exists(out / "one" / "markers.csv"));
+  // Tracked again after t01's video went bad: its earlier tables do not stay as if it had been
+  // tracked (the study's trial folder goes; a single video's --out folder stays, emptied).
+  WriteText(d / "t01" / "video.avi", "garbage too");
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 1);
+  EXPECT_FALSE(fs::exists(out / "t01"));
+  EXPECT_EQ(WEXITSTATUS(std::system(one.c_str())), 3);  // the video is bad input
+  EXPECT_TRUE(fs::is_directory(out / "one"));
+  EXPECT_FALSE(fs::exists(out / "one" / "markers.csv"));
+  EXPECT_FALSE(fs::exists(out / "one" / "leds.csv"));
+  WriteDisplacementVideo(d / "t01" / "video.avi", "MJPG", 2.0);
   const std::string nostudy = std::string(GRASPKIT_GRASP_EXE) + " track " + (d / "t01" / "video.avi").string() +
                               " --out " + (out / "two").string() + " > /dev/null 2>&1";
   EXPECT_EQ(WEXITSTATUS(std::system(nostudy.c_str())), 3);

@@ -35,6 +35,18 @@ TEST(GraspIdentify, FitsShippedLogsWritesModelAndPlots) {
   EXPECT_TRUE(fs::exists(d / "m.yaml"));
   for (const char* f : {"approach_fit.csv", "approach_fit_x.png", "approach_fit_f.svg", "validate_validation_x.png"})
     EXPECT_TRUE(fs::exists(d / "plots" / f)) << f;
+  // Into the same --plot folder with one log: the earlier logs' curves go, other files stay.
+  std::ofstream(d / "plots" / "notes_fit.csv") << "my own table\n";
+  std::ofstream(d / "plots" / "notes_fit_x.png") << "not identify's\n";
+  const std::string again = RunIdentifyCli(
+      kData + "chirp.csv --out " + (d / "m.yaml").string() + " --plot " + (d / "plots").string(), &rc);
+  EXPECT_EQ(rc, 0) << again;
+  for (const char* f :
+       {"chirp_fit.csv", "chirp_fit_x.png", "chirp_fit_f.svg", "notes_fit.csv", "notes_fit_x.png"})
+    EXPECT_TRUE(fs::exists(d / "plots" / f)) << f;
+  for (const char* f : {"approach_fit.csv", "approach_fit_x.png", "approach_fit_f.svg",
+                        "validate_validation.csv", "validate_validation_x.png", "validate_validation_f.svg"})
+    EXPECT_FALSE(fs::exists(d / "plots" / f)) << f;
   fs::remove_all(d);
 }
 
