@@ -462,10 +462,14 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs, bool all
   } else if (allow_partial && dirs.size() == 1) {
     out.shard_index = seen_shards.front();
   } else {
+    // The first few missing shards by name (a 1000-way split missing most would be a page).
+    constexpr int kNamed = 8;
     std::string missing;
+    int n_missing = 0;
     for (int i = 0; i < out.shard_count; ++i)
-      if (std::find(seen_shards.begin(), seen_shards.end(), i) == seen_shards.end())
+      if (std::find(seen_shards.begin(), seen_shards.end(), i) == seen_shards.end() && ++n_missing <= kNamed)
         missing += (missing.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(out.shard_count);
+    if (n_missing > kNamed) missing += " and " + std::to_string(n_missing - kNamed) + " more";
     throw InputError(
         "grasp merge", 0, "shard",
         "shard" + std::string(out.shard_count - static_cast<int>(seen_shards.size()) > 1 ? "s " : " ") +

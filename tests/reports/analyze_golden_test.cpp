@@ -233,6 +233,16 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
     EXPECT_EQ(rc, 3) << said;
     EXPECT_EQ(said, "grasp: grasp merge: shard: shard 1/2 missing: give all 2 shards of the run\n");
     EXPECT_FALSE(fs::exists(part));
+    // Many missing: the first eight by name, then a count (a 1000-way split would be a page).
+    const fs::path s012 = Temp("s012");
+    ASSERT_EQ(RunGrasp("analyze " + study.string() + " --no-report --shard 0/12 --out " + s012.string()), 0);
+    said = graspkit::test::RunGrasp("merge " + s012.string() + " --out " + part.string(), &rc);
+    EXPECT_EQ(rc, 3) << said;
+    EXPECT_EQ(said,
+              "grasp: grasp merge: shard: shards 1/12, 2/12, 3/12, 4/12, 5/12, 6/12, 7/12, 8/12 and 3 more "
+              "missing: "
+              "give all 12 shards of the run\n");
+    fs::remove_all(s012);
     ASSERT_EQ(RunGrasp("analyze " + study.string() + " --no-report --shard 1/3 --out " + s13.string()), 0);
     said = graspkit::test::RunGrasp("merge " + s0.string() + " " + s13.string() + " --out " + part.string(),
                                     &rc);
