@@ -9,6 +9,7 @@ namespace {
 using detail::LineOf;
 using detail::Num;
 using detail::Read;
+using detail::RejectUnknownKeys;
 using detail::RequireMap;
 
 void ReadPid(const YAML::Node& sec, const std::string& name, const std::string& file, PidGains& g) {
@@ -83,6 +84,18 @@ Gains GainsFromYaml(const YAML::Node& doc, const std::string& file, const Gains&
   Gains g = base;
   for (const char* s : {"provenance", "controller", "approach", "first_contact", "grip", "positioning"})
     RequireMap(doc[s], s, file);
+  RejectUnknownKeys(
+      doc, "", {"format", "provenance", "controller", "approach", "first_contact", "grip", "positioning"},
+      file);
+  RejectUnknownKeys(doc["controller"], "controller", {"period_s", "u_max_V"}, file);
+  RejectUnknownKeys(doc["approach"], "approach",
+                    {"mode", "kp", "ki", "kd", "alpha_d", "alpha_v", "aim_mm", "voltage_V"}, file);
+  RejectUnknownKeys(doc["first_contact"], "first_contact", {"threshold_N", "hold_N", "kp", "ki", "kd"}, file);
+  RejectUnknownKeys(doc["grip"], "grip",
+                    {"kp", "ki", "kd", "beta_d", "beta_f", "position", "target_N", "tolerance", "settle_s"},
+                    file);
+  RejectUnknownKeys(doc["positioning"], "positioning",
+                    {"centering_gain", "simplex", "servo", "max_moves", "handoff_tolerance_mm"}, file);
   if (const YAML::Node p = doc["provenance"]) {
     g.provenance.clear();
     for (const auto& kv : p) g.provenance[kv.first.as<std::string>()] = kv.second.IsScalar() ? kv.second.as<std::string>() : "";

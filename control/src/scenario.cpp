@@ -10,6 +10,7 @@ namespace {
 using detail::LineOf;
 using detail::Num;
 using detail::Read;
+using detail::RejectUnknownKeys;
 using detail::RequireMap;
 
 // The reason is "<field>: <what>", so callers without a file still read one line; readers put the
@@ -91,6 +92,20 @@ Scenario ScenarioFromYaml(const YAML::Node& doc, const std::string& file, const 
   }
   Scenario s = base;
   for (const char* k : {"object", "table", "start", "pads", "motor_mismatch", "sensors"}) RequireMap(doc[k], k, file);
+  RejectUnknownKeys(doc, "",
+                    {"format", "name", "object", "table", "start", "pads", "motor_mismatch", "sensors",
+                     "seed", "duration_s"},
+                    file);
+  RejectUnknownKeys(doc["object"], "object",
+                    {"width_mm", "mass_g", "height_mm", "contact_height_mm", "offset_mm"}, file);
+  RejectUnknownKeys(doc["table"], "table", {"mu_static", "mu_kinetic"}, file);
+  RejectUnknownKeys(doc["start"], "start", {"d1_mm", "d2_mm"}, file);
+  RejectUnknownKeys(doc["pads"], "pads", {"finger1", "finger2"}, file);
+  RejectUnknownKeys(doc["motor_mismatch"], "motor_mismatch", {"k_t_scale", "R_scale", "friction_scale"},
+                    file);
+  RejectUnknownKeys(
+      doc["sensors"], "sensors",
+      {"gauge_lowpass_hz", "gauge_noise_N", "vision_rate_hz", "vision_latency_s", "vision_noise_mm"}, file);
   Read(doc, "", "name", file, s.name);
   const YAML::Node o = doc["object"];
   Read(o, "object", "width_mm", file, s.width_mm);

@@ -118,6 +118,22 @@ TEST(Gains, BadInputNamesFileLineAndField) {
                InputError);
   EXPECT_NO_THROW(LoadGains(TempFile("fast.yaml", "format: grasp-gains/1\ncontroller: {period_s: 1e-5}\n")));
   EXPECT_THROW(LoadGains(TempFile("mode.yaml", "format: grasp-gains/1\napproach: {mode: warp}\n")), InputError);
+  // A misspelt key was read as "not given": the default kp ran without a word.
+  EXPECT_EQ(error_of("kpp.yaml", "format: grasp-gains/1\napproach:\n  kp: 300\n  kpp: 400\n"),
+            "4 approach.kpp: unknown key (expected one of mode, kp, ki, kd, alpha_d, alpha_v, aim_mm or "
+            "voltage_V)");
+  EXPECT_EQ(
+      error_of("top.yaml", "format: grasp-gains/1\ngirp: {kp: 1}\n"),
+      "2 girp: unknown key (expected one of format, provenance, controller, approach, first_contact, grip or "
+      "positioning)");
+  EXPECT_EQ(error_of("ctl.yaml", "format: grasp-gains/1\ncontroller: {period: 0.02}\n"),
+            "2 controller.period: unknown key (expected one of period_s or u_max_V)");
+  EXPECT_EQ(
+      error_of("pos.yaml", "format: grasp-gains/1\npositioning:\n  max_move: 5\n"),
+      "3 positioning.max_move: unknown key (expected one of centering_gain, simplex, servo, max_moves or "
+      "handoff_tolerance_mm)");
+  // Free-form provenance and the positioning module's own sections are not checked here.
+  EXPECT_NO_THROW(LoadGains(TempFile("free.yaml", "format: grasp-gains/1\nprovenance: {anything: 1}\n")));
 }
 
 }  // namespace

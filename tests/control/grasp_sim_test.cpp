@@ -568,6 +568,19 @@ TEST(GraspSim, SweepGoesOnPastABadEntry) {
   EXPECT_EQ(res[0].status, SimStatus::kInputError);
   EXPECT_TRUE(res[1].ok()) << res[1].message;
   EXPECT_EQ(res[1].scenario, "short");
+  // A misspelt key in an entry or its gains is that entry's error, at the entry's line.
+  std::ofstream(dir / "k.yaml") << "format: grasp-scenarios/1\nscenarios:\n  - {name: ok}\n"
+                                   "  - {name: typo, object: {mas_g: 500}}\n"
+                                   "  - {name: gtypo, gains: {grip: {targetN: 2}}}\n";
+  const auto typos = LoadSweep(dir / "k.yaml", Scenario{}, Gains{});
+  ASSERT_EQ(typos.size(), 3u);
+  EXPECT_FALSE(typos[0].error);
+  ASSERT_TRUE(typos[1].error);
+  EXPECT_EQ(typos[1].error->line(), 4u);
+  EXPECT_EQ(typos[1].error->field(), "object.mas_g");
+  ASSERT_TRUE(typos[2].error);
+  EXPECT_EQ(typos[2].error->line(), 5u);
+  EXPECT_EQ(typos[2].error->field(), "gains.grip.targetN");
   // Duplicate names would overwrite each other's folders: refused.
   std::ofstream(dir / "d.yaml") << "format: grasp-scenarios/1\nscenarios:\n  - {name: a}\n  - {name: a}\n";
   EXPECT_THROW(LoadSweep(dir / "d.yaml", Scenario{}, Gains{}), InputError);

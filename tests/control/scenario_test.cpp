@@ -143,6 +143,22 @@ TEST(Scenario, NonsenseIsRefusedWithTheField) {
     EXPECT_EQ(e.field(), "start.d1_mm");
     EXPECT_EQ(e.line(), 3u);
   }
+  // A misspelt key was read as "not given": a 'mas_g: 500' object ran with the default 30 g.
+  try {
+    LoadScenario(TempFile("typo.yaml", "format: grasp-scenario/1\nobject:\n  width_mm: 50\n  mas_g: 500\n"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 4u);
+    EXPECT_EQ(e.field(), "object.mas_g");
+    EXPECT_EQ(e.message(),
+              "unknown key (expected one of width_mm, mass_g, height_mm, contact_height_mm or offset_mm)");
+  }
+  for (const char* text :
+       {"format: grasp-scenario/1\nduration: 2\n", "format: grasp-scenario/1\nsensors: {noise: 0}\n",
+        "format: grasp-scenario/1\npads: {finger3: gel}\n", "format: grasp-scenario/1\nstart: {d3_mm: 1}\n",
+        "format: grasp-scenario/1\ntable: {mu: 0.1}\n",
+        "format: grasp-scenario/1\nmotor_mismatch: {kt_scale: 1}\n"})
+    EXPECT_THROW(LoadScenario(TempFile("unknown.yaml", text)), InputError) << text;
 }
 
 }  // namespace
