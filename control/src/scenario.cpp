@@ -147,6 +147,7 @@ Scenario ScenarioFromYaml(const YAML::Node& doc, const std::string& file, const 
 
 Scenario LoadScenario(const std::filesystem::path& path) {
   const YAML::Node doc = LoadYamlFile(path);
+  if (!doc.IsMap()) throw InputError(path.string(), 0, "", "expected a grasp-scenario/1 mapping");
   if (!doc["format"]) throw InputError(path.string(), 0, "format", "missing; expected 'grasp-scenario/1'");
   return ScenarioFromYaml(doc, path.string());
 }

@@ -307,8 +307,12 @@ control::PositionerOptions MakePositionerOptions(const TaskSetup& setup, const P
 PositioningSettings LoadPositioningSettings(const std::string& file) {
   PositioningSettings st;
   const YAML::Node root = LoadYamlFile(file);
+  if (!root.IsMap()) throw InputError(file, 0, "", "expected a grasp-gains/1 mapping");
   const YAML::Node pos = root["positioning"];
   if (!pos) throw InputError(file, 0, "positioning", "missing section");
+  if (!pos.IsMap())
+    throw InputError(file, static_cast<std::size_t>(pos.Mark().line + 1), "positioning",
+                     "expected a mapping");
   st.centering_gain = GetOr<double>(pos, "centering_gain", file, 0.0);
   st.max_moves = GetOr<int>(pos, "max_moves", file, 0);
   st.handoff_tolerance_mm = GetOr<double>(pos, "handoff_tolerance_mm", file, 0.0);
