@@ -58,6 +58,14 @@ TrialResult AnalyzeTrial(const StudySpec& study, const TrialSpec& trial, const A
       r.first_force_samples = ev.first_force_samples;
       r.notes = ev.notes;
       if (!ev.failure.empty()) r.status = OneLine(log.file + ": " + ev.failure);
+    } else if (!trial.video && !trial.markers_csv) {
+      // As `grasp validate` says it: such a trial was "ok" with every column empty.
+      throw InputError(
+          (trial.folder / "trial.yaml").string(), 0, "files",
+          "trial has no data: expected forces.csv, video.* or markers.csv in " + trial.folder.string());
+    } else if (!options.use_video) {
+      throw InputError((trial.folder / "trial.yaml").string(), 0, "files",
+                       "no forces.csv, and --no-video leaves its video/markers unread: nothing to analyse");
     } else {
       r.notes.push_back("no forces.csv: force events do not apply");
     }

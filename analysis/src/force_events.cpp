@@ -185,15 +185,20 @@ FingerContact DetectContact(std::span<const double> t, Channel& ch, double rate_
 
 }  // namespace
 
+void CheckRecordLength(const ForceLog& log, const ForcesSpec& spec, const ForceAnalysisOptions& o) {
+  const std::size_t n = log.t_s.size();
+  if (n < static_cast<std::size_t>(2 * o.baseline_min_samples))
+    throw InputError(log.file, 0, spec.time_column,
+                     "record has " + std::to_string(n) + " samples; at least " +
+                         std::to_string(2 * o.baseline_min_samples) + " are needed for a baseline and a contact");
+}
+
 ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const ForceAnalysisOptions& o_in) {
   const ForceAnalysisOptions& o = o_in;
   const std::size_t n = log.t_s.size();
   if (log.index_N.size() != n || log.thumb_N.size() != n)
     throw InputError(log.file, "index and thumb channels differ in length from the time column");
-  if (n < static_cast<std::size_t>(2 * o.baseline_min_samples))
-    throw InputError(log.file, 0, spec.time_column,
-                     "record has " + std::to_string(n) + " samples; at least " +
-                         std::to_string(2 * o.baseline_min_samples) + " are needed for a baseline and a contact");
+  CheckRecordLength(log, spec, o);
   double rate = log.rate_hz;
   if (!(rate > 0)) rate = static_cast<double>(n - 1) / (log.t_s.back() - log.t_s.front());
   ForceEvents ev;

@@ -10,6 +10,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "graspkit/analysis/csv.hpp"
+#include "graspkit/analysis/force_events.hpp"
 #include "graspkit/analysis/video_trial.hpp"
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
@@ -490,7 +491,8 @@ StudyValidation ValidateStudyFolder(const fs::path& study_path) {
                         "trial has no data: expected forces.csv, video.* or markers.csv in " + d.string()));
     if (t.forces_csv) {
       if (study.forces_valid) {
-        if (pr.Try([&] { ReadForceLog(study.spec, t); })) ++v.force_logs;
+        if (pr.Try([&] { CheckRecordLength(ReadForceLog(study.spec, t), *study.spec.forces, {}); }))
+          ++v.force_logs;
       } else if (study.yaml_ok && !study.forces_declared) {
         pr.Add(InputError(StudyYamlOf(study.spec), 0, "forces",
                           "missing; expected a forces: section (rate_hz, columns) to read " + t.forces_csv->string()));

@@ -8,6 +8,7 @@
 
 #include "graspkit/analysis/analyze.hpp"
 #include "graspkit/analysis/force_events.hpp"
+#include "graspkit/analysis/study_io.hpp"
 #include "graspkit/models/error.hpp"
 #include "synthetic_trials.hpp"
 
@@ -148,6 +149,39 @@ TEST(ForceBadInput, BatchGoesOnPastABadTrialAndExitsOne) {
                              (dir / "study" / "results").string() + " > /dev/null 2>&1";
   EXPECT_EQ(WEXITSTATUS(std::system(inside.c_str())), 3);
   EXPECT_FALSE(fs::exists(dir / "study" / "results"));
+}
+
+// A trial with no data file at all failed `grasp validate` but was "ok" in `grasp analyze`, with
+// every column empty; with --no-video a trial without forces.csv was "ok" the same way.
+TEST(ForceBadInput, ATrialWithNothingToAnalyseFailsAsValidateSays) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(GRASPKIT_BINARY_DIR) / "test-tmp" / "no-data";
+  fs::remove_all(dir);
+  synth::WriteSyntheticStudy(dir / "study", 3, 1.0, 7);
+  fs::remove(dir / "study" / "t0001" / "forces.csv");
+  AnalyzeOptions o;
+  o.progress = 0;
+  const auto r = AnalyzeStudy(dir / "study", o);
+  ASSERT_EQ(r.trials.size(), 3u);
+  EXPECT_EQ(r.failed(), 1u);
+  EXPECT_EQ(r.trials[1].status,
+            (dir / "study" / "t0001" / "trial.yaml").string() +
+                ": files: trial has no data: expected forces.csv, video.* or markers.csv in " +
+                (dir / "study" / "t0001").string());
+  const auto problems = ValidateStudy(dir / "study");
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0], r.trials[1].status);
+  EXPECT_TRUE(r.trials[0].ok() && r.trials[2].ok());
+  // Markers but no forces, and --no-video: nothing is analysed, so nothing is "ok".
+  std::ofstream(dir / "study" / "t0001" / "markers.csv") << "frame,t_s,marker,x_px,y_px,quality\n";
+  o.use_video = false;
+  const auto nv = AnalyzeStudy(dir / "study", o);
+  ASSERT_EQ(nv.trials.size(), 3u);
+  EXPECT_EQ(nv.trials[1].status,
+            (dir / "study" / "t0001" / "trial.yaml").string() +
+                ": files: no forces.csv, and --no-video leaves its video/markers unread: "
+                "nothing to analyse");
+  EXPECT_EQ(nv.failed(), 1u);
 }
 
 }  // namespace

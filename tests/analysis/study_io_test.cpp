@@ -78,23 +78,31 @@ TEST(LoadStudy, ReadsTheHandWrittenStudy) {
 TEST(ReadForceLog, CalibratesRawVoltChannels) {
   const Study s = LoadStudy(kData / "good" / "tiny");
   const ForceLog log = ReadForceLog(s.spec, s.trials[0]);
-  ASSERT_EQ(log.t_s.size(), 11u);
+  // 16 quiet samples (a few mN of noise, so `grasp analyze` finds a baseline), then a 0.1 s ramp.
+  ASSERT_EQ(log.t_s.size(), 26u);
   EXPECT_FALSE(log.shared_finger_channel);
   EXPECT_EQ(log.rate_hz, 100);
   ASSERT_EQ(log.table_N.size(), 2u);
-  for (std::size_t i = 0; i < 11; ++i) {
+  // Row 1 as written: index_N 0.0019, thumb_V 0.4995 → (0.4995 − 0.5) · 2 = −0.001 N, loads as given.
+  EXPECT_DOUBLE_EQ(log.index_N[0], 0.0019);
+  EXPECT_NEAR(log.thumb_N[0], -0.001, 1e-12);
+  EXPECT_DOUBLE_EQ(log.table_N[0][0], 0.9967);
+  EXPECT_DOUBLE_EQ(log.table_N[1][0], 1.4964);
+  for (std::size_t i = 0; i < 26; ++i) {
     EXPECT_DOUBLE_EQ(log.t_s[i], i / 100.0);
-    EXPECT_DOUBLE_EQ(log.index_N[i], 0.1 * i);
-    // thumb_V = 0.5 + 0.05 i  →  N = (V − 0.5) · 2 = 0.1 i
-    EXPECT_NEAR(log.thumb_N[i], 0.1 * i, 1e-12);
-    EXPECT_DOUBLE_EQ(log.table_N[0][i], 1.0 - 0.01 * i);
-    EXPECT_EQ(log.table_N[1][i], 1.5);
+    const double ramp = i < 16 ? 0.0 : 0.1 * static_cast<double>(i - 15);
+    EXPECT_NEAR(log.index_N[i], ramp, i < 16 ? 0.004 : 1e-12);
+    // thumb_V = 0.5 + 0.05 k on the ramp  →  N = (V − 0.5) · 2 = 0.1 k
+    EXPECT_NEAR(log.thumb_N[i], ramp, i < 16 ? 0.004 : 1e-12);
+    EXPECT_NEAR(log.table_N[1][i], 1.5, 0.005);
   }
   // The Windows-style log (BOM, CRLF, quoted header, an extra quoted column, blank tail).
   const ForceLog l2 = ReadForceLog(s.spec, s.trials[1]);
-  ASSERT_EQ(l2.t_s.size(), 11u);
-  EXPECT_DOUBLE_EQ(l2.t_s[0], 0.5);
-  EXPECT_NEAR(l2.thumb_N[10], (1.5 - 0.5) * 2.0, 1e-12);
+  ASSERT_EQ(l2.t_s.size(), 27u);
+  EXPECT_DOUBLE_EQ(l2.t_s[0], 0.34);
+  EXPECT_DOUBLE_EQ(l2.t_s[26], 0.6);
+  EXPECT_NEAR(l2.thumb_N[26], (1.5 - 0.5) * 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(l2.table_N[1][26], 1.2462);
 }
 
 TEST(ReadForceLog, NamesWhatIsMissing) {
@@ -213,6 +221,9 @@ const BadStudy kStudies[] = {
      "t01/leds.csv: led: 'thumb_object' (study.yaml camera.leds) has no row; the file names: index_object, "
      "object_table",
      1},
+    // As `grasp analyze` refuses it: validate passed a record analyze then failed for its length.
+    {"short_record",
+     "t01/forces.csv: t_s: record has 11 samples; at least 16 are needed for a baseline and a contact", 1},
     {"many_problems", "t02/markers.csv:3:11: row has 5 cells; the header has 6", 5},
 };
 
@@ -233,7 +244,8 @@ TEST(ValidateStudy, EveryBadStudyProblemIsOneLineNamingFileLineAndField) {
     // LoadStudy throws the first of them (data-file problems show only when the data is read).
     const std::string n = c.name;
     if (n != "many_problems" && n != "forces_missing_column" && n != "no_trials" && n != "no_data" &&
-        n != "forces_without_section" && n != "markers_unknown_name" && n != "leds_missing_name") {
+        n != "forces_without_section" && n != "markers_unknown_name" && n != "leds_missing_name" &&
+        n != "short_record") {
       EXPECT_THROW(LoadStudy(dir), InputError) << n;
     }
   }

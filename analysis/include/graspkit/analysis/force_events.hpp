@@ -122,4 +122,9 @@ struct ForceEvents {
 /// short for a baseline; returns events with `failure` set when no usable contact pair exists.
 ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const ForceAnalysisOptions& options);
 
+/// Throws InputError(log's file, time column) unless the record is long enough for AnalyzeForces
+/// (2 × baseline_min_samples: a baseline and a contact). `grasp validate` checks it with the
+/// default options, so a study it passes is not refused by `grasp analyze` for its length.
+void CheckRecordLength(const ForceLog& log, const ForcesSpec& spec, const ForceAnalysisOptions& options);
+
 }  // namespace graspkit::analysis
