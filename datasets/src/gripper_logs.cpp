@@ -9,10 +9,12 @@
 #include <random>
 #include <string>
 
+#include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
 #include "graspkit/models/finger.hpp"
 #include "graspkit/models/finger_model_io.hpp"
 #include "graspkit/models/finger_sim.hpp"
+#include "graspkit/models/names.hpp"
 #include "graspkit/models/yaml_io.hpp"
 
 namespace graspkit::datasets {
@@ -193,9 +195,36 @@ Generated Run(const LogSpec& spec, const FingerParams& truth, Rng& rng, double n
 
 }  // namespace
 
+namespace {
+// As with a study (GenerateStudy): --out is new, empty, or an earlier run's, known by its
+// truth.yaml (written last) or, for a run cut short before it, by holding nothing but the logs.
+// The logs were written into any folder, among whatever else it held.
+void CheckGripperFolder(const std::filesystem::path& out) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(out, ec) || fs::is_empty(out, ec)) return;
+  const fs::path truth = out / "truth.yaml";
+  if (fs::is_regular_file(truth, ec) &&
+      ReadFile(truth).find("format: grasp-gripper-truth/1") != std::string::npos)
+    return;
+  bool only_logs = true;
+  for (const auto& e : fs::directory_iterator(out, ec)) {
+    const std::string name = e.path().filename().string();
+    only_logs = only_logs && e.is_regular_file(ec) &&
+                IsOneOf({"chirp.csv", "prbs.csv", "steps.csv", "approach.csv", "validate.csv"}, name);
+  }
+  if (!only_logs)
+    throw InputError(
+        out.string(), 0, "--out",
+        "folder exists, is not empty and holds no earlier gripper logs (truth.yaml); refusing to write "
+        "into it (give a new or empty one)");
+}
+}  // namespace
+
 std::vector<std::filesystem::path> GenerateGripperLogs(const GripperLogOptions& options) {
   if (options.out.empty()) throw std::invalid_argument("gripper logs: no output folder");
   CheckOutputFolder(options.out, "out");
+  CheckGripperFolder(options.out);
   if (!(options.noise_scale >= 0) || !std::isfinite(options.noise_scale))
     throw std::invalid_argument("gripper logs: noise_scale must be >= 0");
   if (!(options.duration_scale > 0) || options.duration_scale > 100)

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
 #include "graspkit/models/identify.hpp"
 #include "graspkit/models/yaml_io.hpp"
@@ -81,4 +82,30 @@ TEST(GripperLogs, NoiseFreeLogsIdentifyWithin0p1Percent) {
   EXPECT_EQ(fitted, 5);
   EXPECT_GT(r.x_percent, 99.9);
   fs::remove_all(dir);
+}
+
+// --out is new, empty or an earlier run's (truth.yaml, or only the logs of a run cut short before
+// it): the logs were written into any folder, among whatever it held.
+TEST(GripperLogs, AFolderOfOtherFilesIsRefusedAnEarlierRunReplaced) {
+  const fs::path dir = TempDir("out");
+  datasets::GenerateGripperLogs({.seed = 7, .out = dir, .noise_scale = 1.0});
+  EXPECT_NO_THROW(datasets::GenerateGripperLogs({.seed = 8, .out = dir, .noise_scale = 1.0}));
+  EXPECT_NE(ReadFile(dir / "truth.yaml").find("seed: 8"), std::string::npos);
+  fs::remove(dir / "truth.yaml");  // a run cut short before its last file
+  EXPECT_NO_THROW(datasets::GenerateGripperLogs({.seed = 8, .out = dir, .noise_scale = 1.0}));
+  const fs::path other = TempDir("other");
+  WriteFileAtomic(other / "notes.txt", "mine\n");
+  try {
+    datasets::GenerateGripperLogs({.seed = 1, .out = other, .noise_scale = 1.0});
+    FAIL() << "a folder of other files must be refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--out");
+    EXPECT_EQ(e.message(),
+              "folder exists, is not empty and holds no earlier gripper logs (truth.yaml); refusing to write "
+              "into it "
+              "(give a new or empty one)");
+  }
+  EXPECT_FALSE(fs::exists(other / "chirp.csv"));
+  fs::remove_all(dir);
+  fs::remove_all(other);
 }
