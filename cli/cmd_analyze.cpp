@@ -99,7 +99,10 @@ void setup_analyze(CLI::App& app) {
     analysis::CheckResultsFolder(o->out, o->study);  // at once, not after the last trial
     const analysis::StudyResult r = analysis::AnalyzeStudy(o->study, o->lib);
     analysis::WriteStudyTables(r, o->out);
-    if (!o->no_report) reports::WriteAnalysisReport(r, o->out);
+    if (o->no_report)
+      reports::RemoveReport(o->out);
+    else
+      reports::WriteAnalysisReport(r, o->out);
     std::map<std::string, int> notes;
     for (const auto& t : r.trials) {
       if (!t.ok()) std::cerr << "grasp: trial " << t.trial << ": " << t.status << "\n";

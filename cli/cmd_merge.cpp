@@ -28,7 +28,10 @@ void setup_merge(CLI::App& app) {
     std::vector<std::filesystem::path> dirs(o->shards.begin(), o->shards.end());
     const analysis::StudyResult r = analysis::MergeShards(dirs);
     analysis::WriteStudyTables(r, o->out);
-    if (!o->no_report) reports::WriteAnalysisReport(r, o->out);
+    if (o->no_report)
+      reports::RemoveReport(o->out);
+    else
+      reports::WriteAnalysisReport(r, o->out);
     std::cout << "merged " << dirs.size() << " shards: " << r.trials.size() << " trials (" << r.failed()
               << " failed) -> " << o->out << "\n";
     if (r.failed() > 0) SetExitCode(kExitTrialsFailed);

@@ -22,6 +22,7 @@ void setup_report(CLI::App& app) {
   sub->add_option("--title", opt->title, "Page title (default: the study name)");
   sub->callback([opt] {
     const auto s = reports::WriteReportFromResults(opt->results_dir, opt->title);
+    for (const auto& n : s.notes) std::cerr << "grasp: note: " << n << "\n";
     std::cout << "report: " << s.figures << " figures, " << s.tables << " tables, " << s.failed_trials
               << " failed trial(s) -> " << (std::filesystem::path(opt->results_dir) / "index.html").string() << "\n";
   });

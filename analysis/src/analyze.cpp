@@ -304,7 +304,11 @@ std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const 
   // run.yaml: what these results are of, for `grasp report` and `grasp merge`.
   YAML::Emitter y;
   y << YAML::BeginMap << YAML::Key << "format" << YAML::Value << "grasp-results/1";
-  y << YAML::Key << "study" << YAML::Value << r.study_dir.string();
+  // Absolute: `grasp report` and `grasp merge` run from another folder still find the recordings
+  // (a relative path resolved only from where `analyze` ran; the per-trial figures were dropped).
+  std::error_code abs_ec;
+  const std::filesystem::path study_abs = std::filesystem::absolute(r.study_dir, abs_ec).lexically_normal();
+  y << YAML::Key << "study" << YAML::Value << (abs_ec ? r.study_dir : study_abs).string();
   y << YAML::Key << "name" << YAML::Value << r.name;
   y << YAML::Key << "experiment" << YAML::Value << r.experiment;
   y << YAML::Key << "object_mass_g" << YAML::Value << FormatNumber(r.object_mass_g);

@@ -358,6 +358,15 @@ void ClearFigures(const std::filesystem::path& results_dir) {
 }
 }  // namespace
 
+void RemoveReport(const std::filesystem::path& results_dir) {
+  ClearFigures(results_dir);
+  std::error_code ec;
+  std::filesystem::remove(results_dir / "index.html", ec);
+  if (std::filesystem::is_directory(results_dir / "figures", ec) &&
+      std::filesystem::is_empty(results_dir / "figures", ec))
+    std::filesystem::remove(results_dir / "figures", ec);
+}
+
 ReportSummary WriteAnalysisReport(const analysis::StudyResult& r, const std::filesystem::path& results_dir,
                                   const std::string& title) {
   ClearFigures(results_dir);
@@ -385,6 +394,11 @@ ReportSummary WriteReportFromResults(const std::filesystem::path& results_dir, c
   // allow_partial: a shard's folder keeps its I/N.
   const analysis::StudyResult r = analysis::MergeShards({results_dir}, /*allow_partial=*/true);
   ReportSummary s = WriteAnalysisReport(r, results_dir, title);
+  std::error_code ec;
+  if (!r.study_dir.empty() && !std::filesystem::exists(r.study_dir / "study.yaml", ec))
+    s.notes.push_back(run_yaml.string() + ": study: '" + r.study_dir.string() +
+                      "' is not there (moved, or a relative path from an older run.yaml): the per-trial "
+                      "figures are left out");
   return s;
 }
 }  // namespace graspkit::reports

@@ -186,6 +186,50 @@ TEST(GraspAnalyzeGolden, AnalysingAgainIntoAResultsFolderLeavesNothingOfTheEarli
   for (const auto& d : {out, fresh, foreign}) fs::remove_all(d);
 }
 
+// run.yaml names the study by its absolute path: `grasp report` from another folder drew 7 of the
+// 20 figures (the per-trial ones need the recordings, and a relative path did not resolve there),
+// silently. A study that is gone is said on stderr. And --no-report into an earlier results
+// folder removes that run's page and figures (they stayed beside the new tables).
+TEST(GraspAnalyzeGolden, ReportFromAnotherFolderFindsTheStudyAndNoReportLeavesNoOldPage) {
+  const fs::path data = fs::path(GRASPKIT_SOURCE_DIR) / "datasets";
+  const fs::path out = Temp("elsewhere"), copy = Temp("elsewhere_study");
+  fs::create_directories(copy);
+  fs::copy(data / "contact_force", copy / "contact_force", fs::copy_options::recursive);
+  int rc = -1;
+  graspkit::test::RunGrasp("analyze contact_force --out " + out.string(), &rc, copy.string());
+  ASSERT_EQ(rc, 0);
+  EXPECT_NE(Slurp(out / "run.yaml").find("study: " + (copy / "contact_force").string() + "\n"),
+            std::string::npos)
+      << Slurp(out / "run.yaml");
+  auto pngs = [](const fs::path& d) {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(d / "figures")) n += e.path().extension() == ".png";
+    return n;
+  };
+  const int figures = pngs(out);
+  EXPECT_GT(figures, 10);
+  std::string said =
+      graspkit::test::RunGrasp("report " + out.string(), &rc, fs::temp_directory_path().string());
+  EXPECT_EQ(rc, 0) << said;
+  EXPECT_EQ(pngs(out), figures);
+  EXPECT_TRUE(fs::exists(out / "figures" / "forces_S1-01.png"));
+  // The study moved away: the page is still written, and stderr says what it leaves out.
+  fs::rename(copy / "contact_force", copy / "moved");
+  said = graspkit::test::RunGrasp("report " + out.string(), &rc);
+  EXPECT_EQ(rc, 0) << said;
+  EXPECT_NE(said.find("grasp: note: " + (out / "run.yaml").string() + ": study: '" +
+                      (copy / "contact_force").string() + "' is not there"),
+            std::string::npos)
+      << said;
+  EXPECT_FALSE(fs::exists(out / "figures" / "forces_S1-01.png"));
+  // --no-report into it: the earlier page and figures go with the earlier tables.
+  ASSERT_EQ(RunGrasp("analyze " + (copy / "moved").string() + " --no-report --out " + out.string()), 0);
+  EXPECT_FALSE(fs::exists(out / "index.html"));
+  EXPECT_FALSE(fs::exists(out / "figures"));
+  EXPECT_TRUE(fs::exists(out / "trials.csv"));
+  for (const auto& d : {out, copy}) fs::remove_all(d);
+}
+
 // `grasp analyze STUDY/study.yaml` is `grasp analyze STUDY` (it was "not a study folder"): the
 // same tables and run.yaml, and an --out inside that study is still refused.
 TEST(GraspAnalyzeGolden, AStudyMayBeNamedByItsStudyYaml) {

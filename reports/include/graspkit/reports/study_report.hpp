@@ -37,6 +37,7 @@ struct ReportSummary {
   std::size_t figures = 0;  ///< figures the page shows (the caller's extras included)
   std::size_t tables = 0;
   std::size_t failed_trials = 0;
+  std::vector<std::string> notes;  ///< what the page leaves out and why (for stderr)
 };
 
 /// Tables the page shows when present, in this order (FORMATS.md names).

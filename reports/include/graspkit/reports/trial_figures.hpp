@@ -40,6 +40,9 @@ namespace graspkit::reports {
 /// merge` and `grasp demo` call after writing the tables.
 ReportSummary WriteAnalysisReport(const analysis::StudyResult& result, const std::filesystem::path& results_dir,
                                   const std::string& title = "");
+/// `--no-report` into an earlier results folder: its index.html and figures go, so the page of
+/// another run (its failures, its study) does not stay beside these tables.
+void RemoveReport(const std::filesystem::path& results_dir);
 /// `grasp report RESULTS_DIR`: with run.yaml (a `grasp analyze`/`merge` folder), the results are
 /// read back (analysis::MergeShards) and WriteAnalysisReport runs, so the per-trial figures come
 /// back too while the study folder run.yaml names still exists; without it, WriteStudyReport.
