@@ -9,6 +9,7 @@
 
 #include "checks.hpp"
 #include "command.hpp"
+#include "graspkit/analysis/analyze.hpp"
 #include "graspkit/analysis/study_io.hpp"
 #include "graspkit/analysis/video_trial.hpp"
 #include "graspkit/models/error.hpp"
@@ -52,6 +53,9 @@ void setup_track(CLI::App& app) {
     if (fs::exists(out, ec) && fs::exists(in, ec) && fs::equivalent(in, out, ec))
       throw InputError(out.string(), "--out must not be the input folder (inputs are never written to)");
     CheckOutputFolder(out, "--out");  // once, rather than once per trial
+    // Into the study (or one of its trials) it wrote 20 trial folders among the recordings.
+    if (fs::is_directory(in, ec)) analysis::CheckOutsideStudy(out, in);
+    if (!opt->study.empty()) analysis::CheckOutsideStudy(out, opt->study);
     if (fs::is_directory(in, ec)) {
       const auto res = analysis::TrackStudy(in, out, opt->track);
       int bad = 0;

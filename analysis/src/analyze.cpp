@@ -190,13 +190,18 @@ bool Inside(const std::filesystem::path& child, const std::filesystem::path& par
 
 }  // namespace
 
-void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesystem::path& study_dir,
-                        const std::string& field) {
+void CheckOutsideStudy(const std::filesystem::path& out_dir, const std::filesystem::path& study_dir,
+                       const std::string& field) {
   const std::filesystem::path folder = study_dir.empty() ? study_dir : StudyFolderOf(study_dir);
   if (!folder.empty() && Inside(out_dir, folder))
     throw InputError(
         out_dir.string(), 0, field,
         "is inside the study folder " + folder.string() + "; outputs never go into an input folder");
+}
+
+void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesystem::path& study_dir,
+                        const std::string& field) {
+  CheckOutsideStudy(out_dir, study_dir, field);
   CheckOutputFolder(out_dir, field);
   // The tables and figures replace an earlier run's; any other folder's files would be mixed in.
   std::error_code ec;

@@ -323,6 +323,18 @@ TEST(GraspTrack, StudyToMarkersAndLedsAndBadTrialSkipped) {
   EXPECT_FALSE(fs::exists(out / "one" / "markers.csv"));
   EXPECT_FALSE(fs::exists(out / "one" / "leds.csv"));
   WriteDisplacementVideo(d / "t01" / "video.avi", "MJPG", 2.0);
+  // Into the study or one of its trials: refused before any work, nothing written there.
+  for (const std::string& into : {std::string(" track ") + d.string() + " --out " + (d / "sub").string(),
+                                  std::string(" track ") + d.string() + " --out " + (d / "t01").string(),
+                                  std::string(" track ") + (d / "t01" / "video.avi").string() + " --study " +
+                                      d.string() + " --out " + (d / "t01").string()}) {
+    EXPECT_EQ(
+        WEXITSTATUS(std::system((std::string(GRASPKIT_GRASP_EXE) + into + " > /dev/null 2>&1").c_str())), 3)
+        << into;
+    EXPECT_FALSE(fs::exists(d / "sub"));
+    EXPECT_FALSE(fs::exists(d / "t01" / "t01"));
+    EXPECT_FALSE(fs::exists(d / "t01" / "markers.csv"));
+  }
   const std::string nostudy = std::string(GRASPKIT_GRASP_EXE) + " track " + (d / "t01" / "video.avi").string() +
                               " --out " + (out / "two").string() + " > /dev/null 2>&1";
   EXPECT_EQ(WEXITSTATUS(std::system(nostudy.c_str())), 3);

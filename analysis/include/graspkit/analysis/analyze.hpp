@@ -53,6 +53,10 @@ std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& result, c
 /// it before the analysis, so a bad --out is told at once rather than after the last trial.
 void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesystem::path& study_dir,
                         const std::string& field = "--out");
+/// The first of those checks alone (for `grasp track`): throws InputError(out_dir, field) if out_dir
+/// is the study folder (or its study.yaml's) or inside it.
+void CheckOutsideStudy(const std::filesystem::path& out_dir, const std::filesystem::path& study_dir,
+                       const std::string& field = "--out");
 
 /// Reads a trials.csv written by WriteStudyTables back into results (for `grasp merge`).
 /// Condition keys are the columns between `subject` and `status`.
