@@ -54,7 +54,9 @@ void setup_analyze(CLI::App& app) {
           "I/N"));
   sub->add_flag("--no-report", o->no_report, "Write the tables only (no figures, no index.html)");
   sub->add_flag("--no-video", o->no_video, "Ignore videos and markers.csv (force analysis only)");
-  sub->add_option("--group-by", o->lib.group_by, "Condition keys for first_finger_counts.csv")->capture_default_str();
+  auto* group_by =
+      sub->add_option("--group-by", o->lib.group_by, "Condition keys for first_finger_counts.csv")
+          ->capture_default_str();
   sub->add_option("--lowpass-hz", o->lowpass_hz, "Override study.yaml forces.lowpass_hz")->check(Above(0));
   sub->add_option("--lowpass-order", o->lowpass_order, "Override study.yaml forces.lowpass_order")
       ->check(CLI::Range(1, analysis::kMaxLowpassOrder));
@@ -91,7 +93,8 @@ void setup_analyze(CLI::App& app) {
   sub->add_option("--liftoff-k", f.liftoff_k, "Lift-off level above zero, in sigma of the filtered load sum")
       ->capture_default_str()
       ->check(Above(0));
-  sub->callback([o] {
+  sub->callback([o, group_by] {
+    o->lib.group_by_given = group_by->count() > 0;
     if (o->lowpass_hz > 0) o->lib.force.lowpass_hz = o->lowpass_hz;
     if (o->lowpass_order > 0) o->lib.force.lowpass_order = o->lowpass_order;
     if (!o->shard.empty()) std::tie(o->lib.shard_index, o->lib.shard_count) = *analysis::ParseShard(o->shard);

@@ -14,6 +14,7 @@
 #include "graspkit/analysis/study_io.hpp"
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
+#include "graspkit/models/names.hpp"
 #include "graspkit/models/progress.hpp"
 #include "graspkit/models/version.hpp"
 #include "graspkit/models/yaml_io.hpp"
@@ -114,6 +115,18 @@ StudyResult AnalyzeStudy(const std::filesystem::path& study_path, const AnalyzeO
   const std::filesystem::path study_dir = StudyFolderOf(study_path);  // the folder, or its study.yaml
   options.Validate();
   Study study = LoadStudy(study_dir);
+  if (options.group_by_given) {  // a misspelt key was dropped and the table grouped by subject only
+    std::vector<std::string> keys;
+    for (const auto& t : study.trials)
+      for (const auto& [k, v] : t.condition)
+        if (!IsOneOf(keys, k)) keys.push_back(k);
+    for (const auto& k : options.group_by)
+      if (!IsOneOf(keys, k))
+        throw InputError("--group-by", 0, "",
+                         "'" + k + "' is not a condition key of " + study_dir.string() +
+                             " (its trials have " +
+                             (keys.empty() ? std::string("none") : JoinNames(keys, ", ", " and ")) + ")");
+  }
   if (options.shard_count > 1) {
     std::vector<TrialSpec> mine;
     for (std::size_t i = 0; i < study.trials.size(); ++i)

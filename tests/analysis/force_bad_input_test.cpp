@@ -186,3 +186,30 @@ TEST(ForceBadInput, ATrialWithNothingToAnalyseFailsAsValidateSays) {
 
 }  // namespace
 }  // namespace graspkit::analysis
+
+namespace graspkit::analysis {
+namespace {
+// A --group-by key no trial has was dropped without a word (the table then grouped by subject
+// only); the default "speed" still is, for studies without it.
+TEST(ForceBadInput, AGroupByKeyTheStudyLacksIsRefusedWhenGiven) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(GRASPKIT_BINARY_DIR) / "test-tmp" / "group-by";
+  fs::remove_all(dir);
+  synth::WriteSyntheticStudy(dir / "study", 2, 1.0, 7);
+  AnalyzeOptions o;
+  o.progress = 0;
+  o.group_by = {"speed", "nosuchkey"};
+  EXPECT_NO_THROW(AnalyzeStudy(dir / "study", o));  // not given: dropped
+  o.group_by_given = true;
+  try {
+    AnalyzeStudy(dir / "study", o);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "--group-by: 'nosuchkey' is not a condition key of " +
+                                         (dir / "study").string() + " (its trials have speed)");
+  }
+  o.group_by = {"speed"};
+  EXPECT_EQ(AnalyzeStudy(dir / "study", o).group_by, (std::vector<std::string>{"speed"}));
+}
+}  // namespace
+}  // namespace graspkit::analysis

@@ -25,9 +25,11 @@ struct AnalyzeOptions {
   int shard_index = 0, shard_count = 1;
   /// Worker threads; 0 = all cores (TBB's default).
   int jobs = 0;
-  /// Condition keys for first_finger_counts.csv (Table 5.1 is subject × speed); keys no trial
-  /// has are dropped.
+  /// Condition keys for first_finger_counts.csv (Table 5.1 is subject × speed). With
+  /// `group_by_given` unset (the default "speed"), keys no trial has are dropped; set (the user
+  /// named them: `--group-by`), such a key is an InputError naming the study's keys.
   std::vector<std::string> group_by{"speed"};
+  bool group_by_given = false;
   /// -1: progress bar if stderr is a terminal and CI is unset; 0 off; 1 on.
   int progress = -1;
   void Validate() const;
