@@ -19,15 +19,22 @@ void setup_tune(CLI::App& app) {
   sub->add_option("--model", r->model, "finger_model.yaml (default: the built-in finger model)")->check(CLI::ExistingFile);
   sub->add_option("--human", r->human, "human analysis results folder: its first_force.csv sets the first-contact threshold and hold force (default: the thesis's 0.16 N)")
       ->check(CLI::ExistingDirectory);
-  sub->add_option("--scenarios", r->scenarios, "scenarios.yaml (grasp-scenarios/1) to tune on (default: a generated set, see --count)")
-      ->check(CLI::ExistingFile);
+  auto* scenarios =
+      sub->add_option("--scenarios", r->scenarios,
+                      "scenarios.yaml (grasp-scenarios/1) to tune on (default: a generated set, see --count)")
+          ->check(CLI::ExistingFile);
   sub->add_option("--gains", r->start_gains, "starting gains.yaml (default: the thesis's hand-set gains)")->check(CLI::ExistingFile);
   sub->add_option("--out", r->out, "gains.yaml to write")->capture_default_str();
-  sub->add_option("--count", r->set.count, "generated scenarios (offsets within ±max-offset, pads, motor mismatch, noise)")
-      ->capture_default_str()->check(CLI::Range(1, 1000));
+  // The generated set's options mean nothing with --scenarios (--count was ignored without a word).
+  sub->add_option("--count", r->set.count,
+                  "generated scenarios (offsets within ±max-offset, pads, motor mismatch, noise)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000))
+      ->excludes(scenarios);
   sub->add_option("--max-offset", r->set.max_offset_mm, "largest object offset of the generated set [mm]")
       ->capture_default_str()
-      ->check(Within(0, 245));
+      ->check(Within(0, 245))
+      ->excludes(scenarios);
   sub->add_option("--holdout", r->holdout, "held-out generated scenarios to compare tuned and starting gains on (0 = none)")
       ->capture_default_str()->check(CLI::Range(0, 1000));
   sub->add_option(

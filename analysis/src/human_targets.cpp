@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "graspkit/analysis/csv.hpp"
+#include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
 
 namespace graspkit::analysis {
@@ -10,8 +11,14 @@ namespace graspkit::analysis {
 double ReadHumanFirstContactForceN(const std::filesystem::path& results_dir, std::string* source) {
   const auto path = results_dir / "first_force.csv";
   if (!std::filesystem::exists(path)) {
-    if (source) *source = "no first_force.csv in " + results_dir.string();
-    return std::nan("");
+    // Asked for and not there: the thesis's 0.16 N was used with only a line saying so. A study
+    // folder is the likely mix-up (its results are elsewhere).
+    const bool study = std::filesystem::exists(results_dir / "study.yaml");
+    throw InputError(
+        results_dir.string(), 0, "--human",
+        study ? "is a study folder; give the results folder `grasp analyze` wrote from it (it holds "
+                "first_force.csv)"
+              : "no first_force.csv here; expected an analysis results folder (`grasp analyze --out`)");
   }
   CsvOptions o;
   o.min_rows = 0;

@@ -93,4 +93,32 @@ TEST(TuneCli, RefusesASetItCannotDraw) {
       << said;
 }
 
+// Options that could not be used were taken without a word: --count and --max-offset with
+// --scenarios (the generated set is not drawn), and --human naming a folder without
+// first_force.csv (the thesis's 0.16 N was used) — a study folder above all.
+TEST(TuneCli, OptionsItCannotUseAreRefused) {
+  const std::string data = std::string(GRASPKIT_SOURCE_DIR) + "/datasets";
+  const std::string sc = std::string(GRASPKIT_SOURCE_DIR) + "/control/defaults/scenarios.yaml";
+  const auto out = std::filesystem::temp_directory_path() / "graspkit_cli_tune_unused" / "gains.yaml";
+  graspkit::test::ExpectUsageErrors("tune --scenarios " + sc,
+                                    {{"--count 3", "--scenarios excludes --count"},
+                                     {"--max-offset 5", "--scenarios excludes --max-offset"}},
+                                    "--out " + out.string());
+  int rc = -1;
+  std::string said =
+      graspkit::test::RunGrasp("tune --human " + data + "/contact_force --out " + out.string(), &rc);
+  EXPECT_EQ(rc, 3) << said;
+  EXPECT_EQ(said,
+            "grasp: " + data +
+                "/contact_force: --human: is a study folder; give the results folder `grasp analyze` wrote "
+                "from it (it holds first_force.csv)\n");
+  said = graspkit::test::RunGrasp("tune --human " + data + " --out " + out.string(), &rc);
+  EXPECT_EQ(rc, 3) << said;
+  EXPECT_EQ(said,
+            "grasp: " + data +
+                ": --human: no first_force.csv here; expected an analysis results folder (`grasp analyze "
+                "--out`)\n");
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace

@@ -10,8 +10,9 @@
 namespace graspkit::analysis {
 
 /// n-weighted mean of first_force.csv's per-subject, per-finger means (columns subject, finger,
-/// mean_N, n) in an analysis results folder. NaN when the folder has no first_force.csv or it
-/// has no rows; `source` (optional) says what was used. Throws InputError for a malformed file.
+/// mean_N, n) in an analysis results folder. NaN when its first_force.csv has no rows (no trial
+/// gave a first-contact force); `source` (optional) says what was used. Throws InputError for a
+/// folder without first_force.csv (naming a study folder as such) and for a malformed file.
 double ReadHumanFirstContactForceN(const std::filesystem::path& results_dir, std::string* source = nullptr);
 
 /// The same from results in memory (PoolFirstForce).
