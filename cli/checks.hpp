@@ -4,9 +4,11 @@
 // ("0.000000 to 0.010000", "0.000000 to 1797…" for no upper bound) and have no "0 or at least".
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <utility>
 
+#include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
 #include "graspkit/models/names.hpp"
 
@@ -71,5 +73,29 @@ inline CLI::Validator OneOf(const NameList& names) { return CLI::IsMember(names)
 
 /// The names for an option's help text: "a | b | c".
 inline std::string Choices(const NameList& names) { return JoinNames(names, " | "); }
+
+/// An input file (`folder` false) or folder that must exist. A missing one is an input error (exit
+/// 3), as every file a command reads is: "grasp: x.yaml: --model: file not found or not a regular
+/// file". CLI11's ExistingFile made it a usage error (exit 2: "--model: File does not exist:
+/// x.yaml") while validate, analyze and track said exit 3 for the same mistake. The check throws
+/// InputError itself; CLI11 2.1 lets anything but its ValidationError pass out of parse().
+inline CLI::Validator InputPath(const std::string& option, bool folder = false) {
+  return CLI::Validator(
+      [option, folder](std::string& input) -> std::string {
+        std::error_code ec;
+        const bool ok =
+            folder ? std::filesystem::is_directory(input, ec) : std::filesystem::is_regular_file(input, ec);
+        if (!ok)
+          throw InputError(
+              input, 0, option,
+              folder ? (std::filesystem::exists(input, ec) ? "is not a folder" : "folder not found")
+                     : (std::filesystem::is_directory(input, ec) ? "is a folder; expected a file"
+                                                                 : "file not found or not a regular file"));
+        return std::string();
+      },
+      folder ? "FOLDER" : "FILE", "InputPath");
+}
+inline CLI::Validator InputFile(const std::string& option) { return InputPath(option, false); }
+inline CLI::Validator InputFolder(const std::string& option) { return InputPath(option, true); }
 
 }  // namespace graspkit::cli

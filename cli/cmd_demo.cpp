@@ -15,7 +15,8 @@ void setup_demo(CLI::App& app) {
   auto* sub = app.add_subcommand("demo", "Run the whole chain on the shipped data: analyse -> identify -> tune -> "
                                          "position -> grasp, with one HTML report");
   sub->add_option("--out", o->out, "Results folder")->capture_default_str();
-  sub->add_option("--data", o->data, "The shipped datasets/ folder (default: the source tree's)")->check(CLI::ExistingDirectory);
+  sub->add_option("--data", o->data, "The shipped datasets/ folder (default: the source tree's)")
+      ->check(InputFolder("--data"));
   sub->add_option("--budget", o->tune_budget, "Tuning evaluations")
       ->capture_default_str()
       ->check(CLI::Range(static_cast<int>(control::kMinTuneEvaluations), 100000));

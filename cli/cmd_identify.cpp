@@ -24,13 +24,14 @@ struct IdentifyCliOptions {
 void setup_identify(CLI::App& app) {
   auto opt = std::make_shared<IdentifyCliOptions>();
   auto* sub = app.add_subcommand("identify", "Fit the ball-screw finger model to gripper logs (t_s,u_V,x_mm[,f_N])");
-  sub->add_option("logs", opt->run.logs, "Gripper logs to fit")->required()->check(CLI::ExistingFile);
+  sub->add_option("logs", opt->run.logs, "Gripper logs to fit")->required()->check(InputFile("logs"));
   sub->add_option("--out", opt->run.out, "finger_model.yaml to write")->required();
-  sub->add_option("--validate", opt->run.validate, "Logs for validation by free simulation")->check(CLI::ExistingFile);
+  sub->add_option("--validate", opt->run.validate, "Logs for validation by free simulation")
+      ->check(InputFile("--validate"));
   sub->add_option("--plot", opt->run.plot_dir, "Folder for measured-vs-simulated CSV, PNG and SVG");
   sub->add_option("--prior", opt->run.prior_model,
                   "finger_model.yaml with the fixed (datasheet) values and start values; default: built-in")
-      ->check(CLI::ExistingFile);
+      ->check(InputFile("--prior"));
   sub->add_option("--fit", opt->fit, "Comma-separated parameters to estimate (default L_H,k_t_Nm_per_A,J_kgm2,F_c_N[,k_f_N_per_m])");
   sub->add_option(
          "--pad", opt->pad,

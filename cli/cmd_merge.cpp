@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "checks.hpp"
 #include "command.hpp"
 #include "graspkit/analysis/analyze.hpp"
 #include "graspkit/models/file_io.hpp"
@@ -20,7 +21,9 @@ struct MergeOptions {
 void setup_merge(CLI::App& app) {
   auto o = std::make_shared<MergeOptions>();
   auto* sub = app.add_subcommand("merge", "Join shard results of `grasp analyze --shard I/N` into one results folder");
-  sub->add_option("SHARD_DIR", o->shards, "Results folders of the shards")->required()->check(CLI::ExistingDirectory);
+  sub->add_option("SHARD_DIR", o->shards, "Results folders of the shards")
+      ->required()
+      ->check(InputFolder("SHARD_DIR"));
   sub->add_option("--out", o->out, "Merged results folder")->required();
   sub->add_flag("--no-report", o->no_report, "Write the tables only");
   sub->callback([o] {

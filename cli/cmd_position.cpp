@@ -83,7 +83,8 @@ void setup_position(CLI::App& app) {
       ->check(OneOf(world::PositionSpaceNames()));
   sub->add_option("--start", job->starts, "Table 4.3 start(s) 1..4, or goal(s) 1..24 (default: all)")
       ->check(CLI::Range(1, 24));
-  sub->add_option("--gains", job->gains, "gains.yaml whose positioning section to use")->check(CLI::ExistingFile);
+  sub->add_option("--gains", job->gains, "gains.yaml whose positioning section to use")
+      ->check(InputFile("--gains"));
   sub->add_option("--runs", job->runs, "Repetitions for table4.1/table4.2 (default 11/5, as in the thesis)")
       ->check(AtLeast(0));
   sub->add_option("--max-moves", job->max_moves, "Robot-move budget per run (default: the task's)")

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "checks.hpp"
 #include "command.hpp"
 #include "graspkit/reports/trial_figures.hpp"
 
@@ -18,7 +19,7 @@ void setup_report(CLI::App& app) {
   auto* sub = app.add_subcommand("report", "Write figures (PNG+SVG) and index.html for an analysis results folder");
   sub->add_option("RESULTS_DIR", opt->results_dir, "Folder written by `grasp analyze` (holds trials.csv)")
       ->required()
-      ->check(CLI::ExistingDirectory);
+      ->check(InputFolder("RESULTS_DIR"));
   sub->add_option("--title", opt->title, "Page title (default: the study name)");
   sub->callback([opt] {
     const auto s = reports::WriteReportFromResults(opt->results_dir, opt->title);

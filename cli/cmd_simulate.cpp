@@ -26,13 +26,16 @@ void setup_simulate(CLI::App& app) {
   sub->add_option("--model", r.model,
                   "finger_model.yaml for both fingers (default: built-in = the FingerParams defaults of "
                   "models/finger.hpp)")
-      ->check(CLI::ExistingFile);
+      ->check(InputFile("--model"));
   sub->add_option("--model2", r.model2, "finger_model.yaml for finger 2 only (default: same as --model)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--gains", r.gains, "gains.yaml (default: built-in = control/defaults/gains.yaml)")->check(CLI::ExistingFile);
-  sub->add_option("--scenario", r.scenario, "scenario.yaml (default: built-in = control/defaults/scenario.yaml)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--sweep", r.sweep, "scenarios.yaml: run each overlay of the scenario in parallel")->check(CLI::ExistingFile);
+      ->check(InputFile("--model2"));
+  sub->add_option("--gains", r.gains, "gains.yaml (default: built-in = control/defaults/gains.yaml)")
+      ->check(InputFile("--gains"));
+  sub->add_option("--scenario", r.scenario,
+                  "scenario.yaml (default: built-in = control/defaults/scenario.yaml)")
+      ->check(InputFile("--scenario"));
+  sub->add_option("--sweep", r.sweep, "scenarios.yaml: run each overlay of the scenario in parallel")
+      ->check(InputFile("--sweep"));
   sub->add_option("--out", r.out, "output folder")->capture_default_str();
   sub->add_option("--jobs", r.jobs, "parallel simulations for --sweep (0 = all cores)")
       ->capture_default_str()

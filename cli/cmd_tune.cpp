@@ -16,14 +16,18 @@ namespace {
 void setup_tune(CLI::App& app) {
   auto r = std::make_shared<control::TuneRequest>();
   auto* sub = app.add_subcommand("tune", "Tune the grasp gains on a scenario set (simplex / Box complex) -> gains.yaml");
-  sub->add_option("--model", r->model, "finger_model.yaml (default: the built-in finger model)")->check(CLI::ExistingFile);
-  sub->add_option("--human", r->human, "human analysis results folder: its first_force.csv sets the first-contact threshold and hold force (default: the thesis's 0.16 N)")
-      ->check(CLI::ExistingDirectory);
+  sub->add_option("--model", r->model, "finger_model.yaml (default: the built-in finger model)")
+      ->check(InputFile("--model"));
+  sub->add_option("--human", r->human,
+                  "human analysis results folder: its first_force.csv sets the first-contact threshold and "
+                  "hold force (default: the thesis's 0.16 N)")
+      ->check(InputFolder("--human"));
   auto* scenarios =
       sub->add_option("--scenarios", r->scenarios,
                       "scenarios.yaml (grasp-scenarios/1) to tune on (default: a generated set, see --count)")
-          ->check(CLI::ExistingFile);
-  sub->add_option("--gains", r->start_gains, "starting gains.yaml (default: the thesis's hand-set gains)")->check(CLI::ExistingFile);
+          ->check(InputFile("--scenarios"));
+  sub->add_option("--gains", r->start_gains, "starting gains.yaml (default: the thesis's hand-set gains)")
+      ->check(InputFile("--gains"));
   sub->add_option("--out", r->out, "gains.yaml to write")->capture_default_str();
   // The generated set's options mean nothing with --scenarios (--count was ignored without a word).
   sub->add_option("--count", r->set.count,

@@ -1,5 +1,5 @@
-// A YAML input that is not a mapping (a scalar, a list) is refused in one line naming the file, by
-// every option that reads one: `simulate --scenario` and `position --gains` said
+// Input files named on the command line. A YAML input that is not a mapping (a scalar, a list) is refused in
+// one line naming the file, by every option that reads one: `simulate --scenario` and `position --gains` said
 // "grasp: error: yaml-cpp: error at line 1, column 1: operator[] call on a scalar (key: "format")".
 #include <gtest/gtest.h>
 
@@ -46,6 +46,40 @@ TEST(YamlInputCli, AFileThatIsNotAMappingIsOneLineNamingIt) {
     EXPECT_EQ(rc, 3) << args << ": " << said;
     EXPECT_EQ(said, line + "\n") << args;
     for (const char* out : {"s", "p", "g.yaml", "m.yaml"})
+      EXPECT_FALSE(std::filesystem::exists(dir / out)) << args;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// A missing input file or folder is an input error (exit 3) in every command, one line naming the
+// path and the option: CLI11's ExistingFile made it exit 2 in identify, simulate, tune, merge,
+// report, position and demo while validate, analyze and track said exit 3.
+TEST(YamlInputCli, AMissingInputIsAnInputErrorNamingPathAndOption) {
+  const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_missing_input";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "afolder");
+  { std::ofstream(dir / "afile") << "x\n"; }
+  for (const auto& [args, line] : std::vector<std::pair<std::string, std::string>>{
+           {"identify nosuch.csv --out m.yaml",
+            "grasp: nosuch.csv: logs: file not found or not a regular file"},
+           {"simulate --scenario nosuch.yaml --out s",
+            "grasp: nosuch.yaml: --scenario: file not found or not a regular file"},
+           {"simulate --model afolder --out s", "grasp: afolder: --model: is a folder; expected a file"},
+           {"tune --human nosuch --out g.yaml", "grasp: nosuch: --human: folder not found"},
+           {"tune --gains nosuch.yaml --out g.yaml",
+            "grasp: nosuch.yaml: --gains: file not found or not a regular file"},
+           {"merge nosuch --out m", "grasp: nosuch: SHARD_DIR: folder not found"},
+           {"report nosuch", "grasp: nosuch: RESULTS_DIR: folder not found"},
+           {"report afile", "grasp: afile: RESULTS_DIR: is not a folder"},
+           {"position --task center2 --gains nosuch.yaml --out p",
+            "grasp: nosuch.yaml: --gains: file not found or not a regular file"},
+           {"demo --data nosuch --out d", "grasp: nosuch: --data: folder not found"},
+       }) {
+    int rc = -1;
+    const std::string said = RunGrasp(args, &rc, dir.string());
+    EXPECT_EQ(rc, 3) << args << ": " << said;
+    EXPECT_EQ(said, line + "\n") << args;
+    for (const char* out : {"s", "p", "d", "m", "g.yaml", "m.yaml"})
       EXPECT_FALSE(std::filesystem::exists(dir / out)) << args;
   }
   std::filesystem::remove_all(dir);
