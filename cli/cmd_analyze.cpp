@@ -99,6 +99,13 @@ void setup_analyze(CLI::App& app) {
     if (o->lowpass_order > 0) o->lib.force.lowpass_order = o->lowpass_order;
     if (!o->shard.empty()) std::tie(o->lib.shard_index, o->lib.shard_count) = *analysis::ParseShard(o->shard);
     o->lib.use_video = !o->no_video;
+    // The one relation between two options, said in the options' names and values (the library's
+    // check said "options: band_k: must be >= 0 and below onset_k").
+    if (!(o->lib.force.band_k < o->lib.force.onset_k))
+      throw InputError("--band-k", 0, "",
+                       FormatNumber(o->lib.force.band_k) + " is not below --onset-k " +
+                           FormatNumber(o->lib.force.onset_k) +
+                           " (the back-tracking band lies inside the threshold)");
     analysis::CheckResultsFolder(o->out, o->study);  // at once, not after the last trial
     const analysis::StudyResult r = analysis::AnalyzeStudy(o->study, o->lib);
     analysis::WriteStudyTables(r, o->out);

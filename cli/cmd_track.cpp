@@ -47,7 +47,11 @@ void setup_track(CLI::App& app) {
   sub->add_flag("--frame-times", opt->no_container_time, "Time frames as k / fps even when the container has timestamps");
   sub->callback([opt] {
     opt->track.use_container_timestamps = !opt->no_container_time;
-    if (const auto e = opt->track.Validate(); !e.empty()) throw InputError("grasp track", 0, "options", e);
+    if (!(opt->track.min_radius_px < opt->track.max_radius_px))  // said as the options, with their values
+      throw InputError("--min-radius-px", 0, "",
+                       FormatNumber(opt->track.min_radius_px) + " is not below --max-radius-px " +
+                           FormatNumber(opt->track.max_radius_px));
+    if (const auto e = opt->track.Validate(); !e.empty()) throw InputError("options", 0, "", e);
     const fs::path in = analysis::StudyFolderOf(opt->input), out = opt->out;  // a study.yaml: its study
     std::error_code ec;
     if (fs::exists(out, ec) && fs::exists(in, ec) && fs::equivalent(in, out, ec))

@@ -328,7 +328,7 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
 
 // An option value outside its range is a usage error (exit 2) naming the option, before anything
 // is written; `--lowpass-hz -5` and `--lowpass-order -2` used to be ignored (taken as "not given").
-// Options that contradict each other are refused by the analysis itself (exit 3, its field names).
+// Options that contradict each other are input errors (exit 3) naming both options and their values.
 TEST(GraspAnalyzeGolden, OptionValuesOutOfRangeAreUsageErrorsNamingTheOption) {
   const fs::path study = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "contact_force";
   const fs::path out = Temp("badopt");
@@ -353,7 +353,9 @@ TEST(GraspAnalyzeGolden, OptionValuesOutOfRangeAreUsageErrorsNamingTheOption) {
   std::string said = graspkit::test::RunGrasp(
       "analyze " + study.string() + " --no-report --onset-k 4 --band-k 5 --out " + out.string(), &rc);
   EXPECT_EQ(rc, 3) << said;
-  EXPECT_EQ(said, "grasp: options: band_k: must be >= 0 and below onset_k\n");
+  EXPECT_EQ(
+      said,
+      "grasp: --band-k: 5 is not below --onset-k 4 (the back-tracking band lies inside the threshold)\n");
   EXPECT_FALSE(fs::exists(out));
   said = graspkit::test::RunGrasp(
       "track " + (fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "finger_motion").string() +
@@ -361,6 +363,12 @@ TEST(GraspAnalyzeGolden, OptionValuesOutOfRangeAreUsageErrorsNamingTheOption) {
       &rc);
   EXPECT_EQ(rc, 2) << said;
   EXPECT_EQ(said.substr(0, said.find('\n')), "--gate-px: Value 0 is not above 0");
+  said = graspkit::test::RunGrasp(
+      "track " + (fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "finger_motion").string() +
+          " --min-radius-px 20 --out " + out.string(),
+      &rc);
+  EXPECT_EQ(rc, 3) << said;
+  EXPECT_EQ(said, "grasp: --min-radius-px: 20 is not below --max-radius-px 15\n");
   EXPECT_FALSE(fs::exists(out));
 }
 
