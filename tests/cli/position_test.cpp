@@ -87,6 +87,11 @@ TEST(PositionCli, NloptBaselineRunsAndABadMethodIsAUsageError) {
             "start once)"},
            {"--experiment goals24 --runs 2",
             "position: runs: repeats the runs of experiment table4.1 or table4.2 only, not goals24"},
+           // A task's own cost on another task failed every run (exit 1, "0/1 runs succeeded").
+           {"--task center2 --cost dots",
+            "position: cost: the dots cost fits task position6 only, not center2"},
+           {"--task approach5 --cost centering",
+            "position: cost: the centering cost fits task center2 or center6 only, not approach5"},
        }) {
     const std::string s = RunGrasp("position " + args + " --out '" + bad.string() + "'", &rc);
     EXPECT_EQ(rc, 3) << args << ": " << s;

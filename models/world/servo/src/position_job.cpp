@@ -451,6 +451,20 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
                      "repeats the runs of experiment table4.1 or table4.2 only" +
                          (job.experiment.empty() ? std::string(" (a --task runs each start once)")
                                                  : ", not " + job.experiment));
+  // A task's own cost (the dots of position6, the centering of center2/center6) on another task
+  // failed every run instead ("0/1 runs succeeded": "the dots cost only fits its own task").
+  if (!job.cost.empty() && job.experiment.empty() && !job.task.empty()) {
+    const control::CostKind kind = control::ParseCostKind(job.cost);
+    const Task task = ParseTask(job.task);
+    const bool centering = task == Task::kCenter2 || task == Task::kCenter6;
+    if ((kind == control::CostKind::kDots && task != Task::kPosition6) ||
+        (kind == control::CostKind::kCentering && !centering))
+      throw InputError(
+          "position", 0, "cost",
+          "the " + job.cost + " cost fits task " +
+              (kind == control::CostKind::kDots ? std::string("position6") : "center2 or center6") +
+              " only, not " + job.task);
+  }
   CheckOutputFolder(job.out, "out");  // before the runs, not after them
   PositionJobResult out;
   if (!job.experiment.empty()) {
