@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "command.hpp"
@@ -26,6 +27,10 @@ int ExitCode() { return g_exit; }
 
 int main(int argc, char** argv) {
   using namespace graspkit;
+  // FFmpeg's own log lines ("[mjpeg @ 0x…] overread 8" before a truncated video's one-line error)
+  // are silenced: every problem is said once, by grasp. OpenCV's FFmpeg backend reads this at its
+  // first use; a user who sets it (e.g. 32 = AV_LOG_INFO) keeps their value.
+  setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", /*overwrite=*/0);  // AV_LOG_QUIET
   CLI::App app{"grasp — human precision-grasp analysis and two-finger gripper tuning (graspkit)"};
   app.require_subcommand(0, 1);
   bool show_version = false;

@@ -428,6 +428,16 @@ void CheckVideo(const fs::path& p) {
   if (!cap.isOpened()) throw InputError(p.string(), 0, "", "cannot be opened as a video (OpenCV/FFmpeg)");
   cv::Mat frame;
   if (!cap.read(frame) || frame.empty()) throw InputError(p.string(), 1, "frame", "video has no readable frame");
+  // The last frame the container declares, by a seek (no full decode): a file cut short passed
+  // validate and then failed `grasp analyze` ("truncated: decoding stopped after 33 of 53").
+  const double declared = cap.get(cv::CAP_PROP_FRAME_COUNT);
+  if (declared >= 2 && declared < 1e7) {
+    const int last = static_cast<int>(declared) - 1;
+    if (!cap.set(cv::CAP_PROP_POS_FRAMES, last) || !cap.read(frame) || frame.empty())
+      throw InputError(p.string(), 0, "frames",
+                       "truncated: frame " + std::to_string(last + 1) + " of the " +
+                           std::to_string(last + 1) + " the container declares cannot be read");
+  }
 }
 
 std::string StudyYamlOf(const StudySpec& s) { return (s.folder / "study.yaml").string(); }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -289,6 +290,42 @@ TEST(TrackVideo, BadFilesGiveOneLineErrors) {
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
   }
   fs::remove_all(d);
+}
+
+// A video cut short passed `grasp validate` (one frame decoded) and failed `grasp analyze`;
+// validate now seeks the last declared frame. And FFmpeg's own log line ("[mjpeg @ 0x…] overread
+// 8") no longer comes before grasp's one line.
+TEST(GraspTrack, ATruncatedVideoIsOneLineInValidateAndTrack) {
+  // A shipped trial (53 frames) cut at 60 %: there FFmpeg logs "overread 8" as it stops.
+  const fs::path d = TempDir("cut"), shipped = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "displacement";
+  fs::copy_file(shipped / "study.yaml", d / "study.yaml");
+  fs::copy(shipped / "S1-01", d / "t01");
+  EXPECT_TRUE(ValidateStudy(d).empty());
+  {
+    std::ifstream in(d / "t01" / "video.avi", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    std::ofstream(d / "t01" / "video.avi", std::ios::binary | std::ios::trunc)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 6 / 10));
+  }
+  const auto problems = ValidateStudy(d);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0], (d / "t01" / "video.avi").string() +
+                             ": frames: truncated: frame 53 of the 53 the container declares cannot be read");
+  const fs::path out = d.parent_path() / (d.filename().string() + "_out"), log = out.string() + ".err";
+  // Both streams: the trial's line and the summary, nothing else (OPENCV_FFMPEG_LOGLEVEL=16 in the
+  // environment brings FFmpeg's line back, which is how this was seen to fail without the fix).
+  const std::string cmd = std::string(GRASPKIT_GRASP_EXE) + " track " + d.string() + " --out " +
+                          out.string() + " > " + log.string() + " 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 1);
+  std::ifstream err(log);
+  const std::string said((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(said.rfind("t01: " + (d / "t01" / "video.avi").string() + ":", 0), 0u) << said;
+  EXPECT_NE(said.find("truncated"), std::string::npos) << said;
+  EXPECT_EQ(std::count(said.begin(), said.end(), '\n'), 2) << said;
+  fs::remove_all(d);
+  fs::remove_all(out);
+  fs::remove(log);
 }
 
 TEST(GraspTrack, StudyToMarkersAndLedsAndBadTrialSkipped) {
