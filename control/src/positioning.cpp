@@ -635,6 +635,15 @@ class Session {
     }
     std::string message = !result_.summary.message.empty() ? result_.summary.message
                                                             : std::string(optim::TerminationName(result_.summary.termination));
+    // The search did not end itself: say what cut it ("running; then servo: …" read as a contradiction).
+    if (result_.summary.termination == optim::TerminationType::kRunning) {
+      if (result_.stopped_by_supervisor)
+        message = "stopped at the hand-off tolerance";
+      else if (o_.strategy.servo && result_.robot_moves >= simplex_budget && BudgetLeft())
+        message = "simplex: its share of the move budget (" + std::to_string(simplex_budget) + " moves)";
+      else
+        message = "move budget (" + std::to_string(o_.max_moves) + " moves)";
+    }
     if (o_.strategy.servo && BudgetLeft()) {
       BroydenServo();
       message += "; then " + servo_message_;

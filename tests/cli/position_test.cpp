@@ -32,6 +32,32 @@ TEST(PositionCli, DefaultMethodIsBAndMeetsTheTargetOnTheFourDots) {
   EXPECT_TRUE(std::filesystem::exists(dir / "runs" / "approach5_B_start1.csv"));
 }
 
+// A run that misses the goal says how its search ended, without reading as converged ("not
+// converged: eq. 3.10: cost spread 48.5 <= 64.9") or as a contradiction ("not converged: running;
+// then servo: move budget" when MiB's simplex had used its share of the budget).
+TEST(PositionCli, AMissedGoalSaysHowTheSearchEnded) {
+  const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_position_missed";
+  std::filesystem::remove_all(dir);
+  int rc = -1;
+  std::string out =
+      RunGrasp("position --task center2 --method S --max-moves 3 --out '" + dir.string() + "'", &rc);
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(Slurp(dir / "summary.csv")
+                .find(",missed the goal; the search ended: used the budget of 3 robot moves,"),
+            std::string::npos)
+      << Slurp(dir / "summary.csv");
+  out = RunGrasp("position --task goals24 --method MiB --start 1 --max-moves 40 --out '" + dir.string() + "'",
+                 &rc);
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(
+      Slurp(dir / "summary.csv")
+          .find(",missed the goal; the search ended: simplex: its share of the move budget (24 moves); then "
+                "servo: "),
+      std::string::npos)
+      << Slurp(dir / "summary.csv");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(PositionCli, HelpStatesTheDefaultMethod) {
   int rc = -1;
   const std::string out = RunGrasp("position --help", &rc);

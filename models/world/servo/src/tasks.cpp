@@ -486,7 +486,10 @@ PositioningResult RunPositioning(const TaskSetup& setup, const PositioningSettin
   } else {
     r.success = (mm <= tol.mm && deg <= tol.deg) || c.stopped_by_supervisor;
   }
-  r.status = r.limit_violations > 0 ? "joint limit commanded" : (r.success ? "ok" : "not converged: " + c.message);
+  // "not converged: eq. 3.10: cost spread 48.5 <= 64.9" read as if it had converged: the search did
+  // stop by its own test, away from the goal.
+  r.status = r.limit_violations > 0 ? "joint limit commanded"
+                                    : (r.success ? "ok" : "missed the goal; the search ended: " + c.message);
   return r;
 }
 
