@@ -442,6 +442,14 @@ void CheckVideo(const fs::path& p) {
 
 std::string StudyYamlOf(const StudySpec& s) { return (s.folder / "study.yaml").string(); }
 
+// What is wrong with a study path that is not a folder: missing, or a file ("not a study folder"
+// for both read as if the folder were there and lacked something).
+std::string NotAStudyFolder(const fs::path& folder) {
+  std::error_code ec;
+  return fs::exists(folder, ec) ? "not a study folder (expected a folder holding study.yaml)"
+                                : "folder not found (expected a study folder holding study.yaml)";
+}
+
 }  // namespace
 
 std::string StudyValidation::Summary(const fs::path& folder) const {
@@ -469,7 +477,7 @@ fs::path StudyFolderOf(const fs::path& path) {
 Study LoadStudy(const fs::path& study) {
   const fs::path folder = StudyFolderOf(study);
   std::error_code ec;
-  if (!fs::is_directory(folder, ec)) throw InputError(folder.string(), "not a study folder (expected a folder holding study.yaml)");
+  if (!fs::is_directory(folder, ec)) throw InputError(folder.string(), NotAStudyFolder(folder));
   Problems pr(true);
   Study s;
   s.spec = ParseStudyYaml(folder / "study.yaml", pr).spec;
@@ -483,7 +491,7 @@ StudyValidation ValidateStudyFolder(const fs::path& study_path) {
   Problems pr(false);
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) {
-    pr.Add(InputError(folder.string(), "not a study folder (expected a folder holding study.yaml)"));
+    pr.Add(InputError(folder.string(), NotAStudyFolder(folder)));
     v.problems = std::move(pr.list());
     return v;
   }

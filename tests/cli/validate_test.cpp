@@ -62,7 +62,13 @@ TEST(GraspValidate, BadStudiesOfEachKindExitThree) {
 
 TEST(GraspValidate, MissingFolderAndUsage) {
   int rc = -1;
-  EXPECT_NE(RunGrasp("validate no/such/study", &rc).find("no/such/study: not a study folder"), std::string::npos);
+  EXPECT_NE(RunGrasp("validate no/such/study", &rc)
+                .find("no/such/study: folder not found (expected a study folder holding study.yaml)"),
+            std::string::npos);
+  EXPECT_EQ(rc, 3);
+  EXPECT_NE(RunGrasp("validate README.md", &rc)
+                .find("README.md: not a study folder (expected a folder holding study.yaml)"),
+            std::string::npos);
   EXPECT_EQ(rc, 3);
   RunGrasp("validate", &rc);
   EXPECT_EQ(rc, 2);
