@@ -520,8 +520,9 @@ StudyValidation ValidateStudyFolder(const fs::path& study_path) {
     std::optional<LedTable> leds;
     if (t.markers_csv && pr.Try([&] { markers = ReadMarkers(*t.markers_csv); })) ++v.marker_files;
     if (t.leds_csv && pr.Try([&] { leds = ReadLeds(*t.leds_csv); })) ++v.led_files;
-    // Without a video the analysis reads markers.csv / leds.csv: their names must match study.yaml.
-    if (markers && (leds || !t.leds_csv) && !t.video && study.yaml_ok && study.spec.camera)
+    // Without a video the analysis reads markers.csv / leds.csv: their names must match study.yaml
+    // (markers.csv's also when leds.csv could not be read: that problem hid this one).
+    if (markers && !t.video && study.yaml_ok && study.spec.camera)
       pr.Try([&] {
         const auto targets =
             TrackTargets::FromSpecs(*study.spec.camera, study.spec.object, StudyYamlOf(study.spec));

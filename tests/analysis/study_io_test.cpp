@@ -251,6 +251,21 @@ TEST(ValidateStudy, EveryBadStudyProblemIsOneLineNamingFileLineAndField) {
   }
 }
 
+// A leds.csv that cannot be read hid the marker names' problem of the same trial: validate showed
+// one, and the second only once the first was fixed.
+TEST(ValidateStudy, ABadLedsCsvDoesNotHideTheMarkersProblem) {
+  const fs::path d = TempDir("leds_and_markers");
+  fs::copy(kData / "good" / "tiny", d, fs::copy_options::recursive);
+  WriteFileAtomic(d / "t01" / "leds.csv", "frame,t_s,led,on\n0,0,object_table,2\n");
+  WriteFileAtomic(d / "t01" / "markers.csv", "frame,t_s,marker,x_px,y_px,quality\n");
+  const auto p = ValidateStudy(d);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0], (d / "t01" / "leds.csv").string() + ":2: on: expected 0 or 1, got 2");
+  EXPECT_EQ(p[1], (d / "t01" / "markers.csv").string() +
+                      ": marker: 'o1' (study.yaml object markers) has no row; the file names: none");
+  fs::remove_all(d);
+}
+
 TEST(ValidateStudy, ManyProblemsAreAllListed) {
   const fs::path dir = kData / "bad" / "studies" / "many_problems";
   const auto p = ValidateStudy(dir);
