@@ -2,9 +2,11 @@
 
 #include <glog/logging.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 #include "graspkit/analysis/analyze.hpp"
 #include "graspkit/analysis/human_targets.hpp"
@@ -50,17 +52,13 @@ class Timer {
 
 }  // namespace
 
-DemoResult RunDemo(const DemoOptions& o) {
-  const Timer total;
-  DemoResult res;
-  const fs::path data = o.data.empty() ? fs::path(GRASPKIT_DEFAULT_DATA_DIR) : o.data;
-  const fs::path study = data / "contact_force", gripper = data / "gripper";
-  for (const auto& p : {study / "study.yaml", gripper / "chirp.csv"})
-    if (!fs::exists(p)) throw InputError(p.string(), "shipped sample data not found (give --data DATASETS_DIR)");
-  CreateOutputFolder(o.out, "out");
-  HtmlPage page("graspkit demo: human data to a tuned, positioned grasp");
-  page.KeyValues({{"data", data.string()}, {"toolkit", ToolkitId()}});
+namespace {
 
+const char* const kStageNames[] = {"human analysis", "identification", "tuning", "positioning", "grasp"};
+
+// The five stages, each appending its line to res.stages and its section to the page.
+void RunStages(const DemoOptions& o, const fs::path& study, const fs::path& gripper, HtmlPage& page,
+               DemoResult& res) {
   // 1. Human analysis.
   Timer t1;
   analysis::AnalyzeOptions ao;
@@ -196,14 +194,50 @@ DemoResult RunDemo(const DemoOptions& o) {
   for (const auto& f : gfigs)
     if (f.extension() == ".png") page.Figure(Rel(f, o.out), "Grasp: " + f.stem().string());
 
+  (void)rs;
+}
+
+void StagesTable(const DemoResult& res, HtmlPage& page) {
   TextTable stages{{"stage", "result", "seconds"}, {}};
   for (const auto& s : res.stages) stages.rows.push_back({s.name, s.summary, Fmt(s.seconds, 3)});
   page.Heading("Stages");
   page.Table(stages, "Every stage, its result and its wall time");
+}
+
+}  // namespace
+
+DemoResult RunDemo(const DemoOptions& o) {
+  const Timer total;
+  DemoResult res;
+  const fs::path data = o.data.empty() ? fs::path(GRASPKIT_DEFAULT_DATA_DIR) : o.data;
+  const fs::path study = data / "contact_force", gripper = data / "gripper";
+  for (const auto& p : {study / "study.yaml", gripper / "chirp.csv"})
+    if (!fs::exists(p))
+      throw InputError(p.string(), "shipped sample data not found (give --data DATASETS_DIR)");
+  CreateOutputFolder(o.out, "out");
   res.page = o.out / "index.html";
+  std::error_code ec;
+  fs::remove(res.page, ec);  // an earlier demo's page must not stand for this run, should it stop
+  HtmlPage page("graspkit demo: human data to a tuned, positioned grasp");
+  page.KeyValues({{"data", data.string()}, {"toolkit", ToolkitId()}});
+  try {
+    RunStages(o, study, gripper, page, res);
+  } catch (const std::exception& e) {
+    // A stage that fails leaves the page of the stages before it and says where and why it stopped
+    // (it left analysis/ and no index.html, or an earlier run's index.html).
+    const std::size_t k = res.stages.size();
+    std::string why = e.what();
+    std::replace(why.begin(), why.end(), '\n', ' ');
+    page.Heading(std::string("Stopped at stage ") + std::to_string(k + 1) + " (" +
+                 (k < std::size(kStageNames) ? kStageNames[k] : "the page") + ")");
+    page.Paragraph(why);
+    StagesTable(res, page);
+    page.Write(res.page);
+    throw;
+  }
+  StagesTable(res, page);
   page.Write(res.page);
   res.seconds = total.Seconds();
-  (void)rs;
   return res;
 }
 

@@ -410,3 +410,33 @@ TEST(GraspDemoGolden, RunsTheChainAndWritesOnePage) {
     EXPECT_NE(html.find(stage), std::string::npos) << stage;
   fs::remove_all(out);
 }
+
+namespace {
+// A demo that stops at a stage writes the page of the stages before it and where and why it
+// stopped (it left analysis/ and no index.html — or an earlier demo's index.html beside it).
+TEST(GraspDemoGolden, AStageThatFailsLeavesAPageSayingWhere) {
+  const fs::path data = Temp("demo_bad_data"), out = Temp("demo_bad");
+  fs::create_directories(data);
+  fs::copy(fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "contact_force", data / "contact_force",
+           fs::copy_options::recursive);
+  fs::copy(fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "gripper", data / "gripper",
+           fs::copy_options::recursive);
+  std::ofstream(data / "gripper" / "prbs.csv", std::ios::trunc) << "t_s,u_V,x_mm,f_N\n0,1,0,0\n";
+  fs::create_directories(out);
+  std::ofstream(out / "index.html") << "an earlier demo's page\n";
+  int rc = -1;
+  const std::string said =
+      graspkit::test::RunGrasp("demo --data " + data.string() + " --out " + out.string(), &rc);
+  EXPECT_EQ(rc, 3) << said;
+  const std::string error =
+      (data / "gripper" / "prbs.csv").string() + ":2: rows: only 1 samples; identification needs at least 50";
+  EXPECT_NE(said.find(error), std::string::npos) << said;
+  const std::string html = Slurp(out / "index.html");
+  EXPECT_NE(html.find("1. Human grasping analysis"), std::string::npos);
+  EXPECT_NE(html.find("Stopped at stage 2 (identification)"), std::string::npos) << html;
+  EXPECT_NE(html.find(HtmlEscape(error)), std::string::npos);
+  EXPECT_EQ(html.find("2. Finger identification"), std::string::npos);
+  EXPECT_EQ(html.find("an earlier demo"), std::string::npos);
+  for (const auto& d : {data, out}) fs::remove_all(d);
+}
+}  // namespace
