@@ -28,7 +28,9 @@ TEST(PositionCli, DefaultMethodIsBAndMeetsTheTargetOnTheFourDots) {
   EXPECT_EQ(rc, 0) << out;
   EXPECT_NE(out.find("approach5_B_start1"), std::string::npos) << out;
   const std::string summary = Slurp(dir / "summary.csv");
-  EXPECT_NE(summary.find("approach5_B_start1,approach5,B,"), std::string::npos) << summary;
+  // The cost and target the run used, defaults resolved (they were written as "default").
+  EXPECT_NE(summary.find("approach5_B_start1,approach5,B,points,four_dots,joints,1,ok,"), std::string::npos)
+      << summary;
   EXPECT_TRUE(std::filesystem::exists(dir / "runs" / "approach5_B_start1.csv"));
 }
 

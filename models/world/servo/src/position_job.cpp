@@ -349,7 +349,10 @@ void WriteAll(const PositionJob& job, PositionJobResult& out) {
                      "handoff_move", "object_dx_mm", "object_dy_mm", "object_dz_mm"});
   for (const RunRow& r : out.runs) {
     summary.Row().Add(r.label).Add(TaskName(r.task.task)).Add(r.settings.method);
-    summary.Add(r.settings.cost.empty() ? "default" : r.settings.cost).Add(r.task.target.empty() ? "default" : r.task.target);
+    // The cost and target the run used, defaults resolved ("default" when the run could not start).
+    const bool ran = r.error.empty();
+    summary.Add(ran ? r.result.cost : (r.settings.cost.empty() ? "default" : r.settings.cost))
+        .Add(ran ? r.result.target : (r.task.target.empty() ? "default" : r.task.target));
     summary.Add(r.task.camera_space ? "camera" : "joints").Add(r.task.index + 1);
     if (!r.error.empty()) {
       summary.Add(r.error).Add(0);

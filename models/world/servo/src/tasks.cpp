@@ -407,7 +407,23 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
   return st;
 }
 
+namespace {
+PositioningResult RunPositioningWith(const TaskSetup& setup, const PositioningSettings& st,
+                                     const SuccessTolerance& tol, std::string* cost_name);
+}  // namespace
+
+// The run, with the cost and target it used named in the result (summary.csv wrote "default").
 PositioningResult RunPositioning(const TaskSetup& setup, const PositioningSettings& st, const SuccessTolerance& tol) {
+  std::string cost = "none";
+  PositioningResult r = RunPositioningWith(setup, st, tol, &cost);
+  r.cost = cost;
+  r.target = TargetName(setup.target);
+  return r;
+}
+
+namespace {
+PositioningResult RunPositioningWith(const TaskSetup& setup, const PositioningSettings& st,
+                                     const SuccessTolerance& tol, std::string* cost_name) {
   if (st.method == "IBVS") {  // the calibrated reference (knows the model), not the controller
     IbvsOptions io;
     if (st.max_moves > 0) io.max_moves = st.max_moves;
@@ -425,6 +441,7 @@ PositioningResult RunPositioning(const TaskSetup& setup, const PositioningSettin
       if (cost_options.kind != setup.cost.kind)
         throw InputError("position", 0, "cost", "the " + st.cost + " cost only fits its own task");
   }
+  *cost_name = control::CostKindName(cost_options.kind);
   if (st.method == "NLopt") {  // the off-the-shelf baseline on the same cost and budget
     NloptOptions no;
     no.max_moves = st.max_moves > 0 ? st.max_moves : setup.positioner.max_moves;
@@ -492,6 +509,7 @@ PositioningResult RunPositioning(const TaskSetup& setup, const PositioningSettin
                                     : (r.success ? "ok" : "missed the goal; the search ended: " + c.message);
   return r;
 }
+}  // namespace
 
 PositioningResult RunPositioning(Task task, const Joints& start, const PositioningSettings& settings) {
   TaskOptions o;

@@ -110,6 +110,8 @@ PositioningSettings LoadPositioningSettings(const std::string& gains_yaml);
 struct PositioningResult {
   std::string task;
   std::string method;
+  std::string cost;    ///< the image cost the run used (CostKindNames(); "none" for IBVS), defaults resolved
+  std::string target;  ///< the target object (TargetName), the task's default resolved
   std::string status;            ///< "ok" (converged or handed off) or why not
   bool success = false;          ///< within the task's success tolerance
   double position_error_mm = 0;  ///< camera position vs the goal pose
