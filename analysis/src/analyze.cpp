@@ -217,9 +217,19 @@ void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesys
   CheckOutsideStudy(out_dir, study_dir, field);
   CheckOutputFolder(out_dir, field);
   // The tables and figures replace an earlier run's; any other folder's files would be mixed in.
+  // An earlier run is known by run.yaml (written last), or — a run cut off before it — by holding
+  // nothing but these tables (that folder was refused as foreign).
+  namespace fs = std::filesystem;
   std::error_code ec;
-  if (std::filesystem::is_directory(out_dir, ec) && !std::filesystem::is_empty(out_dir, ec) &&
-      !std::filesystem::exists(out_dir / "run.yaml", ec))
+  auto only_tables = [&] {
+    static const NameList kTables = {"trials.csv", "first_finger_counts.csv", "patterns.csv",
+                                     "first_force.csv", "displacement.csv"};
+    for (const auto& e : fs::directory_iterator(out_dir, ec))
+      if (!e.is_regular_file(ec) || !IsOneOf(kTables, e.path().filename().string())) return false;
+    return true;
+  };
+  if (fs::is_directory(out_dir, ec) && !fs::is_empty(out_dir, ec) && !fs::exists(out_dir / "run.yaml", ec) &&
+      !only_tables())
     throw InputError(out_dir.string(), 0, field,
                      "folder exists, is not empty and holds no earlier results (run.yaml); refusing to write "
                      "into it (give a new or empty one)");

@@ -183,7 +183,15 @@ TEST(GraspAnalyzeGolden, AnalysingAgainIntoAResultsFolderLeavesNothingOfTheEarli
                 ": --out: folder exists, is not empty and holds no earlier results (run.yaml); refusing to "
                 "write into it (give a new or empty one)\n");
   EXPECT_EQ(names(foreign), (std::vector<std::string>{"notes.txt"}));
-  for (const auto& d : {out, fresh, foreign}) fs::remove_all(d);
+  // A run cut off before its run.yaml (written last) left only tables: that folder is this tool's.
+  const fs::path cut = Temp("cut_short");
+  fs::create_directories(cut);
+  fs::copy_file(fresh / "trials.csv", cut / "trials.csv");
+  fs::copy_file(fresh / "patterns.csv", cut / "patterns.csv");
+  EXPECT_EQ(RunGrasp("analyze " + (data / "finger_motion").string() + " --no-report --out " + cut.string()),
+            0);
+  EXPECT_TRUE(fs::exists(cut / "run.yaml"));
+  for (const auto& d : {out, fresh, foreign, cut}) fs::remove_all(d);
 }
 
 // run.yaml names the study by its absolute path: `grasp report` from another folder drew 7 of the
