@@ -143,7 +143,7 @@ TEST(Scenario, NonsenseIsRefusedWithTheField) {
     EXPECT_EQ(e.field(), "start.d1_mm");
     EXPECT_EQ(e.line(), 3u);
   }
-  // A misspelt key was read as "not given": a 'mas_g: 500' object ran with the default 30 g.
+  // A misspelt key was read as "not given": a 'mas_g: 500' object ran with the default 50 g.
   try {
     LoadScenario(TempFile("typo.yaml", "format: grasp-scenario/1\nobject:\n  width_mm: 50\n  mas_g: 500\n"));
     FAIL();
