@@ -221,15 +221,9 @@ void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesys
   // nothing but these tables (that folder was refused as foreign).
   namespace fs = std::filesystem;
   std::error_code ec;
-  auto only_tables = [&] {
-    static const NameList kTables = {"trials.csv", "first_finger_counts.csv", "patterns.csv",
-                                     "first_force.csv", "displacement.csv"};
-    for (const auto& e : fs::directory_iterator(out_dir, ec))
-      if (!e.is_regular_file(ec) || !IsOneOf(kTables, e.path().filename().string())) return false;
-    return true;
-  };
   if (fs::is_directory(out_dir, ec) && !fs::is_empty(out_dir, ec) && !fs::exists(out_dir / "run.yaml", ec) &&
-      !only_tables())
+      !HoldsOnlyFiles(out_dir, {"trials.csv", "first_finger_counts.csv", "patterns.csv", "first_force.csv",
+                                "displacement.csv"}))
     throw InputError(out_dir.string(), 0, field,
                      "folder exists, is not empty and holds no earlier results (run.yaml); refusing to write "
                      "into it (give a new or empty one)");

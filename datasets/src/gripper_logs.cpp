@@ -207,13 +207,7 @@ void CheckGripperFolder(const std::filesystem::path& out) {
   if (fs::is_regular_file(truth, ec) &&
       ReadFile(truth).find("format: grasp-gripper-truth/1") != std::string::npos)
     return;
-  bool only_logs = true;
-  for (const auto& e : fs::directory_iterator(out, ec)) {
-    const std::string name = e.path().filename().string();
-    only_logs = only_logs && e.is_regular_file(ec) &&
-                IsOneOf({"chirp.csv", "prbs.csv", "steps.csv", "approach.csv", "validate.csv"}, name);
-  }
-  if (!only_logs)
+  if (!HoldsOnlyFiles(out, {"chirp.csv", "prbs.csv", "steps.csv", "approach.csv", "validate.csv"}))
     throw InputError(
         out.string(), 0, "--out",
         "folder exists, is not empty and holds no earlier gripper logs (truth.yaml); refusing to write "

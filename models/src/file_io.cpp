@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cassert>
 #include <cerrno>
 #include <charconv>
@@ -204,6 +205,19 @@ void RemoveFilesWithExtensions(const fs::path& folder, std::initializer_list<std
     for (const auto ext : extensions)
       if (e.is_regular_file(ec) && e.path().extension() == ext) old.push_back(e.path());
   for (const auto& p : old) fs::remove(p, ec);
+}
+
+bool HoldsOnlyFiles(const fs::path& folder, std::initializer_list<std::string_view> names) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return false;
+  fs::directory_iterator it(folder, ec), end;
+  if (ec) return false;
+  for (; it != end; it.increment(ec)) {
+    if (ec) return false;
+    const std::string name = it->path().filename().string();
+    if (!it->is_regular_file(ec) || std::find(names.begin(), names.end(), name) == names.end()) return false;
+  }
+  return !ec;
 }
 
 }  // namespace graspkit

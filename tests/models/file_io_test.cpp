@@ -87,3 +87,21 @@ TEST(OutputPaths, AFileInTheWayIsNamedAndNothingIsCreated) {
             d + "/afile/t.csv: cannot create its folder " + d + "/afile: Not a directory");
   fs::remove_all(dir);
 }
+
+// A cut-off run's folder holds only that run's own files; anything else (another file, a
+// sub-folder) makes it someone else's folder. analyze/merge and generate gripper both ask this.
+TEST(HoldsOnlyFiles, OnlyRegularFilesOfTheGivenNames) {
+  const fs::path dir = fs::temp_directory_path() / ("graspkit_holdsonly_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  EXPECT_FALSE(HoldsOnlyFiles(dir, {"a.csv"}));  // not there
+  fs::create_directories(dir);
+  EXPECT_TRUE(HoldsOnlyFiles(dir, {"a.csv"}));  // empty
+  WriteFileAtomic(dir / "a.csv", "x");
+  WriteFileAtomic(dir / "b.csv", "x");
+  EXPECT_TRUE(HoldsOnlyFiles(dir, {"a.csv", "b.csv", "c.csv"}));
+  EXPECT_FALSE(HoldsOnlyFiles(dir, {"a.csv"}));
+  EXPECT_FALSE(HoldsOnlyFiles(dir / "a.csv", {"a.csv"}));  // a file, not a folder
+  fs::create_directories(dir / "c.csv");                   // the right name, but a folder
+  EXPECT_FALSE(HoldsOnlyFiles(dir, {"a.csv", "b.csv", "c.csv"}));
+  fs::remove_all(dir);
+}

@@ -40,6 +40,10 @@ void RemoveOwnFiles(const std::filesystem::path& folder, std::initializer_list<s
 /// Every regular file directly in `folder` whose extension (".png") is one of `extensions`.
 void RemoveFilesWithExtensions(const std::filesystem::path& folder,
                                std::initializer_list<std::string_view> extensions);
+/// Whether every entry of `folder` is a regular file named one of `names` (an empty folder does;
+/// a path that is not a readable folder does not): an earlier, cut-off run's outputs, told from a
+/// folder of someone else's files.
+bool HoldsOnlyFiles(const std::filesystem::path& folder, std::initializer_list<std::string_view> names);
 
 /// Shortest decimal text that parses back to exactly `v` (std::to_chars); "" for NaN.
 std::string FormatNumber(double v);
