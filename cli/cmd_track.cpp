@@ -54,13 +54,13 @@ void setup_track(CLI::App& app) {
     if (const auto e = opt->track.Validate(); !e.empty()) throw InputError("options", 0, "", e);
     const fs::path in = analysis::StudyFolderOf(opt->input), out = opt->out;  // a study.yaml: its study
     std::error_code ec;
-    if (fs::exists(out, ec) && fs::exists(in, ec) && fs::equivalent(in, out, ec))
-      throw InputError(out.string(), "--out must not be the input folder (inputs are never written to)");
-    CheckOutputFolder(out, "--out");  // once, rather than once per trial
-    // Into the study (or one of its trials) it wrote 20 trial folders among the recordings.
-    if (fs::is_directory(in, ec)) analysis::CheckOutsideStudy(out, in);
+    const bool whole_study = fs::is_directory(in, ec);
+    CheckOutputFolder(out, "--out");  // once, rather than once per trial (and refuses --out = the video)
+    // Into the study (or one of its trials, or the study itself) it wrote 20 trial folders among
+    // the recordings.
+    if (whole_study) analysis::CheckOutsideStudy(out, in);
     if (!opt->study.empty()) analysis::CheckOutsideStudy(out, opt->study);
-    if (fs::is_directory(in, ec)) {
+    if (whole_study) {
       const auto res = analysis::TrackStudy(in, out, opt->track);
       int bad = 0;
       for (const auto& t : res) {

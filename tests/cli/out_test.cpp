@@ -25,11 +25,18 @@ TEST(OutCli, AnOutThatCannotBeWrittenIsRefusedBeforeAnyWork) {
   const std::string data = std::string(GRASPKIT_SOURCE_DIR) + "/datasets";
   const std::string study = "'" + data + "/contact_force'";
   const std::string chirp = "'" + data + "/gripper/chirp.csv'";
+  const std::string video = "'" + data + "/contact_force/S1-01/video.avi'";
   for (const auto& [args, line] : std::vector<std::pair<std::string, std::string>>{
            {"analyze " + study + " --out afile", "grasp: afile: --out: exists and is not a folder"},
            {"analyze " + study + " --out afile/results",
             "grasp: afile/results: --out: afile is a file, not a folder"},
            {"track " + study + " --out afile", "grasp: afile: --out: exists and is not a folder"},
+           // The input itself: the study (it wrote trial folders among the recordings), the video.
+           {"track " + study + " --out " + study,
+            "grasp: " + data + "/contact_force: --out: is inside the study folder " + data +
+                "/contact_force; outputs never go into an input folder"},
+           {"track " + video + " --study " + study + " --out " + video,
+            "grasp: " + data + "/contact_force/S1-01/video.avi: --out: exists and is not a folder"},
            {"merge . --out afile/m", "grasp: afile/m: --out: afile is a file, not a folder"},
            {"simulate --out afile", "grasp: afile: --out: exists and is not a folder"},
            {"simulate --out afile/sim", "grasp: afile/sim: --out: afile is a file, not a folder"},
