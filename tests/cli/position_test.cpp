@@ -120,6 +120,13 @@ TEST(PositionCli, NloptBaselineRunsAndABadMethodIsAUsageError) {
             "position: cost: the dots cost fits task position6 only, not center2"},
            {"--task approach5 --cost centering",
             "position: cost: the centering cost fits task center2 or center6 only, not approach5"},
+           // ViSP's IBVS on a task or target without the four dots failed every run, too.
+           {"--task center2 --method IBVS",
+            "position: method: the ViSP IBVS baseline runs task approach5 on target four_dots only, not "
+            "center2 on cup (the task's default target)"},
+           {"--task approach5 --target screw --method IBVS",
+            "position: method: the ViSP IBVS baseline runs task approach5 on target four_dots only, not "
+            "approach5 on screw"},
        }) {
     const std::string s = RunGrasp("position " + args + " --out '" + bad.string() + "'", &rc);
     EXPECT_EQ(rc, 3) << args << ": " << s;

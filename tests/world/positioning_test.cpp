@@ -379,6 +379,37 @@ TEST(Settings, UnknownNamesSayWhichOptionOnce) {
   EXPECT_EQ(control::ParseCostKind("cmb"), control::CostKind::kCombined);
 }
 
+// One rule says which task a task's own cost fits; MakeTask, RunPositioning and the position job
+// all use it (they stated it three times, and could drift apart).
+TEST(Settings, ATasksOwnCostFitsThatTaskOnly) {
+  using control::CostKind;
+  EXPECT_EQ(TaskOwnCost(Task::kCenter2), CostKind::kCentering);
+  EXPECT_EQ(TaskOwnCost(Task::kCenter6), CostKind::kCentering);
+  EXPECT_EQ(TaskOwnCost(Task::kPosition6), CostKind::kDots);
+  EXPECT_FALSE(TaskOwnCost(Task::kApproach5).has_value());
+  EXPECT_FALSE(TaskOwnCost(Task::kGoals24).has_value());
+  EXPECT_TRUE(CostFitsTask(CostKind::kDots, Task::kPosition6));
+  EXPECT_FALSE(CostFitsTask(CostKind::kDots, Task::kCenter6));
+  EXPECT_FALSE(CostFitsTask(CostKind::kCentering, Task::kApproach5));
+  EXPECT_TRUE(CostFitsTask(CostKind::kSsd, Task::kApproach5));
+  EXPECT_TRUE(CostFitsTask(CostKind::kMoments, Task::kPosition6));  // an image cost fits every task
+  EXPECT_EQ(TasksFittingCost(CostKind::kCentering), "center2 or center6");
+  EXPECT_EQ(TasksFittingCost(CostKind::kDots), "position6");
+  EXPECT_EQ(TasksFittingCost(CostKind::kSsd), "every task");
+  TaskOptions o;
+  o.task = Task::kCenter2;
+  const TaskSetup s = MakeTask(o);
+  EXPECT_EQ(s.cost.kind, CostKind::kCentering);
+  PositioningSettings st;
+  st.cost = "dots";
+  try {
+    RunPositioning(s, st);
+    ADD_FAILURE() << "the dots cost ran on center2";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "position: cost: the dots cost fits task position6 only, not center2");
+  }
+}
+
 // One list per name set: every name parses to what it names and back, and a PositionJob refuses
 // a name outside its lists with the whole list (its methods are the strategies plus the two
 // baselines; it said "unknown strategy 'Q' (expected S, …, MiB)", without NLopt and IBVS).

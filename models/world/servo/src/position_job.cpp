@@ -455,18 +455,24 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
                          (job.experiment.empty() ? std::string(" (a --task runs each start once)")
                                                  : ", not " + job.experiment));
   // A task's own cost (the dots of position6, the centering of center2/center6) on another task
-  // failed every run instead ("0/1 runs succeeded": "the dots cost only fits its own task").
+  // would fail every run ("0/1 runs succeeded"); RunPositioningWith says the same per run.
   if (!job.cost.empty() && job.experiment.empty() && !job.task.empty()) {
     const control::CostKind kind = control::ParseCostKind(job.cost);
     const Task task = ParseTask(job.task);
-    const bool centering = task == Task::kCenter2 || task == Task::kCenter6;
-    if ((kind == control::CostKind::kDots && task != Task::kPosition6) ||
-        (kind == control::CostKind::kCentering && !centering))
+    if (!CostFitsTask(kind, task))
       throw InputError(
           "position", 0, "cost",
-          "the " + job.cost + " cost fits task " +
-              (kind == control::CostKind::kDots ? std::string("position6") : "center2 or center6") +
-              " only, not " + job.task);
+          "the " + job.cost + " cost fits task " + TasksFittingCost(kind) + " only, not " + job.task);
+  }
+  // ViSP's IBVS needs the four dots' points (it failed every other run, "0/1 runs succeeded").
+  if (job.method == "IBVS" && job.experiment.empty() && !job.task.empty()) {
+    const Task task = ParseTask(job.task);
+    const std::string target = job.target.empty() ? TargetName(DefaultTarget(task)) : job.target;
+    if (task != Task::kApproach5 || target != "four_dots")
+      throw InputError("position", 0, "method",
+                       "the ViSP IBVS baseline runs task approach5 on target four_dots only, not " +
+                           job.task + " on " + target +
+                           (job.target.empty() ? " (the task's default target)" : ""));
   }
   CheckOutputFolder(job.out, "out");  // before the runs, not after them
   PositionJobResult out;

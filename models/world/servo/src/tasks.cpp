@@ -1,6 +1,8 @@
 #include "graspkit/world/servo/tasks.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 #include <random>
 
@@ -88,6 +90,48 @@ std::string TaskName(Task task) {
   return "?";
 }
 
+TargetKind DefaultTarget(Task task) {
+  switch (task) {
+    case Task::kCenter2:
+    case Task::kCenter6:
+      return TargetKind::kCup;
+    case Task::kPosition6:
+      return TargetKind::kFourDots;
+    case Task::kApproach5:
+      return TargetKind::kScrew;
+    case Task::kGoals24:
+      return TargetKind::kTeapot;
+  }
+  return TargetKind::kScrew;
+}
+
+std::optional<control::CostKind> TaskOwnCost(Task task) {
+  switch (task) {
+    case Task::kCenter2:
+    case Task::kCenter6:
+      return control::CostKind::kCentering;
+    case Task::kPosition6:
+      return control::CostKind::kDots;
+    case Task::kApproach5:
+    case Task::kGoals24:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+bool CostFitsTask(control::CostKind kind, Task task) {
+  const bool owned =
+      std::any_of(std::begin(kTasks), std::end(kTasks), [&](Task t) { return TaskOwnCost(t) == kind; });
+  return !owned || TaskOwnCost(task) == kind;
+}
+
+std::string TasksFittingCost(control::CostKind kind) {
+  std::string out;
+  for (Task t : kTasks)
+    if (TaskOwnCost(t) == kind) out += (out.empty() ? "" : " or ") + TaskName(t);
+  return out.empty() ? "every task" : out;
+}
+
 const std::array<Joints, 4>& Table43Starts() {
   static const std::array<Joints, 4> starts = [] {
     std::array<Joints, 4> s;
@@ -104,9 +148,7 @@ TaskSetup MakeTask(const TaskOptions& o) {
   TaskSetup s;
   s.task = o.task;
   s.arm = MakePuma560();
-  const TargetKind default_target[] = {TargetKind::kCup, TargetKind::kCup, TargetKind::kFourDots, TargetKind::kScrew,
-                                       TargetKind::kTeapot};
-  s.target = o.target.empty() ? default_target[static_cast<int>(o.task)] : ParseTargetKind(o.target);
+  s.target = o.target.empty() ? DefaultTarget(o.task) : ParseTargetKind(o.target);
   s.world_T_object = ObjectPose(s.target);
   const Eigen::Vector3d obj = s.world_T_object.translation();
   const int max_index = o.task == Task::kGoals24 ? 23 : 3;
@@ -130,7 +172,7 @@ TaskSetup MakeTask(const TaskOptions& o) {
     case Task::kCenter2:
     case Task::kCenter6:
       s.centering_only = true;
-      c.kind = control::CostKind::kCentering;
+      c.kind = *TaskOwnCost(o.task);
       p.simplex_joints = o.task == Task::kCenter2 ? std::vector<int>{4, 5} : std::vector<int>{0, 1, 2, 3, 4, 5};
       p.centering_joints.clear();
       p.initial_step_rad = 0.05;
@@ -143,7 +185,7 @@ TaskSetup MakeTask(const TaskOptions& o) {
       s.goal_camera = CalcCameraPose(s.arm, s.start);
       break;
     case Task::kPosition6: {
-      c.kind = control::CostKind::kDots;
+      c.kind = *TaskOwnCost(o.task);
       p.simplex_joints = {0, 1, 2, 3, 4, 5};
       p.centering_joints.clear();
       p.initial_step_rad = 0.05;
@@ -437,9 +479,10 @@ PositioningResult RunPositioningWith(const TaskSetup& setup, const PositioningSe
   if (setup.task == Task::kGoals24 && st.cost.empty() && servo_alone) cost_options.kind = control::CostKind::kMoments;
   if (!st.cost.empty()) {
     cost_options.kind = control::ParseCostKind(st.cost);
-    if (cost_options.kind == control::CostKind::kDots || cost_options.kind == control::CostKind::kCentering)
-      if (cost_options.kind != setup.cost.kind)
-        throw InputError("position", 0, "cost", "the " + st.cost + " cost only fits its own task");
+    if (!CostFitsTask(cost_options.kind, setup.task))
+      throw InputError("position", 0, "cost",
+                       "the " + st.cost + " cost fits task " + TasksFittingCost(cost_options.kind) +
+                           " only, not " + TaskName(setup.task));
   }
   *cost_name = control::CostKindName(cost_options.kind);
   if (st.method == "NLopt") {  // the off-the-shelf baseline on the same cost and budget

@@ -32,6 +32,18 @@ std::string TaskName(Task task);
 /// The tasks' names in the enum's order: center2, center6, position6, approach5, goals24.
 const NameList& TaskNames();
 
+/// The target object a task runs on unless told otherwise: cup (center2, center6), four_dots
+/// (position6), screw (approach5), teapot (goals24).
+TargetKind DefaultTarget(Task task);
+/// The cost only this task can be judged by, or nullopt: centering for center2/center6 (the
+/// target's centroid in the image), dots for position6 (the goal pose's four dots). The other
+/// tasks' goal is an image that every image cost can compare.
+std::optional<control::CostKind> TaskOwnCost(Task task);
+/// Whether `kind` can run on `task`: a task's own cost fits its own task(s) only.
+bool CostFitsTask(control::CostKind kind, Task task);
+/// The tasks a cost fits, for messages: "position6", "center2 or center6", or "every task".
+std::string TasksFittingCost(control::CostKind kind);
+
 /// Table 4.3: the four initial base positions X_1 (rad) of the thesis's experiment.
 const std::array<Joints, 4>& Table43Starts();
 
