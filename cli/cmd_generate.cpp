@@ -50,10 +50,13 @@ void setup_generate(CLI::App& app) {
   sub->add_option("--subjects", opt->study.subjects, "Number of subjects (0 = the thesis design: 3 or 5)")
       ->capture_default_str()
       ->check(CLI::Range(0, 99));
-  sub->add_option("--trials", opt->study.trials, "Trials per subject, cycling through the condition cells (0 = one per cell)")
+  sub->add_option("--trials", opt->study.trials,
+                  "Trials per subject, cycling through the condition cells (0 = one per cell)")
       ->capture_default_str()
       ->check(CLI::Range(0, 999));
-  sub->add_option("--seed", opt->study.seed, "Random seed (same seed, same bytes)")->capture_default_str()->check(AtLeast(0));
+  sub->add_option("--seed", opt->study.seed, "Random seed (same seed, same bytes)")
+      ->capture_default_str()
+      ->check(AtLeast(0));
   sub->add_option("--out", opt->out, "Output folder (created; never an existing non-generated folder)")->required();
   // The bounds are StudyGeneratorOptions::IsValid's, refused here as usage errors (exit 2).
   sub->add_option("--fps", opt->study.fps, "Camera frame rate")->capture_default_str()->check(Within(5, 240));
@@ -71,7 +74,9 @@ void setup_generate(CLI::App& app) {
       ->capture_default_str()
       ->check(EvenWithin(120, 1440));
   sub->add_flag("!--no-video", opt->study.video, "Skip the video files (truth CSVs are still written)");
-  sub->add_option("--threads", opt->study.threads, "Parallel trials (0 = all cores)")->capture_default_str()->check(AtLeast(0));
+  sub->add_option("--threads", opt->study.threads, "Parallel trials (0 = all cores)")
+      ->capture_default_str()
+      ->check(AtLeast(0));
   sub->callback([opt] { RunGenerate(*opt); });
 }
 
