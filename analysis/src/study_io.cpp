@@ -7,10 +7,9 @@
 #include <stdexcept>
 #include <system_error>
 
-#include <opencv2/videoio.hpp>
-
 #include "graspkit/analysis/csv.hpp"
 #include "graspkit/analysis/force_events.hpp"
+#include "graspkit/analysis/video_io.hpp"
 #include "graspkit/analysis/video_trial.hpp"
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
@@ -420,20 +419,19 @@ std::vector<fs::path> TrialFolders(const fs::path& folder) {
   return dirs;
 }
 
-// FFmpeg only (DEPENDENCIES.md: OpenCV here is built with it): letting OpenCV probe every backend
-// (GStreamer, image sequences, FireWire cameras) on a file that is not a video is slow, noisy on
-// stderr and leaks inside libusb.
+// FFmpeg only (video_io.hpp), and by a seek to the last frame, not a full decode.
 void CheckVideo(const fs::path& p) {
-  cv::VideoCapture cap(p.string(), cv::CAP_FFMPEG);
-  if (!cap.isOpened()) throw InputError(p.string(), 0, "", "cannot be opened as a video (OpenCV/FFmpeg)");
+  const auto cap = OpenVideo(p.string());
+  if (!cap) throw InputError(p.string(), 0, "", "cannot be opened as a video (OpenCV/FFmpeg)");
   cv::Mat frame;
-  if (!cap.read(frame) || frame.empty()) throw InputError(p.string(), 1, "frame", "video has no readable frame");
+  if (!cap->Read(frame) || frame.empty())
+    throw InputError(p.string(), 1, "frame", "video has no readable frame");
   // The last frame the container declares, by a seek (no full decode): a file cut short passed
   // validate and then failed `grasp analyze` ("truncated: decoding stopped after 33 of 53").
-  const double declared = cap.get(cv::CAP_PROP_FRAME_COUNT);
+  const double declared = cap->DeclaredFrames();
   if (declared >= 2 && declared < 1e7) {
     const int last = static_cast<int>(declared) - 1;
-    if (!cap.set(cv::CAP_PROP_POS_FRAMES, last) || !cap.read(frame) || frame.empty())
+    if (!cap->Seek(last) || !cap->Read(frame) || frame.empty())
       throw InputError(p.string(), 0, "frames",
                        "truncated: frame " + std::to_string(last + 1) + " of the " +
                            std::to_string(last + 1) + " the container declares cannot be read");

@@ -6,12 +6,13 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <numeric>
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "graspkit/analysis/assignment.hpp"
+#include "graspkit/analysis/video_io.hpp"
 #include "graspkit/models/error.hpp"
 
 namespace graspkit::analysis {
@@ -840,14 +841,14 @@ VideoTrack TrackVideo(const std::filesystem::path& video, const TrackTargets& ta
   std::error_code ec;
   if (!std::filesystem::is_regular_file(video, ec)) throw InputError(source, "video file not found");
   if (!(targets.fps > 0)) throw InputError(targets.source, 0, "camera.fps", "must be > 0");
-  cv::VideoCapture cap;
+  std::unique_ptr<VideoReader> cap;
   try {
-    cap.open(video.string(), cv::CAP_FFMPEG);
+    cap = OpenVideo(video.string());
   } catch (const cv::Exception& e) {
     throw InputError(source, std::string("cannot open the video: ") + e.what());
   }
-  if (!cap.isOpened()) throw InputError(source, "cannot open the video (unreadable, or not a format FFmpeg decodes)");
-  const double declared = cap.get(cv::CAP_PROP_FRAME_COUNT);
+  if (!cap) throw InputError(source, "cannot open the video (unreadable, or not a format FFmpeg decodes)");
+  const double declared = cap->DeclaredFrames();
   if (declared > double(options.max_frames))
     throw InputError(source, 0, "frames",
                      "the container declares " + Num(declared) + " frames, over the limit of " +
@@ -859,7 +860,7 @@ VideoTrack TrackVideo(const std::filesystem::path& video, const TrackTargets& ta
   for (;;) {
     bool ok = false;
     try {
-      ok = cap.read(frame);
+      ok = cap->Read(frame);
     } catch (const cv::Exception& e) {
       throw InputError(source, static_cast<std::size_t>(n), "frames", std::string("decoding failed: ") + e.what());
     }
@@ -870,7 +871,7 @@ VideoTrack TrackVideo(const std::filesystem::path& video, const TrackTargets& ta
     if (frame.type() != CV_8UC3 && frame.type() != CV_8UC1)
       throw InputError(source, static_cast<std::size_t>(n), "frames", "unsupported pixel format");
     times_k.push_back(n / targets.fps);
-    times_c.push_back(cap.get(cv::CAP_PROP_POS_MSEC) / 1000.0);
+    times_c.push_back(cap->Seconds());
     tracker.Push(frame, n, times_k.back());
     ++n;
   }
@@ -888,8 +889,8 @@ VideoTrack TrackVideo(const std::filesystem::path& video, const TrackTargets& ta
   auto v = Finish(tracker, targets, options, source, n, times);
   v.container_timestamps = container_ok;
   v.fps = container_ok && n > 1 ? (n - 1) / (times_c[n - 1] - times_c[0]) : targets.fps;
-  v.width = frame.empty() ? static_cast<int>(cap.get(cv::CAP_PROP_FRAME_WIDTH)) : frame.cols;
-  v.height = frame.empty() ? static_cast<int>(cap.get(cv::CAP_PROP_FRAME_HEIGHT)) : frame.rows;
+  v.width = frame.empty() ? cap->DeclaredSize().width : frame.cols;
+  v.height = frame.empty() ? cap->DeclaredSize().height : frame.rows;
   return v;
 }
 

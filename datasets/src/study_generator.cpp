@@ -20,9 +20,9 @@
 #include <yaml-cpp/yaml.h>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "graspkit/analysis/study.hpp"
+#include "graspkit/analysis/video_io.hpp"
 #include "graspkit/datasets/frame_renderer.hpp"
 #include "graspkit/datasets/overhead_camera.hpp"
 #include "graspkit/models/error.hpp"
@@ -178,23 +178,23 @@ class VideoOut {
  public:
   VideoOut(const fs::path& final_path, const std::string& codec, double fps, int w, int h) : final_(final_path) {
     part_ = final_path.parent_path() / ("video.part" + final_path.extension().string());
-    const int fourcc = codec == "ffv1" ? cv::VideoWriter::fourcc('F', 'F', 'V', '1') : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
-    // FFmpeg backend explicitly: its MJPEG output decodes everywhere and is byte-deterministic.
-    if (!writer_.open(part_.string(), cv::CAP_FFMPEG, fourcc, fps, cv::Size(w, h), true))
+    // FFmpeg backend (analysis/video_io.hpp): its MJPEG output decodes everywhere and is byte-deterministic.
+    writer_ = analysis::CreateVideo(part_.string(), codec == "ffv1" ? "FFV1" : "MJPG", fps, cv::Size(w, h));
+    if (!writer_)
       throw std::runtime_error("cannot open video writer for " + part_.string() + " (OpenCV without FFmpeg?)");
   }
   void Write(const cv::Mat& grey) {
     cv::cvtColor(grey, bgr_, cv::COLOR_GRAY2BGR);
-    writer_.write(bgr_);
+    writer_->Write(bgr_);
   }
   void Close() {
-    writer_.release();
+    writer_->Close();
     fs::rename(part_, final_);
   }
 
  private:
   fs::path final_, part_;
-  cv::VideoWriter writer_;
+  std::unique_ptr<analysis::VideoWriter> writer_;
   cv::Mat bgr_;
 };
 

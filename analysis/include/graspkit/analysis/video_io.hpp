@@ -1,0 +1,68 @@
+#pragma once
+// Video files, read and written through OpenCV's FFmpeg backend in a plugin loaded on first use.
+//
+// Why a plugin: opencv_videoio brings in ~240 shared libraries (FFmpeg, GStreamer, and GDAL, GDCM,
+// HEIF through imgcodecs). Loading them took 0.20 of the 0.22 s every `grasp` start cost, also for
+// the commands that never touch a video (simulate, tune, identify, position, report, merge,
+// version). Only libgraspkit_video.so (analysis/video_plugin/) links opencv_videoio; this header's
+// functions dlopen it the first time a video is opened or created. It is found by the
+// GRASPKIT_VIDEO_PLUGIN environment variable, else where the build put it, else next to the
+// running executable.
+//
+// FFmpeg only (DEPENDENCIES.md: OpenCV here is built with it): letting OpenCV probe every backend
+// (GStreamer, image sequences, FireWire cameras) on a file that is not a video is slow, noisy on
+// stderr and leaks inside libusb.
+#include <memory>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+namespace graspkit::analysis {
+
+/// An opened video (cv::VideoCapture with CAP_FFMPEG). A decoder failure may throw cv::Exception.
+class VideoReader {
+ public:
+  virtual ~VideoReader() = default;
+  /// The next frame; false at the end or when it cannot be decoded.
+  virtual bool Read(cv::Mat& frame) = 0;
+  /// The frame count the container declares (CAP_PROP_FRAME_COUNT; an estimate for MKV/MP4, <= 0
+  /// when unknown).
+  virtual double DeclaredFrames() const = 0;
+  /// The container's timestamp of the frame last read, in seconds (CAP_PROP_POS_MSEC / 1000).
+  virtual double Seconds() const = 0;
+  /// The frame size the container declares.
+  virtual cv::Size DeclaredSize() const = 0;
+  /// Seeks so that the next Read returns frame `index` (0-based); false when it cannot.
+  virtual bool Seek(int index) = 0;
+};
+
+/// A video being written (cv::VideoWriter with CAP_FFMPEG, colour frames).
+class VideoWriter {
+ public:
+  virtual ~VideoWriter() = default;
+  virtual void Write(const cv::Mat& bgr) = 0;
+  /// Finishes the file (the container's index and trailer).
+  virtual void Close() = 0;
+};
+
+/// The plugin's entry point (one object for the process; it is never unloaded).
+class VideoBackend {
+ public:
+  virtual ~VideoBackend() = default;
+  virtual std::unique_ptr<VideoReader> Open(const std::string& path) = 0;
+  virtual std::unique_ptr<VideoWriter> Create(const std::string& path, const std::string& fourcc, double fps,
+                                              cv::Size size) = 0;
+};
+
+/// Opens `path` for reading; nullptr when FFmpeg cannot open it. Throws std::runtime_error naming
+/// the plugin when the plugin cannot be loaded.
+std::unique_ptr<VideoReader> OpenVideo(const std::string& path);
+/// Creates `path` with the 4-character codec `fourcc` ("MJPG", "FFV1"); nullptr when FFmpeg cannot
+/// write it. Throws std::runtime_error as OpenVideo does.
+std::unique_ptr<VideoWriter> CreateVideo(const std::string& path, const std::string& fourcc, double fps,
+                                         cv::Size size);
+
+}  // namespace graspkit::analysis
+
+/// The symbol the plugin exports; its type is checked at load (the plugin is built with graspkit).
+extern "C" graspkit::analysis::VideoBackend* graspkit_video_backend_v1();
