@@ -5,7 +5,8 @@ foreach(src ${bench_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE graspkit::reports graspkit::datasets graspkit::world_servo graspkit::control
-                        graspkit::analysis graspkit::models NLopt::nlopt benchmark::benchmark graspkit_warnings)
+                        graspkit::analysis graspkit::models NLopt::nlopt benchmark::benchmark opencv_videoio opencv_imgcodecs
+                        graspkit_warnings)
   target_compile_definitions(${name} PRIVATE GRASPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()

@@ -1,1 +1,1 @@
-graspkit_library(control DEPS graspkit::models SUNDIALS::arkode ${OpenCV_LIBS} TBB::tbb)
+graspkit_library(control DEPS graspkit::models SUNDIALS::arkode opencv_core opencv_imgproc TBB::tbb)

@@ -1,2 +1,2 @@
 # The dataset generator: makes studies and gripper logs with ground truth from models/.
-graspkit_library(datasets DEPS graspkit::models graspkit::analysis ${OpenCV_LIBS} yaml-cpp TBB::tbb)
+graspkit_library(datasets DEPS graspkit::models graspkit::analysis opencv_core opencv_imgproc yaml-cpp TBB::tbb)

@@ -1,10 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 graspkit_test_suite(models   DEPS graspkit::models)
-graspkit_test_suite(analysis DEPS graspkit::analysis graspkit::datasets)
+# The tests that write or read videos and PNGs themselves link opencv_videoio/imgcodecs; the
+# libraries do not (video goes through the plugin, analysis/video_io.hpp).
+graspkit_test_suite(analysis DEPS graspkit::analysis graspkit::datasets opencv_videoio opencv_imgcodecs)
 graspkit_test_suite(control  DEPS graspkit::control)
-graspkit_test_suite(datasets DEPS graspkit::datasets graspkit::analysis)
-graspkit_test_suite(reports  DEPS graspkit::reports graspkit::datasets)
+graspkit_test_suite(datasets DEPS graspkit::datasets graspkit::analysis opencv_videoio opencv_imgcodecs)
+graspkit_test_suite(reports  DEPS graspkit::reports graspkit::datasets opencv_videoio opencv_imgcodecs)
 graspkit_test_suite(cli      DEPS graspkit::models)
 graspkit_test_suite(world    DEPS graspkit::world_servo)
 # The controller must not link the simulated world (thesis §3.1: no model, no intrinsics). The
