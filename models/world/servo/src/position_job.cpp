@@ -8,6 +8,7 @@
 
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
+#include "graspkit/world/servo/visp_ibvs.hpp"
 
 namespace graspkit::world {
 namespace {
@@ -456,23 +457,13 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
                                                  : ", not " + job.experiment));
   // A task's own cost (the dots of position6, the centering of center2/center6) on another task
   // would fail every run ("0/1 runs succeeded"); RunPositioningWith says the same per run.
-  if (!job.cost.empty() && job.experiment.empty() && !job.task.empty()) {
-    const control::CostKind kind = control::ParseCostKind(job.cost);
-    const Task task = ParseTask(job.task);
-    if (!CostFitsTask(kind, task))
-      throw InputError(
-          "position", 0, "cost",
-          "the " + job.cost + " cost fits task " + TasksFittingCost(kind) + " only, not " + job.task);
-  }
+  if (!job.cost.empty() && job.experiment.empty() && !job.task.empty())
+    CheckCostFitsTask(job.cost, ParseTask(job.task));
   // ViSP's IBVS needs the four dots' points (it failed every other run, "0/1 runs succeeded").
   if (job.method == "IBVS" && job.experiment.empty() && !job.task.empty()) {
     const Task task = ParseTask(job.task);
-    const std::string target = job.target.empty() ? TargetName(DefaultTarget(task)) : job.target;
-    if (task != Task::kApproach5 || target != "four_dots")
-      throw InputError("position", 0, "method",
-                       "the ViSP IBVS baseline runs task approach5 on target four_dots only, not " +
-                           job.task + " on " + target +
-                           (job.target.empty() ? " (the task's default target)" : ""));
+    CheckIbvsFits(task, job.target.empty() ? DefaultTarget(task) : ParseTargetKind(job.target),
+                  job.target.empty());
   }
   CheckOutputFolder(job.out, "out");  // before the runs, not after them
   PositionJobResult out;

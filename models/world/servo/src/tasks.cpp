@@ -132,6 +132,14 @@ std::string TasksFittingCost(control::CostKind kind) {
   return out.empty() ? "every task" : out;
 }
 
+void CheckCostFitsTask(const std::string& cost, Task task) {
+  const control::CostKind kind = control::ParseCostKind(cost);
+  if (!CostFitsTask(kind, task))
+    throw InputError(
+        "position", 0, "cost",
+        "the " + cost + " cost fits task " + TasksFittingCost(kind) + " only, not " + TaskName(task));
+}
+
 const std::array<Joints, 4>& Table43Starts() {
   static const std::array<Joints, 4> starts = [] {
     std::array<Joints, 4> s;
@@ -478,11 +486,8 @@ PositioningResult RunPositioningWith(const TaskSetup& setup, const PositioningSe
   const bool servo_alone = st.method == "NLopt" || (st.method != "IBVS" && !control::ParseStrategy(st.method).simplex);
   if (setup.task == Task::kGoals24 && st.cost.empty() && servo_alone) cost_options.kind = control::CostKind::kMoments;
   if (!st.cost.empty()) {
+    CheckCostFitsTask(st.cost, setup.task);
     cost_options.kind = control::ParseCostKind(st.cost);
-    if (!CostFitsTask(cost_options.kind, setup.task))
-      throw InputError("position", 0, "cost",
-                       "the " + st.cost + " cost fits task " + TasksFittingCost(cost_options.kind) +
-                           " only, not " + TaskName(setup.task));
   }
   *cost_name = control::CostKindName(cost_options.kind);
   if (st.method == "NLopt") {  // the off-the-shelf baseline on the same cost and budget

@@ -68,9 +68,16 @@ bool MeasurePoints(const cv::Mat& image, control::Polarity polarity, const Intri
 }
 }  // namespace
 
+void CheckIbvsFits(Task task, TargetKind target, bool default_target) {
+  if (task != Task::kApproach5 || target != TargetKind::kFourDots)
+    throw InputError("position", 0, "method",
+                     "the ViSP IBVS baseline runs task approach5 on target four_dots only, not " +
+                         TaskName(task) + " on " + TargetName(target) +
+                         (default_target ? " (the task's default target)" : ""));
+}
+
 PositioningResult RunVispIbvs(const TaskSetup& setup, const IbvsOptions& o, const SuccessTolerance& tol) {
-  if (setup.target != TargetKind::kFourDots || setup.task != Task::kApproach5)
-    throw InputError("position", 0, "method", "the ViSP IBVS baseline runs the approach5 task on the four_dots target");
+  CheckIbvsFits(setup.task, setup.target);
   PositioningResult r;
   r.task = TaskName(setup.task);
   r.method = "IBVS";

@@ -43,6 +43,10 @@ std::optional<control::CostKind> TaskOwnCost(Task task);
 bool CostFitsTask(control::CostKind kind, Task task);
 /// The tasks a cost fits, for messages: "position6", "center2 or center6", or "every task".
 std::string TasksFittingCost(control::CostKind kind);
+/// Throws InputError("position", "cost", "the dots cost fits task position6 only, not center2")
+/// unless CostFitsTask; `cost` is one of control::CostKindSpellings(). The job checks before any
+/// run, RunPositioning per run.
+void CheckCostFitsTask(const std::string& cost, Task task);
 
 /// Table 4.3: the four initial base positions X_1 (rad) of the thesis's experiment.
 const std::array<Joints, 4>& Table43Starts();

@@ -10,6 +10,12 @@
 
 namespace graspkit::world {
 
+/// Throws InputError("position", "method", "the ViSP IBVS baseline runs task approach5 on target
+/// four_dots only, not center2 on cup") unless task and target are those: it needs the four
+/// dots' points. `default_target` adds " (the task's default target)". The job checks before any
+/// run, RunVispIbvs per run.
+void CheckIbvsFits(Task task, TargetKind target, bool default_target = false);
+
 struct IbvsOptions {
   double gain = 1.0;           ///< λ of ViSP's law per move (1: one Gauss–Newton step per move)
   int max_moves = 150;
