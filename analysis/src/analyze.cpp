@@ -212,6 +212,12 @@ void CheckOutsideStudy(const std::filesystem::path& out_dir, const std::filesyst
         "is inside the study folder " + folder.string() + "; outputs never go into an input folder");
 }
 
+const std::vector<std::string>& StudyTableNames() {
+  static const std::vector<std::string> names = {"trials.csv", "first_finger_counts.csv", "patterns.csv",
+                                                 "first_force.csv", "displacement.csv"};
+  return names;
+}
+
 void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesystem::path& study_dir,
                         const std::string& field) {
   CheckOutsideStudy(out_dir, study_dir, field);
@@ -222,8 +228,7 @@ void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesys
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(out_dir, ec) && !fs::is_empty(out_dir, ec) && !fs::exists(out_dir / "run.yaml", ec) &&
-      !HoldsOnlyFiles(out_dir, {"trials.csv", "first_finger_counts.csv", "patterns.csv", "first_force.csv",
-                                "displacement.csv"}))
+      !HoldsOnlyFiles(out_dir, StudyTableNames()))
     throw InputError(out_dir.string(), 0, field,
                      "folder exists, is not empty and holds no earlier results (run.yaml); refusing to write "
                      "into it (give a new or empty one)");

@@ -207,7 +207,7 @@ void RemoveFilesWithExtensions(const fs::path& folder, std::initializer_list<std
   for (const auto& p : old) fs::remove(p, ec);
 }
 
-bool HoldsOnlyFiles(const fs::path& folder, std::initializer_list<std::string_view> names) {
+bool HoldsOnlyFiles(const fs::path& folder, const std::vector<std::string>& names) {
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) return false;
   fs::directory_iterator it(folder, ec), end;

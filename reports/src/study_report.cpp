@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "graspkit/analysis/analyze.hpp"
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/version.hpp"
 #include "graspkit/models/yaml_io.hpp"
@@ -387,12 +388,6 @@ void FingerMotionFigures(const Trials& tr, Writer& w) {
 
 }  // namespace
 
-const std::vector<std::string>& StudyTableNames() {
-  static const std::vector<std::string> names = {"trials.csv", "first_finger_counts.csv", "patterns.csv",
-                                                 "first_force.csv", "displacement.csv"};
-  return names;
-}
-
 ReportSummary WriteStudyReport(const fs::path& results_dir, const ReportExtras& extras) {
   ReportSummary summary;
   const fs::path trials_csv = results_dir / "trials.csv";
@@ -438,7 +433,7 @@ ReportSummary WriteStudyReport(const fs::path& results_dir, const ReportExtras& 
       if (f.section == sec) page.Figure(f.file, f.caption);
   }
   page.Heading("Tables");
-  for (const auto& name : StudyTableNames()) {
+  for (const auto& name : analysis::StudyTableNames()) {  // when present, in this order
     const fs::path p = results_dir / name;
     if (!fs::exists(p)) continue;
     page.Table(ReadCsvText(p), name);

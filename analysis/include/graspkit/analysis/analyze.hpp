@@ -47,6 +47,8 @@ StudyResult AnalyzeStudy(const std::filesystem::path& study, const AnalyzeOption
 /// (when any trial has a displacement) and run.yaml (the study and shard) into out_dir
 /// (created; each file atomically). Refuses an out_dir inside the study folder (CheckResultsFolder).
 /// Returns the paths.
+/// The tables WriteStudyTables writes (FORMATS.md names), in the order the report shows them.
+const std::vector<std::string>& StudyTableNames();
 std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& result, const std::filesystem::path& out_dir);
 
 /// Throws InputError (naming `field`) unless `out_dir` can hold results: CheckOutputFolder, not

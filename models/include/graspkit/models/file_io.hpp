@@ -43,7 +43,7 @@ void RemoveFilesWithExtensions(const std::filesystem::path& folder,
 /// Whether every entry of `folder` is a regular file named one of `names` (an empty folder does;
 /// a path that is not a readable folder does not): an earlier, cut-off run's outputs, told from a
 /// folder of someone else's files.
-bool HoldsOnlyFiles(const std::filesystem::path& folder, std::initializer_list<std::string_view> names);
+bool HoldsOnlyFiles(const std::filesystem::path& folder, const std::vector<std::string>& names);
 
 /// Shortest decimal text that parses back to exactly `v` (std::to_chars); "" for NaN.
 std::string FormatNumber(double v);

@@ -40,9 +40,6 @@ struct ReportSummary {
   std::vector<std::string> notes;  ///< what the page leaves out and why (for stderr)
 };
 
-/// Tables the page shows when present, in this order (FORMATS.md names).
-const std::vector<std::string>& StudyTableNames();
-
 /// Writes RESULTS_DIR/figures/*.png|svg and RESULTS_DIR/index.html. Throws InputError if
 /// RESULTS_DIR has no trials.csv.
 ReportSummary WriteStudyReport(const std::filesystem::path& results_dir, const ReportExtras& extras = {});
