@@ -15,6 +15,7 @@ namespace {
 struct GenerateCli {
   datasets::StudyGeneratorOptions study;
   std::string out;
+  bool no_video = false;  // a plain flag: CLI11 renders a negated one ("!--no-video") as "--no-video{false}"
 };
 
 void RunGenerate(GenerateCli& opt) {
@@ -30,6 +31,7 @@ void RunGenerate(GenerateCli& opt) {
     return;
   }
   opt.study.out = opt.out;
+  opt.study.video = !opt.no_video;
   const auto r = datasets::GenerateStudy(opt.study);
   std::printf("%s: %zu trials, %zu video frames, %.1f MB in %.1f s\n", r.folder.string().c_str(), r.trial_ids.size(),
               r.frames, static_cast<double>(r.bytes) / 1e6, r.seconds);
@@ -73,7 +75,7 @@ void setup_generate(CLI::App& app) {
   sub->add_option("--height", opt->study.height_px, "Image height [px]")
       ->capture_default_str()
       ->check(EvenWithin(120, 1440));
-  sub->add_flag("!--no-video", opt->study.video, "Skip the video files (truth CSVs are still written)");
+  sub->add_flag("--no-video", opt->no_video, "Skip the video files (truth CSVs are still written)");
   sub->add_option("--threads", opt->study.threads, "Parallel trials (0 = all cores)")
       ->capture_default_str()
       ->check(AtLeast(0));

@@ -2,7 +2,9 @@
 
 #include <array>
 #include <cstdio>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "run_grasp.hpp"
 #include <sys/wait.h>
@@ -41,4 +43,31 @@ TEST(GraspCli, VersionNamesTheBuiltCommit) {
   const bool named = out.find("(git " + head + ")") != std::string::npos ||
                      out.find("(git " + head + "-dirty)") != std::string::npos;
   EXPECT_TRUE(named) << out << " vs HEAD " << head;
+}
+
+// Every subcommand `grasp --help` lists has a help page (exit 0) that renders each flag as a
+// plain switch: a negated CLI11 flag ("!--no-video") printed its default as "--no-video{false}".
+TEST(GraspCli, EverySubcommandHelpIsClean) {
+  int rc = -1;
+  const std::string top = RunGrasp("--help", &rc);
+  ASSERT_EQ(rc, 0);
+  const auto at = top.find("Subcommands:");
+  ASSERT_NE(at, std::string::npos) << top;
+  std::vector<std::string> names;
+  std::istringstream lines(top.substr(at));
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string name;
+    if (words >> name) names.push_back(name);
+  }
+  EXPECT_GE(names.size(), 12u) << top;
+  for (const auto& name : names) {
+    const std::string help = RunGrasp(name + " --help", &rc);
+    EXPECT_EQ(rc, 0) << name;
+    EXPECT_NE(help.find("Usage:"), std::string::npos) << name << ": " << help;
+    EXPECT_EQ(help.find("{false}"), std::string::npos) << name << ": " << help;
+    EXPECT_EQ(help.find("{true}"), std::string::npos) << name << ": " << help;
+  }
 }

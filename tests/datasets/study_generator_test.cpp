@@ -447,6 +447,8 @@ TEST(GenerateCli, GripperLogsEqualTheShippedOnesAndStudyRuns) {
                               (out / "study").string() + " > /dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 0);
   EXPECT_TRUE(fs::exists(out / "study" / "S1-01" / "truth.yaml"));
+  EXPECT_TRUE(fs::exists(out / "study" / "S1-01" / "truth_markers.csv"));
+  EXPECT_FALSE(fs::exists(out / "study" / "S1-01" / "video.avi"));
   const int rc_bad = std::system((exe + " generate --experiment nope --out " + out.string() + " 2>/dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(rc_bad), 2);
   // Values outside StudyGeneratorOptions' ranges are usage errors naming the option and bounds
