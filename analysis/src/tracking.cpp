@@ -681,6 +681,13 @@ void MarkerTracker::Step(const cv::Mat& frame, int k, double t_s) {
       const int hw = static_cast<int>(std::ceil(1.5 * std::max(r_eq, r) + 2));
       auto c = RefineCentroid(gray_roi_, rb.sx / rb.area, rb.sy / rb.area, hw, bright_, sigma_, r + 2.5);
       if (!c) continue;
+      // The same mark seen from two windows: each window thresholds at its own track's level, so
+      // the seeds of one blob can lie apart, and a hidden marker's widened gate would then take a
+      // neighbour's blob as its own. Two marks cannot be nearer than a radius.
+      const double cx = c->x_px + roi.x, cy = c->y_px + roi.y;
+      for (const auto& o : cands)
+        if (std::hypot(o.b.x_px - cx, o.b.y_px - cy) < r) dup = true;
+      if (dup) continue;
       const auto res = CalcShapeResidual(gray_roi_, *c, r, contrast_[i], bright_);
       // The odd-ring test applies to object markers only: they sit on a flat face, while a finger
       // marker's ring crosses the skin's edge, which turns with the segment.
