@@ -20,6 +20,10 @@ void ForceAnalysisOptions::Validate() const {
   if (!(onset_k > 0)) bad("onset_k", "must be > 0");
   if (!(band_k >= 0) || !(band_k < onset_k)) bad("band_k", "must be >= 0 and below onset_k");
   if (!(min_duration_s >= 0)) bad("min_duration_s", "must be >= 0 s");
+  if (!(drift_window_s > 0)) bad("drift_window_s", "must be > 0 s");
+  if (!(drift_override_k > onset_k)) bad("drift_override_k", "must be above onset_k");
+  if (!(confirm_k >= onset_k)) bad("confirm_k", "must be at least onset_k");
+  if (!(confirm_s >= 0)) bad("confirm_s", "must be >= 0 s");
   for (const auto* pw : {&onset_powers, &liftoff_powers}) {
     const char* name = pw == &onset_powers ? "onset_powers" : "liftoff_powers";
     if (pw->empty() || pw->size() > 4) bad(name, "needs 1 to 4 exponents");
@@ -111,19 +115,58 @@ FingerContact DetectContact(std::span<const double> t, Channel& ch, double rate_
   c.baseline_N = ch.base.level;
   c.noise_N = ch.base.sigma;
   c.threshold_N = o.onset_k * ch.base.sigma_filtered;
-  const std::size_t min_n = static_cast<std::size_t>(std::lround(o.min_duration_s * rate_hz));
-  const auto j = FindSustainedCrossing(ch.filtered, ch.base.level, c.threshold_N, ch.base.end, min_n, +1);
+  const std::size_t min_n =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(o.min_duration_s * rate_hz)));
+  const std::span<const double> y = ch.filtered;
+  // The zero-phase filter lets a rise show up to about half its impulse response (≈ fs/(2 fc)
+  // samples) before it happens, so the true onset lies in [band exit − that, detection].
+  const std::size_t spread =
+      std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(0.5 * rate_hz / cutoff_hz)));
+  // Detection: above the baseline level by the threshold for min_n samples, and above the local
+  // level before each sample too (gauge drift crosses the first test but not the second), unless
+  // far above the baseline. The local level is the median of the filtered force over the drift
+  // window ending `spread` samples back (before the filter's spread of the rise itself).
+  const std::size_t window =
+      std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(o.drift_window_s * rate_hz)));
+  std::vector<double> scratch;
+  auto local_level = [&](std::size_t i) {
+    if (i < spread + 2) return ch.base.level;
+    const std::size_t e = i - spread, b = e > window ? e - window : 0;
+    scratch.assign(y.begin() + static_cast<std::ptrdiff_t>(b), y.begin() + static_cast<std::ptrdiff_t>(e));
+    return Median(scratch);
+  };
+  const double override_N = o.drift_override_k * ch.base.sigma_filtered;
+  const double confirm_N = o.confirm_k * ch.base.sigma_filtered;
+  const std::size_t confirm_n = static_cast<std::size_t>(std::ceil(o.confirm_s * rate_hz));
+  std::optional<std::size_t> j;
+  double level = ch.base.level;  // the level the rise leaves: the local one where that decided
+  std::size_t run = 0;
+  for (std::size_t i = ch.base.end; i < y.size() && !j; ++i) {
+    const double above = y[i] - ch.base.level;
+    bool up = above >= c.threshold_N;
+    if (up && above < override_N) up = y[i] - local_level(i) >= c.threshold_N;
+    run = up ? run + 1 : 0;
+    if (!(run >= min_n || (up && i + 1 == y.size() && run >= std::min<std::size_t>(min_n, 2)))) continue;
+    const std::size_t at = i + 1 - run;
+    if (y[at] - ch.base.level >= override_N) {
+      j = at;
+      break;
+    }
+    const double here = local_level(at);
+    const auto stop = y.begin() + static_cast<std::ptrdiff_t>(std::min(y.size(), at + confirm_n + 1));
+    if (*std::max_element(y.begin() + static_cast<std::ptrdiff_t>(at), stop) - here >= confirm_N) {
+      j = at;
+      level = here;
+    }
+  }
   if (!j) return c;
   c.contact = true;
   c.detect_index = *j;
-  const std::span<const double> y = ch.filtered;
-  const double band = ch.base.level + o.band_k * ch.base.sigma_filtered;
+  c.baseline_N = level;
+  const double band = level + o.band_k * ch.base.sigma_filtered;
   std::size_t bt = *j;
   while (bt > 0 && y[bt - 1] > band) --bt;
   const double t_band = CrossingTime(t, y, bt, band);
-  // The zero-phase filter lets a rise show up to about half its impulse response (≈ fs/(2 fc)
-  // samples) before it happens, so the true onset lies in [band exit − that, detection].
-  const std::size_t spread = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(0.5 * rate_hz / cutoff_hz)));
   const std::size_t lo = bt > spread ? bt - spread : 0;
   const std::size_t begin = std::max(ch.base.begin, lo > spread ? lo - spread : 0);
   // The fit must see the initial rise and no more (its plateau, a pattern-I ramp or the second
@@ -287,7 +330,7 @@ ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const For
       std::size_t m = 0;
       for (std::size_t i = 0; i < n; ++i) {
         if (t[i] < t1 || t[i] >= t2) continue;
-        const double f = first.raw[i] - first.base.level;
+        const double f = first.raw[i] - (index_first ? ev.index : ev.thumb).baseline_N;
         s += f;
         ss += f * f;
         ++m;

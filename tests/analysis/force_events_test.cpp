@@ -94,5 +94,38 @@ TEST(ForceEvents, NoiseRobustnessSweep) {
   }
 }
 
+// Strain gauges drift. A linear drift of ±0.03 N/s from the baseline window's end (3 thresholds a
+// second at this noise: the shipped S2-03's thumb drifted 4.5 mN in 0.2 s) crossed the baseline
+// level + 5σ_f long before the contact, and that crossing was reported as the contact (S2-03:
+// thumb at 0.45 s against a truth of 1.158 s, so the wrong first finger and pattern). The
+// contact is where the force rises above its own recent past, whatever the drift.
+TEST(ForceEvents, GaugeDriftIsNotAContact) {
+  const ForceAnalysisOptions o;
+  std::vector<double> err;
+  int first_ok = 0, n = 0;
+  for (std::uint64_t k = 0; k < 100; ++k) {
+    auto st = MakeSyntheticTrial(7000 + k);
+    const double rate = (k % 2 ? -1 : 1) * 0.02;
+    for (std::size_t i = 0; i < st.log.t_s.size(); ++i) {
+      const double drift = rate * std::max(0.0, st.log.t_s[i] - 0.5);
+      st.log.index_N[i] += drift;
+      st.log.thumb_N[i] += (k % 4 < 2 ? 1 : 0.5) * drift;
+    }
+    const auto ev = AnalyzeForces(st.log, SyntheticSpec(), o);
+    ASSERT_TRUE(ev.index.contact && ev.thumb.contact) << k;
+    err.push_back(std::abs(ev.index.t_s - st.truth.t_index_s));
+    err.push_back(std::abs(ev.thumb.t_s - st.truth.t_thumb_s));
+    first_ok += ev.first_finger == st.truth.first_finger;
+    ++n;
+  }
+  std::printf("drift ±0.02 N/s: contact |err| median %.2f ms, p95 %.2f ms, max %.1f ms; first finger %d/%d\n",
+              Quantile(err, 0.5) * 1e3, Quantile(err, 0.95) * 1e3,
+              *std::max_element(err.begin(), err.end()) * 1e3, first_ok, n);
+  EXPECT_LE(Quantile(err, 0.5), 0.0025);
+  EXPECT_LE(Quantile(err, 0.95), 0.010);
+  EXPECT_LE(*std::max_element(err.begin(), err.end()), 0.030);
+  EXPECT_GE(first_ok, 95);
+}
+
 }  // namespace
 }  // namespace graspkit::analysis

@@ -85,5 +85,29 @@ TEST(ForceGeneratedStudy, MeetsIssueAccuracyAgainstGeneratorTruth) {
   EXPECT_TRUE(fs::exists(dir / "out" / "first_force.csv"));
 }
 
+// The shipped contact_force study, forces only, against its truth.yaml: every contact within
+// 10 ms and every first finger right. Before the drift test (ForceAnalysisOptions::
+// drift_window_s) S2-03's thumb, whose gauge drifted 4.5 mN in 0.2 s, was put at 0.45 s
+// against a truth of 1.158 s.
+TEST(ForceShippedStudy, EveryContactAndFirstFingerMatchesTruth) {
+  const fs::path study = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "contact_force";
+  AnalyzeOptions o;
+  o.progress = 0;
+  o.use_video = false;
+  const StudyResult r = AnalyzeStudy(study, o);
+  ASSERT_EQ(r.trials.size(), 40u);
+  int first = 0;
+  for (const auto& t : r.trials) {
+    SCOPED_TRACE(t.trial);
+    ASSERT_EQ(t.status, "ok");
+    const YAML::Node truth = LoadYamlFile(study / t.trial / "truth.yaml");
+    ASSERT_TRUE(t.t_contact_index_s && t.t_contact_thumb_s);
+    EXPECT_NEAR(*t.t_contact_index_s, truth["t_contact_index_s"].as<double>(), 0.010);
+    EXPECT_NEAR(*t.t_contact_thumb_s, truth["t_contact_thumb_s"].as<double>(), 0.010);
+    first += t.first_finger == truth["first_finger"].as<std::string>();
+  }
+  EXPECT_EQ(first, 40);
+}
+
 }  // namespace
 }  // namespace graspkit::analysis

@@ -5,8 +5,11 @@
 //
 // Decision rules (also in README "Force analysis"):
 //  * Contact of a finger: its low-passed force exceeds baseline + onset_k·σ_f for at least
-//    min_duration_s; the instant is where the raw force leaves the baseline: a hinge fit
-//    x = b + β·max(0, t − τ)^p over the initial rise (onset.hpp), p the best of onset_powers.
+//    min_duration_s, and also onset_k·σ_f above its own median over the drift_window_s before
+//    (gauge drift is not a contact) and then rising confirm_k·σ_f above that within confirm_s,
+//    unless it is drift_override_k·σ_f above the baseline; the instant is where the raw force leaves the
+//    baseline: a hinge fit x = b + β·max(0, t − τ)^p over the initial rise (onset.hpp), p the best of
+//    onset_powers.
 //  * First finger: the earlier contact; `both` when |t_index − t_thumb| ≤ simultaneity_window_s.
 //    t1 = earlier contact, t2 = later contact (second contact).
 //  * Pattern (Fig. 5.11), from the first finger's raw force in t1..t2:
@@ -54,6 +57,20 @@ struct ForceAnalysisOptions {
   /// Noise band for back-tracking, in σ_f: the instant sought is where the force leaves the
   /// baseline's noise, i.e. within ±1σ_f of it.
   double band_k = 1.0;
+  /// Strain-gauge offsets drift (a few mN over a trial), so a crossing of the baseline level
+  /// counts only where the force also stands onset_k·σ_f above its own recent past: the median
+  /// of the low-passed force over drift_window_s, ending the filter's spread before the sample.
+  /// A contact rises within that time; drift does not. 0.2 s: a squeeze of ≥ 0.04 N/s passes it
+  /// for gauge noise of 3 mN at 200 Hz / 10 Hz.
+  double drift_window_s = 0.2;
+  /// A force this far above the baseline (in σ_f) is a contact whatever its recent past (a
+  /// squeeze too slow for the drift test).
+  double drift_override_k = 20.0;
+  /// A crossing that passed the drift test must then rise confirm_k·σ_f above that recent past
+  /// within confirm_s: a contact goes on rising, while drift plus a noise excursion falls back.
+  /// 10σ_f within 0.1 s: ≥ 0.1 N/s at gauge noise of 3 mN at 200 Hz / 10 Hz.
+  double confirm_k = 10.0;
+  double confirm_s = 0.1;
   /// A crossing must last this long: a contact holds, a spike or an electrical glitch does not.
   /// 20 ms = 4 samples at 200 Hz, well under the shortest first-contact phase of interest.
   double min_duration_s = 0.020;
@@ -92,7 +109,8 @@ struct ForceAnalysisOptions {
 struct FingerContact {
   bool contact = false;
   double t_s = 0;        ///< contact instant (sub-sample)
-  double baseline_N = 0; ///< pre-contact level (subtracted from reported forces)
+  double baseline_N = 0;  ///< pre-contact level (subtracted from reported forces): the local one
+                          ///< before the onset (the baseline window's when there is no contact)
   double noise_N = 0;    ///< raw σ
   double threshold_N = 0;///< detection level above baseline (onset_k·σ_f)
   std::size_t detect_index = 0;
