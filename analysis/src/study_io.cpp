@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <stdexcept>
 #include <system_error>
@@ -516,8 +517,10 @@ StudyValidation ValidateStudyFolder(const fs::path& study_path) {
     }
     std::optional<MarkerTable> markers;
     std::optional<LedTable> leds;
-    if (t.markers_csv && pr.Try([&] { markers = ReadMarkers(*t.markers_csv); })) ++v.marker_files;
-    if (t.leds_csv && pr.Try([&] { leds = ReadLeds(*t.leds_csv); })) ++v.led_files;
+    std::optional<double> fps;
+    if (study.yaml_ok && study.spec.camera) fps = study.spec.camera->fps;
+    if (t.markers_csv && pr.Try([&] { markers = ReadMarkers(*t.markers_csv, fps); })) ++v.marker_files;
+    if (t.leds_csv && pr.Try([&] { leds = ReadLeds(*t.leds_csv, fps); })) ++v.led_files;
     // Without a video the analysis reads markers.csv / leds.csv: their names must match study.yaml
     // (markers.csv's also when leds.csv could not be read: that problem hid this one).
     if (markers && !t.video && study.yaml_ok && study.spec.camera)
@@ -586,7 +589,25 @@ ForceLog ReadForceLog(const StudySpec& study, const TrialSpec& trial) {
   return ReadForceLog(*study.forces, *trial.forces_csv);
 }
 
-MarkerTable ReadMarkers(const fs::path& csv) {
+namespace {
+
+// A row's frame against its time (ReadMarkers' contract in study_io.hpp).
+void CheckFrameTime(const fs::path& csv, std::size_t row, double frame, double t_s,
+                    std::optional<double> fps) {
+  if (!fps) return;
+  const double at = frame / *fps;
+  if (std::abs(at - t_s) <= 1.0 + 0.1 * std::abs(t_s)) return;
+  char when[32];
+  std::snprintf(when, sizeof when, "%.6g", at);
+  throw InputError(csv.string(), CsvTable::LineOfRow(row), "frame",
+                   "frame " + std::to_string(static_cast<long long>(frame)) + " is at " + when +
+                       " s by camera.fps " + FormatNumber(*fps) + ", but its t_s is " + FormatNumber(t_s) +
+                       " s (frame k is at k / fps, counted from 0)");
+}
+
+}  // namespace
+
+MarkerTable ReadMarkers(const fs::path& csv, std::optional<double> fps) {
   CsvOptions o;
   o.columns = {{"frame", CsvKind::kInteger, CsvOrder::kNonDecreasing, true},
                {"t_s", CsvKind::kNumber, CsvOrder::kNonDecreasing, true},
@@ -603,6 +624,7 @@ MarkerTable ReadMarkers(const fs::path& csv) {
     const double f = t.numbers[0][r];
     if (f < 0 || f > 2147483647.0)
       throw InputError(csv.string(), CsvTable::LineOfRow(r), "frame", "expected a frame number from 0 to 2^31-1");
+    CheckFrameTime(csv, r, f, t.numbers[1][r], fps);
     if (r > 0 && f != t.numbers[0][r - 1]) group = r;
     else if (r > 0 && t.numbers[1][r] != t.numbers[1][r - 1])
       throw InputError(csv.string(), CsvTable::LineOfRow(r), "t_s", "rows of one frame must have the same t_s");
@@ -621,7 +643,7 @@ MarkerTable ReadMarkers(const fs::path& csv) {
   return m;
 }
 
-LedTable ReadLeds(const fs::path& csv) {
+LedTable ReadLeds(const fs::path& csv, std::optional<double> fps) {
   CsvOptions o;
   o.columns = {{"frame", CsvKind::kInteger, CsvOrder::kNonDecreasing, true},
                {"t_s", CsvKind::kNumber, CsvOrder::kNonDecreasing, true},
@@ -635,6 +657,7 @@ LedTable ReadLeds(const fs::path& csv) {
     const double f = t.numbers[0][r];
     if (f < 0 || f > 2147483647.0)
       throw InputError(csv.string(), CsvTable::LineOfRow(r), "frame", "expected a frame number from 0 to 2^31-1");
+    CheckFrameTime(csv, r, f, t.numbers[1][r], fps);
     if (t.numbers[3][r] != 0 && t.numbers[3][r] != 1)
       throw InputError(csv.string(), CsvTable::LineOfRow(r), "on", "expected 0 or 1, got " + FormatNumber(t.numbers[3][r]));
     if (r > 0 && f != t.numbers[0][r - 1]) group = r;

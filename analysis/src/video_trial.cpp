@@ -77,8 +77,8 @@ VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& tria
     r.track = TrackVideo(*trial.video, targets, o.track);
     r.tracked = true;
   } else if (trial.markers_csv) {
-    r.track.markers = ReadMarkers(*trial.markers_csv);
-    if (trial.leds_csv) r.track.leds = ReadLeds(*trial.leds_csv);
+    r.track.markers = ReadMarkers(*trial.markers_csv, cam.fps);
+    if (trial.leds_csv) r.track.leds = ReadLeds(*trial.leds_csv, cam.fps);
     r.notes = CheckTrackNames(targets, r.track.markers, trial.markers_csv->string(),
                               trial.leds_csv ? &r.track.leds : nullptr,
                               trial.leds_csv ? trial.leds_csv->string() : "");

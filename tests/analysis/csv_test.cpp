@@ -45,7 +45,7 @@ struct BadCase {
 };
 
 // One row per rejection the issue lists (and a few more); read as a forces.csv at 100 Hz,
-// or with ReadMarkers / ReadLeds for files under markers/ and leds/.
+// or with ReadMarkers / ReadLeds (a 30 fps camera) for files under markers/ and leds/.
 const BadCase kCases[] = {
     {"csv/empty.csv", "empty.csv:1:1: empty file; expected a header row naming the columns"},
     {"csv/blank_only.csv", "blank_only.csv:1:1: empty file"},
@@ -62,24 +62,36 @@ const BadCase kCases[] = {
     {"csv/empty_cell.csv", "empty_cell.csv:4:6: index_N: empty cell; expected a number"},
     {"csv/missing_column.csv", "missing_column.csv:1: thumb_N: missing column; the header has: t_s, index_N"},
     {"csv/duplicate_column.csv", "duplicate_column.csv:1:21: index_N: duplicate column (also column 2)"},
-    {"csv/duplicate_quoted_column.csv", "duplicate_quoted_column.csv:1:23: thumb_N: duplicate column (also column 2)"},
+    {"csv/duplicate_quoted_column.csv",
+     "duplicate_quoted_column.csv:1:23: thumb_N: duplicate column (also column 2)"},
     {"csv/empty_header_name.csv", "empty_header_name.csv:1:5: empty column name in the header (column 2)"},
     {"csv/ragged_short.csv", "ragged_short.csv:4:9: row has 2 cells; the header has 3"},
     {"csv/ragged_long.csv", "ragged_long.csv:4:13: row has more cells than the header's 3"},
-    {"csv/time_repeated.csv", "time_repeated.csv:4:1: t_s: must be strictly increasing: 0.01 follows 0.01 on line 3"},
-    {"csv/time_decreasing.csv", "time_decreasing.csv:5:1: t_s: must be strictly increasing: 0.015 follows 0.02 on line 4"},
+    {"csv/time_repeated.csv",
+     "time_repeated.csv:4:1: t_s: must be strictly increasing: 0.01 follows 0.01 on line 3"},
+    {"csv/time_decreasing.csv",
+     "time_decreasing.csv:5:1: t_s: must be strictly increasing: 0.015 follows 0.02 on line 4"},
     {"csv/rate_mismatch.csv", "rate_mismatch.csv:3: t_s: sample rate is 101.999 Hz"},
     {"csv/blank_line_inside.csv", "blank_line_inside.csv:4:1: blank line inside the data"},
     {"csv/lone_cr.csv", "lone_cr.csv:2:6: carriage return not followed by a line feed"},
     {"csv/unterminated_quote.csv", "unterminated_quote.csv:1:21: line break inside a quoted cell"},
     {"csv/quote_in_unquoted.csv", "quote_in_unquoted.csv:1:8: quote inside an unquoted cell"},
     {"csv/newline_in_quotes.csv", "newline_in_quotes.csv:2:9: note: line break inside a quoted cell"},
-    {"markers/duplicate_marker.csv", "duplicate_marker.csv:4: marker: marker 'o1' appears twice in frame 0 (also line 2)"},
-    {"markers/frame_decreasing.csv", "frame_decreasing.csv:4:1: frame: must not decrease: 0 follows 1 on line 3"},
+    {"markers/duplicate_marker.csv",
+     "duplicate_marker.csv:4: marker: marker 'o1' appears twice in frame 0 (also line 2)"},
+    {"markers/frame_decreasing.csv",
+     "frame_decreasing.csv:4:1: frame: must not decrease: 0 follows 1 on line 3"},
     {"markers/frame_not_integer.csv", "frame_not_integer.csv:3:1: frame: expected an integer, got '1.5'"},
     {"markers/frame_negative.csv", "frame_negative.csv:2: frame: expected a frame number from 0"},
-    {"markers/frame_time_differs.csv", "frame_time_differs.csv:3: t_s: rows of one frame must have the same t_s"},
+    {"markers/frame_time_differs.csv",
+     "frame_time_differs.csv:3: t_s: rows of one frame must have the same t_s"},
     {"markers/missing_quality.csv", "missing_quality.csv:1: quality: missing column"},
+    // One corrupt frame number sized every marker's series by it (15 GB, no end in sight).
+    {"markers/frame_far_from_time.csv",
+     "frame_far_from_time.csv:4: frame: frame 2000000000 is at 6.66667e+07 s by camera.fps 30, but its t_s "
+     "is 0.0667 s"},
+    {"leds/frame_far_from_time.csv",
+     "frame_far_from_time.csv:3: frame: frame 300 is at 10 s by camera.fps 30"},
     {"leds/on_not_binary.csv", "on_not_binary.csv:3: on: expected 0 or 1, got 2"},
     {"leds/on_not_integer.csv", "on_not_integer.csv:2:18: on: expected an integer, got '0.5'"},
 };
@@ -91,9 +103,12 @@ TEST(Csv, BadCorpusIsRejectedWithFileLineColumnAndField) {
     const std::string path = kBad + c.file;
     const std::string name(c.file);
     const std::string msg = ErrorOf([&] {
-      if (name.rfind("markers/", 0) == 0) ReadMarkers(path);
-      else if (name.rfind("leds/", 0) == 0) ReadLeds(path);
-      else ReadForceLog(Forces100Hz(), path);
+      if (name.rfind("markers/", 0) == 0)
+        ReadMarkers(path, 30.0);
+      else if (name.rfind("leds/", 0) == 0)
+        ReadLeds(path, 30.0);
+      else
+        ReadForceLog(Forces100Hz(), path);
     });
     EXPECT_NE(msg.find(c.expected), std::string::npos) << "got: " << msg;
     EXPECT_EQ(msg.rfind(path, 0), 0u) << "message must start with the file: " << msg;

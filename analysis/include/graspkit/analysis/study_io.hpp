@@ -3,6 +3,7 @@
 // file, line (and column) and field on the first problem; ValidateStudy collects all problems.
 // Implemented in analysis/src/study_io.cpp on top of the strict CSV reader (csv.hpp).
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,8 +69,11 @@ TrialSpec ReadTrial(const std::filesystem::path& trial_folder);
 ForceLog ReadForceLog(const StudySpec& study, const TrialSpec& trial);
 /// Same on a forces.csv given directly (no trial folder).
 ForceLog ReadForceLog(const ForcesSpec& forces, const std::filesystem::path& csv);
-MarkerTable ReadMarkers(const std::filesystem::path& csv);
-LedTable ReadLeds(const std::filesystem::path& csv);
+/// With `fps` (the study's camera.fps) each row's frame must agree with its t_s (FORMATS: frame k
+/// is at k / fps), within 1 s + 10 % (container timestamps of a variable-rate video): a frame
+/// number far off is refused at its line, before anything sizes a series by it.
+MarkerTable ReadMarkers(const std::filesystem::path& csv, std::optional<double> fps = std::nullopt);
+LedTable ReadLeds(const std::filesystem::path& csv, std::optional<double> fps = std::nullopt);
 void WriteMarkers(const std::filesystem::path& csv, const MarkerTable& t);
 void WriteLeds(const std::filesystem::path& csv, const LedTable& t);
 
