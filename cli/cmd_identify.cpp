@@ -55,6 +55,11 @@ void setup_identify(CLI::App& app) {
     FLAGS_minloglevel = google::GLOG_FATAL;
     CheckOutputFile(opt->run.out, "--out");
     if (!opt->run.plot_dir.empty()) CheckOutputFolder(opt->run.plot_dir, "--plot");
+    std::vector<std::filesystem::path> inputs(opt->run.logs.begin(), opt->run.logs.end());
+    inputs.insert(inputs.end(), opt->run.validate.begin(), opt->run.validate.end());
+    inputs.emplace_back(opt->run.prior_model);
+    CheckOutputApartFromInputs(opt->run.out, inputs, "--out");  // `--out log.csv` replaced the log
+    if (!opt->run.plot_dir.empty()) CheckOutputApartFromInputs(opt->run.plot_dir, inputs, "--plot");
     models::IdentifyRun run = opt->run;
     run.options.prior.pad = models::PadByName(opt->pad);
     std::string f = opt->fit;

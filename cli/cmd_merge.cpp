@@ -29,6 +29,7 @@ void setup_merge(CLI::App& app) {
   sub->callback([o] {
     analysis::CheckResultsFolder(o->out, "");
     std::vector<std::filesystem::path> dirs(o->shards.begin(), o->shards.end());
+    CheckOutputApartFromInputs(o->out, dirs, "--out");  // into a shard it rewrote that shard's run.yaml
     const analysis::StudyResult r = analysis::MergeShards(dirs);
     analysis::WriteStudyTables(r, o->out);
     if (o->no_report)

@@ -60,6 +60,7 @@ void setup_track(CLI::App& app) {
     // the recordings.
     if (whole_study) analysis::CheckOutsideStudy(out, in);
     if (!opt->study.empty()) analysis::CheckOutsideStudy(out, opt->study);
+    if (!whole_study) CheckOutputApartFromInputs(out, {in}, "--out");  // beside the video: into its trial
     if (whole_study) {
       const auto res = analysis::TrackStudy(in, out, opt->track);
       int bad = 0;

@@ -54,6 +54,8 @@ void setup_tune(CLI::App& app) {
       ->check(AtLeast(0));
   sub->callback([r] {
     CheckOutputFile(r->out, "--out");
+    // `--out` = the --model it read replaced the finger model with gains.
+    CheckOutputApartFromInputs(r->out, {r->model, r->human, r->scenarios, r->start_gains}, "--out");
     control::TuneRequest rq = *r;
     if (!rq.human.empty())
       rq.human_hold_N = analysis::ReadHumanFirstContactForceN(rq.human, &rq.human_source);

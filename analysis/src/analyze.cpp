@@ -189,24 +189,12 @@ std::string Joined(const std::vector<std::string>& v) {
   return s;
 }
 
-bool Inside(const std::filesystem::path& child, const std::filesystem::path& parent) {
-  std::error_code ec;
-  const auto c = std::filesystem::weakly_canonical(std::filesystem::absolute(child), ec);
-  const auto p = std::filesystem::weakly_canonical(std::filesystem::absolute(parent), ec);
-  auto ci = c.begin();
-  for (auto pi = p.begin(); pi != p.end(); ++pi, ++ci) {
-    if (pi->empty()) continue;
-    if (ci == c.end() || *ci != *pi) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 void CheckOutsideStudy(const std::filesystem::path& out_dir, const std::filesystem::path& study_dir,
                        const std::string& field) {
   const std::filesystem::path folder = study_dir.empty() ? study_dir : StudyFolderOf(study_dir);
-  if (!folder.empty() && Inside(out_dir, folder))
+  if (!folder.empty() && IsSameOrInside(out_dir, folder))
     throw InputError(
         out_dir.string(), 0, field,
         "is inside the study folder " + folder.string() + "; outputs never go into an input folder");

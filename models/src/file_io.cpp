@@ -190,6 +190,35 @@ void CheckOutputFile(const fs::path& file, const std::string& field) {
     throw InputError(file.string(), 0, field, why);
 }
 
+bool IsSameOrInside(const fs::path& path, const fs::path& folder) {
+  std::error_code ec;
+  const fs::path c = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  const fs::path p = fs::weakly_canonical(fs::absolute(folder, ec), ec);
+  auto ci = c.begin();
+  for (auto pi = p.begin(); pi != p.end(); ++pi, ++ci) {
+    if (pi->empty()) continue;  // a trailing separator
+    if (ci == c.end() || *ci != *pi) return false;
+  }
+  return true;
+}
+
+void CheckOutputApartFromInputs(const fs::path& out, const std::vector<fs::path>& inputs,
+                                const std::string& field) {
+  std::error_code ec;
+  for (const fs::path& in : inputs) {
+    if (in.empty()) continue;
+    const bool folder = fs::is_directory(in, ec);
+    std::string why;
+    if (IsSameOrInside(out, in) && IsSameOrInside(in, out))
+      why = "is the input " + in.string() + "; outputs never overwrite an input";
+    else if (folder && IsSameOrInside(out, in))
+      why = "is inside the input folder " + in.string() + "; outputs never go into an input";
+    else if (IsSameOrInside(in, out))
+      why = "holds the input " + in.string() + "; outputs never go into an input's folder";
+    if (!why.empty()) throw InputError(out.string(), 0, field, why);
+  }
+}
+
 void RemoveOwnFiles(const fs::path& folder, std::initializer_list<std::string_view> names,
                     std::initializer_list<std::string_view> extensions) {
   std::error_code ec;

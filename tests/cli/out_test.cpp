@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -63,6 +64,50 @@ TEST(OutCli, AnOutThatCannotBeWrittenIsRefusedBeforeAnyWork) {
     EXPECT_EQ(entries, 0) << args << " wrote into " << dir;
   }
   std::filesystem::remove_all(dir);
+}
+
+// An --out that is one of the command's inputs, lies inside an input folder or holds an input is
+// refused before any work, and the input is left as it was: `identify s.csv --out s.csv` replaced
+// the log with a finger model, `tune --model m.yaml --out m.yaml` the model with gains, `merge s0
+// s1 --out s0` rewrote a shard, and `track T/video.avi --out T` wrote into that trial.
+TEST(OutCli, AnOutThatIsAnInputIsRefusedAndTheInputKept) {
+  namespace fs = std::filesystem;
+  const auto dir = fs::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_out_input";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "s0");
+  fs::create_directories(dir / "s1");
+  fs::create_directories(dir / "trial");
+  const fs::path data = fs::path(GRASPKIT_SOURCE_DIR) / "datasets";
+  fs::copy_file(data / "gripper" / "steps.csv", dir / "s.csv");
+  fs::copy_file(fs::path(GRASPKIT_SOURCE_DIR) / "control" / "defaults" / "gains.yaml", dir / "g.yaml");
+  fs::copy_file(data / "contact_force" / "S1-01" / "video.avi", dir / "trial" / "video.avi");
+  { std::ofstream(dir / "s0" / "run.yaml") << "format: grasp-results/1\n"; }
+  const std::string study = std::string(GRASPKIT_SOURCE_DIR) + "/datasets/contact_force";
+  for (const auto& [args, line, input] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"identify s.csv --out s.csv",
+            "grasp: s.csv: --out: is the input s.csv; outputs never overwrite an input", "s.csv"},
+           {"identify s.csv --out m.yaml --plot .",
+            "grasp: .: --plot: holds the input s.csv; outputs never go into an input's folder", "s.csv"},
+           {"tune --model g.yaml --out g.yaml --count 2 --holdout 0 --budget 21",
+            "grasp: g.yaml: --out: is the input g.yaml; outputs never overwrite an input", "g.yaml"},
+           {"tune --human s0 --out s0/first_force.csv --count 2 --holdout 0 --budget 21",
+            "grasp: s0/first_force.csv: --out: is inside the input folder s0; outputs never go into an input",
+            "s0/run.yaml"},
+           {"merge s0 s1 --out s0", "grasp: s0: --out: is the input s0; outputs never overwrite an input",
+            "s0/run.yaml"},
+           {"track trial/video.avi --study '" + study + "' --out trial",
+            "grasp: trial: --out: holds the input trial/video.avi; outputs never go into an input's folder",
+            "trial/video.avi"},
+       }) {
+    const std::string before = graspkit::test::Slurp(dir / input);
+    int rc = -1;
+    const std::string said = RunGrasp(args, &rc, dir.string());
+    EXPECT_EQ(rc, 3) << args << ": " << said;
+    EXPECT_EQ(said, line + "\n") << args;
+    EXPECT_EQ(graspkit::test::Slurp(dir / input), before) << args;
+    EXPECT_FALSE(fs::exists(dir / "m.yaml")) << args;
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -33,6 +33,16 @@ void CreateOutputFolder(const std::filesystem::path& folder, const std::string& 
 /// The same for an output file: `file` is not a folder, and its folder passes CheckOutputFolder.
 void CheckOutputFile(const std::filesystem::path& file, const std::string& field);
 
+/// Whether `path` is `folder` or lies inside it, both resolved (absolute, "..", symlinks of the
+/// parts that exist).
+bool IsSameOrInside(const std::filesystem::path& path, const std::filesystem::path& folder);
+/// Refuses an output (file or folder) that would overwrite or go into an input: `out` is one of
+/// `inputs` or lies inside one (an input folder), or holds one (an output folder around an input
+/// file). InputError(out, field, "is the input …" / "is inside the input folder …" / "holds the
+/// input …"; outputs never overwrite or go into an input).
+void CheckOutputApartFromInputs(const std::filesystem::path& out,
+                                const std::vector<std::filesystem::path>& inputs, const std::string& field);
+
 /// An earlier run's outputs, so a folder written into again holds this run's files only (errors
 /// ignored; a file that is not there is fine): `folder/<name><ext>` for each name and extension.
 void RemoveOwnFiles(const std::filesystem::path& folder, std::initializer_list<std::string_view> names,
