@@ -1,7 +1,12 @@
 #include "graspkit/models/yaml_io.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <cctype>
+#include <sstream>
+#include <utility>
 #include <vector>
 
 #include "graspkit/models/error.hpp"
@@ -89,6 +94,73 @@ void CheckStructure(const std::string& text, const std::string& name, const Yaml
                                       std::to_string(limits.max_aliases) + " (alias bombs are refused)");
 }
 
+// Duplicate keys, from the parser's events (aliases stay unexpanded, so no alias bomb is walked):
+// yaml-cpp keeps both pairs of a repeated key, and `node[key]` finds the first while a loop over
+// the map sees the last, so which one counted differed from file to file. YAML forbids them.
+class DuplicateKeyCheck final : public YAML::EventHandler {
+ public:
+  explicit DuplicateKeyCheck(const std::string& name) : name_(name) {}
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override {
+    static const std::string null = "~";
+    Leaf(m, &null);
+  }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { Leaf(m, nullptr); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string& value) override {
+    Leaf(m, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Begin(m, nullptr);
+    frames_.push_back(Frame{false, true, {}, {}});
+  }
+  void OnSequenceEnd() override { Close(); }
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Begin(m, nullptr);
+    frames_.push_back(Frame{true, true, {}, {}});
+  }
+  void OnMapEnd() override { Close(); }
+
+ private:
+  struct Frame {
+    bool map;
+    bool key_next = true;
+    std::vector<std::pair<std::string, int>> keys;  // a mapping holds a handful: linear is fine
+    std::string key;                                // the key whose value is being read
+  };
+  // A node starts in the innermost collection: in a mapping, every other node is a key.
+  void Begin(const YAML::Mark& m, const std::string* key) {
+    if (frames_.empty() || !frames_.back().map || !frames_.back().key_next || key == nullptr) return;
+    Frame& f = frames_.back();
+    for (const auto& [k, line] : f.keys)
+      if (k == *key) {
+        std::string path;
+        for (const Frame& g : frames_)
+          if (g.map && &g != &f) path += g.key + ".";
+        throw InputError(name_, static_cast<std::size_t>(m.line + 1), path + *key,
+                         "duplicate key (also line " + std::to_string(line) + ")",
+                         static_cast<std::size_t>(m.column + 1));
+      }
+    f.keys.emplace_back(*key, m.line + 1);
+    f.key = *key;
+  }
+  void End() {
+    if (!frames_.empty() && frames_.back().map) frames_.back().key_next = !frames_.back().key_next;
+  }
+  void Leaf(const YAML::Mark& m, const std::string* key) {
+    Begin(m, key);
+    End();
+  }
+  void Close() {
+    frames_.pop_back();
+    End();
+  }
+  const std::string& name_;
+  std::vector<Frame> frames_;
+};
+
 }  // namespace
 
 YAML::Node LoadYamlString(const std::string& text, const std::string& name, const YamlLimits& limits) {
@@ -97,7 +169,12 @@ YAML::Node LoadYamlString(const std::string& text, const std::string& name, cons
                                std::to_string(limits.max_bytes));
   CheckStructure(text, name, limits);
   try {
-    return YAML::Load(text);
+    YAML::Node doc = YAML::Load(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DuplicateKeyCheck check(name);
+    parser.HandleNextDocument(check);
+    return doc;
   } catch (const YAML::Exception& e) {
     throw InputError(name, static_cast<std::size_t>(e.mark.line + 1), "", "invalid YAML: " + e.msg,
                      static_cast<std::size_t>(e.mark.column + 1));

@@ -116,3 +116,19 @@ TEST(YamlRangeError, NamesTheLineOfTheKeyPathAndTheValue) {
 }
 
 }  // namespace
+
+// A repeated key is refused at its second line with the key's path: yaml-cpp keeps both pairs,
+// `node[key]` read the first (gains.yaml: a second `kp: 1e9` was ignored) and a loop over the map
+// the last (finger_model.yaml: a second L_H counted), and study.yaml took its first `experiment:`.
+TEST(YamlGuard, RefusesDuplicateKeysWithLineAndPath) {
+  EXPECT_EQ(ErrorOf("approach:\n  kp: 400\n  kp: 1e9\n"),
+            "t.yaml:3:3: approach.kp: duplicate key (also line 2)");
+  EXPECT_EQ(ErrorOf("a: 1\nb:\n  - {e: 1, e: 2}\n"), "t.yaml:3:12: b.e: duplicate key (also line 3)");
+  EXPECT_EQ(ErrorOf("grip: {k: 1}\nx: 2\ngrip:\n  k: 3\n"), "t.yaml:3:1: grip: duplicate key (also line 1)");
+  EXPECT_EQ(ErrorOf("'a': 1\na: 2\n"), "t.yaml:2:1: a: duplicate key (also line 1)");  // the same key
+  // The same key in different mappings, list items or an alias's target is no duplicate.
+  EXPECT_EQ(ErrorOf("a: {k: 1}\nb: {k: 2}\nl:\n  - k: 1\n  - k: 2\nc: &x {k: 1}\nd: *x\n"), "(accepted)");
+  // A mapping as a key (complex key) and null keys are handled too.
+  EXPECT_EQ(ErrorOf("? [1, 2]\n: x\n~: 1\n"), "(accepted)");
+  EXPECT_EQ(ErrorOf("~: 1\n~: 2\n"), "t.yaml:2:1: ~: duplicate key (also line 1)");
+}
