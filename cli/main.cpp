@@ -41,8 +41,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : cli::kExitUsage;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    // One line, said by grasp, like every other problem (CLI11's own app.exit adds a second line,
+    // "Run with --help for more information.").
+    std::string help = "grasp";
+    for (const CLI::App* sub : app.get_subcommands()) help += " " + sub->get_name();
+    std::cerr << "grasp: " << e.what() << " (" << help << " --help lists the options)\n";
+    return cli::kExitUsage;
   } catch (const InputError& e) {
     std::cerr << "grasp: " << e.what() << "\n";
     return cli::kExitInput;

@@ -72,7 +72,7 @@ TEST(TuneCli, RefusesASetItCannotDraw) {
   int rc = -1;
   std::string said = graspkit::test::RunGrasp("tune --max-offset -5 --out " + out.string(), &rc);
   EXPECT_EQ(rc, 2) << said;
-  EXPECT_NE(said.find("--max-offset: Value -5 not in [0, 245]\n"), std::string::npos) << said;
+  EXPECT_EQ(said, "grasp: --max-offset: Value -5 not in [0, 245] (grasp tune --help lists the options)\n");
   // So are a NaN offset (it was blamed on the first generated scenario, then on the set's options
   // with exit 3), a negative seed (it wrapped to 2^64 - 1), a budget below the complex's 2n + 1
   // vertices and negative jobs (both exit 3 with the library's field names).

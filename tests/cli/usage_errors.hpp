@@ -13,7 +13,7 @@
 namespace graspkit::test {
 
 /// For each {option, line}: `grasp BEFORE OPTION AFTER` (run from `cwd` when given) exits 2 and
-/// prints `line` first.
+/// prints one line, "grasp: <line> (grasp CMD --help lists the options)".
 inline void ExpectUsageErrors(const std::string& before,
                               const std::vector<std::pair<std::string, std::string>>& cases,
                               const std::string& after, const std::string& cwd = "") {
@@ -21,7 +21,8 @@ inline void ExpectUsageErrors(const std::string& before,
     int rc = -1;
     const std::string said = RunGrasp(before + " " + option + " " + after, &rc, cwd);
     EXPECT_EQ(rc, 2) << option << ": " << said;
-    EXPECT_EQ(said.substr(0, said.find('\n')), line) << option;
+    EXPECT_EQ(said.rfind("grasp: " + line + " (grasp ", 0), 0u) << option << ": " << said;
+    EXPECT_EQ(said.find('\n'), said.size() - 1) << option << ": one line, not " << said;
   }
 }
 

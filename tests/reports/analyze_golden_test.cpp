@@ -370,7 +370,7 @@ TEST(GraspAnalyzeGolden, OptionValuesOutOfRangeAreUsageErrorsNamingTheOption) {
           " --gate-px 0 --out " + out.string(),
       &rc);
   EXPECT_EQ(rc, 2) << said;
-  EXPECT_EQ(said.substr(0, said.find('\n')), "--gate-px: Value 0 is not above 0");
+  EXPECT_EQ(said, "grasp: --gate-px: Value 0 is not above 0 (grasp track --help lists the options)\n");
   said = graspkit::test::RunGrasp(
       "track " + (fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "finger_motion").string() +
           " --min-radius-px 20 --out " + out.string(),
