@@ -94,7 +94,9 @@ void setup_position(CLI::App& app) {
   sub->add_option("--out", *out, "Output folder")->required();
   sub->callback([job, out] {
     if (job->task.empty() == job->experiment.empty()) {
-      std::cerr << "position: give exactly one of --task or --experiment\n";
+      std::cerr
+          << "grasp: position: give exactly one of --task or --experiment (grasp position --help lists the "
+             "options)\n";
       SetExitCode(kExitUsage);
       return;
     }

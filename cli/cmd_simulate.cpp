@@ -71,8 +71,13 @@ void setup_simulate(CLI::App& app) {
     for (std::size_t k = 0; k < run.results.size(); ++k) {
       const auto& res = run.results[k];
       const auto& m = res.metrics;
+      if (!res.ok()) {  // a problem: one line on stderr, said by grasp (also in metrics.csv)
+        std::cerr << "grasp: run " << run.names[k] << ": " << control::SimStatusName(res.status) << ": "
+                  << res.message << "\n";
+        continue;
+      }
       std::cout << run.names[k] << ": " << control::SimStatusName(res.status);
-      if (res.ok()) {
+      {
         if (std::isfinite(m.contact_lag_s))
           std::cout << "  lag " << FormatNumber(std::round(m.contact_lag_s * 1e5) / 1e2) << " ms"
                     << "  dv " << FormatNumber(std::round(m.velocity_diff_mm_s * 100) / 100) << " mm/s";
@@ -89,8 +94,6 @@ void setup_simulate(CLI::App& app) {
                           ? std::string("not reached")
                           : FormatNumber(std::round(m.time_to_grip_s * 1000) / 1000) + " s")
                   << (m.tipped ? "  TIPPED" : "") << "  (" << res.stats.steps << " steps)";
-      } else {
-        std::cout << ": " << res.message;
       }
       std::cout << "\n";
     }

@@ -68,7 +68,7 @@ void setup_track(CLI::App& app) {
         if (t.status == "ok")
           std::cout << t.trial << ": ok: " << t.frames << " frames, " << t.marker_rows << " marker rows\n";
         else {
-          std::cerr << t.trial << ": " << t.status << "\n";
+          std::cerr << "grasp: trial " << t.trial << ": " << t.status << "\n";  // as analyze says it
           ++bad;
         }
       }

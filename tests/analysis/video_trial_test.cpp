@@ -320,7 +320,7 @@ TEST(GraspTrack, ATruncatedVideoIsOneLineInValidateAndTrack) {
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 1);
   std::ifstream err(log);
   const std::string said((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(said.rfind("t01: " + (d / "t01" / "video.avi").string() + ":", 0), 0u) << said;
+  EXPECT_EQ(said.rfind("grasp: trial t01: " + (d / "t01" / "video.avi").string() + ":", 0), 0u) << said;
   EXPECT_NE(said.find("truncated"), std::string::npos) << said;
   EXPECT_EQ(std::count(said.begin(), said.end(), '\n'), 2) << said;
   fs::remove_all(d);

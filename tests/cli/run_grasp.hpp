@@ -14,9 +14,11 @@ namespace graspkit::test {
 
 /// Runs `grasp ARGS` (from folder `cwd` when given, so messages show the relative paths a user
 /// would type) and returns what it printed on stdout and stderr; *rc gets the exit code.
-inline std::string RunGrasp(const std::string& args, int* rc, const std::string& cwd = "") {
+/// `stderr_only`: what it printed on stderr alone (stdout dropped).
+inline std::string RunGrasp(const std::string& args, int* rc, const std::string& cwd = "",
+                            bool stderr_only = false) {
   std::string cmd = cwd.empty() ? std::string() : "cd '" + cwd + "' && ";
-  cmd += std::string("'") + GRASPKIT_GRASP_EXE + "' " + args + " 2>&1";
+  cmd += std::string("'") + GRASPKIT_GRASP_EXE + "' " + args + (stderr_only ? " 2>&1 1>/dev/null" : " 2>&1");
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};

@@ -140,6 +140,13 @@ TEST(SimulateCli, AFailureIsBlamedOnTheScenarioWhenTheShippedGainsFailOnItToo) {
   EXPECT_EQ(rc, 1) << out;
   EXPECT_NE(out.find("feather: solver_failed: CVODE CV_CONV_FAILURE"), std::string::npos) << out;
   EXPECT_NE(out.find("at t = 0.7198"), std::string::npos) << out;  // the first contact (0.719808 s)
+  // The failure is one line on stderr, said by grasp (it was on stdout among the results).
+  const std::string err =
+      graspkit::test::RunGrasp("simulate --no-figures --scenario " + (dir / "feather.yaml").string() +
+                                   " --out " + (dir / "out").string(),
+                               &rc, "", /*stderr_only=*/true);
+  EXPECT_EQ(err.rfind("grasp: run feather: solver_failed: CVODE CV_CONV_FAILURE", 0), 0u) << err;
+  EXPECT_EQ(err.find('\n'), err.size() - 1) << err;
   EXPECT_NE(
       out.find(" s (of 3 s); these are the shipped default gains and finger model, which run "
                "the default scenario: this scenario is out of the simulator's reach, check it for an extreme "
