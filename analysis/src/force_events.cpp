@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <span>
 
+#include "graspkit/analysis/csv.hpp"
 #include "graspkit/analysis/filter.hpp"
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
@@ -280,6 +282,42 @@ ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const For
     return ch;
   };
 
+  // Dropped samples: the rate check (1 / median spacing) lets a few through, but the filter and
+  // the min-duration rule count samples, so they run across a gap as if it were not there. Each
+  // gap is noted; an event in one, or within the filter's spread of it, cannot be timed.
+  struct Gap {
+    std::size_t at;  // first sample after it
+    double from, to;
+  };
+  std::vector<Gap> gaps;
+  for (std::size_t i = 1; i < n; ++i)
+    if (t[i] - t[i - 1] > 1.5 / rate) gaps.push_back({i, t[i - 1], t[i]});
+  auto gap_text = [&](const Gap& g) {
+    return spec.time_column + ": " + Num(std::round((g.to - g.from) * rate) - 1, 6) +
+           " samples missing at line " + std::to_string(CsvTable::LineOfRow(g.at)) + " (" + Num(g.from, 6) +
+           " to " + Num(g.to, 6) + " s)";
+  };
+  if (!gaps.empty()) {
+    const auto longest = std::max_element(
+        gaps.begin(), gaps.end(), [](const Gap& a, const Gap& b) { return a.to - a.from < b.to - b.from; });
+    ev.notes.push_back(
+        (gaps.size() == 1
+             ? gap_text(gaps[0])
+             : std::to_string(gaps.size()) + " gaps in the record, the longest " + gap_text(*longest)) +
+        " of " + std::filesystem::path(log.file).filename().string() + ": the filter runs across it");
+  }
+  const double reach_s = 0.5 / ev.lowpass_hz;
+  auto in_gap = [&](double when, const std::string& what) {
+    for (const Gap& g : gaps)
+      if (when >= g.from - reach_s && when <= g.to + reach_s) {
+        ev.failure = gap_text(g) + ", and the " + what + " at " + Num(when, 6) +
+                     " s falls in that gap or within " + Num(reach_s, 3) +
+                     " s of it (the filter's spread): its instant cannot be measured";
+        return true;
+      }
+    return false;
+  };
+
   ev.shared_channel = log.shared_finger_channel;
   Channel index = prepare(spec.index.column, log.index_N);
   ev.index = DetectContact(t, index, rate, ev.lowpass_hz, o);
@@ -291,6 +329,9 @@ ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const For
     ev.thumb = DetectContact(t, thumb, rate, ev.lowpass_hz, o);
   }
 
+  if (ev.index.contact && in_gap(ev.index.t_s, spec.index.column + " contact")) return ev;
+  if (ev.thumb.contact && !ev.shared_channel && in_gap(ev.thumb.t_s, spec.thumb.column + " contact"))
+    return ev;
   auto no_contact_text = [&](const std::string& name, const FingerContact& c) {
     return name + " never rises " + Num(c.threshold_N, 3) + " N (" + Num(o.onset_k, 3) +
            " sigma) above its baseline " + Num(c.baseline_N, 4) + " N for " + Num(o.min_duration_s * 1000, 3) + " ms";
@@ -444,6 +485,7 @@ ForceEvents AnalyzeForces(const ForceLog& log, const ForcesSpec& spec, const For
   const std::size_t lo = *i > spread ? *i - spread : 0;
   const auto fit = FitHinge(t, sum, begin, end, t[lo], t[std::min(n - 1, *i + spread)], o.liftoff_powers, -1);
   ev.t_liftoff_s = fit ? fit->tau : t_cross;
+  if (in_gap(*ev.t_liftoff_s, "lift-off")) ev.t_liftoff_s.reset();
   return ev;
 }
 

@@ -76,6 +76,48 @@ TEST(ForceBadInput, ObjectNeverLiftsIsANoteNotAFailure) {
   EXPECT_FALSE(ev.pattern.empty());
 }
 
+// Dropped samples pass the rate check (1 / median spacing) but not unseen: a gap is a note with
+// its line, and an event in it (or within the filter's spread) fails the trial, since the filter
+// and the 20 ms rule count samples. A 50 ms hole over the onset put it 26 ms early, "ok".
+ForceLog WithoutSamples(ForceLog log, double from, double to) {
+  ForceLog out = log;
+  out.t_s.clear();
+  out.index_N.clear();
+  out.thumb_N.clear();
+  for (auto& c : out.table_N) c.clear();
+  for (std::size_t i = 0; i < log.t_s.size(); ++i) {
+    if (log.t_s[i] >= from && log.t_s[i] <= to) continue;
+    out.t_s.push_back(log.t_s[i]);
+    out.index_N.push_back(log.index_N[i]);
+    out.thumb_N.push_back(log.thumb_N[i]);
+    for (std::size_t c = 0; c < log.table_N.size(); ++c) out.table_N[c].push_back(log.table_N[c][i]);
+  }
+  return out;
+}
+
+TEST(ForceBadInput, DroppedSamplesAreNotedAndAnEventInAGapFailsTheTrial) {
+  const auto st = MakeSyntheticTrial(42);
+  const double t1 = std::min(st.truth.t_index_s, st.truth.t_thumb_s);
+  // Far from every event: analysed as before, with a note naming the line.
+  const auto quiet = AnalyzeForces(WithoutSamples(st.log, 0.3, 0.4), SyntheticSpec(), {});
+  EXPECT_TRUE(quiet.failure.empty()) << quiet.failure;
+  ASSERT_FALSE(quiet.notes.empty());
+  EXPECT_EQ(quiet.notes[0],
+            "t_s: 21 samples missing at line 62 (0.295 to 0.405 s) of forces.csv: the filter runs across it");
+  EXPECT_NEAR(quiet.index.t_s, st.truth.t_index_s, 0.005);
+  // Over the first contact: the trial fails in one line naming the gap, the finger and its time.
+  const auto hole = AnalyzeForces(WithoutSamples(st.log, t1 - 0.02, t1 + 0.03), SyntheticSpec(), {});
+  EXPECT_TRUE(OneLine(hole.failure));
+  EXPECT_EQ(hole.failure.rfind("t_s: 10 samples missing at line ", 0), 0u) << hole.failure;
+  EXPECT_NE(hole.failure.find(" contact at "), std::string::npos) << hole.failure;
+  EXPECT_NE(hole.failure.find("its instant cannot be measured"), std::string::npos) << hole.failure;
+  // Over the lift-off: no lift-off time, and the trial says why.
+  const auto lift = AnalyzeForces(
+      WithoutSamples(st.log, st.truth.t_liftoff_s - 0.02, st.truth.t_liftoff_s + 0.02), SyntheticSpec(), {});
+  EXPECT_FALSE(lift.t_liftoff_s);
+  EXPECT_NE(lift.failure.find("the lift-off at "), std::string::npos) << lift.failure;
+}
+
 TEST(ForceBadInput, SaturatedChannel) {
   auto log = Base();
   for (double& v : log.index_N) v = std::min(v, 0.5);
