@@ -16,7 +16,7 @@ namespace {
 
 struct IdentifyCliOptions {
   models::IdentifyRun run;
-  std::string fit;  // comma-separated
+  std::vector<std::string> fit_names;  // --fit a,b,c
   std::string pad = "rubber";
   IdentifyCliOptions() { run.options.num_threads = 2; }
 };
@@ -32,7 +32,17 @@ void setup_identify(CLI::App& app) {
   sub->add_option("--prior", opt->run.prior_model,
                   "finger_model.yaml with the fixed (datasheet) values and start values; default: built-in")
       ->check(InputFile("--prior"));
-  sub->add_option("--fit", opt->fit, "Comma-separated parameters to estimate (default L_H,k_t_Nm_per_A,J_kgm2,F_c_N[,k_f_N_per_m])");
+  // A list of names from the library's own list: a name outside it, or an empty list ("--fit ,"
+  // fitted the defaults without a word), is a usage error (exit 2).
+  sub->add_option("--fit", opt->fit_names,
+                  "Comma-separated parameters to estimate, of " + Choices(models::FittableFingerParams()) +
+                      " (default L_H,k_t_Nm_per_A,J_kgm2,F_c_N[,k_f_N_per_m])")
+      ->delimiter(',')
+      ->check(OneOf(models::FittableFingerParams()))
+      ->each([](const std::string& v) {
+        if (v.empty())
+          throw CLI::ValidationError("--fit", "an empty name; give parameter names separated by commas");
+      });
   sub->add_option(
          "--pad", opt->pad,
          "Pad on the fingertip in the logs: " + Choices(models::PadNames()) + "; ignored with --prior")
@@ -62,13 +72,7 @@ void setup_identify(CLI::App& app) {
     if (!opt->run.plot_dir.empty()) CheckOutputApartFromInputs(opt->run.plot_dir, inputs, "--plot");
     models::IdentifyRun run = opt->run;
     run.options.prior.pad = models::PadByName(opt->pad);
-    std::string f = opt->fit;
-    for (std::size_t a = 0; a < f.size();) {
-      std::size_t b = f.find(',', a);
-      if (b == std::string::npos) b = f.size();
-      if (b > a) run.options.fit.push_back(f.substr(a, b - a));
-      a = b + 1;
-    }
+    run.options.fit = opt->fit_names;
     const models::IdentifyResult r = models::RunIdentify(run);
     if (!run.plot_dir.empty()) reports::WriteIdentifyFigures(r, run.plot_dir);
     std::printf("%-16s %14s %12s %9s\n", "parameter", "value", "std", "rel std");

@@ -27,6 +27,9 @@ GripperLog ParseGripperLog(std::string_view text, const std::string& name) {
   std::vector<std::string_view> cells;
   std::vector<std::size_t> cell_col;
   std::vector<std::size_t> sample_line;
+  // An optional UTF-8 byte-order mark, as the study CSV reader takes (spreadsheet exports add it;
+  // it made the first column "\xEF\xBB\xBFt_s" and so "t_s: missing column").
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") pos = 3;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();

@@ -61,9 +61,14 @@ TEST(GraspIdentify, BadLogIsInputErrorNamingLine) {
   fs::remove_all(d);
 }
 
+// A --fit name outside FittableFingerParams() is a usage error naming the list (it was exit 3 from
+// the library), and so is an empty list ("--fit ," fitted the defaults without a word).
 TEST(GraspIdentify, UnknownParameterIsRefused) {
   int rc = -1;
   const std::string out = RunIdentifyCli(kData + "steps.csv --fit lead_m --out /nonexistent/m.yaml", &rc);
-  EXPECT_EQ(rc, 3) << out;
-  EXPECT_NE(out.find("cannot fit 'lead_m'"), std::string::npos) << out;
+  EXPECT_EQ(rc, 2) << out;
+  EXPECT_EQ(out.rfind("grasp: --fit: lead_m not in {R_ohm,L_H,k_t_Nm_per_A,", 0), 0u) << out;
+  const std::string empty = RunIdentifyCli(kData + "steps.csv --fit , --out /nonexistent/m.yaml", &rc);
+  EXPECT_EQ(rc, 2) << empty;
+  EXPECT_EQ(empty.rfind("grasp: --fit: ", 0), 0u) << empty;
 }

@@ -29,6 +29,8 @@ TEST(OutCli, AnOutThatCannotBeWrittenIsRefusedBeforeAnyWork) {
   const std::string video = "'" + data + "/contact_force/S1-01/video.avi'";
   for (const auto& [args, line] : std::vector<std::pair<std::string, std::string>>{
            {"analyze " + study + " --out afile", "grasp: afile: --out: exists and is not a folder"},
+           // An empty --out (it was "grasp: error: filesystem error: cannot make absolute path").
+           {"analyze " + study + " --out ''", "grasp: options: --out: an output folder is required"},
            {"analyze " + study + " --out afile/results",
             "grasp: afile/results: --out: afile is a file, not a folder"},
            {"track " + study + " --out afile", "grasp: afile: --out: exists and is not a folder"},

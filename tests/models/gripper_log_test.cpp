@@ -92,3 +92,12 @@ TEST(GripperLog, NonUniformSampling) {
 }
 
 TEST(GripperLog, EmptyFile) { EXPECT_THROW(ParseGripperLog("", "a.csv"), InputError); }
+
+// A UTF-8 byte-order mark before the header is skipped, as the study CSVs' reader does (it was
+// read into the first column's name: "a.csv:1:1: t_s: missing column").
+TEST(GripperLog, AcceptsAUtf8ByteOrderMark) {
+  const GripperLog log = ParseGripperLog("\xEF\xBB\xBF" + Log(60), "a.csv");
+  EXPECT_EQ(log.size(), 60u);
+  EXPECT_TRUE(log.has_force());
+  EXPECT_DOUBLE_EQ(log.x_m[3], 0.03e-3);
+}
