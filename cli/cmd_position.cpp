@@ -81,7 +81,8 @@ void setup_position(CLI::App& app) {
   sub->add_option("--space", job->space,
                   Choices(world::PositionSpaceNames()) + " (default: joints; camera for goals24)")
       ->check(OneOf(world::PositionSpaceNames()));
-  sub->add_option("--start", job->starts, "Table 4.3 start(s) 1..4, or goal(s) 1..24 (default: all)")
+  sub->add_option("--start", job->starts,
+                  "Table 4.3 start(s) 1..4, or goal(s) 1..24 (default: all; start 1 for center2 and center6)")
       ->check(CLI::Range(1, 24));
   sub->add_option("--gains", job->gains, "gains.yaml whose positioning section to use")
       ->check(InputFile("--gains"));

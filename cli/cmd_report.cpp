@@ -20,7 +20,7 @@ void setup_report(CLI::App& app) {
   sub->add_option("RESULTS_DIR", opt->results_dir, "Folder written by `grasp analyze` (holds trials.csv)")
       ->required()
       ->check(InputFolder("RESULTS_DIR"));
-  sub->add_option("--title", opt->title, "Page title (default: the study name)");
+  sub->add_option("--title", opt->title, "Page title (default: \"Study report: <study name>\")");
   sub->callback([opt] {
     const auto s = reports::WriteReportFromResults(opt->results_dir, opt->title);
     for (const auto& n : s.notes) std::cerr << "grasp: note: " << n << "\n";

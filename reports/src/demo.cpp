@@ -55,6 +55,11 @@ class Timer {
 namespace {
 
 const char* const kStageNames[] = {"human analysis", "identification", "tuning", "positioning", "grasp"};
+// What each stage writes into --out (the folders whole): a stopped demo removes those of the stage
+// that failed and of the stages after it, so an earlier run's gains.yaml or grasp/ never stands
+// beside this run's page.
+const std::vector<std::vector<const char*>> kStageOutputs = {
+    {"analysis"}, {"finger_model.yaml", "identify"}, {"gains.yaml"}, {"positioning"}, {"grasp"}};
 
 // The five stages, each appending its line to res.stages and its section to the page.
 void RunStages(const DemoOptions& o, const fs::path& study, const fs::path& gripper, HtmlPage& page,
@@ -233,6 +238,8 @@ DemoResult RunDemo(const DemoOptions& o) {
     page.Paragraph(why);
     StagesTable(res, page);
     page.Write(res.page);
+    for (std::size_t later = k; later < kStageOutputs.size(); ++later)
+      for (const char* name : kStageOutputs[later]) fs::remove_all(o.out / name, ec);
     throw;
   }
   StagesTable(res, page);

@@ -432,6 +432,11 @@ TEST(GraspDemoGolden, AStageThatFailsLeavesAPageSayingWhere) {
   std::ofstream(data / "gripper" / "prbs.csv", std::ios::trunc) << "t_s,u_V,x_mm,f_N\n0,1,0,0\n";
   fs::create_directories(out);
   std::ofstream(out / "index.html") << "an earlier demo's page\n";
+  // An earlier demo's outputs of the failing stage and after it (they stood beside the new page).
+  std::ofstream(out / "finger_model.yaml") << "an earlier model\n";
+  std::ofstream(out / "gains.yaml") << "earlier gains\n";
+  fs::create_directories(out / "grasp");
+  std::ofstream(out / "grasp" / "metrics.csv") << "earlier\n";
   int rc = -1;
   const std::string said =
       graspkit::test::RunGrasp("demo --data " + data.string() + " --out " + out.string(), &rc);
@@ -445,6 +450,9 @@ TEST(GraspDemoGolden, AStageThatFailsLeavesAPageSayingWhere) {
   EXPECT_NE(html.find(HtmlEscape(error)), std::string::npos);
   EXPECT_EQ(html.find("2. Finger identification"), std::string::npos);
   EXPECT_EQ(html.find("an earlier demo"), std::string::npos);
+  for (const char* later : {"finger_model.yaml", "identify", "gains.yaml", "positioning", "grasp"})
+    EXPECT_FALSE(fs::exists(out / later)) << later;
+  EXPECT_TRUE(fs::exists(out / "analysis" / "trials.csv"));  // stage 1's, of this run
   for (const auto& d : {data, out}) fs::remove_all(d);
 }
 }  // namespace
