@@ -12,6 +12,7 @@
 #include "graspkit/analysis/csv.hpp"
 #include "graspkit/analysis/filter.hpp"
 #include "graspkit/analysis/study_io.hpp"
+#include "graspkit/analysis/video_io.hpp"
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
 #include "graspkit/models/names.hpp"
@@ -133,6 +134,9 @@ StudyResult AnalyzeStudy(const std::filesystem::path& study_path, const AnalyzeO
       if (static_cast<int>(i % static_cast<std::size_t>(options.shard_count)) == options.shard_index) mine.push_back(study.trials[i]);
     study.trials = std::move(mine);
   }
+  if (options.use_video && std::any_of(study.trials.begin(), study.trials.end(),
+                                       [](const TrialSpec& t) { return t.video.has_value(); }))
+    RequireVideoSupport();  // once, before the batch (every video trial failed alike, exit 1)
   const std::string study_yaml = (study_dir / "study.yaml").string();
   if (study.spec.forces && (options.force.lowpass_hz || options.force.lowpass_order)) {
     // A study-wide setting: refuse it once, with the study's rate, rather than in every trial.

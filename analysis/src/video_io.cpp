@@ -59,6 +59,8 @@ VideoBackend& Backend() {
 
 }  // namespace
 
+void RequireVideoSupport() { Backend(); }
+
 std::unique_ptr<VideoReader> OpenVideo(const std::string& path) { return Backend().Open(path); }
 
 std::unique_ptr<VideoWriter> CreateVideo(const std::string& path, const std::string& fourcc, double fps,

@@ -6,6 +6,7 @@
 #include <set>
 #include <tuple>
 
+#include "graspkit/analysis/video_io.hpp"
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
 #include "graspkit/models/progress.hpp"
@@ -216,6 +217,7 @@ std::vector<TrackedTrial> TrackStudy(const fs::path& folder, const fs::path& out
   std::vector<TrackedTrial> res;
   std::size_t with_video = 0;
   for (const auto& t : study.trials) with_video += t.video ? 1 : 0;
+  if (with_video > 0) RequireVideoSupport();  // once, before the batch
   Progress bar("track", with_video, progress ? -1 : 0);
   for (const auto& t : study.trials) {
     if (!t.video) continue;

@@ -65,6 +65,19 @@ TEST(VideoPlugin, AMissingPluginIsNamedOnceAndTheGivenPathIsUsed) {
         "(/nonexistent/libgraspkit_video.so: not found); rebuild (bash scripts/graspkit.sh build) or set "
         "GRASPKIT_VIDEO_PLUGIN to its path\n");
   }
+  {  // a batch says it once, before any trial (analyze failed each of its 24 trials alike, exit 1)
+    const ScopedEnv env("GRASPKIT_VIDEO_PLUGIN", "/nonexistent/libgraspkit_video.so");
+    const std::string out = std::string(GRASPKIT_BINARY_DIR) + "/test_out/video_plugin_missing";
+    for (const std::string cmd : {"analyze", "track"}) {
+      int rc = -1;
+      const std::string said = RunGrasp(cmd + " '" + study + "' --out '" + out + "'", &rc);
+      EXPECT_EQ(rc, 3) << cmd << ": " << said;
+      EXPECT_EQ(said.rfind("grasp: error: video support: cannot load the video plugin", 0), 0u)
+          << cmd << ": " << said;
+      EXPECT_EQ(said.find('\n'), said.size() - 1) << cmd << ": " << said;
+    }
+    std::filesystem::remove_all(out);
+  }
   {  // not a shared library: the loader's own words
     const ScopedEnv env("GRASPKIT_VIDEO_PLUGIN", std::string(GRASPKIT_SOURCE_DIR) + "/README.md");
     int rc = -1;

@@ -54,6 +54,9 @@ class VideoBackend {
                                               cv::Size size) = 0;
 };
 
+/// Loads the plugin now (once per process): a batch over videos calls it first, so a missing
+/// plugin is one line before any trial, not one failure per trial. Throws as OpenVideo does.
+void RequireVideoSupport();
 /// Opens `path` for reading; nullptr when FFmpeg cannot open it. Throws std::runtime_error naming
 /// the plugin when the plugin cannot be loaded.
 std::unique_ptr<VideoReader> OpenVideo(const std::string& path);
