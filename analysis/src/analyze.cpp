@@ -224,6 +224,11 @@ void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesys
     throw InputError(out_dir.string(), 0, field,
                      "folder exists, is not empty and holds no earlier results (run.yaml); refusing to write "
                      "into it (give a new or empty one)");
+  // Every name the tables and the page are written to (a folder named first_force.csv failed the
+  // run after trials.csv and two more tables were written).
+  std::vector<std::string> names = StudyTableNames();
+  for (const char* n : {"run.yaml", "index.html", "figures/"}) names.emplace_back(n);
+  CheckOutputNames(out_dir, names, field);
 }
 
 std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const std::filesystem::path& out_dir) {

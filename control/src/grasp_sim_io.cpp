@@ -218,6 +218,18 @@ SimulateRun RunSimulate(const SimulateRequest& req) {
   else entries = LoadSweep(req.sweep, scenario, gains);
 
   CheckOutputFolder(req.out, "out");  // before the simulations, not after them
+  {
+    std::vector<std::string> names = {"metrics.csv"};
+    if (req.sweep.empty()) {
+      names.insert(names.end(), {"timeseries.csv", "events.csv"});
+    } else {
+      for (const auto& e : entries) names.push_back(e.name + "/");
+      for (const auto& e : entries) {
+        CheckOutputNames(req.out / e.name, {"timeseries.csv", "events.csv"}, "out");
+      }
+    }
+    CheckOutputNames(req.out, names, "out");
+  }
   SimulateRun run;
   run.results = RunSweep(model, entries, req.options, req.jobs, !req.sweep.empty());
   CreateOutputFolder(req.out, "out");

@@ -219,6 +219,25 @@ void CheckOutputApartFromInputs(const fs::path& out, const std::vector<fs::path>
   }
 }
 
+void CheckOutputNames(const fs::path& folder, const std::vector<std::string>& names,
+                      const std::string& field) {
+  std::error_code ec;
+  for (const std::string& name : names) {
+    const bool want_folder = !name.empty() && name.back() == '/';
+    const fs::path p = folder / (want_folder ? name.substr(0, name.size() - 1) : name);
+    const auto st = fs::symlink_status(p, ec);
+    if (ec || !fs::exists(st)) continue;
+    if (want_folder && !fs::is_directory(fs::status(p, ec)))
+      throw InputError(p.string(), 0, field,
+                       "is not a folder: the command writes its folder there; move it away");
+    if (!want_folder && !fs::is_regular_file(fs::status(p, ec)))
+      throw InputError(
+          p.string(), 0, field,
+          std::string(fs::is_directory(fs::status(p, ec)) ? "is a folder" : "is not a regular file") +
+              ", not a file: the command writes its file there; move it away");
+  }
+}
+
 void RemoveOwnFiles(const fs::path& folder, std::initializer_list<std::string_view> names,
                     std::initializer_list<std::string_view> extensions) {
   std::error_code ec;

@@ -382,6 +382,8 @@ ReportSummary WriteAnalysisReport(const analysis::StudyResult& r, const std::fil
 
 namespace graspkit::reports {
 ReportSummary WriteReportFromResults(const std::filesystem::path& results_dir, const std::string& title) {
+  // Before any figure: a folder named index.html failed the report after every figure was redrawn.
+  CheckOutputNames(results_dir, {"index.html", "figures/"}, "RESULTS_DIR");
   const std::filesystem::path run_yaml = results_dir / "run.yaml";
   if (!std::filesystem::exists(run_yaml) || !std::filesystem::exists(results_dir / "trials.csv")) {
     ReportExtras extras;

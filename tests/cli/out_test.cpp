@@ -5,6 +5,7 @@
 // written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -66,6 +67,52 @@ TEST(OutCli, AnOutThatCannotBeWrittenIsRefusedBeforeAnyWork) {
     EXPECT_EQ(entries, 0) << args << " wrote into " << dir;
   }
   std::filesystem::remove_all(dir);
+}
+
+// A folder (or anything but a file) where the command writes one of its files is refused before
+// any work, naming it; nothing else is written: `analyze` wrote trials.csv and two more tables
+// before failing on a folder named first_force.csv, `simulate` the time series before
+// metrics.csv, `report` every figure before index.html.
+TEST(OutCli, AFolderWhereAnOutputFileGoesIsRefusedBeforeAnyWork) {
+  namespace fs = std::filesystem;
+  const auto dir = fs::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_out_in_the_way";
+  fs::remove_all(dir);
+  std::string study = "'";  // append(): GCC 12 emits a false -Wrestrict on an operator+ chain here
+  study.append(GRASPKIT_SOURCE_DIR).append("/datasets/contact_force'");
+  for (const auto& [args, blocked, line] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"analyze " + study + " --no-report --out r", "r/first_force.csv",
+            "grasp: r/first_force.csv: --out: is a folder, not a file: the command writes its file there; "
+            "move it "
+            "away"},
+           {"analyze " + study + " --out r", "r/index.html",
+            "grasp: r/index.html: --out: is a folder, not a file: the command writes its file there; move it "
+            "away"},
+           {"simulate --no-figures --out r", "r/metrics.csv",
+            "grasp: r/metrics.csv: out: is a folder, not a file: the command writes its file there; move it "
+            "away"},
+           {"report r", "r/index.html",
+            "grasp: r/index.html: RESULTS_DIR: is a folder, not a file: the command writes its file there; "
+            "move it "
+            "away"},
+       }) {
+    fs::remove_all(dir);
+    fs::create_directories(dir / blocked);
+    { std::ofstream(dir / "r" / "run.yaml") << "format: grasp-results/1\n"; }
+    { std::ofstream(dir / "r" / "trials.csv") << "trial,subject,status\n"; }
+    int rc = -1;
+    const std::string said = RunGrasp(args, &rc, dir.string());
+    EXPECT_EQ(rc, 3) << args << ": " << said;
+    EXPECT_EQ(said, line + "\n") << args;
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir / "r")) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    const std::string own = fs::path(blocked).filename().string();
+    std::vector<std::string> want = {"run.yaml", "trials.csv", own};
+    std::sort(want.begin(), want.end());
+    EXPECT_EQ(names, want) << args;
+    EXPECT_EQ(graspkit::test::Slurp(dir / "r" / "trials.csv"), "trial,subject,status\n") << args;
+  }
+  fs::remove_all(dir);
 }
 
 // An --out that is one of the command's inputs, lies inside an input folder or holds an input is

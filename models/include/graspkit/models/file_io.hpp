@@ -43,6 +43,13 @@ bool IsSameOrInside(const std::filesystem::path& path, const std::filesystem::pa
 void CheckOutputApartFromInputs(const std::filesystem::path& out,
                                 const std::vector<std::filesystem::path>& inputs, const std::string& field);
 
+/// Refuses, before any work, a command's own output name in `folder` that is taken by the wrong
+/// kind of entry: a name ending in '/' must be a folder if it exists, any other a regular file
+/// (a folder named metrics.csv made simulate fail after writing the time series). InputError
+/// (folder/name, field, "is a folder, not a file: …" / "is not a folder: …").
+void CheckOutputNames(const std::filesystem::path& folder, const std::vector<std::string>& names,
+                      const std::string& field);
+
 /// An earlier run's outputs, so a folder written into again holds this run's files only (errors
 /// ignored; a file that is not there is fine): `folder/<name><ext>` for each name and extension.
 void RemoveOwnFiles(const std::filesystem::path& folder, std::initializer_list<std::string_view> names,
