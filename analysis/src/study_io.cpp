@@ -387,9 +387,21 @@ TrialSpec ParseTrial(const fs::path& dir, Problems& pr, bool* names_files = null
   }
   // Default names for what trial.yaml does not name.
   std::error_code ec;
+  // A data file that is there but cannot be read as one (a folder, a broken link, a link loop) is a
+  // problem, not an absent file: the trial was analysed without it, in silence.
+  auto unreadable = [&](const fs::path& p) {
+    std::error_code e2;
+    const bool there = fs::exists(fs::symlink_status(p, e2));
+    if (there && !fs::is_regular_file(p, e2))
+      pr.Add(InputError(p.string(), 0, "",
+                        fs::is_directory(p, e2) ? "is a folder, not a data file"
+                                                : "cannot be read: a broken link or a link loop"));
+    return there && !fs::is_regular_file(p, e2);
+  };
   auto take_default = [&](const char* kind, const char* name, std::optional<fs::path>& slot) {
     if (named.count(kind)) return;
     const fs::path p = dir / name;
+    if (unreadable(p)) return;
     if (fs::is_regular_file(p, ec)) pr.Try([&] { CheckInside(dir, p, file.string(), 0, name); slot = p; });
   };
   take_default("forces", "forces.csv", t.forces_csv);
@@ -398,7 +410,9 @@ TrialSpec ParseTrial(const fs::path& dir, Problems& pr, bool* names_files = null
   if (!named.count("video")) {
     std::vector<fs::path> videos;
     for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.is_regular_file(ec) && e.path().stem() == "video" && e.path().has_extension()) videos.push_back(e.path());
+      if (e.path().stem() == "video" && e.path().has_extension() && !unreadable(e.path()) &&
+          e.is_regular_file(ec))
+        videos.push_back(e.path());
     std::sort(videos.begin(), videos.end());
     if (videos.size() == 1) {
       pr.Try([&] { CheckInside(dir, videos[0], file.string(), 0, "video"); t.video = videos[0]; });
@@ -521,15 +535,18 @@ StudyValidation ValidateStudyFolder(const fs::path& study_path) {
     if (study.yaml_ok && study.spec.camera) fps = study.spec.camera->fps;
     if (t.markers_csv && pr.Try([&] { markers = ReadMarkers(*t.markers_csv, fps); })) ++v.marker_files;
     if (t.leds_csv && pr.Try([&] { leds = ReadLeds(*t.leds_csv, fps); })) ++v.led_files;
-    // Without a video the analysis reads markers.csv / leds.csv: their names must match study.yaml
-    // (markers.csv's also when leds.csv could not be read: that problem hid this one).
-    if (markers && !t.video && study.yaml_ok && study.spec.camera)
+    // Without a video the analysis reads markers.csv / leds.csv: their names must match study.yaml,
+    // each file's apart (a markers.csv problem hid the leds.csv one, and a bad leds.csv this one).
+    if ((markers || leds) && !t.video && study.yaml_ok && study.spec.camera) {
+      std::optional<TrackTargets> targets;
       pr.Try([&] {
-        const auto targets =
-            TrackTargets::FromSpecs(*study.spec.camera, study.spec.object, StudyYamlOf(study.spec));
-        CheckTrackNames(targets, *markers, t.markers_csv->string(), leds ? &*leds : nullptr,
-                        t.leds_csv ? t.leds_csv->string() : std::string());
+        targets = TrackTargets::FromSpecs(*study.spec.camera, study.spec.object, StudyYamlOf(study.spec));
       });
+      if (targets && markers)
+        pr.Try([&] { CheckTrackNames(*targets, &*markers, t.markers_csv->string(), nullptr, ""); });
+      if (targets && leds)
+        pr.Try([&] { CheckTrackNames(*targets, nullptr, "", &*leds, t.leds_csv->string()); });
+    }
     if (t.video && pr.Try([&] { CheckVideo(*t.video); })) ++v.videos;
   }
   v.problems = std::move(pr.list());

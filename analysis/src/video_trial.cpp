@@ -22,7 +22,7 @@ std::string VideoAnalysisOptions::Validate() const {
   return {};
 }
 
-std::vector<std::string> CheckTrackNames(const TrackTargets& targets, const MarkerTable& markers,
+std::vector<std::string> CheckTrackNames(const TrackTargets& targets, const MarkerTable* markers,
                                          const std::string& markers_file, const LedTable* leds,
                                          const std::string& leds_file) {
   std::vector<std::string> notes;
@@ -39,13 +39,15 @@ std::vector<std::string> CheckTrackNames(const TrackTargets& targets, const Mark
       return s.empty() ? std::string("none") : s;
     };
     std::set<std::string> wanted;
+    std::vector<std::string> missing;  // all of them: validate named the first only
     for (const auto& [name, where] : want) {
       wanted.insert(name);
-      if (!have.count(name))
-        throw InputError(
-            file, 0, field,
-            "'" + name + "' (study.yaml " + where + ") has no row; the file names: " + list(have));
+      if (!have.count(name)) missing.push_back("'" + name + "' (study.yaml " + where + ")");
     }
+    if (!missing.empty())
+      throw InputError(file, 0, field,
+                       list(missing) + (missing.size() == 1 ? " has" : " have") +
+                           " no row; the file names: " + list(have));
     std::vector<std::string> extra;
     for (const auto& n : have)
       if (!wanted.count(n)) extra.push_back(n);
@@ -56,7 +58,7 @@ std::vector<std::string> CheckTrackNames(const TrackTargets& targets, const Mark
   for (const auto& n : targets.object) want.emplace_back(n, "object markers");
   for (const auto& n : targets.index) want.emplace_back(n, "camera.markers.index");
   for (const auto& n : targets.thumb) want.emplace_back(n, "camera.markers.thumb");
-  check(markers.marker, want, markers_file, "marker");
+  if (markers) check(markers->marker, want, markers_file, "marker");
   if (leds) {
     want.clear();
     for (const auto& [n, spot] : targets.leds) want.emplace_back(n, "camera.leds");
@@ -80,7 +82,7 @@ VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& tria
   } else if (trial.markers_csv) {
     r.track.markers = ReadMarkers(*trial.markers_csv, cam.fps);
     if (trial.leds_csv) r.track.leds = ReadLeds(*trial.leds_csv, cam.fps);
-    r.notes = CheckTrackNames(targets, r.track.markers, trial.markers_csv->string(),
+    r.notes = CheckTrackNames(targets, &r.track.markers, trial.markers_csv->string(),
                               trial.leds_csv ? &r.track.leds : nullptr,
                               trial.leds_csv ? trial.leds_csv->string() : "");
     int n = 0;

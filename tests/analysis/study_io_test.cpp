@@ -262,7 +262,21 @@ TEST(ValidateStudy, ABadLedsCsvDoesNotHideTheMarkersProblem) {
   ASSERT_EQ(p.size(), 2u);
   EXPECT_EQ(p[0], (d / "t01" / "leds.csv").string() + ":2: on: expected 0 or 1, got 2");
   EXPECT_EQ(p[1], (d / "t01" / "markers.csv").string() +
-                      ": marker: 'o1' (study.yaml object markers) has no row; the file names: none");
+                      ": marker: 'o1' (study.yaml object markers), 'o2' (study.yaml object markers), 'o3' "
+                      "(study.yaml object markers) have no row; the file names: none");
+  // Nor a markers.csv missing a name the leds.csv's missing name (only the first problem was said).
+  WriteFileAtomic(d / "t01" / "markers.csv",
+                  "frame,t_s,marker,x_px,y_px,quality\n0,0,o1,1,2,1\n0,0,o2,5,2,1\n");
+  WriteFileAtomic(d / "t01" / "leds.csv", "frame,t_s,led,on\n0,0,object_table,1\n0,0,index_object,0\n");
+  const auto q = ValidateStudy(d);
+  ASSERT_EQ(q.size(), 2u);
+  EXPECT_EQ(q[0], (d / "t01" / "markers.csv").string() +
+                      ": marker: 'o3' (study.yaml object markers) has no row; the file names: o1, o2");
+  EXPECT_EQ(
+      q[1].rfind(
+          (d / "t01" / "leds.csv").string() + ": led: 'thumb_object' (study.yaml camera.leds) has no row", 0),
+      0u)
+      << q[1];
   fs::remove_all(d);
 }
 
@@ -302,6 +316,37 @@ TEST(ReadTrial, RefusesASymlinkOutOfTheFolderAndFindsVideoByStem) {
   const auto p = ValidateStudy(d);
   ASSERT_EQ(p.size(), 1u);
   EXPECT_NE(p[0].find("video.mkv: cannot be opened as a video"), std::string::npos) << p[0];
+  fs::remove_all(d);
+}
+
+// A data file that is there but cannot be read — a folder, a broken link, a link loop — is a
+// problem naming it; it was taken for an absent file and the trial analysed without it.
+TEST(ReadTrial, ADataFileThatCannotBeReadIsAProblemNotAnAbsentFile) {
+  const fs::path d = TempDir("unreadable");
+  WriteFileAtomic(d / "study.yaml", "format: grasp-study/1\nexperiment: displacement\n");
+  for (const char* t : {"t1", "t2", "t3", "t4"}) {
+    fs::create_directories(d / t);
+    WriteFileAtomic(d / t / "trial.yaml", "format: grasp-trial/1\n");
+  }
+  fs::create_directories(d / "t1" / "forces.csv");
+  fs::create_symlink("missing.csv", d / "t2" / "forces.csv");
+  fs::create_symlink("markers.csv", d / "t3" / "markers.csv");  // itself: a loop
+  fs::create_directories(d / "t4" / "video.avi");
+  const auto p = ValidateStudy(d);  // each trial also has no data it can read: said too
+  std::string all;
+  for (const auto& line : p) all += line + "\n";
+  for (const std::string& want :
+       {(d / "t1" / "forces.csv").string() + ": is a folder, not a data file",
+        (d / "t2" / "forces.csv").string() + ": cannot be read: a broken link or a link loop",
+        (d / "t3" / "markers.csv").string() + ": cannot be read: a broken link or a link loop",
+        (d / "t4" / "video.avi").string() + ": is a folder, not a data file"})
+    EXPECT_NE(all.find(want + "\n"), std::string::npos) << want << " not in:\n" << all;
+  try {
+    LoadStudy(d);
+    FAIL() << "a folder named forces.csv accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), (d / "t1" / "forces.csv").string() + ": is a folder, not a data file");
+  }
   fs::remove_all(d);
 }
 

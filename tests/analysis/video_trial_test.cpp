@@ -232,13 +232,13 @@ TEST(CheckTrackNames, MissingNamesAreErrorsExtraNamesAreNoted) {
   m.marker = {"o1", "o2", "wrist", "o1", "o2", "elbow"};
   LedTable l;
   l.led = {"index_object", "thumb_object"};
-  const auto notes = CheckTrackNames(t, m, "s/t1/markers.csv", &l, "s/t1/leds.csv");
+  const auto notes = CheckTrackNames(t, &m, "s/t1/markers.csv", &l, "s/t1/leds.csv");
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_EQ(notes[0], "markers.csv: not in study.yaml, ignored: elbow, wrist");
   // The InputError's field and message, or {"", "(accepted)"}.
   const auto failure = [&]() -> std::pair<std::string, std::string> {
     try {
-      CheckTrackNames(t, m, "s/t1/markers.csv", &l, "s/t1/leds.csv");
+      CheckTrackNames(t, &m, "s/t1/markers.csv", &l, "s/t1/leds.csv");
     } catch (const InputError& e) {
       return {e.field(), e.what()};
     }
@@ -256,7 +256,14 @@ TEST(CheckTrackNames, MissingNamesAreErrorsExtraNamesAreNoted) {
   EXPECT_NE(what.find("s/t1/leds.csv: led: 'thumb_object' (study.yaml camera.leds) has no row"),
             std::string::npos)
       << what;
-  EXPECT_TRUE(CheckTrackNames(t, m, "s/t1/markers.csv", nullptr, "").empty());  // no leds.csv: not checked
+  EXPECT_TRUE(CheckTrackNames(t, &m, "s/t1/markers.csv", nullptr, "").empty());  // no leds.csv: not checked
+  // Every missing name in the one line (the first only was named).
+  m.marker = {"o3"};
+  std::tie(field, what) = failure();
+  EXPECT_EQ(
+      what,
+      "s/t1/markers.csv: marker: 'o1' (study.yaml object markers), 'o2' (study.yaml object markers) have "
+      "no row; the file names: o3");
 }
 
 TEST(TrackVideo, BadFilesGiveOneLineErrors) {

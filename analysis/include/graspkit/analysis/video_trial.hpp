@@ -52,11 +52,12 @@ struct VideoTrialResult {
   std::vector<std::string> notes;  ///< what was ignored, and why (trials.csv `notes`)
 };
 
-/// Checks the names in a trial's markers.csv / leds.csv (from `grasp track` or another tracker)
-/// against study.yaml: a marker or LED the study names that has no row throws InputError naming
-/// the file and the field (`marker` / `led`), since nothing derived from it could be measured; names
-/// the study does not list are ignored, and returned as one note per file.
-std::vector<std::string> CheckTrackNames(const TrackTargets& targets, const MarkerTable& markers,
+/// Checks the names in a trial's markers.csv / leds.csv (from `grasp track` or another tracker;
+/// either may be null: not checked) against study.yaml: the markers (or LEDs) the study names that
+/// have no row throw one InputError naming the file, the field (`marker` / `led`) and every one of
+/// them, since nothing derived from them could be measured; names the study does not list are
+/// ignored, and returned as one note per file.
+std::vector<std::string> CheckTrackNames(const TrackTargets& targets, const MarkerTable* markers,
                                          const std::string& markers_file, const LedTable* leds,
                                          const std::string& leds_file);
 
