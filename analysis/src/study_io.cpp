@@ -110,6 +110,15 @@ class Yaml {
   std::string String(const YAML::Node& v, const std::string& field) const {
     if (!v.IsScalar()) Fail(v, field, "expected a text value");
     if (v.Scalar().empty()) Fail(v, field, "expected a non-empty text value");
+    return Printable(v, field);
+  }
+  // A name that reaches a table, a message or a page: no control characters (a subject with a line
+  // break made a trials.csv that `report` and `merge` refused, and a message of two lines).
+  std::string Printable(const YAML::Node& v, const std::string& field) const {
+    for (unsigned char c : v.Scalar())
+      if (c < 0x20 || c == 0x7f)
+        Fail(v, field,
+             "control character (code " + std::to_string(c) + ") in the text; expected one printable line");
     return v.Scalar();
   }
   std::string OneOf(const YAML::Node& v, const std::string& field, const std::vector<std::string>& allowed) const {
@@ -347,10 +356,10 @@ TrialSpec ParseTrial(const fs::path& dir, Problems& pr, bool* names_files = null
       if (!c || c.IsNull()) return;
       y.RequireMap(c, "condition");
       for (const auto& kv : c) {
-        const std::string key = kv.first.Scalar();
+        const std::string key = y.Printable(kv.first, "condition");
         if (!kv.second.IsScalar())
           y.Fail(kv.second, "condition." + key, "expected a single value (text, number or true/false)");
-        t.condition.emplace_back(key, kv.second.Scalar());
+        t.condition.emplace_back(key, y.Printable(kv.second, "condition." + key));
       }
     });
     pr.Try([&] { if (root["video_offset_s"]) t.video_offset_s = y.Number(root["video_offset_s"], "video_offset_s"); });

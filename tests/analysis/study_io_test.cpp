@@ -350,6 +350,27 @@ TEST(ReadTrial, ADataFileThatCannotBeReadIsAProblemNotAnAbsentFile) {
   fs::remove_all(d);
 }
 
+// A trial.yaml text with a control character is refused at its line: a subject with a line break
+// made a trials.csv that `report` and `merge` could not read back. Commas and quotes are fine.
+TEST(ReadTrial, ControlCharactersInTextsAreRefused) {
+  const fs::path d = TempDir("ctrl");
+  fs::create_directories(d / "t1");
+  WriteFileAtomic(d / "t1" / "trial.yaml", "format: grasp-trial/1\nsubject: \"S1,x\\\"y\\nz\"\n");
+  try {
+    ReadTrial(d / "t1");
+    FAIL() << "a subject with a line break accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), (d / "t1" / "trial.yaml").string() +
+                                         ":2: subject: control character (code 10) in the text; expected one "
+                                         "printable line");
+  }
+  WriteFileAtomic(d / "t1" / "trial.yaml", "format: grasp-trial/1\ncondition: {speed: \"fast\\t\"}\n");
+  EXPECT_THROW(ReadTrial(d / "t1"), InputError);
+  WriteFileAtomic(d / "t1" / "trial.yaml", "format: grasp-trial/1\nsubject: \"S1,x\\\"y\"\n");
+  EXPECT_EQ(ReadTrial(d / "t1").subject, "S1,x\"y");
+  fs::remove_all(d);
+}
+
 TEST(MarkersAndLeds, RoundTripExactly) {
   const fs::path d = TempDir("markers");
   MarkerTable m;
