@@ -26,8 +26,18 @@ double ReadHumanFirstContactForceN(const std::filesystem::path& results_dir, std
   const CsvTable t = ReadCsv(path, o);
   double sum = 0, n = 0;
   for (std::size_t r = 0; r < t.rows; ++r) {
-    sum += t.numbers[2][r] * t.numbers[3][r];
-    n += t.numbers[3][r];
+    // The tuned threshold and hold force come from these: a first-contact force is a fraction of a
+    // newton (thesis: 0.16 N), so a value outside (0, 20] N is a broken table, not a target (1e300
+    // became the threshold; a negative one the thesis's 0.16 N with a note blaming the folder).
+    const double mean = t.numbers[2][r], count = t.numbers[3][r];
+    if (!(mean > 0 && mean <= 20))
+      throw InputError(path.string(), CsvTable::LineOfRow(r), "mean_N",
+                       "must be in (0, 20] N for a first-contact force, got " + FormatNumber(mean));
+    if (!(count >= 0 && count == std::floor(count) && count < 1e9))
+      throw InputError(path.string(), CsvTable::LineOfRow(r), "n",
+                       "must be a whole number of trials, got " + FormatNumber(count));
+    sum += mean * count;
+    n += count;
   }
   if (!(n > 0)) {
     if (source) *source = path.string() + " has no trials";

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "run_grasp.hpp"
 #include "usage_errors.hpp"
@@ -119,6 +120,21 @@ TEST(TuneCli, OptionsItCannotUseAreRefused) {
                 ": --human: no first_force.csv here; expected an analysis results folder (`grasp analyze "
                 "--out`)\n");
   EXPECT_FALSE(std::filesystem::exists(out));
+  // A first_force.csv whose force is no first-contact force names its line (1e300 N became the
+  // threshold; a negative mean the thesis's 0.16 N, the folder blamed for having none).
+  const auto human = out.parent_path() / "human";
+  std::filesystem::create_directories(human);
+  for (const auto& [mean, line] : std::vector<std::pair<std::string, std::string>>{
+           {"1e300", ":3: mean_N: must be in (0, 20] N for a first-contact force, got 1e+300\n"},
+           {"-0.1", ":3: mean_N: must be in (0, 20] N for a first-contact force, got -0.1\n"}}) {
+    std::ofstream(human / "first_force.csv")
+        << "subject,finger,mean_N,sd_N,n\nS1,index,0.1,0.01,3\nS1,thumb," << mean << ",0.01,2\n";
+    said = graspkit::test::RunGrasp("tune --human " + human.string() + " --out " + out.string(), &rc);
+    EXPECT_EQ(rc, 3) << said;
+    EXPECT_EQ(said, "grasp: " + (human / "first_force.csv").string() + line);
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove_all(out.parent_path());
 }
 
 }  // namespace
