@@ -443,6 +443,10 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs, bool all
   for (std::size_t k = 0; k < dirs.size(); ++k) {
     const auto run_yaml = dirs[k] / "run.yaml";
     const YAML::Node run = LoadYamlFile(run_yaml);
+    const std::string format = Get<std::string>(run, "format", run_yaml.string());
+    if (format != "grasp-results/1")  // a later format is not read as this one
+      throw InputError(run_yaml.string(), LineOfPath(run, "format"), "format",
+                       "expected grasp-results/1, got '" + format + "'");
     const std::string study = Get<std::string>(run, "study", run_yaml.string());
     // Shards analysed by different builds are not one result (older run.yaml files name none).
     const std::string toolkit = GetOr<std::string>(run, "toolkit", run_yaml.string(), "");
@@ -464,6 +468,10 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs, bool all
         for (const auto& v : g) out.group_by.push_back(v.as<std::string>());
     } else if (study != out.study_dir.string()) {
       throw InputError(run_yaml.string(), 0, "study", "shard of '" + study + "', the first shard is of '" + out.study_dir.string() + "'");
+    } else if (const std::string e = Get<std::string>(run, "experiment", run_yaml.string());
+               e != out.experiment) {
+      throw InputError(run_yaml.string(), LineOfPath(run, "experiment"), "experiment",
+                       "shard of a " + e + " analysis, the first shard of a " + out.experiment + " one");
     } else if (!toolkit.empty() && !out.toolkit.empty() && toolkit != out.toolkit) {
       throw InputError(run_yaml.string(), 0, "toolkit",
                        "shard analysed by '" + toolkit + "', the first shard by '" + out.toolkit + "'");

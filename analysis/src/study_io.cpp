@@ -362,7 +362,14 @@ TrialSpec ParseTrial(const fs::path& dir, Problems& pr, bool* names_files = null
         t.condition.emplace_back(key, y.Printable(kv.second, "condition." + key));
       }
     });
-    pr.Try([&] { if (root["video_offset_s"]) t.video_offset_s = y.Number(root["video_offset_s"], "video_offset_s"); });
+    pr.Try([&] {
+      if (!root["video_offset_s"]) return;
+      t.video_offset_s = y.Number(root["video_offset_s"], "video_offset_s");
+      // Clocks of one session: 1e300 passed and put every video time at -1e300 s.
+      if (!(std::abs(t.video_offset_s) <= 86400))
+        y.Fail(root["video_offset_s"], "video_offset_s",
+               "must be within ±86400 s (a day) of the force clock, got " + FormatNumber(t.video_offset_s));
+    });
     pr.Try([&] {
       const YAML::Node files = root["files"];
       if (!files || files.IsNull()) return;

@@ -368,6 +368,16 @@ TEST(ReadTrial, ControlCharactersInTextsAreRefused) {
   EXPECT_THROW(ReadTrial(d / "t1"), InputError);
   WriteFileAtomic(d / "t1" / "trial.yaml", "format: grasp-trial/1\nsubject: \"S1,x\\\"y\"\n");
   EXPECT_EQ(ReadTrial(d / "t1").subject, "S1,x\"y");
+  // A video offset beyond a day is no offset of one session's clocks (1e300 was taken).
+  WriteFileAtomic(d / "t1" / "trial.yaml", "format: grasp-trial/1\nvideo_offset_s: 1e300\n");
+  try {
+    ReadTrial(d / "t1");
+    FAIL() << "video_offset_s 1e300 accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), (d / "t1" / "trial.yaml").string() +
+                                         ":2: video_offset_s: must be within ±86400 s (a day) of the force "
+                                         "clock, got 1e+300");
+  }
   fs::remove_all(d);
 }
 

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -329,6 +330,25 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
               std::string::npos)
         << msg;
     EXPECT_FALSE(fs::exists(mixed / "trials.csv"));
+    // Nor shards of another experiment, or of a results format this build does not know (both
+    // were merged: the experiment of the first shard was kept, the format never read).
+    for (const auto& [from, to, line] : std::vector<std::tuple<std::string, std::string, std::string>>{
+             {"experiment: contact_force", "experiment: displacement",
+              ": experiment: shard of a displacement analysis, the first shard of a contact_force one\n"},
+             {"format: grasp-results/1", "format: grasp-results/9",
+              ":1: format: expected grasp-results/1, got "
+              "'grasp-results/9'\n"}}) {
+      std::string text = run0;
+      ASSERT_NE(text.find(from), std::string::npos) << text;
+      text.replace(text.find(from), from.size(), to);
+      std::ofstream(s1 / "run.yaml") << text;
+      const std::string said = graspkit::test::RunGrasp(
+          "merge " + s0.string() + " " + s1.string() + " --out " + mixed.string(), &rc);
+      EXPECT_EQ(rc, 3) << said;
+      EXPECT_EQ(said.rfind("grasp: " + (s1 / "run.yaml").string() + ":", 0), 0u) << said;
+      EXPECT_NE(said.find(line), std::string::npos) << said;
+      EXPECT_FALSE(fs::exists(mixed / "trials.csv"));
+    }
   }
   EXPECT_EQ(RunGrasp("analyze " + study.string() + " --shard x --out " + Temp("bad2").string()), 2);
   for (const auto& d : {all, s0, s1, merged, Temp("mixed")}) fs::remove_all(d);
