@@ -64,6 +64,9 @@ FingerModelFile LoadFingerModel(const std::filesystem::path& path) {
     }
   }
   if (const YAML::Node pad = doc["pad"]) {
+    if (!pad.IsMap())  // `pad: [1, 2]` read as no pad at all
+      throw InputError(file, static_cast<std::size_t>(pad.Mark().line + 1), "pad",
+                       "expected a mapping {material, k_N_per_m_n, n, alpha_s_per_m}");
     m.params.pad.material = GetOr<std::string>(pad, "material", file, m.params.pad.material);
     if (pad["material"] && !pad["k_N_per_m_n"]) {
       try {

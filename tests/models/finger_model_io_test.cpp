@@ -61,6 +61,11 @@ TEST(FingerModelIo, OutOfRangeValueNamesItsLineAndValue) {
   EXPECT_EQ(error_of(head + "  L_H: .inf\n"), ":4: parameters.L_H: must be finite and > 0, got .inf");
   EXPECT_EQ(error_of(head + "pad: {material: gel, n: 0}\n"), ":4: pad.n: must be finite and > 0, got 0");
   EXPECT_EQ(error_of(head), "(accepted)");
+  // A pad that is no mapping was read as none (the built-in pad kept, in silence).
+  EXPECT_EQ(error_of(head + "pad: [1, 2]\n"),
+            ":4: pad: expected a mapping {material, k_N_per_m_n, n, alpha_s_per_m}");
+  EXPECT_EQ(error_of(head + "pad: {material: steel}\n"),
+            ":4: pad.material: unknown pad material 'steel' (expected acrylic, rubber or gel)");
   fs::remove(p);
   // The in-memory check gives the same reason to callers without a file.
   FingerParams bad;
