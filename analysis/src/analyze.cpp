@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <exception>
 #include <limits>
 #include <system_error>
@@ -204,6 +205,16 @@ void CheckOutsideStudy(const std::filesystem::path& out_dir, const std::filesyst
         "is inside the study folder " + folder.string() + "; outputs never go into an input folder");
 }
 
+const std::vector<std::string>& FirstFingerLabels() {
+  static const std::vector<std::string> names = {"index", "thumb", "both"};
+  return names;
+}
+
+const std::vector<std::string>& PatternLabels() {
+  static const std::vector<std::string> names = {"I", "II", "III"};
+  return names;
+}
+
 const std::vector<std::string>& StudyTableNames() {
   static const std::vector<std::string> names = {"trials.csv", "first_finger_counts.csv", "patterns.csv",
                                                  "first_force.csv", "displacement.csv"};
@@ -377,9 +388,20 @@ StudyResult ReadTrialsCsv(const std::filesystem::path& trials_csv) {
     const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
     if (res.ec != std::errc() || res.ptr != s.data() + s.size())
       throw InputError(file, CsvTable::LineOfRow(r), name, "expected a number, got '" + s + "'");
+    if (!std::isfinite(v))  // `nan` parsed, and reached the page as "nan"
+      throw InputError(file, CsvTable::LineOfRow(r), name,
+                       "expected a finite number or an empty cell, got '" + s + "'");
     dst = v;
   };
   auto text = [&](const std::string& name, std::size_t r) { const auto* c = col(name); return c ? (*c)[r] : std::string(); };
+  // The labels the tables and figures count: another value would be counted as a class of its own.
+  auto label = [&](const std::string& name, std::size_t r, const std::vector<std::string>& allowed) {
+    std::string v = text(name, r);
+    if (!v.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end())
+      throw InputError(file, CsvTable::LineOfRow(r), name,
+                       "expected " + JoinNames(allowed, " | ") + " or an empty cell, got '" + v + "'");
+    return v;
+  };
   StudyResult out;
   for (const auto& c : cond_cols) out.condition_keys.push_back(c.rfind("condition_", 0) == 0 ? c.substr(10) : c);
   for (std::size_t r = 0; r < t.rows; ++r) {
@@ -391,8 +413,8 @@ StudyResult ReadTrialsCsv(const std::filesystem::path& trials_csv) {
       if (!v.empty()) x.condition.emplace_back(out.condition_keys[k], v);
     }
     x.status = text("status", r);
-    x.first_finger = text("first_finger", r);
-    x.pattern = text("pattern", r);
+    x.first_finger = label("first_finger", r, FirstFingerLabels());
+    x.pattern = label("pattern", r, PatternLabels());
     num("t_contact_index_s", r, x.t_contact_index_s);
     num("t_contact_thumb_s", r, x.t_contact_thumb_s);
     num("t_liftoff_s", r, x.t_liftoff_s);
@@ -403,7 +425,7 @@ StudyResult ReadTrialsCsv(const std::filesystem::path& trials_csv) {
     num("disp_total_mm", r, x.disp_total_mm);
     num("ratio_index", r, x.ratio_index);
     for (int k = 0; k < 5; ++k) num("theta" + std::to_string(k + 1) + "_range_deg", r, x.theta_range_deg[static_cast<std::size_t>(k)]);
-    x.first_finger_video = text("first_finger_video", r);
+    x.first_finger_video = label("first_finger_video", r, FirstFingerLabels());
     num("t_contact_index_video_s", r, x.t_contact_index_video_s);
     num("t_contact_thumb_video_s", r, x.t_contact_thumb_video_s);
     num("video_force_offset_s", r, x.video_force_offset_s);

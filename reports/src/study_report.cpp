@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <set>
 
 #include "graspkit/analysis/analyze.hpp"
 #include "graspkit/models/error.hpp"
+#include "graspkit/models/names.hpp"
 #include "graspkit/models/version.hpp"
 #include "graspkit/models/yaml_io.hpp"
 #include "graspkit/reports/html.hpp"
@@ -56,6 +58,38 @@ struct Trials {
   bool Ok(std::size_t r) const { return Get(r, "status") == "ok"; }
   bool Has(const std::string& col) const { return t.Column(col) >= 0; }
 };
+
+// What the figures count and plot, as analysis::ReadTrialsCsv reads it (results from another tool
+// come here without it): a label outside its classes drew figures for 'pinky' and 'IV', and `nan`
+// reached the page.
+void CheckTrials(const Trials& tr, const fs::path& file) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> labels = {
+      {"first_finger", analysis::FirstFingerLabels()},
+      {"first_finger_video", analysis::FirstFingerLabels()},
+      {"pattern", analysis::PatternLabels()}};
+  auto numeric = [](const std::string& c) {
+    for (const char* end : {"_s", "_N", "_mm", "_deg"})
+      if (c.size() > std::strlen(end) && c.compare(c.size() - std::strlen(end), std::string::npos, end) == 0)
+        return true;
+    return c == "ratio_index" || c == "first_force_samples";
+  };
+  for (std::size_t r = 0; r < tr.t.rows.size(); ++r) {
+    const std::size_t line = r + 2;  // header on line 1; cells hold no line breaks
+    for (const auto& [col, allowed] : labels) {
+      const std::string v = tr.Get(r, col);
+      if (!v.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end())
+        throw InputError(file.string(), line, col,
+                         "expected " + JoinNames(allowed, " | ") + " or an empty cell, got '" + v + "'");
+    }
+    for (std::size_t c = 0; c < tr.t.header.size(); ++c) {
+      const std::string& v = tr.t.rows[r][c];
+      if (v.empty() || !numeric(tr.t.header[c])) continue;
+      if (!std::isfinite(Num(v)))
+        throw InputError(file.string(), line, tr.t.header[c],
+                         "expected a finite number or an empty cell, got '" + v + "'");
+    }
+  }
+}
 
 std::vector<std::string> SortedUnique(const Trials& tr, const std::string& col, bool ok_only = true) {
   std::set<std::string> s;
@@ -393,6 +427,7 @@ ReportSummary WriteStudyReport(const fs::path& results_dir, const ReportExtras& 
   const fs::path trials_csv = results_dir / "trials.csv";
   if (!fs::exists(trials_csv)) throw InputError(trials_csv.string(), "no trials.csv in the results folder (run `grasp analyze` first)");
   Trials tr{ReadCsvText(trials_csv)};
+  CheckTrials(tr, trials_csv);
   Writer w(results_dir, &summary);
   FirstFingerFigure(tr, w);
   FirstForceFigure(tr, w);

@@ -5,6 +5,8 @@
 
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "graspkit/models/error.hpp"
@@ -132,4 +134,30 @@ TEST(StudyReport, RefusesFolderWithoutTrials) {
   fs::create_directories(dir);
   EXPECT_THROW(WriteStudyReport(dir), InputError);
   fs::remove_all(dir);
+}
+
+// Results from another tool are checked as analysis::ReadTrialsCsv checks ours: a label outside
+// its classes drew figures of a 'pinky' finger and a pattern 'IV', and `nan` reached the page;
+// each is refused at its line, before any figure.
+TEST(StudyReport, RefusesLabelsAndNumbersTheFiguresCannotCount) {
+  for (const auto& [from, to, said] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {",index,I,", ",pinky,I,",
+            ":2: first_finger: expected index | thumb | both or an empty cell, got 'pinky'"},
+           {",index,I,", ",index,IV,", ":2: pattern: expected I | II | III or an empty cell, got 'IV'"},
+           {",0.1,0.5,", ",nan,0.5,",
+            ":2: first_force_mean_N: expected a finite number or an empty cell, got 'nan'"}}) {
+    const fs::path dir = MakeResults();
+    std::string text = ReadFile(dir / "trials.csv");
+    ASSERT_NE(text.find(from), std::string::npos) << text.substr(0, 300);
+    text.replace(text.find(from), from.size(), to);
+    WriteFileAtomic(dir / "trials.csv", text);
+    try {
+      WriteStudyReport(dir);
+      ADD_FAILURE() << to << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), (dir / "trials.csv").string() + said);
+    }
+    EXPECT_FALSE(fs::exists(dir / "figures"));
+    fs::remove_all(dir);
+  }
 }

@@ -49,6 +49,9 @@ StudyResult AnalyzeStudy(const std::filesystem::path& study, const AnalyzeOption
 /// Returns the paths.
 /// The tables WriteStudyTables writes (FORMATS.md names), in the order the report shows them.
 const std::vector<std::string>& StudyTableNames();
+/// The classes trials.csv's first_finger (and first_finger_video) and pattern take, besides empty.
+const std::vector<std::string>& FirstFingerLabels();
+const std::vector<std::string>& PatternLabels();
 std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& result, const std::filesystem::path& out_dir);
 
 /// Throws InputError (naming `field`) unless `out_dir` can hold results: CheckOutputFolder, not
