@@ -353,6 +353,15 @@ TEST(Settings, GainsSectionIsReadWithFileAndLineInErrors) {
   EXPECT_EQ(s.max_restarts, 2);
   EXPECT_FALSE(s.servo.has_value());  // no servo section: the task's own servo settings
   ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  centering_gain: 7\n"), "centering_gain");
+  // At load, not in every run (each failed with "options: simplex.coefficients.reflection", exit 1);
+  // a NaN gain and a simplex that is no mapping were taken in silence.
+  ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  simplex: {method: S, reflection: -1}\n"),
+                       "positioning.simplex.reflection: α must be > 0, got -1");
+  ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  simplex: {reflection: 3}\n"),
+                       "positioning.simplex.expansion: γ must be > 1 and > α");
+  ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  centering_gain: .nan\n"), "centering_gain");
+  ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  simplex: B\n"),
+                       "positioning.simplex: expected a mapping");
 }
 
 // An API caller's unknown name says which option and lists the names (the messages began with

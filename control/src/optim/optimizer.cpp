@@ -67,6 +67,16 @@ std::string_view TerminationName(TerminationType type) {
   return "?";
 }
 
+std::pair<std::string, std::string> SimplexCoefficients::Problem() const {
+  if (!(reflection > 0)) return {"reflection", "α must be > 0"};
+  if (!(expansion > 1 && expansion > reflection))
+    return {"expansion", "γ must be > 1 and > α (eq. 3.5; the thesis's 3.13 swaps γ and β)"};
+  if (!(contraction > 0 && contraction < 1))
+    return {"contraction", "β must be in (0, 1) (eq. 3.7; the thesis's 3.14 swaps γ and β)"};
+  if (!(shrink > 0 && shrink < 1)) return {"shrink", "δ must be in (0, 1)"};
+  return {};
+}
+
 SimplexCoefficients GaoHanCoefficients(int n) {
   const double nd = std::max(n, 1);
   SimplexCoefficients c;
@@ -133,13 +143,8 @@ void Options::Validate(const Problem& problem, const Eigen::Ref<const Vector>& x
   if (restart.max_restarts < 0) Bad("restart.max_restarts", "must be >= 0");
   if (!(restart.cost_fraction >= 0)) Bad("restart.cost_fraction", "must be >= 0");
 
-  const auto& c = simplex.coefficients;
-  if (!(c.reflection > 0)) Bad("simplex.coefficients.reflection", "α must be > 0");
-  if (!(c.expansion > 1 && c.expansion > c.reflection))
-    Bad("simplex.coefficients.expansion", "γ must be > 1 and > α (eq. 3.5; the thesis's 3.13 swaps γ and β)");
-  if (!(c.contraction > 0 && c.contraction < 1))
-    Bad("simplex.coefficients.contraction", "β must be in (0, 1) (eq. 3.7; the thesis's 3.14 swaps γ and β)");
-  if (!(c.shrink > 0 && c.shrink < 1)) Bad("simplex.coefficients.shrink", "δ must be in (0, 1)");
+  if (const auto [name, why] = simplex.coefficients.Problem(); !name.empty())
+    Bad("simplex.coefficients." + name, why);
   if (simplex.initial_step.size() != 0) {
     if (simplex.initial_step.size() != n)
       Bad("simplex.initial_step", "has " + std::to_string(simplex.initial_step.size()) + " entries, x0 has " +

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
 #include "graspkit/models/yaml_io.hpp"
 #include "graspkit/world/servo/nlopt_baseline.hpp"
 #include "graspkit/world/servo/sim_robot.hpp"
@@ -366,11 +367,14 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
   st.centering_gain = GetOr<double>(pos, "centering_gain", file, 0.0);
   st.max_moves = GetOr<int>(pos, "max_moves", file, 0);
   st.handoff_tolerance_mm = GetOr<double>(pos, "handoff_tolerance_mm", file, 0.0);
-  if (st.centering_gain < 0 || st.centering_gain > 1.5)
+  if (!(st.centering_gain >= 0 && st.centering_gain <= 1.5))  // NaN too (`.nan` was taken)
     throw InputError(file, static_cast<std::size_t>(pos["centering_gain"].Mark().line + 1), "positioning.centering_gain", "must be in (0, 1.5]");
   if (st.max_moves < 0) throw InputError(file, static_cast<std::size_t>(pos["max_moves"].Mark().line + 1), "positioning.max_moves", "must be >= 1");
   if (st.handoff_tolerance_mm < 0)
     throw InputError(file, static_cast<std::size_t>(pos["handoff_tolerance_mm"].Mark().line + 1), "positioning.handoff_tolerance_mm", "must be >= 0");
+  if (const YAML::Node sx = pos["simplex"]; sx && !sx.IsMap())  // `simplex: B` was ignored in silence
+    throw InputError(file, static_cast<std::size_t>(sx.Mark().line + 1), "positioning.simplex",
+                     "expected a mapping {method, reflection, …}");
   if (const YAML::Node sx = pos["simplex"]; sx && sx.IsMap()) {
     if (sx["method"]) st.method = Get<std::string>(sx, "method", file);
     st.initial_step_rad = GetOr<double>(sx, "initial_step_rad", file, 0.0);
@@ -382,6 +386,16 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
     k.expansion = GetOr<double>(sx, "expansion", file, k.expansion);
     k.contraction = GetOr<double>(sx, "contraction", file, k.contraction);
     k.shrink = GetOr<double>(sx, "shrink", file, k.shrink);
+    // At load, at the value's line (each run failed with "options: simplex.coefficients…", exit 1).
+    if (const auto [name, why] = k.Problem(); !name.empty())
+      throw InputError(
+          file, LineOfPath(root, "positioning.simplex." + name, LineOfPath(root, "positioning.simplex")),
+          "positioning.simplex." + name,
+          why + ", got " +
+              FormatNumber(name == "reflection"    ? k.reflection
+                           : name == "expansion"   ? k.expansion
+                           : name == "contraction" ? k.contraction
+                                                   : k.shrink));
     try {
       control::ParseStrategy(st.method);
     } catch (const InputError&) {

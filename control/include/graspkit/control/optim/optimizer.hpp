@@ -34,6 +34,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace graspkit::control::optim {
@@ -110,6 +111,8 @@ struct SimplexCoefficients {
   double expansion = 2.0;    ///< γ (3.5), > 1 and > α
   double contraction = 0.5;  ///< β (3.7), in (0, 1)
   double shrink = 0.5;       ///< δ, shrink of every vertex toward the best, in (0, 1)
+  /// The first coefficient outside its range, as {name ("reflection", …), reason}; {"", ""} if none.
+  std::pair<std::string, std::string> Problem() const;
 };
 
 /// Gao & Han (2012), "Implementing the Nelder–Mead simplex algorithm with adaptive parameters":
