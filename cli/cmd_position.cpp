@@ -88,7 +88,9 @@ void setup_position(CLI::App& app) {
       ->check(InputFile("--gains"));
   sub->add_option("--runs", job->runs, "Repetitions for table4.1/table4.2 (default 11/5, as in the thesis)")
       ->check(AtLeast(0));
-  sub->add_option("--max-moves", job->max_moves, "Robot-move budget per run (default: the task's)")
+  sub->add_option(
+         "--max-moves", job->max_moves,
+         "Robot-move budget per run (default: the --gains file's positioning.max_moves, else the task's)")
       ->check(AtLeast(0));
   sub->add_option("--seed", job->seed, "Seed of the start perturbations")->check(AtLeast(0));
   sub->add_flag("--quick", job->quick, "Fewer runs and moves (smoke test)");
