@@ -63,24 +63,28 @@ std::vector<FirstForceStat> PoolFirstForce(const StudyResult& r) {
   }
   std::vector<FirstForceStat> out;
   for (const auto& [key, acc] : groups) {
-    double W = 0, S = 0;
-    for (const auto& [w, m, sd] : acc.parts) {
-      W += w;
-      S += w * m;
-    }
-    const double mean = S / W;
-    // Pooled over all samples: within-trial variance plus the spread of trial means.
-    double ss = 0;
-    for (const auto& [w, m, sd] : acc.parts) ss += (w - 1) * sd * sd + w * (m - mean) * (m - mean);
     FirstForceStat s;
     s.subject = key.first;
     s.finger = key.second;
-    s.mean_N = mean;
-    s.sd_N = W > 1 ? std::sqrt(ss / (W - 1)) : 0.0;
+    std::tie(s.mean_N, s.sd_N) = PoolMeanSd(acc.parts);
     s.n = static_cast<int>(acc.parts.size());
     out.push_back(s);
   }
   return out;
+}
+
+std::pair<double, double> PoolMeanSd(const std::vector<std::tuple<double, double, double>>& parts) {
+  double W = 0, S = 0;
+  for (const auto& [w, m, sd] : parts) {
+    W += w;
+    S += w * m;
+  }
+  if (!(W > 0)) return {std::nan(""), std::nan("")};
+  const double mean = S / W;
+  // Pooled over all samples: within-part variance plus the spread of the part means.
+  double ss = 0;
+  for (const auto& [w, m, sd] : parts) ss += (w - 1) * sd * sd + w * (m - mean) * (m - mean);
+  return {mean, W > 1 ? std::sqrt(ss / (W - 1)) : 0.0};
 }
 
 }  // namespace graspkit::analysis

@@ -7,8 +7,10 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "graspkit/analysis/analyze.hpp"
+#include "graspkit/analysis/results.hpp"
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/names.hpp"
 #include "graspkit/models/version.hpp"
@@ -127,21 +129,36 @@ class Writer {
 void FirstForceFigure(const Trials& tr, Writer& w) {
   if (!tr.Has("first_force_mean_N")) return;
   const auto subjects = SortedUnique(tr, "subject");
-  Figure fig("First-contact force of the first finger (mean \u00b1 SD over trials)", "subject", "force [N]");
+  // The statistic first_force.csv holds (PoolMeanSd: all t1..t2 samples of the subject's trials,
+  // Fig. 5.10 "averaged in time and trials"), from the per-trial mean, SD and sample count; the
+  // figure showed the unweighted mean ± SD of the trial means under the same label (S2 thumb:
+  // 0.077 N in the figure, 0.029 N in the table). Without first_force_samples (results from
+  // another tool) every trial weighs the same and the title says so.
+  const bool pooled = tr.Has("first_force_samples");
+  Figure fig(pooled ? "First-contact force of the first finger (mean \u00b1 SD over time and trials)"
+                    : "First-contact force of the first finger (mean \u00b1 SD of the trial means)",
+             "subject", "force [N]");
   bool any = false;
   int color = 0;
   for (const std::string finger : {"index", "thumb"}) {
     std::vector<double> x, y, e;
     for (std::size_t si = 0; si < subjects.size(); ++si) {
       std::vector<double> v;
+      std::vector<std::tuple<double, double, double>> parts;
       for (std::size_t r = 0; r < tr.t.rows.size(); ++r)
-        if (tr.Ok(r) && tr.Get(r, "subject") == subjects[si] && tr.Get(r, "first_finger") == finger)
-          v.push_back(Num(tr.Get(r, "first_force_mean_N")));
+        if (tr.Ok(r) && tr.Get(r, "subject") == subjects[si] && tr.Get(r, "first_finger") == finger) {
+          const double mean = Num(tr.Get(r, "first_force_mean_N"));
+          if (!std::isfinite(mean)) continue;
+          v.push_back(mean);
+          const double sd = Num(tr.Get(r, "first_force_sd_N")), n = Num(tr.Get(r, "first_force_samples"));
+          parts.emplace_back(std::isfinite(n) ? std::max(n, 1.0) : 1.0, mean, std::isfinite(sd) ? sd : 0.0);
+        }
+      if (v.empty()) continue;
       const MeanSd m = Stats(v);
-      if (m.n == 0) continue;
+      const auto [pm, psd] = analysis::PoolMeanSd(parts);
       x.push_back(static_cast<double>(si) + (finger == "index" ? -0.1 : 0.1));
-      y.push_back(m.mean);
-      e.push_back(m.sd);
+      y.push_back(pooled ? pm : m.mean);
+      e.push_back(pooled ? psd : m.sd);
     }
     if (!x.empty()) {
       fig.AddErrorBars(x, y, e, finger + " first", color);
@@ -151,7 +168,12 @@ void FirstForceFigure(const Trials& tr, Writer& w) {
   }
   if (!any) return;
   fig.SetXCategories(subjects);
-  w.Save(fig, "first_force", "First-contact force mean \u00b1 SD per subject and first finger (cf. thesis Fig. 5.10)",
+  w.Save(fig, "first_force",
+         pooled
+             ? "First-contact force mean \u00b1 SD per subject and first finger, over time and trials as in "
+               "first_force.csv (cf. thesis Fig. 5.10)"
+             : "First-contact force mean \u00b1 SD of the trial means per subject and first finger (no "
+               "first_force_samples column to pool the samples by; cf. thesis Fig. 5.10)",
          "Contact force");
 }
 

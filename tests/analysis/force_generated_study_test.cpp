@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "graspkit/analysis/analyze.hpp"
+#include "graspkit/analysis/results.hpp"
 #include "graspkit/datasets/study_generator.hpp"
 #include "graspkit/models/yaml_io.hpp"
 
@@ -83,6 +84,22 @@ TEST(ForceGeneratedStudy, MeetsIssueAccuracyAgainstGeneratorTruth) {
   EXPECT_EQ(counted, 40);
   EXPECT_EQ(pattern_counted, 40);
   EXPECT_TRUE(fs::exists(dir / "out" / "first_force.csv"));
+}
+
+// The pooling of first_force.csv (and the report's Fig. 5.10) against the closed form: trials of
+// 3 samples at 1 N (SD 0) and 1 sample at 5 N are the samples {1, 1, 1, 5}: mean 2 N, SD 2 N.
+TEST(PoolMeanSd, IsTheMeanAndSdOfAllSamples) {
+  const auto [mean, sd] = PoolMeanSd({{3, 1.0, 0.0}, {1, 5.0, 0.0}});
+  EXPECT_DOUBLE_EQ(mean, 2.0);
+  EXPECT_DOUBLE_EQ(sd, 2.0);
+  // With spread inside the trials: {0.9, 1.1} and {2.9, 3.1} (each SD sqrt(0.02)), all four samples.
+  const std::vector<double> all = {0.9, 1.1, 2.9, 3.1};
+  double ss = 0;
+  for (double v : all) ss += (v - 2.0) * (v - 2.0);
+  const auto [m2, s2] = PoolMeanSd({{2, 1.0, std::sqrt(0.02)}, {2, 3.0, std::sqrt(0.02)}});
+  EXPECT_NEAR(m2, 2.0, 1e-12);
+  EXPECT_NEAR(s2, std::sqrt(ss / 3), 1e-12);
+  EXPECT_TRUE(std::isnan(PoolMeanSd({}).first));
 }
 
 // The shipped contact_force study, forces only, against its truth.yaml: every contact within

@@ -140,6 +140,9 @@ TEST(GraspAnalyzeGolden, EveryShippedSampleGivesItsFilesFiguresAndPage) {
     if (std::string(c.study) == "contact_force") {  // Fig. 5.9 close-up, one per pattern example
       EXPECT_NE(html.find("src=\"figures/forces_closeup_S1-01.png\""), std::string::npos);
       EXPECT_NE(html.find("cf. thesis Fig. 5.9/5.10"), std::string::npos);
+      // Fig. 5.10 shows first_force.csv's statistic (pooled over time and trials), not another one.
+      EXPECT_NE(html.find("over time and trials as in first_force.csv (cf. thesis Fig. 5.10)"),
+                std::string::npos);
     }
     CheckTablesInPage(out);
     // Nothing half-written: no temporary files left.

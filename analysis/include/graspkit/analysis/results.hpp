@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -72,5 +73,8 @@ struct FirstForceStat {
 std::vector<FirstFingerCount> CountFirstFingers(const StudyResult& r);
 std::vector<PatternCount> CountPatterns(const StudyResult& r);
 std::vector<FirstForceStat> PoolFirstForce(const StudyResult& r);
+/// The pooling itself, over parts {samples w, mean, sd}: the mean of all samples and their SD
+/// (within- plus between-part), as PoolFirstForce and the report's Fig. 5.10 compute it.
+std::pair<double, double> PoolMeanSd(const std::vector<std::tuple<double, double, double>>& parts);
 
 }  // namespace graspkit::analysis
