@@ -355,29 +355,25 @@ TEST(ReadTrial, ADataFileThatCannotBeReadIsAProblemNotAnAbsentFile) {
 TEST(ReadTrial, ControlCharactersInTextsAreRefused) {
   const fs::path d = TempDir("ctrl");
   fs::create_directories(d / "t1");
-  WriteFileAtomic(d / "t1" / "trial.yaml", "format: grasp-trial/1\nsubject: \"S1,x\\\"y\\nz\"\n");
-  try {
-    ReadTrial(d / "t1");
-    FAIL() << "a subject with a line break accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), (d / "t1" / "trial.yaml").string() +
-                                         ":2: subject: control character (code 10) in the text; expected one "
-                                         "printable line");
-  }
-  WriteFileAtomic(d / "t1" / "trial.yaml", "format: grasp-trial/1\ncondition: {speed: \"fast\\t\"}\n");
-  EXPECT_THROW(ReadTrial(d / "t1"), InputError);
-  WriteFileAtomic(d / "t1" / "trial.yaml", "format: grasp-trial/1\nsubject: \"S1,x\\\"y\"\n");
+  // The trial read from this trial.yaml text: its error message after the file name, or "(read)".
+  auto error_of = [&](const std::string& yaml) -> std::string {
+    WriteFileAtomic(d / "t1" / "trial.yaml", "format: grasp-trial/1\n" + yaml);
+    try {
+      ReadTrial(d / "t1");
+    } catch (const InputError& e) {
+      return std::string(e.what()).substr((d / "t1" / "trial.yaml").string().size());
+    }
+    return "(read)";
+  };
+  EXPECT_EQ(error_of("subject: \"S1,x\\\"y\\nz\"\n"),
+            ":2: subject: control character (code 10) in the text; expected one printable line");
+  EXPECT_EQ(error_of("condition: {speed: \"fast\\t\"}\n"),
+            ":2: condition.speed: control character (code 9) in the text; expected one printable line");
+  EXPECT_EQ(error_of("subject: \"S1,x\\\"y\"\n"), "(read)");
   EXPECT_EQ(ReadTrial(d / "t1").subject, "S1,x\"y");
   // A video offset beyond a day is no offset of one session's clocks (1e300 was taken).
-  WriteFileAtomic(d / "t1" / "trial.yaml", "format: grasp-trial/1\nvideo_offset_s: 1e300\n");
-  try {
-    ReadTrial(d / "t1");
-    FAIL() << "video_offset_s 1e300 accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), (d / "t1" / "trial.yaml").string() +
-                                         ":2: video_offset_s: must be within ±86400 s (a day) of the force "
-                                         "clock, got 1e+300");
-  }
+  EXPECT_EQ(error_of("video_offset_s: 1e300\n"),
+            ":2: video_offset_s: must be within ±86400 s (a day) of the force clock, got 1e+300");
   fs::remove_all(d);
 }
 
