@@ -451,12 +451,14 @@ std::vector<fs::path> TrialFolders(const fs::path& folder) {
 }
 
 // FFmpeg only (video_io.hpp), and by a seek to the last frame, not a full decode.
-void CheckVideo(const fs::path& p) {
+// Returns the frame size.
+cv::Size CheckVideo(const fs::path& p) {
   const auto cap = OpenVideo(p.string());
   if (!cap) throw InputError(p.string(), 0, "", "cannot be opened as a video (OpenCV/FFmpeg)");
   cv::Mat frame;
   if (!cap->Read(frame) || frame.empty())
     throw InputError(p.string(), 1, "frame", "video has no readable frame");
+  const cv::Size size = frame.size();
   // The last frame the container declares, by a seek (no full decode): a file cut short passed
   // validate and then failed `grasp analyze` ("truncated: decoding stopped after 33 of 53").
   const double declared = cap->DeclaredFrames();
@@ -467,6 +469,7 @@ void CheckVideo(const fs::path& p) {
                        "truncated: frame " + std::to_string(last + 1) + " of the " +
                            std::to_string(last + 1) + " the container declares cannot be read");
   }
+  return size;
 }
 
 std::string StudyYamlOf(const StudySpec& s) { return (s.folder / "study.yaml").string(); }
@@ -525,6 +528,7 @@ StudyValidation ValidateStudyFolder(const fs::path& study_path) {
     return v;
   }
   const StudyLoad study = ParseStudyYaml(folder / "study.yaml", pr);
+  std::set<std::string> led_said;  // LED spots found outside a video's frames
   const auto dirs = TrialFolders(folder);
   if (dirs.empty())
     pr.Add(InputError(folder.string(), 0, "trials", "no trial folders (sub-folders holding a trial.yaml)"));
@@ -563,7 +567,26 @@ StudyValidation ValidateStudyFolder(const fs::path& study_path) {
       if (targets && leds)
         pr.Try([&] { CheckTrackNames(*targets, nullptr, "", &*leds, t.leds_csv->string()); });
     }
-    if (t.video && pr.Try([&] { CheckVideo(*t.video); })) ++v.videos;
+    cv::Size frame_size;
+    if (t.video && pr.Try([&] { frame_size = CheckVideo(*t.video); })) {
+      ++v.videos;
+      // LED spots against the frames (the tracker's own check): one outside the image passed
+      // validate and failed every trial of `analyze` and `track`. Said once per LED.
+      if (study.yaml_ok && study.spec.camera)
+        for (const auto& [name, spot] : study.spec.camera->leds) {
+          if (led_said.count(name)) continue;
+          if (spot.r_px > 0 && spot.x_px - spot.r_px >= 0 && spot.y_px - spot.r_px >= 0 &&
+              spot.x_px + spot.r_px <= frame_size.width - 1 && spot.y_px + spot.r_px <= frame_size.height - 1)
+            continue;
+          led_said.insert(name);
+          const std::string yaml = StudyYamlOf(study.spec);
+          pr.Add(InputError(
+              yaml, LineOfPath(LoadYamlFile(yaml), "camera.leds." + name), "camera.leds." + name,
+              "spot at (" + FormatNumber(spot.x_px) + ", " + FormatNumber(spot.y_px) +
+                  ") r=" + FormatNumber(spot.r_px) + " lies outside the " + std::to_string(frame_size.width) +
+                  "x" + std::to_string(frame_size.height) + " frames of " + t.video->string()));
+        }
+    }
   }
   v.problems = std::move(pr.list());
   return v;

@@ -16,6 +16,7 @@
 
 #include "graspkit/analysis/study_io.hpp"
 #include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
 #include "synth_frames.hpp"
 
 namespace graspkit::analysis {
@@ -333,6 +334,28 @@ TEST(GraspTrack, ATruncatedVideoIsOneLineInValidateAndTrack) {
   fs::remove_all(d);
   fs::remove_all(out);
   fs::remove(log);
+}
+
+// An LED spot outside the video's frames is a validate problem at its study.yaml line, once
+// (validate said ok, and analyze and track failed every trial with a line-less message).
+TEST(ValidateStudy, AnLedSpotOutsideTheFramesIsAProblemAtItsLine) {
+  const fs::path d = TempDir("led_outside"),
+                 shipped = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "contact_force";
+  std::string yaml = ReadFile(shipped / "study.yaml");
+  const std::string from = "object_table: {x: 12,";
+  ASSERT_NE(yaml.find(from), std::string::npos);
+  yaml.replace(yaml.find(from), from.size(), "object_table: {x: 1e300,");
+  WriteFileAtomic(d / "study.yaml", yaml);
+  fs::copy(shipped / "S1-01", d / "S1-01");
+  fs::copy(shipped / "S1-02", d / "S1-02");
+  const auto problems = ValidateStudy(d);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0],
+            (d / "study.yaml").string() +
+                ":18: camera.leds.object_table: spot at (1e+300, 10) r=4 lies outside the 320x240 "
+                "frames of " +
+                (d / "S1-01" / "video.avi").string());
+  fs::remove_all(d);
 }
 
 TEST(GraspTrack, StudyToMarkersAndLedsAndBadTrialSkipped) {
