@@ -105,3 +105,14 @@ TEST(HoldsOnlyFiles, OnlyRegularFilesOfTheGivenNames) {
   EXPECT_FALSE(HoldsOnlyFiles(dir, {"a.csv", "b.csv", "c.csv"}));
   fs::remove_all(dir);
 }
+
+// An InputError is one line whatever the input held: control characters from a file are escaped
+// (a sweep name "x<LF>y" printed the message on two lines; a NUL byte in a cell cut it short).
+// UTF-8 passes as it is.
+TEST(InputError, EscapesControlCharactersKeepsUtf8) {
+  const std::string nul("a\0b", 3);
+  const InputError e("f.csv", 3, "name", "'x\ny' and '" + nul + "', tab\there, σ ± 1");
+  EXPECT_EQ(std::string(e.what()), "f.csv:3: name: 'x\\ny' and 'a\\x00b', tab\\there, σ ± 1");
+  EXPECT_EQ(e.message(), "'x\ny' and '" + nul + "', tab\there, σ ± 1");  // the parts stay as given
+  EXPECT_EQ(std::string(InputError("a\rb.yaml", "bell\x07").what()), "a\\rb.yaml: bell\\x07");
+}
