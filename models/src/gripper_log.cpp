@@ -90,9 +90,19 @@ GripperLog ParseGripperLog(std::string_view text, const std::string& name) {
                        cell_col[static_cast<std::size_t>(col_t)]);
     log.t_s.push_back(t);
     sample_line.push_back(line_no);
-    log.u_V.push_back(num(col_u));
-    log.x_m.push_back(num(col_x) * 1e-3);
-    if (col_f >= 0) log.f_N.push_back(num(col_f));
+    // Magnitudes no bench gripper reaches: a corrupt cell (u_V = 1e300) made the fit fail with
+    // Ceres's own words ("Number of consecutive invalid steps …"), naming no line.
+    auto bounded = [&](int c, double limit, const char* unit) {
+      const double v = num(c);
+      if (!(std::abs(v) <= limit))
+        throw InputError(name, line_no, header[static_cast<std::size_t>(c)],
+                         "|value| above " + FormatNumber(limit) + " " + unit + ": " + FormatNumber(v),
+                         cell_col[static_cast<std::size_t>(c)]);
+      return v;
+    };
+    log.u_V.push_back(bounded(col_u, 1e3, "V"));
+    log.x_m.push_back(bounded(col_x, 1e4, "mm") * 1e-3);
+    if (col_f >= 0) log.f_N.push_back(bounded(col_f, 1e5, "N"));
   }
   if (header.empty()) throw InputError(name, "empty file (expected a header t_s,u_V,x_mm[,f_N])");
   if (log.size() < kMinGripperLogSamples)

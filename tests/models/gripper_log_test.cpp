@@ -101,3 +101,14 @@ TEST(GripperLog, AcceptsAUtf8ByteOrderMark) {
   EXPECT_TRUE(log.has_force());
   EXPECT_DOUBLE_EQ(log.x_m[3], 0.03e-3);
 }
+
+// A value no bench gripper reaches is refused at its line and column (u_V = 1e300 made the fit
+// fail with Ceres's own text and no line).
+TEST(GripperLog, RefusesMagnitudesNoGripperReaches) {
+  std::string s = Log(60);
+  const std::string row = "0.005000,1.0,";
+  ASSERT_NE(s.find(row), std::string::npos);
+  s.replace(s.find(row), row.size(), "0.005000,1e300,");
+  const InputError e = Catch([&] { ParseGripperLog(s, "a.csv"); });
+  EXPECT_EQ(std::string(e.what()), "a.csv:7:10: u_V: |value| above 1000 V: 1e+300");
+}
