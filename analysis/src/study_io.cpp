@@ -445,7 +445,10 @@ std::vector<fs::path> TrialFolders(const fs::path& folder) {
   std::vector<fs::path> dirs;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(folder, ec))
-    if (e.is_directory(ec) && fs::is_regular_file(e.path() / "trial.yaml", ec)) dirs.push_back(e.path());
+    // Any trial.yaml, readable or not: one that is a folder or a broken link is the trial's
+    // problem to say (it dropped the trial in silence).
+    if (e.is_directory(ec) && fs::exists(fs::symlink_status(e.path() / "trial.yaml", ec)))
+      dirs.push_back(e.path());
   std::sort(dirs.begin(), dirs.end());
   return dirs;
 }

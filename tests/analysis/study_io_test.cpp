@@ -332,6 +332,7 @@ TEST(ReadTrial, ADataFileThatCannotBeReadIsAProblemNotAnAbsentFile) {
   fs::create_symlink("missing.csv", d / "t2" / "forces.csv");
   fs::create_symlink("markers.csv", d / "t3" / "markers.csv");  // itself: a loop
   fs::create_directories(d / "t4" / "video.avi");
+  fs::create_directories(d / "t5" / "trial.yaml");  // the trial was dropped in silence
   const auto p = ValidateStudy(d);  // each trial also has no data it can read: said too
   std::string all;
   for (const auto& line : p) all += line + "\n";
@@ -339,7 +340,8 @@ TEST(ReadTrial, ADataFileThatCannotBeReadIsAProblemNotAnAbsentFile) {
        {(d / "t1" / "forces.csv").string() + ": is a folder, not a data file",
         (d / "t2" / "forces.csv").string() + ": cannot be read: a broken link or a link loop",
         (d / "t3" / "markers.csv").string() + ": cannot be read: a broken link or a link loop",
-        (d / "t4" / "video.avi").string() + ": is a folder, not a data file"})
+        (d / "t4" / "video.avi").string() + ": is a folder, not a data file",
+        (d / "t5" / "trial.yaml").string() + ": file not found or not a regular file"})
     EXPECT_NE(all.find(want + "\n"), std::string::npos) << want << " not in:\n" << all;
   try {
     LoadStudy(d);
