@@ -160,6 +160,7 @@ FingerContact DetectContact(std::span<const double> t, Channel& ch, double rate_
       j = at;
       level = here;
     }
+    run = 0;  // not confirmed: the next candidate starts after it (else `at` stayed put for the run)
   }
   if (!j) return c;
   c.contact = true;

@@ -127,5 +127,27 @@ TEST(ForceEvents, GaugeDriftIsNotAContact) {
   EXPECT_GE(first_ok, 95);
 }
 
+// A slow pre-contact rise (0.1 N/s from 0.6 s: it passes the drift test but not the 0.1 s
+// confirmation) followed by the contact: every candidate along the rise is tried in turn. The
+// first rejected candidate stayed put for as long as the rise held, so the contact was never
+// found ("no contact" on a finger that pressed 0.1 N and more).
+TEST(ForceEvents, AnUnconfirmedRiseDoesNotHideTheContactAfterIt) {
+  int found = 0, n = 0;
+  for (std::uint64_t k = 0; k < 20; ++k) {
+    auto st = MakeSyntheticTrial(9100 + k);
+    const double t1 = std::min(st.truth.t_index_s, st.truth.t_thumb_s);
+    if (t1 < 0.9) continue;
+    ++n;
+    for (std::size_t i = 0; i < st.log.t_s.size(); ++i) {
+      const double t = st.log.t_s[i];
+      st.log.index_N[i] += 0.1 * std::clamp(t - 0.6, 0.0, t1 - 0.6);
+    }
+    const auto ev = AnalyzeForces(st.log, SyntheticSpec(), {});
+    found += ev.index.contact && ev.index.t_s >= 0.55 && ev.index.t_s <= st.truth.t_index_s + 0.01;
+  }
+  ASSERT_GE(n, 5);
+  EXPECT_EQ(found, n);
+}
+
 }  // namespace
 }  // namespace graspkit::analysis
