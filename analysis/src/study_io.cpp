@@ -487,6 +487,15 @@ std::string NotAStudyFolder(const fs::path& folder) {
 
 }  // namespace
 
+std::string LedSpotProblem(const LedSpot& spot, int width, int height) {
+  if (spot.r_px > 0 && spot.x_px - spot.r_px >= 0 && spot.y_px - spot.r_px >= 0 &&
+      spot.x_px + spot.r_px <= width - 1 && spot.y_px + spot.r_px <= height - 1)
+    return "";
+  return "spot at (" + FormatNumber(spot.x_px) + ", " + FormatNumber(spot.y_px) +
+         ") r=" + FormatNumber(spot.r_px) + " lies outside the " + std::to_string(width) + "x" +
+         std::to_string(height) + " frames";
+}
+
 std::string StudyValidation::Summary(const fs::path& folder) const {
   return folder.string() + ": ok: " + std::to_string(trials) + " trials (" + std::to_string(force_logs) +
          " force logs, " + std::to_string(marker_files) + " markers.csv, " + std::to_string(led_files) + " leds.csv, " +
@@ -578,16 +587,12 @@ StudyValidation ValidateStudyFolder(const fs::path& study_path) {
       if (study.yaml_ok && study.spec.camera)
         for (const auto& [name, spot] : study.spec.camera->leds) {
           if (led_said.count(name)) continue;
-          if (spot.r_px > 0 && spot.x_px - spot.r_px >= 0 && spot.y_px - spot.r_px >= 0 &&
-              spot.x_px + spot.r_px <= frame_size.width - 1 && spot.y_px + spot.r_px <= frame_size.height - 1)
-            continue;
+          const std::string problem = LedSpotProblem(spot, frame_size.width, frame_size.height);
+          if (problem.empty()) continue;
           led_said.insert(name);
           const std::string yaml = StudyYamlOf(study.spec);
-          pr.Add(InputError(
-              yaml, LineOfPath(LoadYamlFile(yaml), "camera.leds." + name), "camera.leds." + name,
-              "spot at (" + FormatNumber(spot.x_px) + ", " + FormatNumber(spot.y_px) +
-                  ") r=" + FormatNumber(spot.r_px) + " lies outside the " + std::to_string(frame_size.width) +
-                  "x" + std::to_string(frame_size.height) + " frames of " + t.video->string()));
+          pr.Add(InputError(yaml, LineOfPath(LoadYamlFile(yaml), "camera.leds." + name),
+                            "camera.leds." + name, problem + " of " + t.video->string()));
         }
     }
   }

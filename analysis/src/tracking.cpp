@@ -524,11 +524,8 @@ MarkerTracker::MarkerTracker(TrackTargets targets, TrackOptions options, std::st
 void MarkerTracker::MeasureLeds(const cv::Mat& frame) {
   if (led_pixels_.empty() && !targets_.leds.empty()) {
     for (const auto& [name, s] : targets_.leds) {
-      if (!(s.r_px > 0) || s.x_px - s.r_px < 0 || s.y_px - s.r_px < 0 || s.x_px + s.r_px > frame.cols - 1 ||
-          s.y_px + s.r_px > frame.rows - 1)
-        throw InputError(targets_.source, 0, "camera.leds." + name,
-                         "spot at (" + Num(s.x_px) + ", " + Num(s.y_px) + ") r=" + Num(s.r_px) + " lies outside the " +
-                             std::to_string(frame.cols) + "x" + std::to_string(frame.rows) + " image");
+      if (const std::string problem = LedSpotProblem(s, frame.cols, frame.rows); !problem.empty())
+        throw InputError(targets_.source, 0, "camera.leds." + name, problem);
       auto& px = led_pixels_[name];
       for (int y = int(std::floor(s.y_px - s.r_px)); y <= int(std::ceil(s.y_px + s.r_px)); ++y)
         for (int x = int(std::floor(s.x_px - s.r_px)); x <= int(std::ceil(s.x_px + s.r_px)); ++x)

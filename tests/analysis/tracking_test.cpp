@@ -281,8 +281,19 @@ TEST(TrackFrames, LedSpotOutsideTheImageIsOneClearError) {
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "camera.leds.thumb_object");
-    EXPECT_NE(std::string(e.what()).find("outside the 640x480 image"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("outside the 640x480 frames"), std::string::npos) << e.what();
   }
+}
+
+TEST(LedSpotProblem, TheWholeDiscMustLieOnTheImage) {
+  // Pixel centres run 0 … 639 and 0 … 479: a disc of r = 7 fits from centre 7 to centre 632 / 472.
+  EXPECT_EQ(LedSpotProblem({7, 7, 7}, 640, 480), "");
+  EXPECT_EQ(LedSpotProblem({632, 472, 7}, 640, 480), "");
+  EXPECT_EQ(LedSpotProblem({632.5, 100, 7}, 640, 480),
+            "spot at (632.5, 100) r=7 lies outside the 640x480 frames");
+  EXPECT_NE(LedSpotProblem({100, 6.5, 7}, 640, 480), "");
+  EXPECT_NE(LedSpotProblem({100, 100, 0}, 640, 480), "");  // no disc at all
+  EXPECT_NE(LedSpotProblem({std::nan(""), 100, 3}, 640, 480), "");
 }
 
 TEST(TrackFrames, MarkersNeverFound) {

@@ -43,6 +43,11 @@ struct LedSpot {
   double x_px = 0, y_px = 0, r_px = 0;
 };
 
+/// Why an LED spot does not fit inside frames of width x height px ("spot at (x, y) r=R lies
+/// outside the WxH frames"), or "" when its whole disc is on the image. The one rule `validate`
+/// and the tracker both apply.
+std::string LedSpotProblem(const LedSpot& spot, int width, int height);
+
 struct CameraSpec {
   double fps = 30.0;
   std::optional<double> mm_per_px;
