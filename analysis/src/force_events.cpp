@@ -130,12 +130,10 @@ FingerContact DetectContact(std::span<const double> t, Channel& ch, double rate_
   // window ending `spread` samples back (before the filter's spread of the rise itself).
   const std::size_t window =
       std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(o.drift_window_s * rate_hz)));
-  std::vector<double> scratch;
   auto local_level = [&](std::size_t i) {
     if (i < spread + 2) return ch.base.level;
     const std::size_t e = i - spread, b = e > window ? e - window : 0;
-    scratch.assign(y.begin() + static_cast<std::ptrdiff_t>(b), y.begin() + static_cast<std::ptrdiff_t>(e));
-    return Median(scratch);
+    return Median(y.subspan(b, e - b));
   };
   const double override_N = o.drift_override_k * ch.base.sigma_filtered;
   const double confirm_N = o.confirm_k * ch.base.sigma_filtered;
@@ -148,7 +146,7 @@ FingerContact DetectContact(std::span<const double> t, Channel& ch, double rate_
     bool up = above >= c.threshold_N;
     if (up && above < override_N) up = y[i] - local_level(i) >= c.threshold_N;
     run = up ? run + 1 : 0;
-    if (!(run >= min_n || (up && i + 1 == y.size() && run >= std::min<std::size_t>(min_n, 2)))) continue;
+    if (!IsSustainedRun(run, min_n, i + 1 == y.size())) continue;
     const std::size_t at = i + 1 - run;
     if (y[at] - ch.base.level >= override_N) {
       j = at;

@@ -98,17 +98,19 @@ std::optional<Baseline> EstimateBaseline(std::span<const double> raw, std::span<
   return grow();
 }
 
+bool IsSustainedRun(std::size_t run, std::size_t min_samples, bool reaches_end) {
+  if (run == 0) return false;
+  return run >= std::max<std::size_t>(min_samples, 1) ||
+         (reaches_end && run >= std::min<std::size_t>(min_samples, 2));
+}
+
 std::optional<std::size_t> FindSustainedCrossing(std::span<const double> f, double level, double threshold,
                                                  std::size_t from, std::size_t min_samples, int sign) {
   std::size_t run = 0;
   for (std::size_t i = from; i < f.size(); ++i) {
-    if (sign * (f[i] - level) >= threshold) {
-      if (++run >= std::max<std::size_t>(min_samples, 1)) return i + 1 - run;
-    } else {
-      run = 0;
-    }
+    run = sign * (f[i] - level) >= threshold ? run + 1 : 0;
+    if (IsSustainedRun(run, min_samples, i + 1 == f.size())) return i + 1 - run;
   }
-  if (run > 0 && run >= std::min<std::size_t>(min_samples, 2)) return f.size() - run;
   return std::nullopt;
 }
 

@@ -68,5 +68,20 @@ TEST(Onset, SustainedCrossingNeedsMinimumDuration) {
   EXPECT_EQ(FindSustainedCrossing(f, 1.0, 0.5, 25, 4, -1).value(), 25u);
 }
 
+TEST(Onset, ARunTheRecordCutsShortCountsFromTwoSamples) {
+  EXPECT_FALSE(IsSustainedRun(0, 4, true));
+  EXPECT_FALSE(IsSustainedRun(3, 4, false));
+  EXPECT_TRUE(IsSustainedRun(4, 4, false));
+  EXPECT_TRUE(IsSustainedRun(2, 4, true));   // cut by the end: two samples are enough
+  EXPECT_FALSE(IsSustainedRun(1, 4, true));  // one is not
+  EXPECT_TRUE(IsSustainedRun(1, 1, true));
+  EXPECT_TRUE(IsSustainedRun(1, 0, false));  // min_samples 0 means one
+  std::vector<double> f(50, 0.0);
+  f[48] = f[49] = 1.0;  // a rise in the last two samples
+  EXPECT_EQ(FindSustainedCrossing(f, 0.0, 0.5, 0, 10).value(), 48u);
+  f[48] = 0.0;  // only the last one
+  EXPECT_FALSE(FindSustainedCrossing(f, 0.0, 0.5, 0, 10));
+}
+
 }  // namespace
 }  // namespace graspkit::analysis

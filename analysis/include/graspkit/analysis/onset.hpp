@@ -51,8 +51,13 @@ double DiffNoiseSigma(std::span<const double> x);
 std::optional<Baseline> EstimateBaseline(std::span<const double> raw, std::span<const double> filtered,
                                          double noise_gain, const BaselineOptions& options);
 
-/// First index ≥ from where `sign`·(filtered − level) ≥ threshold and stays so for min_samples
-/// samples (or to the end of the record if fewer remain and it holds there); nullopt if none.
+/// Whether `run` consecutive samples over a threshold are sustained: min_samples of them (at least
+/// one), or, for a run the record's end cuts short, at least min(min_samples, 2) that reach the last
+/// sample. The one rule FindSustainedCrossing and the contact detector apply.
+bool IsSustainedRun(std::size_t run, std::size_t min_samples, bool reaches_end);
+
+/// First index ≥ from where `sign`·(filtered − level) ≥ threshold for a sustained run
+/// (IsSustainedRun); nullopt if none.
 std::optional<std::size_t> FindSustainedCrossing(std::span<const double> filtered, double level, double threshold,
                                                  std::size_t from, std::size_t min_samples, int sign = +1);
 
