@@ -191,6 +191,7 @@ void CheckOutputFile(const fs::path& file, const std::string& field) {
 }
 
 bool IsSameOrInside(const fs::path& path, const fs::path& folder) {
+  if (path.empty() || folder.empty()) return false;  // "" names nothing (it resolved to "", a prefix of all)
   std::error_code ec;
   const fs::path c = fs::weakly_canonical(fs::absolute(path, ec), ec);
   const fs::path p = fs::weakly_canonical(fs::absolute(folder, ec), ec);

@@ -106,6 +106,22 @@ TEST(HoldsOnlyFiles, OnlyRegularFilesOfTheGivenNames) {
   fs::remove_all(dir);
 }
 
+TEST(IsSameOrInside, ResolvedPartsAndNothingForAnEmptyPath) {
+  const fs::path dir = fs::temp_directory_path() / ("graspkit_inside_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "a" / "b");
+  EXPECT_TRUE(IsSameOrInside(dir / "a", dir / "a"));
+  EXPECT_TRUE(IsSameOrInside(dir / "a" / "b" / "new.csv", dir / "a"));  // need not exist
+  EXPECT_TRUE(IsSameOrInside(dir / "a" / "b" / ".." / "x", dir / "a/"));
+  EXPECT_FALSE(IsSameOrInside(dir / "ab", dir / "a"));  // a name prefix is not a folder prefix
+  EXPECT_FALSE(IsSameOrInside(dir / "a", dir / "a" / "b"));
+  fs::create_directory_symlink(dir / "a" / "b", dir / "link");
+  EXPECT_TRUE(IsSameOrInside(dir / "link" / "f", dir / "a"));
+  EXPECT_FALSE(IsSameOrInside(dir / "a", ""));  // "" resolved to "" and held every path
+  EXPECT_FALSE(IsSameOrInside("", dir));
+  fs::remove_all(dir);
+}
+
 // An InputError is one line whatever the input held: control characters from a file are escaped
 // (a sweep name "x<LF>y" printed the message on two lines; a NUL byte in a cell cut it short).
 // UTF-8 passes as it is.

@@ -34,7 +34,7 @@ void CreateOutputFolder(const std::filesystem::path& folder, const std::string& 
 void CheckOutputFile(const std::filesystem::path& file, const std::string& field);
 
 /// Whether `path` is `folder` or lies inside it, both resolved (absolute, "..", symlinks of the
-/// parts that exist).
+/// parts that exist). An empty path names nothing: false.
 bool IsSameOrInside(const std::filesystem::path& path, const std::filesystem::path& folder);
 /// Refuses an output (file or folder) that would overwrite or go into an input: `out` is one of
 /// `inputs` or lies inside one (an input folder), or holds one (an output folder around an input
