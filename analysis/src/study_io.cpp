@@ -405,14 +405,15 @@ TrialSpec ParseTrial(const fs::path& dir, Problems& pr, bool* names_files = null
   std::error_code ec;
   // A data file that is there but cannot be read as one (a folder, a broken link, a link loop) is a
   // problem, not an absent file: the trial was analysed without it, in silence.
-  auto unreadable = [&](const fs::path& p) {
+  auto unreadable = [&](const fs::path& p) {  // there (maybe as a dangling link) but not a data file
     std::error_code e2;
-    const bool there = fs::exists(fs::symlink_status(p, e2));
-    if (there && !fs::is_regular_file(p, e2))
-      pr.Add(InputError(p.string(), 0, "",
-                        fs::is_directory(p, e2) ? "is a folder, not a data file"
-                                                : "cannot be read: a broken link or a link loop"));
-    return there && !fs::is_regular_file(p, e2);
+    if (!fs::exists(fs::symlink_status(p, e2))) return false;
+    const fs::file_status st = fs::status(p, e2);  // followed once: regular, folder, or nothing
+    if (fs::is_regular_file(st)) return false;
+    pr.Add(InputError(p.string(), 0, "",
+                      fs::is_directory(st) ? "is a folder, not a data file"
+                                           : "cannot be read: a broken link or a link loop"));
+    return true;
   };
   auto take_default = [&](const char* kind, const char* name, std::optional<fs::path>& slot) {
     if (named.count(kind)) return;
