@@ -482,8 +482,10 @@ std::string StudyYamlOf(const StudySpec& s) { return (s.folder / "study.yaml").s
 // for both read as if the folder were there and lacked something).
 std::string NotAStudyFolder(const fs::path& folder) {
   std::error_code ec;
-  return fs::exists(folder, ec) ? "not a study folder (expected a folder holding study.yaml)"
-                                : "folder not found (expected a study folder holding study.yaml)";
+  if (fs::exists(folder, ec)) return "not a study folder (expected a folder holding study.yaml)";
+  if (fs::is_symlink(fs::symlink_status(folder, ec)))
+    return "cannot be read: a broken link or a link loop (expected a study folder holding study.yaml)";
+  return "folder not found (expected a study folder holding study.yaml)";
 }
 
 }  // namespace

@@ -194,7 +194,9 @@ bool IsSameOrInside(const fs::path& path, const fs::path& folder) {
   if (path.empty() || folder.empty()) return false;  // "" names nothing (it resolved to "", a prefix of all)
   std::error_code ec;
   const fs::path c = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  if (ec || c.empty()) return false;  // unresolvable (a link loop): no path is inside it
   const fs::path p = fs::weakly_canonical(fs::absolute(folder, ec), ec);
+  if (ec || p.empty()) return false;
   auto ci = c.begin();
   for (auto pi = p.begin(); pi != p.end(); ++pi, ++ci) {
     if (pi->empty()) continue;  // a trailing separator

@@ -2,6 +2,7 @@
 // exact text), and on the real fda-pinch recordings when ../shared is present.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -72,6 +73,29 @@ TEST(GraspValidate, MissingFolderAndUsage) {
   EXPECT_EQ(rc, 3);
   RunGrasp("validate", &rc);
   EXPECT_EQ(rc, 2);
+}
+
+// A study path that is a link loop is said to be one, by validate and by analyze (analyze said its
+// --out folder was "inside the study folder": the loop resolved to "", a prefix of every path).
+TEST(GraspValidate, AStudyThatIsALinkLoopIsSaidToBeOne) {
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / ("cli_validate_loop_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  std::filesystem::create_directory_symlink(d / "b", d / "a");
+  std::filesystem::create_directory_symlink(d / "a", d / "b");
+  const std::string loop = (d / "a").string() + ": cannot be read: a broken link or a link loop";
+  for (const std::string cmd : {"validate ", "analyze "}) {
+    int rc = -1;
+    std::string args = cmd + (d / "a").string();
+    if (cmd == "analyze ") args += " --out " + (d / "out").string();
+    const std::string out = RunGrasp(args, &rc);
+    EXPECT_EQ(rc, 3) << out;
+    EXPECT_NE(out.find(loop), std::string::npos) << out;
+    EXPECT_EQ(out.find("--out"), std::string::npos) << out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(d / "out"));
+  std::filesystem::remove_all(d);
 }
 
 TEST(GraspValidate, RealFdaPinch) {

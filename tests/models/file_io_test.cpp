@@ -119,6 +119,10 @@ TEST(IsSameOrInside, ResolvedPartsAndNothingForAnEmptyPath) {
   EXPECT_TRUE(IsSameOrInside(dir / "link" / "f", dir / "a"));
   EXPECT_FALSE(IsSameOrInside(dir / "a", ""));  // "" resolved to "" and held every path
   EXPECT_FALSE(IsSameOrInside("", dir));
+  fs::create_directory_symlink(dir / "loop2", dir / "loop1");  // a link loop resolves to nothing
+  fs::create_directory_symlink(dir / "loop1", dir / "loop2");
+  EXPECT_FALSE(IsSameOrInside(dir / "out", dir / "loop1"));
+  EXPECT_FALSE(IsSameOrInside(dir / "loop1" / "x", dir / "a"));
   fs::remove_all(dir);
 }
 
