@@ -1,5 +1,6 @@
 #include "graspkit/models/file_io.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -45,13 +46,15 @@ void WriteFileAtomic(const fs::path& path, std::string_view content) {
   tmp += ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(tmp.string() + ": cannot open for writing");
+    if (!out)
+      throw InputError(path.string(), std::string("cannot be written (creating ") + tmp.filename().string() +
+                                          " beside it: " + std::strerror(errno) + ")");
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
     if (!out) {
       out.close();
       std::remove(tmp.c_str());
-      throw std::runtime_error(tmp.string() + ": write failed");
+      throw InputError(path.string(), "cannot be written (writing " + tmp.filename().string() + " failed)");
     }
   }
   std::error_code ec;
@@ -143,13 +146,25 @@ fs::path ResolveInside(const fs::path& folder, const std::string& name, const st
 namespace {
 // What stops `folder` from being an output folder, "" if nothing; `it` names the folder itself in
 // the message ("it" for the folder the user gave, its path for the folder of a file they gave).
+// Whether a file can be created in an existing folder, tried for real: access(W_OK) answers yes to
+// root everywhere (/proc, a read-only bind mount seen through a writable one), and a whole tune or
+// analyze ran before the write failed. errno says why not.
+bool CanCreateFileIn(const fs::path& folder) {
+  const fs::path probe = folder / (".graspkit-probe." + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) return errno == EEXIST;  // a probe of this process already there: writable
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return true;
+}
+
 std::string OutputFolderProblem(const fs::path& folder, const std::string& it) {
   std::error_code ec;
   const auto status = fs::status(folder, ec);
   if (fs::exists(status)) {
     if (!fs::is_directory(status))
       return it.empty() ? "exists and is not a folder" : it + " is a file, not a folder";
-    if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    if (::access(folder.c_str(), W_OK | X_OK) != 0 || !CanCreateFileIn(folder))
       return "cannot write into " + (it.empty() ? std::string("it") : it) + " (" + std::strerror(errno) + ")";
     return "";
   }
@@ -160,7 +175,7 @@ std::string OutputFolderProblem(const fs::path& folder, const std::string& it) {
   if (above.empty()) above = ".";
   if (!fs::exists(above, ec)) return "";  // nothing above exists: CreateOutputFolder says why
   if (!fs::is_directory(above, ec)) return above.string() + " is a file, not a folder";
-  if (::access(above.c_str(), W_OK | X_OK) != 0)
+  if (::access(above.c_str(), W_OK | X_OK) != 0 || !CanCreateFileIn(above))
     return "cannot write into " + above.string() + " (" + std::strerror(errno) + ")";
   return "";
 }

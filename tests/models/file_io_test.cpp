@@ -85,7 +85,35 @@ TEST(OutputPaths, AFileInTheWayIsNamedAndNothingIsCreated) {
   // A write below a file says which path could not get its folder (it was a std::filesystem error).
   EXPECT_EQ(refusal([&] { WriteFileAtomic(dir / "afile" / "t.csv", "y"); }),
             d + "/afile/t.csv: cannot create its folder " + d + "/afile: Not a directory");
+  EXPECT_TRUE(fs::is_empty(dir / "made" / "here"));  // the write probe leaves nothing behind
   fs::remove_all(dir);
+}
+
+// A folder where no file can be made is refused before the run, even for root (access(W_OK) said
+// yes to root on /proc, and `tune --out /proc/gains.yaml` failed after tuning, naming a temp file).
+TEST(OutputPaths, AFolderThatTakesNoFilesIsRefusedUpFront) {
+  if (!fs::is_directory("/proc/self")) GTEST_SKIP() << "no procfs";
+  auto refusal = [](auto check) {
+    try {
+      check();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(refusal([] {
+              CheckOutputFile("/proc/gains.yaml", "--out");
+            }).rfind("/proc/gains.yaml: --out: cannot write into /proc (", 0),
+            0u);
+  EXPECT_EQ(refusal([] {
+              CheckOutputFolder("/proc/results", "--out");
+            }).rfind("/proc/results: --out: cannot write into /proc (", 0),
+            0u);
+  // The write itself names the file asked for, not its temporary.
+  EXPECT_EQ(refusal([] {
+              WriteFileAtomic("/proc/gains.yaml", "x");
+            }).rfind("/proc/gains.yaml: cannot be written (creating gains.yaml.tmp.", 0),
+            0u);
 }
 
 // A cut-off run's folder holds only that run's own files; anything else (another file, a
