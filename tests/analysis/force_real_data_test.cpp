@@ -14,7 +14,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "graspkit/analysis/analyze.hpp"
 #include "graspkit/analysis/onset.hpp"
@@ -61,6 +63,58 @@ void CheckStudy(const std::string& name) {
     ++checked;
   }
   EXPECT_EQ(checked, 20);
+}
+
+// The registered records are the raw ones moved by a whole number of samples, less a constant
+// background (found here by matching: the residual is ~3e-4 N, the 12-bit quantum). The same
+// waveform must get the same onset whichever copy is read, up to what the differing leading
+// baseline changes in the noise estimate. Measured when written: 18 of 20 agree within 0.4 ms;
+// rec11 (4.2 ms) and rec12 (7.8 ms) have a flat stretch 1–3 σ above the background before the
+// rise, where the 1 σ band exit that bounds the fit moves with the baseline estimate.
+TEST(ForceRealData, RawAndRegisteredCopiesGetTheSameOnsets) {
+  const fs::path real = fs::path(GRASPKIT_SOURCE_DIR) / ".." / "shared" / "real";
+  if (!fs::exists(real / "fda-pinch") || !fs::exists(real / "fda-pinch-registered"))
+    GTEST_SKIP() << "no " << real;
+  AnalyzeOptions o;
+  o.progress = 0;
+  const StudyResult raw = AnalyzeStudy(real / "fda-pinch", o);
+  const StudyResult reg = AnalyzeStudy(real / "fda-pinch-registered", o);
+  const Study raw_study = LoadStudy(real / "fda-pinch");
+  const Study reg_study = LoadStudy(real / "fda-pinch-registered");
+  ASSERT_EQ(raw.trials.size(), 20u);
+  ASSERT_EQ(reg.trials.size(), 20u);
+  std::vector<double> diffs_ms;
+  for (std::size_t k = 0; k < 20; ++k) {
+    SCOPED_TRACE(raw.trials[k].trial);
+    ASSERT_EQ(raw.trials[k].trial, reg.trials[k].trial);
+    const ForceLog la = ReadForceLog(raw_study.spec, raw_study.trials[k]);
+    const auto& a = la.index_N;
+    const ForceLog lb = ReadForceLog(reg_study.spec, reg_study.trials[k]);
+    const auto& b = lb.index_N;
+    // Lag L with a[i + L] − c = b[i]: the one whose overlap (≥ 100 samples) matches best.
+    int best_lag = 0;
+    double best_err = 1e300;
+    for (int lag = -50; lag <= 50; ++lag) {
+      std::vector<double> d;
+      for (std::size_t i = 0; i < b.size(); ++i) {
+        const long ia = static_cast<long>(i) + lag;
+        if (ia >= 0 && ia < static_cast<long>(a.size())) d.push_back(a[static_cast<std::size_t>(ia)] - b[i]);
+      }
+      if (d.size() < 100) continue;
+      const double c = Median(d);
+      double err = 0;
+      for (double v : d) err = std::max(err, std::abs(v - c));
+      if (err < best_err) best_err = err, best_lag = lag;
+    }
+    ASSERT_LT(best_err, 0.01) << "no whole-sample shift matches the copies";
+    // Sample i of the registered copy is sample i + L of the raw one.
+    const double t_raw = *raw.trials[k].t_contact_index_s - la.t_s.front();
+    const double t_reg = *reg.trials[k].t_contact_index_s - lb.t_s.front() + best_lag / lb.rate_hz;
+    diffs_ms.push_back(1e3 * std::abs(t_raw - t_reg));
+    EXPECT_LT(diffs_ms.back(), 10.0);
+  }
+  std::sort(diffs_ms.begin(), diffs_ms.end());
+  EXPECT_LT(diffs_ms[17], 0.5) << "fewer than 18 of 20 agree within 0.5 ms";
 }
 
 TEST(ForceRealData, FdaPinchRaw) { CheckStudy("fda-pinch"); }
