@@ -81,7 +81,11 @@ ScenarioScore Score(const SimResult& r, const Scenario& s, const Gains& g, const
     sc.why += why;
   };
   if (!r.ok()) {
+    // Worse than any run that completes (the most a completed one collects is 5: no contact ×2,
+    // no second contact, no grip, tipped), so the optimizer never trades a grasp that works
+    // badly for gains the simulator cannot run; it counted 1, below a grasp that did not grip.
     violate(std::string("simulation ") + SimStatusName(r.status));
+    sc.violations = kFailedRunViolations;
     return sc;
   }
   const SimMetrics& m = r.metrics;

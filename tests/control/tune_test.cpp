@@ -106,6 +106,24 @@ TEST(EvaluateGains, NeverTouchingIsWorseThanAnyGrasp) {
   EXPECT_GE(bad.violations, 2 * static_cast<int>(set.size()));
 }
 
+// A simulation that fails scores worse than any that completes, even one that never touches (a
+// failed run counted one violation, fewer than a grasp that slid the object and never gripped).
+TEST(EvaluateGains, AFailedRunIsWorseThanAnyCompletedOne) {
+  Scenario plain, feather;
+  feather.mass_g = 1e-200;  // RK4's state becomes non-finite (see NamesTheScenariosItsGainsStillFailOn…)
+  TuneOptions t;
+  Gains frozen;
+  frozen.approach.pid = {1e-3, 0.0, 0.0};
+  const Evaluation failed = EvaluateGains(Model(), Gains{}, {feather}, t.weights, t.sim, 1);
+  const Evaluation never = EvaluateGains(Model(), frozen, {plain}, t.weights, t.sim, 1);
+  ASSERT_NE(failed.per_scenario[0].status, SimStatus::kOk);
+  ASSERT_EQ(never.per_scenario[0].status, SimStatus::kOk);
+  EXPECT_EQ(failed.violations, kFailedRunViolations);
+  EXPECT_GT(failed.violations, never.violations);
+  EXPECT_GT(failed.cost, never.cost);
+  EXPECT_EQ(failed.per_scenario[0].why.rfind("simulation ", 0), 0u) << failed.per_scenario[0].why;
+}
+
 // The options a library caller gets wrong are named with the value given (the CLI refuses them
 // earlier, with exit 2); the fewest evaluations is the constant the CLI checks with.
 TEST(TuneOptions, RefusalsNameTheFieldAndTheValue) {

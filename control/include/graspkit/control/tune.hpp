@@ -11,7 +11,8 @@
 // Constraints (violations are penalties far larger than any admissible cost, so the complex
 // retreats from them): the object never tips; the first finger's force stays below the object's
 // sliding limit μ_s m g until the second contact; the simulation succeeds and the grip is reached.
-//   J = mean_s J_s + penalty · Σ violations
+//   J = mean_s (J_s + penalty · violations_s); a run that fails counts kFailedRunViolations,
+//   more than any completed run can collect.
 // Variables: log10 of every PID gain and β_d (gains span decades); α_d, α_v and the approach's
 // aim depth linearly (a shallower aim arrives slower: smaller impact, longer approach).
 #include <cstdint>
@@ -24,6 +25,10 @@
 #include "graspkit/control/scenario.hpp"
 
 namespace graspkit::control {
+
+/// Violations a failed (or diverged, or capped) simulation counts: one more than the 5 a completed
+/// run can collect at most (no contact ×2, no second contact, no grip, tipped).
+inline constexpr int kFailedRunViolations = 6;
 
 struct TuneWeights {
   double lag = 1.0;
