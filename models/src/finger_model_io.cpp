@@ -60,7 +60,11 @@ FingerModelFile LoadFingerModel(const std::filesystem::path& path) {
       *dst = Get<double>(params, name, file);
     } else {
       *dst = Get<double>(kv.second, "value", file);
-      m.std[name] = GetOr<double>(kv.second, "std", file, 0.0);
+      const double sd = GetOr<double>(kv.second, "std", file, 0.0);
+      if (!(std::isfinite(sd) && sd >= 0))  // a std of .nan or -1 passed, then printed as an uncertainty
+        throw InputError(file, static_cast<std::size_t>(kv.second["std"].Mark().line + 1),
+                         "parameters." + name + ".std", "expected a finite number >= 0");
+      m.std[name] = sd;
     }
   }
   if (const YAML::Node pad = doc["pad"]) {
@@ -80,13 +84,35 @@ FingerModelFile LoadFingerModel(const std::filesystem::path& path) {
     m.params.pad.alpha_s_per_m = GetOr<double>(pad, "alpha_s_per_m", file, m.params.pad.alpha_s_per_m);
   }
   if (const YAML::Node fixed = doc["fixed"]) {
-    for (const auto& f : fixed) m.fixed.push_back(f.as<std::string>());
+    // Names of the parameters identify held at their values ("bad conversion" in yaml-cpp's
+    // words, naming no file, for an entry that was not a name).
+    const auto line_of = [&](const YAML::Node& n) { return static_cast<std::size_t>(n.Mark().line + 1); };
+    if (!fixed.IsSequence())
+      throw InputError(file, line_of(fixed), "fixed", "expected a list of parameter names");
+    for (std::size_t i = 0; i < fixed.size(); ++i) {
+      const YAML::Node f = fixed[i];
+      const std::string field = "fixed[" + std::to_string(i) + "]";
+      if (!f.IsScalar()) throw InputError(file, line_of(f), field, "expected a parameter name");
+      const std::string name = f.Scalar();
+      if (!FingerParamByName(m.params, name))
+        throw InputError(file, line_of(f), field, "unknown parameter '" + name + "'");
+      m.fixed.push_back(name);
+    }
   }
   if (const YAML::Node fit = doc["fit"]) {
     for (const auto& kv : fit) m.fit[kv.first.as<std::string>()] = Get<double>(fit, kv.first.as<std::string>(), file);
   }
   if (const YAML::Node prov = doc["provenance"]) {
-    for (const auto& kv : prov) m.provenance[kv.first.as<std::string>()] = kv.second.as<std::string>("");
+    if (!prov.IsMap())
+      throw InputError(file, static_cast<std::size_t>(prov.Mark().line + 1), "provenance",
+                       "expected a mapping of texts");
+    for (const auto& kv : prov) {
+      const std::string key = kv.first.as<std::string>();
+      if (!kv.second.IsScalar() && !kv.second.IsNull())  // a nested map was read as ""
+        throw InputError(file, static_cast<std::size_t>(kv.second.Mark().line + 1), "provenance." + key,
+                         "expected a text");
+      m.provenance[key] = kv.second.as<std::string>("");
+    }
   }
   std::string why, field;
   if (!m.params.IsValid(&why, &field)) {

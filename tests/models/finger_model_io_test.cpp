@@ -66,6 +66,19 @@ TEST(FingerModelIo, OutOfRangeValueNamesItsLineAndValue) {
             ":4: pad: expected a mapping {material, k_N_per_m_n, n, alpha_s_per_m}");
   EXPECT_EQ(error_of(head + "pad: {material: steel}\n"),
             ":4: pad.material: unknown pad material 'steel' (expected acrylic, rubber or gel)");
+  // fixed / provenance / std: each entry checked where it stands ("bad conversion" in yaml-cpp's
+  // words for `fixed: [{a: 1}]`; a nested provenance read as ""; std: .nan accepted).
+  EXPECT_EQ(error_of(head + "fixed: [lead_m, {a: 1}]\n"), ":4: fixed[1]: expected a parameter name");
+  EXPECT_EQ(error_of(head + "fixed:\n  - lead_m\n  - lead_mm\n"),
+            ":6: fixed[1]: unknown parameter 'lead_mm'");
+  EXPECT_EQ(error_of(head + "fixed: lead_m\n"), ":4: fixed: expected a list of parameter names");
+  EXPECT_EQ(error_of(head + "provenance:\n  tool: {a: 1}\n"), ":5: provenance.tool: expected a text");
+  EXPECT_EQ(error_of(head + "  L_H: {value: 1e-3, std: .nan}\n"),
+            ":4: parameters.L_H.std: expected a finite number >= 0");
+  EXPECT_EQ(error_of(head + "  L_H: {value: 1e-3, std: -1e-5}\n"),
+            ":4: parameters.L_H.std: expected a finite number >= 0");
+  EXPECT_EQ(error_of(head + "fixed: [lead_m]\nprovenance: {tool: grasp identify, logs: ~}\n  "),
+            "(accepted)");
   fs::remove(p);
   // The in-memory check gives the same reason to callers without a file.
   FingerParams bad;
