@@ -103,7 +103,8 @@ TrialResult AnalyzeTrial(const StudySpec& study, const TrialSpec& trial, const A
           r.t_liftoff_s = v.t_liftoff_video_s;
           r.notes.erase(std::remove(r.notes.begin(), r.notes.end(), std::string("no forces.csv: force events do not apply")),
                         r.notes.end());
-          r.notes.push_back("no forces.csv: contact instants from the video LEDs");
+          if (v.t_contact_index_video_s || v.t_contact_thumb_video_s)  // else the LED note says why none
+            r.notes.push_back("no forces.csv: contact instants from the video LEDs");
         }
       }
     }

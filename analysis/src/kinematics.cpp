@@ -99,20 +99,33 @@ LedEvents CalcLedEvents(const LedTable& leds, int simultaneity_frames) {
       if (on) return f;
     return std::nullopt;
   };
-  e.index_frame = first_on("index_object");
-  e.thumb_frame = first_on("thumb_object");
+  auto lit_at_start = [&](const std::string& name) {
+    const auto it = by.find(name);
+    return it != by.end() && !it->second.empty() && it->second.front().second;
+  };
+  const std::optional<int> index_on = first_on("index_object"), thumb_on = first_on("thumb_object");
+  e.index_before_video = lit_at_start("index_object");
+  e.thumb_before_video = lit_at_start("thumb_object");
+  if (!e.index_before_video) e.index_frame = index_on;
+  if (!e.thumb_before_video) e.thumb_frame = thumb_on;
   if (e.index_frame) e.index_s = time[*e.index_frame];
   if (e.thumb_frame) e.thumb_s = time[*e.thumb_frame];
-  if (e.index_frame && e.thumb_frame) {
-    const int d = *e.index_frame - *e.thumb_frame;
-    e.first_finger = std::abs(d) <= simultaneity_frames ? "both" : d < 0 ? "index" : "thumb";
-  } else if (e.index_frame) {
+  if (index_on && thumb_on) {
+    const int d = *index_on - *thumb_on;
+    if (e.index_before_video && e.thumb_before_video)
+      e.first_finger = "";  // both touched before the video: which first is not known
+    else if (std::abs(d) <= simultaneity_frames)
+      e.first_finger =
+          e.index_before_video || e.thumb_before_video ? "" : "both";  // censored: could be either
+    else
+      e.first_finger = d < 0 ? "index" : "thumb";
+  } else if (index_on) {
     e.first_finger = "index";
-  } else if (e.thumb_frame) {
+  } else if (thumb_on) {
     e.first_finger = "thumb";
   }
-  if (const auto it = by.find("object_table"); it != by.end() && (e.index_frame || e.thumb_frame)) {
-    const int after = std::max(e.index_frame.value_or(-1), e.thumb_frame.value_or(-1));
+  if (const auto it = by.find("object_table"); it != by.end() && (index_on || thumb_on)) {
+    const int after = std::max(index_on.value_or(-1), thumb_on.value_or(-1));
     bool was_on = false;
     for (const auto& [f, on] : it->second) {
       if (on) was_on = true;

@@ -120,16 +120,32 @@ VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& tria
   if (ev.thumb_s) r.t_contact_thumb_video_s = *ev.thumb_s + trial.video_offset_s;
   if (ev.liftoff_s) r.t_liftoff_video_s = *ev.liftoff_s + trial.video_offset_s;
 
+  // A contact LED lit from the first frame: that contact began before the video (the generator's
+  // finger_motion trials hold the object throughout). Its instant is unknown: it was reported as
+  // a contact at 0 s, and both lit as first finger "both".
+  const bool censored = ev.index_before_video || ev.thumb_before_video;
+  if (ev.index_before_video && ev.thumb_before_video)
+    r.notes.push_back(
+        "index_object and thumb_object LEDs lit from the video's first frame: both contacts began before the "
+        "video; their instants and the first finger are unknown");
+  else if (censored)
+    r.notes.push_back(
+        std::string(ev.index_before_video ? "index_object" : "thumb_object") +
+        " LED lit from the video's first frame: that contact began before the video; its instant is "
+        "unknown");
   const auto& objects = targets.object;
   if (!objects.empty() && (ev.index_frame || ev.thumb_frame)) {
     const int first = std::min(ev.index_frame.value_or(1 << 30), ev.thumb_frame.value_or(1 << 30));
     std::optional<int> second;
     if (ev.index_frame && ev.thumb_frame) second = std::max(*ev.index_frame, *ev.thumb_frame);
+    if (censored) second = first;  // the one contact seen is the second; the first has no frame
     const auto d = CalcObjectDisplacement(series, objects, r.mm_per_px, first, second, ev.liftoff_frame,
                                           o.pre_contact_frames);
-    r.disp_first_mm = d.first_mm;
+    if (!censored) {  // no frame before the first contact: no rest position to measure from
+      r.disp_first_mm = d.first_mm;
+      r.disp_total_mm = d.total_mm;
+    }
     r.disp_lift_mm = d.lift_mm;
-    r.disp_total_mm = d.total_mm;
     r.gaps_used |= d.used_interpolated;
   }
   if (!targets.index.empty() || !targets.thumb.empty()) {

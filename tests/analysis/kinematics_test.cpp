@@ -64,6 +64,29 @@ TEST(LedEvents, FirstFingerWithOneFrameWindow) {
   EXPECT_FALSE(CalcLedEvents(Leds(60, 10, 14, 100)).liftoff_frame);  // never lifted
 }
 
+// A contact LED lit in the first frame is a contact that began before the video: no instant, and
+// no first finger unless the other finger's LED lights later (finger_motion trials, which hold
+// the object throughout, were reported as first finger "both" at 0 s).
+TEST(LedEvents, ALedLitFromTheFirstFrameIsAContactBeforeTheVideo) {
+  const auto both = CalcLedEvents(Leds(60, 0, 0, 100));
+  EXPECT_TRUE(both.index_before_video && both.thumb_before_video);
+  EXPECT_FALSE(both.index_frame || both.thumb_frame || both.index_s || both.thumb_s);
+  EXPECT_EQ(both.first_finger, "");
+  const auto one = CalcLedEvents(Leds(60, 0, 9, 30));  // index before the video, thumb at frame 9
+  EXPECT_TRUE(one.index_before_video);
+  EXPECT_FALSE(one.thumb_before_video);
+  EXPECT_FALSE(one.index_frame);
+  EXPECT_EQ(*one.thumb_frame, 9);
+  EXPECT_EQ(one.first_finger, "index");
+  EXPECT_EQ(*one.liftoff_frame, 30);  // lift-off is still seen
+  EXPECT_EQ(CalcLedEvents(Leds(60, 1, 0, 30), 1).first_finger,
+            "");                                         // within the window: either could be first
+  const auto later = CalcLedEvents(Leds(60, 1, 2, 30));  // frame 1 is not "before the video"
+  EXPECT_FALSE(later.index_before_video);
+  EXPECT_EQ(*later.index_frame, 1);
+  EXPECT_EQ(later.first_finger, "index");
+}
+
 TEST(Displacement, PhasesClosedForm) {
   // Three markers at rest until frame 10, pushed by (3, 4) px by frame 15 (second contact), then
   // by another (0, 2) px by lift-off at frame 30; 0.5 mm/px.

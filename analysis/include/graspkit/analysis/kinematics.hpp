@@ -44,9 +44,15 @@ double CalcMmPerPx(const CameraSpec& camera, const MarkerSeries& s, const std::s
 /// thumb_object). A contact is the first frame the LED is on; lift-off is the first frame after
 /// the later contact in which object_table is off. Frames, not interpolated: the contact happened
 /// in (t[k−1], t[k]].
+/// Contact and lift-off frames from the LED table. A contact LED already lit in the LED's first
+/// frame is a contact that began before the video: its instant is unknown (censored), so no
+/// frame or time is given for it and `*_before_video` says so; the first finger is then the
+/// censored one only if the other finger's LED lights more than `simultaneity_frames` later,
+/// and "" when both are censored.
 struct LedEvents {
   std::optional<int> index_frame, thumb_frame, liftoff_frame;
   std::optional<double> index_s, thumb_s, liftoff_s;
+  bool index_before_video = false, thumb_before_video = false;
   /// index | thumb | both ("both": within `simultaneity_frames` frames, 0 = the same frame) | "".
   std::string first_finger;
 };
