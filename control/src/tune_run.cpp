@@ -58,6 +58,7 @@ TuneRun RunTune(const TuneRequest& rq) {
   prov["hold_source"] = run.hold_source;
   prov["scenario_source"] = rq.scenarios.empty() ? "generated, seed " + std::to_string(rq.seed) : rq.scenarios.string();
   prov["toolkit"] = ToolkitId();
+  prov["created"] = UtcTimestamp();
   WriteGains(rq.out, run.result.gains);
   return run;
 }

@@ -1,5 +1,8 @@
 #include "graspkit/models/version.hpp"
 
+#include <chrono>
+#include <ctime>
+
 #include <Eigen/Core>
 #include <ceres/version.h>
 #include <sundials/sundials_config.h>
@@ -13,6 +16,15 @@ namespace graspkit {
 std::string Version() { return GRASPKIT_VERSION_STRING; }
 std::string GitHash() { return GRASPKIT_GIT_HASH_STRING; }
 std::string ToolkitId() { return "graspkit " + Version() + " (git " + GitHash() + ")"; }
+
+std::string UtcTimestamp() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
 
 std::string LibraryVersions() {
   std::string s;

@@ -44,6 +44,15 @@ TEST(TuneCli, ReducesTheRk4StepForAStiffScenarioAndSaysSo) {
   const std::string gains =
       Slurp(std::filesystem::temp_directory_path() / "graspkit_cli_tune" / "gains.yaml");
   EXPECT_NE(gains.find("rk4_step_s: 5e-05"), std::string::npos) << gains;
+  // FORMATS.md's provenance.created: when the gains were written, UTC to the second.
+  const auto c = gains.find("  created: ");
+  ASSERT_NE(c, std::string::npos) << gains;
+  const std::string stamp = gains.substr(c + 11, 20);
+  EXPECT_EQ(stamp.size(), 20u);
+  EXPECT_EQ(stamp.substr(0, 2), "20");
+  EXPECT_EQ(stamp[4], '-');
+  EXPECT_EQ(stamp[10], 'T');
+  EXPECT_EQ(stamp[19], 'Z');
 }
 
 // A scenario that fails for any gains is named, with what the failure is blamed on; the tune still
