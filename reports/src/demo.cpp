@@ -22,6 +22,7 @@
 #include "graspkit/reports/identify_figures.hpp"
 #include "graspkit/reports/study_report.hpp"
 #include "graspkit/reports/trial_figures.hpp"
+#include "graspkit/world/servo/position_job.hpp"
 #include "graspkit/world/servo/tasks.hpp"
 
 #ifndef GRASPKIT_DEFAULT_DATA_DIR
@@ -158,16 +159,20 @@ void RunStages(const DemoOptions& o, const fs::path& study, const fs::path& grip
                         t4.Seconds()});
   page.Heading("4. Positioning by simplex visual servoing (thesis ch. 3–4)");
   page.Paragraph(res.stages.back().summary + ".");
+  // The moves as a table (position's runs/<label>.csv layout), and the figure drawn from it with
+  // the same move numbers (1..N; the figure counted from 0).
+  world::WriteMoveTrace(o.out / "positioning" / "moves.csv", pos);
   if (!pos.position_error_trace_mm.empty()) {
     std::vector<double> k, e;
     for (std::size_t i = 0; i < pos.position_error_trace_mm.size(); ++i) {
-      k.push_back(static_cast<double>(i));
+      k.push_back(i < pos.moves.size() ? static_cast<double>(pos.moves[i].move) : static_cast<double>(i + 1));
       e.push_back(pos.position_error_trace_mm[i]);
     }
     Figure f("Positioning: pose error per robot move", "robot move", "position error [mm]");
     f.AddLine(k, e, "camera position error").AddHLine(g.positioning.handoff_tolerance_mm, "hand-off tolerance");
     const auto files = f.Save(o.out / "positioning" / "error_per_move");
-    page.Figure(Rel(files.front(), o.out), "Pose error per robot move (cf. thesis Fig. 4.17/4.18)");
+    page.Figure(Rel(files.front(), o.out),
+                "Pose error per robot move (cf. thesis Fig. 4.17/4.18); the moves: positioning/moves.csv");
   }
 
   // 5. The grasp from the residual offset (along the fingers' closing axis, the flange x axis),
@@ -185,6 +190,7 @@ void RunStages(const DemoOptions& o, const fs::path& study, const fs::path& grip
   const control::SimResult grasp = control::SimulateGrasp(control::MakeGraspModel(id.ToModelFile()), g, sc, so);
   const fs::path gdir = o.out / "grasp";
   control::WriteTimeseriesCsv(gdir / "timeseries.csv", grasp);
+  control::WriteEventsCsv(gdir / "events.csv", grasp);  // as `simulate` writes it
   control::WriteMetricsCsv(gdir / "metrics.csv", {grasp});
   const auto gfigs = WriteGraspFigures(gdir, {"demo"}, {grasp}, g);
   const auto& m = grasp.metrics;

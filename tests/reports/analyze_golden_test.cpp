@@ -432,9 +432,15 @@ TEST(GraspDemoGolden, RunsTheChainAndWritesOnePage) {
 #else
   ASSERT_EQ(RunGrasp("demo --out " + out.string()), 0);
 #endif
-  for (const char* f : {"index.html", "analysis/index.html", "finger_model.yaml", "gains.yaml", "grasp/metrics.csv"})
+  for (const char* f :
+       {"index.html", "analysis/index.html", "finger_model.yaml", "gains.yaml", "grasp/metrics.csv",
+        "grasp/events.csv", "grasp/timeseries.csv", "positioning/moves.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   EXPECT_GE(CheckPage(out), 5);
+  // The figure's moves as a table, numbered from 1 as `position` numbers them (the figure ran 0..N−1).
+  const std::string moves = Slurp(out / "positioning" / "moves.csv");
+  EXPECT_EQ(moves.rfind("move,kind,cost,position_error_mm,angle_error_deg,", 0), 0u) << moves.substr(0, 200);
+  EXPECT_EQ(moves.substr(moves.find('\n') + 1, 2), "1,") << moves.substr(0, 200);
   const std::string html = Slurp(out / "index.html");
   for (const char* stage : {"1. Human grasping analysis", "2. Finger identification", "3. Gain tuning",
                             "4. Positioning by simplex visual servoing", "5. Grasp simulation"})

@@ -365,17 +365,8 @@ void WriteAll(const PositionJob& job, PositionJobResult& out) {
     summary.Add(p.robot_moves).Add(p.optimizer_moves).Add(p.servo_moves).Add(p.iterations).Add(p.restarts);
     summary.Add(p.start_cost).Add(p.final_cost).Add(p.limit_violations).Add(p.handoff_move);
     summary.Add(p.object_offset_mm.x()).Add(p.object_offset_mm.y()).Add(p.object_offset_mm.z());
-    CsvWriter trace({"move", "kind", "cost", "position_error_mm", "angle_error_deg", "q1_rad", "q2_rad", "q3_rad",
-                     "q4_rad", "q5_rad", "q6_rad"});
-    for (std::size_t k = 0; k < p.moves.size(); ++k) {
-      const auto& m = p.moves[k];
-      trace.Row().Add(m.move).Add(m.kind).Add(m.cost);
-      trace.Add(k < p.position_error_trace_mm.size() ? p.position_error_trace_mm[k] : kNaN);
-      trace.Add(k < p.angle_error_trace_deg.size() ? p.angle_error_trace_deg[k] : kNaN);
-      for (int j = 0; j < 6; ++j) trace.Add(m.joints[j]);
-    }
     const auto path = job.out / "runs" / (r.label + ".csv");
-    trace.WriteAtomic(path);
+    WriteMoveTrace(path, p);
     out.files.push_back(path);
   }
   summary.WriteAtomic(job.out / "summary.csv");
@@ -425,6 +416,19 @@ const NameList& PositionMethodNames() {
 const NameList& PositionSpaceNames() {
   static const NameList names = {"joints", "camera"};
   return names;
+}
+
+void WriteMoveTrace(const std::filesystem::path& path, const PositioningResult& p) {
+  CsvWriter trace({"move", "kind", "cost", "position_error_mm", "angle_error_deg", "q1_rad", "q2_rad",
+                   "q3_rad", "q4_rad", "q5_rad", "q6_rad"});
+  for (std::size_t k = 0; k < p.moves.size(); ++k) {
+    const auto& m = p.moves[k];
+    trace.Row().Add(m.move).Add(m.kind).Add(m.cost);
+    trace.Add(k < p.position_error_trace_mm.size() ? p.position_error_trace_mm[k] : kNaN);
+    trace.Add(k < p.angle_error_trace_deg.size() ? p.angle_error_trace_deg[k] : kNaN);
+    for (int j = 0; j < 6; ++j) trace.Add(m.joints[j]);
+  }
+  trace.WriteAtomic(path);
 }
 
 PositionJobResult RunPositionJob(const PositionJob& job) {

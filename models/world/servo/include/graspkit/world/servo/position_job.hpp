@@ -68,6 +68,10 @@ struct PositionJobResult {
   std::vector<std::filesystem::path> files;
 };
 
+/// One run's moves, one row each (`move,kind,cost,position_error_mm,angle_error_deg,q1_rad..q6_rad`;
+/// moves numbered from 1): `position`'s runs/<label>.csv and `demo`'s positioning/moves.csv.
+void WriteMoveTrace(const std::filesystem::path& path, const PositioningResult& p);
+
 /// Validates the job (InputError on a bad name), runs it (in parallel over runs, each run
 /// deterministic), writes the files above.
 PositionJobResult RunPositionJob(const PositionJob& job);
