@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -161,6 +162,41 @@ Figure& Figure::SetBars(std::vector<std::string> categories, std::vector<std::st
   return *this;
 }
 
+double TickStep(double span) {  // pldtik's rule
+  double t1 = std::log10(std::abs(span));
+  double np = std::floor(t1), t2;
+  t1 -= np;
+  if (t1 > 0.7781512503)
+    t2 = 2.0;
+  else if (t1 > 0.4771212549)
+    t2 = 1.0;
+  else if (t1 > 0.1760912591)
+    t2 = 5.0, np -= 1;
+  else
+    t2 = 2.0, np -= 1;
+  return t2 * std::pow(10.0, np);
+}
+
+std::string TickText(double value, double step) {
+  if (std::abs(value) < 1e-9 * step) value = 0;  // -1.4e-17 from the tick arithmetic is 0
+  const int decimals = step > 0 && std::isfinite(step)
+                           ? std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 12)
+                           : 3;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  return buf;
+}
+
+namespace {
+// Custom tick labels (TickText): PLplot's own put a "(x10^-2)" factor above the frame, where the
+// title's margin cut it off and a ±0.04 N axis read ±4 N. `data`: the tick steps {x, y}.
+void TickLabel(PLINT axis, PLFLT value, char* label, PLINT length, PLPointer data) {
+  const double* step = static_cast<const double*>(data);
+  std::snprintf(label, static_cast<std::size_t>(length), "%s",
+                TickText(value, axis == PL_X_AXIS ? step[0] : step[1]).c_str());
+}
+}  // namespace
+
 void Figure::Render(const std::string& device, const fs::path& file) const {
   auto pls = std::make_unique<plstream>();
   pls->sdev(device.c_str());
@@ -260,7 +296,10 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
   pls->box(cat_axis ? "" : "g", 0, 0, "g", y_tick, y_sub);
   pls->col0(1);
   pls->width(1.0);
-  pls->box(cat_axis ? "bc" : "bcnst", 0, 0, "bcnstv", y_tick, y_sub);
+  double steps[2] = {TickStep(x_hi - x_lo), y_tick > 0 ? y_tick : TickStep(y_hi - y_lo)};
+  pls->slabelfunc(TickLabel, steps);
+  pls->box(cat_axis ? "bc" : "bcnsto", 0, 0, "bcnstvo", y_tick, y_sub);
+  pls->slabelfunc(nullptr, nullptr);
   if (cat_axis) {
     for (std::size_t c = 0; c < categories_.size(); ++c) {
       const double pos = (static_cast<double>(c) - x_lo) / (x_hi - x_lo);

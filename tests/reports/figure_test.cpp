@@ -59,6 +59,23 @@ TEST(Figure, GroupedBarsRender) {
   fs::remove_all(dir);
 }
 
+// Tick numbers are written in full: PLplot's "(x10^-2)" factor sat above the frame, cut off, and
+// identify's ±0.04 N force axis read ±4 N.
+TEST(Figure, TickNumbersInFullWithTheirStepsDecimals) {
+  EXPECT_DOUBLE_EQ(graspkit::reports::TickStep(0.08), 0.02);
+  EXPECT_DOUBLE_EQ(graspkit::reports::TickStep(2.5), 0.5);
+  EXPECT_DOUBLE_EQ(graspkit::reports::TickStep(10), 2);
+  EXPECT_DOUBLE_EQ(graspkit::reports::TickStep(45000), 10000);
+  EXPECT_EQ(graspkit::reports::TickText(0.04, 0.02), "0.04");
+  EXPECT_EQ(graspkit::reports::TickText(-0.02, 0.02), "-0.02");
+  EXPECT_EQ(graspkit::reports::TickText(-1.4e-17, 0.02), "0.00");
+  EXPECT_EQ(graspkit::reports::TickText(1.5, 0.5), "1.5");
+  EXPECT_EQ(graspkit::reports::TickText(2, 0.5), "2.0");
+  EXPECT_EQ(graspkit::reports::TickText(25000, 5000), "25000");
+  EXPECT_EQ(graspkit::reports::TickText(4, 2), "4");
+  EXPECT_EQ(graspkit::reports::TickText(3e-5, 1e-5), "0.00003");
+}
+
 TEST(Figure, EmptyFigureIsRefused) {
   Figure fig("x", "a", "b");
   EXPECT_THROW(fig.Save(fs::temp_directory_path() / "never"), std::runtime_error);

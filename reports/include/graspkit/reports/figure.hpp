@@ -93,4 +93,10 @@ class Figure {
 /// Number of distinct palette colours (a colour-blind-safe qualitative palette).
 int PaletteSize();
 
+/// PLplot's tick step for an axis span (1, 2 or 5 × 10^n).
+double TickStep(double span);
+/// A tick number in full with the decimals its step needs: TickText(0.04, 0.02) = "0.04",
+/// TickText(-1.4e-17, 0.5) = "0.0", TickText(25000, 5000) = "25000" (never a "(x10^n)" factor).
+std::string TickText(double value, double step);
+
 }  // namespace graspkit::reports
