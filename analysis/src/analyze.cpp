@@ -308,10 +308,14 @@ std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const 
   written.push_back(out_dir / "first_force.csv");
   force.WriteAtomic(written.back());
 
-  // displacement.csv (Table 5.2, Fig. 5.3): subject × mass × speed, when any trial has one.
+  // displacement.csv (Table 5.2, Fig. 5.3): subject × mass × speed; header-only when no trial has
+  // one (as patterns.csv and first_force.csv: FORMATS.md names the file for every analysis).
   bool any_disp = false;
   for (const auto& t : r.trials) any_disp = any_disp || t.disp_first_mm || t.disp_lift_mm || t.disp_total_mm;
-  if (any_disp) {
+  if (!any_disp) {
+    written.push_back(out_dir / "displacement.csv");
+    WriteDisplacementCsv(written.back(), Study{}, {});
+  } else {
     Study st;
     st.spec.object.mass_g = r.object_mass_g;
     std::vector<VideoTrialResult> v;
@@ -332,9 +336,6 @@ std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const 
     }
     written.push_back(out_dir / "displacement.csv");
     WriteDisplacementCsv(written.back(), st, v);
-  } else {
-    std::error_code ec;  // not one of these results: an earlier run's table must not stay beside them
-    std::filesystem::remove(out_dir / "displacement.csv", ec);
   }
 
   // run.yaml: what these results are of, for `grasp report` and `grasp merge`.

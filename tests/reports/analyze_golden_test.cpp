@@ -165,7 +165,12 @@ TEST(GraspAnalyzeGolden, AnalysingAgainIntoAResultsFolderLeavesNothingOfTheEarli
   ASSERT_TRUE(fs::exists(out / "displacement.csv"));
   ASSERT_TRUE(fs::exists(out / "figures" / "displacement.png"));
   ASSERT_EQ(RunGrasp("analyze " + (data / "finger_motion").string() + " --out " + out.string()), 0);
-  EXPECT_FALSE(fs::exists(out / "displacement.csv"));
+  // No object markers: the table FORMATS.md names is there, with its header only.
+  EXPECT_EQ(Slurp(out / "displacement.csv"),
+            "subject,mass_g,speed,disp_first_mean_mm,disp_first_sd_mm,disp_first_n,disp_lift_mean_mm,disp_"
+            "lift_sd_mm,"
+            "disp_lift_n,disp_total_mean_mm,disp_total_sd_mm,disp_total_n\n");
+  EXPECT_FALSE(fs::exists(out / "figures" / "displacement.png"));
   const fs::path fresh = Temp("again_fresh");
   ASSERT_EQ(RunGrasp("analyze " + (data / "finger_motion").string() + " --out " + fresh.string()), 0);
   auto names = [](const fs::path& d) {
