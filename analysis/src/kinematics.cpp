@@ -141,8 +141,9 @@ LedEvents CalcLedEvents(const LedTable& leds, int simultaneity_frames) {
 }
 
 Displacement CalcObjectDisplacement(const MarkerSeries& s, const std::vector<std::string>& object_markers,
-                                    double mm_per_px, int first_contact_frame, std::optional<int> second_contact_frame,
-                                    std::optional<int> liftoff_frame, int pre_frames) {
+                                    double mm_per_px, int first_contact_frame,
+                                    std::optional<int> second_contact_frame, std::optional<int> liftoff_frame,
+                                    int pre_frames, double liftoff_fraction) {
   Displacement d;
   double sf = 0, sl = 0, st = 0;
   int nf = 0, nl = 0, nt = 0;
@@ -165,7 +166,14 @@ Displacement CalcObjectDisplacement(const MarkerSeries& s, const std::vector<std
     ++d.markers_used;
     std::optional<cv::Point2d> p2, pl;
     if (second_contact_frame) p2 = s.At(m, *second_contact_frame);
-    if (liftoff_frame) pl = s.At(m, *liftoff_frame);
+    if (liftoff_frame) {
+      pl = s.At(m, *liftoff_frame);
+      const auto before = s.At(m, *liftoff_frame - 1);
+      if (pl && before && liftoff_fraction < 1.0) {
+        *pl = *before + std::clamp(liftoff_fraction, 0.0, 1.0) * (*pl - *before);
+        d.used_interpolated |= flagged(m, *liftoff_frame - 1);
+      }
+    }
     if (p2) {
       sf += cv::norm(*p2 - ref);
       ++nf;

@@ -140,7 +140,7 @@ VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& tria
     if (ev.index_frame && ev.thumb_frame) second = std::max(*ev.index_frame, *ev.thumb_frame);
     if (censored) second = first;  // the one contact seen is the second; the first has no frame
     const auto d = CalcObjectDisplacement(series, objects, r.mm_per_px, first, second, ev.liftoff_frame,
-                                          o.pre_contact_frames);
+                                          o.pre_contact_frames, 0.5);
     if (!censored) {  // no frame before the first contact: no rest position to measure from
       r.disp_first_mm = d.first_mm;
       r.disp_total_mm = d.total_mm;

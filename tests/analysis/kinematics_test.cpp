@@ -106,6 +106,11 @@ TEST(Displacement, PhasesClosedForm) {
   EXPECT_NEAR(*d.lift_mm, 1.0, 1e-12);
   EXPECT_NEAR(*d.total_mm, std::hypot(3, 6) * 0.5, 1e-12);
   EXPECT_FALSE(d.used_interpolated);
+  // Lift-off lies between frames 29 and 30 (the LED's last lit and first dark frame): halfway, the
+  // lift has moved 2 · 14.5/15 px of its 2 px.
+  const auto mid = CalcObjectDisplacement(s, {"o1", "o2", "o3"}, 0.5, 10, 15, 30, 5, 0.5);
+  EXPECT_NEAR(*mid.lift_mm, 2.0 * 14.5 / 15.0 * 0.5, 1e-12);
+  EXPECT_NEAR(*mid.first_mm, 2.5, 1e-12);
   const auto none = CalcObjectDisplacement(s, {"o1"}, 0.5, 10, std::nullopt, std::nullopt);
   EXPECT_FALSE(none.first_mm);
   EXPECT_FALSE(none.total_mm);

@@ -5,10 +5,12 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <vector>
 
 #include "graspkit/analysis/kinematics.hpp"
 #include "graspkit/analysis/study_io.hpp"
@@ -47,7 +49,9 @@ std::map<std::pair<int, std::string>, TruthRow> ReadTruthMarkers(const fs::path&
 // hidden_cap: the most hidden marker-frames (truth: a finger within half a pixel of the mark's
 // rim) that may still be reported, as a fraction; a reported one must be where the truth has it.
 // disp_tol_mm: the displacement tolerance (or 5 %, the larger).
-void CheckStudy(const fs::path& folder, double hidden_cap = 1.0 / 50, double disp_tol_mm = 0.1) {
+// lift_err_mm: when given, collects disp_lift_mm − truth.yaml's disp_lift_mm of each trial.
+void CheckStudy(const fs::path& folder, double hidden_cap = 1.0 / 50, double disp_tol_mm = 0.1,
+                std::vector<double>* lift_err_mm = nullptr) {
   const Study st = LoadStudy(folder);
   ASSERT_FALSE(st.trials.empty());
   for (const auto& t : st.trials) {
@@ -132,14 +136,17 @@ void CheckStudy(const fs::path& folder, double hidden_cap = 1.0 / 50, double dis
           tm.quality.push_back(1);
         }
         const int fi = y["frame_contact_index"].as<int>(), ft = y["frame_contact_thumb"].as<int>();
-        const auto want = CalcObjectDisplacement(ToSeries(tm, r.frames), st.spec.object.markers, r.mm_per_px,
-                                                 std::min(fi, ft), std::max(fi, ft), y["frame_liftoff"].as<int>());
+        const auto want = CalcObjectDisplacement(
+            ToSeries(tm, r.frames), st.spec.object.markers, r.mm_per_px, std::min(fi, ft), std::max(fi, ft),
+            y["frame_liftoff"].as<int>(), VideoAnalysisOptions{}.pre_contact_frames, 0.5);
         const std::pair<std::optional<double>, std::optional<double>> pairs[3] = {
             {r.disp_first_mm, want.first_mm}, {r.disp_lift_mm, want.lift_mm}, {r.disp_total_mm, want.total_mm}};
         for (const auto& [g, w] : pairs) {
           ASSERT_TRUE(g && w);
           EXPECT_NEAR(*g, *w, std::max(disp_tol_mm, 0.05 * *w));
         }
+        if (lift_err_mm && r.disp_lift_mm && y["disp_lift_mm"].IsScalar())
+          lift_err_mm->push_back(*r.disp_lift_mm - y["disp_lift_mm"].as<double>());
       }
     }
   }
@@ -169,7 +176,21 @@ TEST(ShippedStudy, VideoAgainstTruth) {
     // 107 of the contact_force study's 1631 hidden marker-frames. So no cap, but no swap either.
     // Displacement within 0.15 mm: in S4-08 o5 is hidden at the lift-off frame, in a lift of
     // 2.4 px a frame, and the one-frame gap fill (max_gap_frames) puts it 0.13 mm off the truth.
-    CheckStudy(fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / e, 1.0, 0.15);
+    std::vector<double> err;
+    CheckStudy(fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / e, 1.0, 0.15, &err);
+    // The lift phase against truth.yaml (the object's motion at the exact lift-off instant): the
+    // position is taken halfway between the last frame with the table LED lit and the first dark
+    // one, where lift-off lies. Read at the dark frame, it was +0.455 mm (contact_force) and
+    // +0.24 mm (displacement) off on average: the object had been rising for up to a frame.
+    // Measured now: +0.060 / −0.009 mm mean, 0.147 / 0.091 mm median |error|.
+    ASSERT_GE(err.size(), 20u);
+    double mean = 0;
+    for (double v : err) mean += v / static_cast<double>(err.size());
+    std::vector<double> a;
+    for (double v : err) a.push_back(std::abs(v));
+    std::sort(a.begin(), a.end());
+    EXPECT_LT(std::abs(mean), 0.15);
+    EXPECT_LT(a[a.size() / 2], 0.2);
   }
 }
 

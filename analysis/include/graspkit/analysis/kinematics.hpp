@@ -65,14 +65,17 @@ LedEvents CalcLedEvents(const LedTable& leds, int simultaneity_frames = 0);
 ///   disp_first = mean_m |p_m(second contact) − ref_m|   (first-contact phase, t1..t2)
 ///   disp_lift  = mean_m |p_m(lift-off) − p_m(second contact)|   (lift-up phase)
 ///   disp_total = mean_m |p_m(lift-off) − ref_m|   (before contact → lift, Fig. 5.3)
+/// p_m(lift-off) = p_m(L−1) + liftoff_fraction · (p_m(L) − p_m(L−1)), L = liftoff_frame (the
+/// first frame with the table LED dark: lift-off lies in (t[L−1], t[L]]); 1 reads frame L itself.
 struct Displacement {
   std::optional<double> first_mm, lift_mm, total_mm;
   int markers_used = 0;
   bool used_interpolated = false;  ///< a position came from FillGaps
 };
 Displacement CalcObjectDisplacement(const MarkerSeries& s, const std::vector<std::string>& object_markers,
-                                    double mm_per_px, int first_contact_frame, std::optional<int> second_contact_frame,
-                                    std::optional<int> liftoff_frame, int pre_frames = 5);
+                                    double mm_per_px, int first_contact_frame,
+                                    std::optional<int> second_contact_frame, std::optional<int> liftoff_frame,
+                                    int pre_frames = 5, double liftoff_fraction = 1.0);
 
 /// The 7 finger markers in camera.markers order: index_mcp, index_pip, index_dip, index_tip,
 /// thumb_mcp, thumb_ip, thumb_tip.
