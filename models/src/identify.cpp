@@ -386,6 +386,7 @@ bool IdentifyOptions::Validate(std::string* why) const {
   if (!(loss_scale > 0)) return fail("loss_scale must be > 0");
   if (!(bound_factor > 1)) return fail("bound_factor must be > 1");
   if (!(max_relative_std > 0)) return fail("max_relative_std must be > 0");
+  if (!(hac_lag_s >= 0 && hac_lag_s <= 100)) return fail("hac_lag_s must be in [0, 100] s");
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
   if (num_threads < 1) return fail("num_threads must be >= 1");
   try {
@@ -674,13 +675,15 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
   // nuisance direction the logs do not see (e.g. a current that decays below the noise) drops out
   // instead of inflating the information; a null direction of I itself is reported by name below.
   ceres::CRSMatrix jac;
+  std::vector<double>
+      resid;  // weighted residuals, rows of jac: per log, per sample x (, f), then kZ continuity
   {
     ceres::Problem::EvaluateOptions eo;
     eo.parameter_blocks.push_back(theta.data());
     for (double* blk : nuisance_blocks) eo.parameter_blocks.push_back(blk);
     eo.apply_loss_function = false;
     eo.num_threads = options.num_threads;
-    ss->Evaluate(eo, nullptr, nullptr, nullptr, &jac);
+    ss->Evaluate(eo, nullptr, &resid, nullptr, &jac);
   }
   const int ncols = jac.num_cols;
   Eigen::MatrixXd Jd = Eigen::MatrixXd::Zero(jac.num_rows, ncols);
@@ -773,6 +776,43 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
   const Eigen::MatrixXd cov_theta =
       scale.asDiagonal() * (ei.eigenvectors() * inv_mu.asDiagonal() * ei.eigenvectors().transpose()) * scale.asDiagonal();
 
+  // The residuals are serially correlated: the encoder's quantisation error holds still while the
+  // finger does, so the x residuals of the step and approach logs correlate by up to 0.19 at lags
+  // 2–10 samples. The white-noise covariance s² I⁻¹ ignores that and, in a 29-seed Monte Carlo
+  // of the generator's logs, understated k_t's std 2.4× (RMS of (estimate − truth)/std: 2.43; the
+  // correlation lasts ~0.2 s, the step log's holds: see IdentifyOptions::hac_lag_s).
+  // The Newey–West sandwich I⁻¹ S I⁻¹ accounts for it: S sums each log's per-sample scores
+  // g_t = J̃_tᵀ r_t of the profiled Jacobian J̃ = J_θ − J_n D⁺ Bᵀ (so S → s² I for white noise)
+  // with their lagged products under Bartlett weights 1 − l/(L+1) up to lag L. Written out here:
+  // Ceres' Covariance has no HAC option. The larger of the two variances is reported.
+  Eigen::MatrixXd cov_hac = Eigen::MatrixXd::Zero(nfree, nfree);
+  {
+    const Eigen::MatrixXd P = Dp * B.transpose();
+    const Eigen::MatrixXd Jt = Jd.leftCols(nfree) - Jd.rightCols(ncols - nfree) * P;
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(nfree, nfree);
+    std::size_t row = 0;
+    for (std::size_t l = 0; l < logs.size(); ++l) {
+      const std::size_t n = logs[l].size();
+      const int per = logs[l].has_force() ? 2 : 1;
+      Eigen::MatrixXd g(static_cast<Eigen::Index>(n), nfree);  // one score per sample
+      for (std::size_t k = 0; k < n; ++k) {
+        g.row(static_cast<Eigen::Index>(k)).setZero();
+        for (int c = 0; c < per; ++c, ++row)
+          g.row(static_cast<Eigen::Index>(k)) += resid[row] * Jt.row(static_cast<Eigen::Index>(row));
+      }
+      row += kZ;  // the continuity rows (zero: no next segment)
+      const int lags = static_cast<int>(std::lround(options.hac_lag_s / su.dt));
+      S += g.transpose() * g;
+      for (int lag = 1; lag <= lags && static_cast<std::size_t>(lag) < n; ++lag) {
+        const double w = 1.0 - static_cast<double>(lag) / (lags + 1);
+        const Eigen::Index m = static_cast<Eigen::Index>(n) - lag;
+        const Eigen::MatrixXd c = g.bottomRows(m).transpose() * g.topRows(m);
+        S += w * (c + c.transpose());
+      }
+    }
+    assert(row == resid.size());
+    cov_hac = cov_theta * S * cov_theta;
+  }
   res.report += "identifiability + covariance: " +
                 FormatNumber(std::round(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_unc).count() * 1000) / 1000) +
                 " s\n";
@@ -786,7 +826,9 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
     e.fitted = fitted[j];
     const auto it = std::find(free_idx.begin(), free_idx.end(), j);
     const long ti = it - free_idx.begin();
-    e.std = fitted[j] ? std::sqrt(std::max(0.0, res.s2 * cov_theta(ti, ti))) * su.nominal[j] : 0.0;
+    e.std = fitted[j]
+                ? std::sqrt(std::max({0.0, res.s2 * cov_theta(ti, ti), cov_hac(ti, ti)})) * su.nominal[j]
+                : 0.0;
     res.estimates.push_back(e);
   }
   res.sigma_x_m = sig_x;

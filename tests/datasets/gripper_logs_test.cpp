@@ -4,9 +4,13 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
+#include "graspkit/models/gripper_log.hpp"
 #include "graspkit/models/identify.hpp"
 #include "graspkit/models/yaml_io.hpp"
 
@@ -108,4 +112,39 @@ TEST(GripperLogs, AFolderOfOtherFilesIsRefusedAnEarlierRunReplaced) {
   EXPECT_FALSE(fs::exists(other / "chirp.csv"));
   fs::remove_all(dir);
   fs::remove_all(other);
+}
+
+// The reported std covers the error: over seeds 2–13 of the generator (fixed, so the test is
+// deterministic), the RMS of (estimate − truth)/std is ≤ 1.5 for every fitted parameter, as it is
+// ≈ 1 for an honest std (12 seeds: its standard error is ~0.2). With the residuals taken as white
+// noise k_t's was 2.17 here (2.43 over 29 seeds): the quantised encoder's errors hold still with
+// the finger; the Newey–West covariance (IdentifyOptions::hac_lag_s) gives 1.08, the largest 1.20
+// (F_c).
+TEST(GripperLogs, IdentifiedStdCoversTheErrorOverSeeds) {
+  std::map<std::string, std::vector<double>> z;
+  for (std::uint64_t seed = 2; seed <= 13; ++seed) {
+    const fs::path dir = TempDir("cover" + std::to_string(seed));
+    datasets::GenerateGripperLogs({.seed = seed, .out = dir, .noise_scale = 1.0});
+    std::vector<models::GripperLog> logs;
+    for (const char* n : {"chirp", "prbs", "steps", "approach"})
+      logs.push_back(models::ReadGripperLog(dir / (std::string(n) + ".csv")));
+    models::IdentifyOptions o;
+    o.num_threads = 2;
+    const models::IdentifyResult r = models::IdentifyFinger(logs, o);
+    const YAML::Node truth = LoadYamlFile(dir / "truth.yaml");
+    for (const auto& e : r.estimates) {
+      if (!e.fitted) continue;
+      ASSERT_GT(e.std, 0) << e.name << " seed " << seed;
+      z[e.name].push_back((e.value - truth["parameters"][e.name].as<double>()) / e.std);
+    }
+    fs::remove_all(dir);
+  }
+  ASSERT_EQ(z.size(), 5u);
+  for (const auto& [name, v] : z) {
+    double ss = 0;
+    for (double x : v) ss += x * x;
+    const double rms = std::sqrt(ss / static_cast<double>(v.size()));
+    EXPECT_LE(rms, 1.5) << name;
+    EXPECT_GE(rms, 0.4) << name << ": the std is far larger than the error";
+  }
 }

@@ -69,6 +69,12 @@ struct IdentifyOptions {
   double bound_factor = 10.0;
   /// Refuse when a combination of fitted parameters has a relative standard deviation above this.
   double max_relative_std = 0.05;
+  /// Largest lag, in seconds, of the Newey–West covariance of the estimates (the residuals are
+  /// serially correlated). 0.2 s: on the generator's logs the std of every fitted parameter then
+  /// covers its error (29 seeds: RMS of (estimate − truth)/std 0.7–1.1; k_t was 2.4 with white
+  /// noise assumed, 1.87 at 0.02 s, 1.27 at 0.1 s, 1.11 at 0.2 s, 1.10 at 0.4 s). 0 = lag-0 products
+  /// only (a heteroscedasticity-robust sandwich).
+  double hac_lag_s = 0.2;
   int max_iterations = 100;
   int num_threads = 1;
   /// Benchmark baseline only: central numeric differences (ceres::NumericDiffCostFunction) through
