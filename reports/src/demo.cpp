@@ -225,10 +225,31 @@ DemoResult RunDemo(const DemoOptions& o) {
   for (const auto& p : {study / "study.yaml", gripper / "chirp.csv"})
     if (!fs::exists(p))
       throw InputError(p.string(), "shipped sample data not found (give --data DATASETS_DIR)");
+  // --out is a demo's folder (new, empty, or an earlier demo's): the demo removes an earlier run's
+  // outputs by name, whole folders included, and must never take a user's `analysis/` with them.
+  {
+    std::error_code ec;
+    if (fs::is_directory(o.out, ec))
+      for (const auto& e : fs::directory_iterator(o.out, ec)) {
+        const std::string name = e.path().filename().string();
+        bool ours = name == "index.html";
+        for (const auto& stage : kStageOutputs)
+          for (const char* n : stage) ours = ours || name == n;
+        if (!ours)
+          throw InputError(
+              o.out.string(), 0, "out",
+              "holds '" + name +
+                  "', which a demo does not write: give a new or empty folder, or an earlier demo's");
+      }
+  }
   CreateOutputFolder(o.out, "out");
   res.page = o.out / "index.html";
   std::error_code ec;
-  fs::remove(res.page, ec);  // an earlier demo's page must not stand for this run, should it stop
+  // An earlier demo's page and outputs go first, so that a run stopped by a signal leaves no page
+  // linking figures it has not redrawn, nor an earlier gains.yaml or grasp/ beside this run's.
+  fs::remove(res.page, ec);
+  for (const auto& stage : kStageOutputs)
+    for (const char* name : stage) fs::remove_all(o.out / name, ec);
   HtmlPage page("graspkit demo: human data to a tuned, positioned grasp");
   page.KeyValues({{"data", data.string()}, {"toolkit", ToolkitId()}});
   try {

@@ -354,6 +354,10 @@ namespace {
 // first, so none is left that this one does not draw (an analysis of a displacement study, then
 // of a finger-motion study, kept the first one's displacement and per-trial figures).
 void ClearFigures(const std::filesystem::path& results_dir) {
+  // The page first: killed while redrawing, a run left the earlier index.html linking figures
+  // already deleted (28 of 40 broken images). No page is better than one that lies.
+  std::error_code ec;
+  std::filesystem::remove(results_dir / "index.html", ec);
   RemoveFilesWithExtensions(results_dir / "figures", {".png", ".svg"});
 }
 }  // namespace

@@ -489,4 +489,23 @@ TEST(GraspDemoGolden, AStageThatFailsLeavesAPageSayingWhere) {
   EXPECT_TRUE(fs::exists(out / "analysis" / "trials.csv"));  // stage 1's, of this run
   for (const auto& d : {data, out}) fs::remove_all(d);
 }
+
+// The demo removes an earlier demo's outputs by name, folders whole (so a run stopped by a signal
+// leaves none of them beside its own): an --out folder holding anything else is refused before any
+// stage, and nothing in it is touched.
+TEST(GraspDemoGolden, AFolderHoldingOtherFilesIsRefusedUntouched) {
+  const fs::path out = Temp("demo_foreign");
+  fs::create_directories(out / "analysis");
+  std::ofstream(out / "analysis" / "mine.txt") << "a user's own analysis\n";
+  std::ofstream(out / "thesis.tex") << "\\documentclass{book}\n";
+  int rc = -1;
+  const std::string said = graspkit::test::RunGrasp("demo --out " + out.string(), &rc);
+  EXPECT_EQ(rc, 3) << said;
+  EXPECT_NE(said.find(out.string() + ": out: holds 'thesis.tex', which a demo does not write"),
+            std::string::npos)
+      << said;
+  EXPECT_EQ(Slurp(out / "analysis" / "mine.txt"), "a user's own analysis\n");
+  EXPECT_FALSE(fs::exists(out / "index.html"));
+  fs::remove_all(out);
+}
 }  // namespace
