@@ -430,10 +430,11 @@ void Figure::Render(const std::string& device, const fs::path& file) const {
     PLFLT lw = 0, lh = 0;
     pls->col0(1);
     pls->width(1.0);
-    pls->legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_INSIDE,
-                0.01, 0.01, 0.06, 0, 1, 1, 0, 0, static_cast<PLINT>(text.size()), opt.data(), 0.8, 0.9, 1.8, 0.0,
-                text_colors.data(), text.data(), box_colors.data(), box_patterns.data(), box_scales.data(),
-                box_widths.data(), line_colors.data(), line_styles.data(), line_widths.data(), sym_colors.data(),
+    pls->legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+                PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_INSIDE, 0.01, 0.01, 0.06, 0, 1, 1, 0, 0,
+                static_cast<PLINT>(text.size()), opt.data(), 0.8, 0.9, 2.0, 0.0, text_colors.data(),
+                text.data(), box_colors.data(), box_patterns.data(), box_scales.data(), box_widths.data(),
+                line_colors.data(), line_styles.data(), line_widths.data(), sym_colors.data(),
                 sym_scales.data(), sym_numbers.data(), symbols.data());
   }
 }

@@ -299,8 +299,11 @@ std::vector<ReportFigure> WriteTrialFigures(const analysis::StudyResult& r, cons
       if (w.t.size() >= 2) {
         Figure c("First contact of trial " + t->trial + " (" + t->first_finger + " first, pattern " + pattern + ")", "time [s]",
                  "force [N]");
-        c.AddLine(w.t, w.raw_index, "", 0, LineStyle::kDotted).AddLine(w.t, w.raw_thumb, "", 1, LineStyle::kDotted);  // dotted = raw (caption)
-        c.AddLine(w.t, w.index, "index", 0).AddLine(w.t, w.thumb, "thumb", 1);
+        // The legend says which line is which (it named only the filtered ones; the caption alone said dotted
+        // = raw).
+        c.AddLine(w.t, w.index, "index, filtered", 0).AddLine(w.t, w.thumb, "thumb, filtered", 1);
+        c.AddLine(w.t, w.raw_index, "raw (dotted)", 0, LineStyle::kDotted)
+            .AddLine(w.t, w.raw_thumb, "", 1, LineStyle::kDotted);
         if (t->first_force_mean_N && gap > 0)
           c.AddLine({t1, t2}, {*t->first_force_mean_N, *t->first_force_mean_N},
                     "mean t#d1#u..t#d2#u = " + FormatNumber(std::round(*t->first_force_mean_N * 1000) / 1000) + " N", 2,
