@@ -49,41 +49,46 @@ TEST(ResolveInside, RefusesEscapes) {
 
 // Output paths are checked before any work, without creating anything, and a path that cannot be
 // a folder is an InputError naming the path as given, the field and the obstacle.
+namespace {
+// The InputError message of a check, or "no error".
+template <class F>
+std::string Refusal(F check) {
+  try {
+    check();
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
+}  // namespace
+
 TEST(OutputPaths, AFileInTheWayIsNamedAndNothingIsCreated) {
   const fs::path dir = fs::temp_directory_path() / ("graspkit_outpaths_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   WriteFileAtomic(dir / "afile", "x");
-  auto refusal = [](auto check) {
-    try {
-      check();
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   const std::string d = dir.string();
   // Fine: an existing folder, a new folder, a new folder several levels below an existing one.
   EXPECT_NO_THROW(CheckOutputFolder(dir, "--out"));
   EXPECT_NO_THROW(CheckOutputFolder(dir / "new" / "deeper", "--out"));
   EXPECT_NO_THROW(CheckOutputFile(dir / "new" / "gains.yaml", "--out"));
   EXPECT_FALSE(fs::exists(dir / "new"));  // checking creates nothing
-  EXPECT_EQ(refusal([&] { CheckOutputFolder(dir / "afile", "--out"); }),
+  EXPECT_EQ(Refusal([&] { CheckOutputFolder(dir / "afile", "--out"); }),
             d + "/afile: --out: exists and is not a folder");
-  EXPECT_EQ(refusal([&] { CheckOutputFolder(dir / "afile" / "sub" / "x", "--out"); }),
+  EXPECT_EQ(Refusal([&] { CheckOutputFolder(dir / "afile" / "sub" / "x", "--out"); }),
             d + "/afile/sub/x: --out: " + d + "/afile is a file, not a folder");
-  EXPECT_EQ(refusal([&] { CheckOutputFile(dir, "--out"); }),
+  EXPECT_EQ(Refusal([&] { CheckOutputFile(dir, "--out"); }),
             d + ": --out: is a folder; expected a file name");
-  EXPECT_EQ(refusal([&] { CheckOutputFile(dir / "afile" / "g.yaml", "out"); }),
+  EXPECT_EQ(Refusal([&] { CheckOutputFile(dir / "afile" / "g.yaml", "out"); }),
             d + "/afile/g.yaml: out: " + d + "/afile is a file, not a folder");
-  EXPECT_EQ(refusal([&] { CheckOutputFolder("", "out"); }), "options: out: an output folder is required");
+  EXPECT_EQ(Refusal([&] { CheckOutputFolder("", "out"); }), "options: out: an output folder is required");
   // Creating: the same refusals, and the folder when it can be made.
-  EXPECT_EQ(refusal([&] { CreateOutputFolder(dir / "afile" / "s", "out"); }),
+  EXPECT_EQ(Refusal([&] { CreateOutputFolder(dir / "afile" / "s", "out"); }),
             d + "/afile/s: out: " + d + "/afile is a file, not a folder");
   CreateOutputFolder(dir / "made" / "here", "out");
   EXPECT_TRUE(fs::is_directory(dir / "made" / "here"));
   // A write below a file says which path could not get its folder (it was a std::filesystem error).
-  EXPECT_EQ(refusal([&] { WriteFileAtomic(dir / "afile" / "t.csv", "y"); }),
+  EXPECT_EQ(Refusal([&] { WriteFileAtomic(dir / "afile" / "t.csv", "y"); }),
             d + "/afile/t.csv: cannot create its folder " + d + "/afile: Not a directory");
   EXPECT_TRUE(fs::is_empty(dir / "made" / "here"));  // the write probe leaves nothing behind
   fs::remove_all(dir);
@@ -93,24 +98,16 @@ TEST(OutputPaths, AFileInTheWayIsNamedAndNothingIsCreated) {
 // yes to root on /proc, and `tune --out /proc/gains.yaml` failed after tuning, naming a temp file).
 TEST(OutputPaths, AFolderThatTakesNoFilesIsRefusedUpFront) {
   if (!fs::is_directory("/proc/self")) GTEST_SKIP() << "no procfs";
-  auto refusal = [](auto check) {
-    try {
-      check();
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_EQ(refusal([] {
+  EXPECT_EQ(Refusal([] {
               CheckOutputFile("/proc/gains.yaml", "--out");
             }).rfind("/proc/gains.yaml: --out: cannot write into /proc (", 0),
             0u);
-  EXPECT_EQ(refusal([] {
+  EXPECT_EQ(Refusal([] {
               CheckOutputFolder("/proc/results", "--out");
             }).rfind("/proc/results: --out: cannot write into /proc (", 0),
             0u);
   // The write itself names the file asked for, not its temporary.
-  EXPECT_EQ(refusal([] {
+  EXPECT_EQ(Refusal([] {
               WriteFileAtomic("/proc/gains.yaml", "x");
             }).rfind("/proc/gains.yaml: cannot be written (creating gains.yaml.tmp.", 0),
             0u);
