@@ -7,6 +7,7 @@
 
 #include "command.hpp"
 #include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
 #include "graspkit/models/version.hpp"
 
 namespace graspkit::cli {
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   // are silenced: every problem is said once, by grasp. OpenCV's FFmpeg backend reads this at its
   // first use; a user who sets it (e.g. 32 = AV_LOG_INFO) keeps their value.
   setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", /*overwrite=*/0);  // AV_LOG_QUIET
+  RemoveTemporariesOnSignal();  // Ctrl-C or a kill leaves no *.tmp* file in an output folder
   CLI::App app{"grasp — human precision-grasp analysis and two-finger gripper tuning (graspkit)"};
   app.require_subcommand(0, 1);
   bool show_version = false;

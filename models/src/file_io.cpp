@@ -1,9 +1,11 @@
 #include "graspkit/models/file_io.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cerrno>
 #include <charconv>
@@ -34,6 +36,52 @@ std::string ReadFile(const fs::path& path, std::size_t max_bytes) {
   return data;
 }
 
+namespace {
+// Written by the guards (any thread), read by the signal handler: a slot's state is 0 free, 1
+// being filled, 2 live. std::atomic<int> is lock-free here, and unlink(2) is async-signal-safe.
+constexpr int kTempSlots = 256;
+struct TempSlot {
+  std::atomic<int> state{0};
+  char path[4096];
+};
+TempSlot g_temp_slots[kTempSlots];
+static_assert(std::atomic<int>::is_always_lock_free);
+
+extern "C" void UnlinkTemporariesAndDie(int sig) {
+  for (auto& s : g_temp_slots)
+    if (s.state.load() == 2) ::unlink(s.path);
+  struct sigaction dfl {};
+  dfl.sa_handler = SIG_DFL;
+  sigemptyset(&dfl.sa_mask);
+  ::sigaction(sig, &dfl, nullptr);
+  ::raise(sig);
+}
+}  // namespace
+
+TempFileGuard::TempFileGuard(const fs::path& path) {
+  const std::string& p = path.native();
+  if (p.size() >= sizeof(TempSlot::path)) return;
+  for (int i = 0; i < kTempSlots; ++i) {
+    int expected = 0;
+    if (!g_temp_slots[i].state.compare_exchange_strong(expected, 1)) continue;
+    std::memcpy(g_temp_slots[i].path, p.c_str(), p.size() + 1);
+    g_temp_slots[i].state.store(2);
+    slot_ = i;
+    return;
+  }
+}
+
+TempFileGuard::~TempFileGuard() {
+  if (slot_ >= 0) g_temp_slots[slot_].state.store(0);
+}
+
+void RemoveTemporariesOnSignal() {
+  struct sigaction sa {};
+  sa.sa_handler = UnlinkTemporariesAndDie;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &sa, nullptr);
+}
+
 void WriteFileAtomic(const fs::path& path, std::string_view content) {
   if (path.has_parent_path()) {
     std::error_code ec;
@@ -44,6 +92,7 @@ void WriteFileAtomic(const fs::path& path, std::string_view content) {
   }
   fs::path tmp = path;
   tmp += ".tmp." + std::to_string(::getpid());
+  const TempFileGuard guard(tmp);  // before the file exists: a signal may come at any point
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out)

@@ -1,5 +1,7 @@
 #include "graspkit/reports/figure.hpp"
 
+#include "graspkit/models/file_io.hpp"
+
 #include <plplot/plstream.h>
 #include <unistd.h>
 
@@ -450,6 +452,7 @@ std::vector<fs::path> Figure::Save(const fs::path& stem) const {
     final_path += ext;
     fs::path tmp = stem;
     tmp += ".tmp" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ext;
+    const TempFileGuard guard(tmp);  // a stopped run leaves no half-drawn figure
     Render(device, tmp);  // plstream's destructor (end of Render) closes and flushes the file
     std::error_code ec;
     if (!fs::exists(tmp, ec) || fs::file_size(tmp, ec) == 0) {

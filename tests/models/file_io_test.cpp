@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cmath>
 #include <cstdlib>
-#include <unistd.h>
 #include <filesystem>
 
 #include "graspkit/models/error.hpp"
@@ -160,4 +162,35 @@ TEST(InputError, EscapesControlCharactersKeepsUtf8) {
   EXPECT_EQ(std::string(e.what()), "f.csv:3: name: 'x\\ny' and 'a\\x00b', tab\\there, σ ± 1");
   EXPECT_EQ(e.message(), "'x\ny' and '" + nul + "', tab\there, σ ± 1");  // the parts stay as given
   EXPECT_EQ(std::string(InputError("a\rb.yaml", "bell\x07").what()), "a\\rb.yaml: bell\\x07");
+}
+
+// A temporary under a TempFileGuard is removed when a signal stops the process, which then ends
+// by that signal (a stopped tune or analyze left gains.yaml.tmp.<pid> or figure temporaries).
+TEST(TempFileGuard, ASignalRemovesTheGuardedTemporaryAndEndsTheProcess) {
+  const fs::path dir = fs::temp_directory_path() / ("graspkit_tmpguard_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path guarded = dir / "gains.yaml.tmp.1", released = dir / "other.tmp.1", kept = dir / "kept.csv";
+  for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
+    for (const auto& p : {guarded, released, kept}) WriteFileAtomic(p, "x");
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      RemoveTemporariesOnSignal();
+      { const TempFileGuard done(released); }  // released: no longer the handler's
+      const TempFileGuard g(guarded);
+      ::raise(sig);
+      ::_exit(0);  // not reached
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    EXPECT_TRUE(WIFSIGNALED(status)) << sig;
+    if (WIFSIGNALED(status)) {
+      EXPECT_EQ(WTERMSIG(status), sig);
+    }
+    EXPECT_FALSE(fs::exists(guarded)) << sig;
+    EXPECT_TRUE(fs::exists(released)) << sig;
+    EXPECT_TRUE(fs::exists(kept)) << sig;
+  }
+  fs::remove_all(dir);
 }

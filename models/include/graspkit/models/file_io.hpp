@@ -19,8 +19,26 @@ std::string ReadFile(const std::filesystem::path& path, std::size_t max_bytes = 
 
 /// Writes `content` to `path` atomically: into `path.tmp.<pid>` in the same folder, then rename.
 /// Creates parent folders (a parent that cannot be one, e.g. a file in the way, is an InputError
-/// naming `path`). Throws std::runtime_error naming the path on other failures.
+/// naming `path`); other failures are InputErrors naming `path` too. The temporary is guarded
+/// (TempFileGuard).
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view content);
+
+/// A temporary file being written (WriteFileAtomic's, a figure's): while the guard lives, a
+/// SIGINT, SIGTERM or SIGHUP removes it before the process ends (RemoveTemporariesOnSignal), so a
+/// stopped run leaves no `*.tmp*` file behind. Best effort: 256 files at once, paths < 4 KiB.
+class TempFileGuard {
+ public:
+  explicit TempFileGuard(const std::filesystem::path& path);
+  ~TempFileGuard();
+  TempFileGuard(const TempFileGuard&) = delete;
+  TempFileGuard& operator=(const TempFileGuard&) = delete;
+
+ private:
+  int slot_ = -1;
+};
+/// Installs the handlers of SIGINT, SIGTERM and SIGHUP that unlink the guarded temporaries and
+/// then end the process by the same signal (its default action). `grasp` calls it first thing.
+void RemoveTemporariesOnSignal();
 
 /// Checks, before any work and without creating anything, that `folder` can be an output folder:
 /// it is a folder or does not exist yet, and the nearest existing folder above it is a folder we
