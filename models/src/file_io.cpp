@@ -200,6 +200,7 @@ namespace {
 // analyze ran before the write failed. errno says why not.
 bool CanCreateFileIn(const fs::path& folder) {
   const fs::path probe = folder / (".graspkit-probe." + std::to_string(::getpid()));
+  const TempFileGuard guard(probe);
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
   if (fd < 0) return errno == EEXIST;  // a probe of this process already there: writable
   ::close(fd);
