@@ -83,7 +83,7 @@ double CalcMmPerPx(const CameraSpec& camera, const MarkerSeries& s, const std::s
   return *camera.marker_spacing_mm / (sum / n);
 }
 
-LedEvents CalcLedEvents(const LedTable& leds, int simultaneity_frames) {
+LedEvents CalcLedEvents(const LedTable& leds, int simultaneity_frames, std::optional<int> first_frame) {
   LedEvents e;
   std::map<std::string, std::vector<std::pair<int, int>>> by;  // led → (frame, on), frame order
   std::map<int, double> time;
@@ -99,9 +99,15 @@ LedEvents CalcLedEvents(const LedTable& leds, int simultaneity_frames) {
       if (on) return f;
     return std::nullopt;
   };
+  // The recording's first frame: given (the video's), else the LED table's first. An LED whose
+  // rows start later (another tracker's table) was not seen lit "before the video".
+  int start = first_frame.value_or(std::numeric_limits<int>::max());
+  if (!first_frame)
+    for (int f : leds.frame) start = std::min(start, f);
   auto lit_at_start = [&](const std::string& name) {
     const auto it = by.find(name);
-    return it != by.end() && !it->second.empty() && it->second.front().second;
+    return it != by.end() && !it->second.empty() && it->second.front().first <= start &&
+           it->second.front().second;
   };
   const std::optional<int> index_on = first_on("index_object"), thumb_on = first_on("thumb_object");
   e.index_before_video = lit_at_start("index_object");
@@ -120,9 +126,9 @@ LedEvents CalcLedEvents(const LedTable& leds, int simultaneity_frames) {
     else
       e.first_finger = d < 0 ? "index" : "thumb";
   } else if (index_on) {
-    e.first_finger = "index";
+    e.first_finger = e.index_before_video ? "" : "index";  // touched before the video: not known first
   } else if (thumb_on) {
-    e.first_finger = "thumb";
+    e.first_finger = e.thumb_before_video ? "" : "thumb";
   }
   if (const auto it = by.find("object_table"); it != by.end() && (index_on || thumb_on)) {
     const int after = std::max(index_on.value_or(-1), thumb_on.value_or(-1));

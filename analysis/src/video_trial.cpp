@@ -111,7 +111,11 @@ VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& tria
   r.interpolated_samples = FillGaps(series, o.max_gap_frames);
   r.mm_per_px = CalcMmPerPx(cam, series, yaml);
 
-  const LedEvents ev = CalcLedEvents(r.track.leds, o.simultaneity_frames);
+  // The recording starts at the first frame of either table (a leds.csv may start later).
+  std::optional<int> first_frame;
+  for (const auto* frames : {&r.track.leds.frame, &r.track.markers.frame})
+    for (int f : *frames) first_frame = std::min(first_frame.value_or(f), f);
+  const LedEvents ev = CalcLedEvents(r.track.leds, o.simultaneity_frames, first_frame);
   r.first_finger_video = ev.first_finger;
   r.frame_contact_index = ev.index_frame;
   r.frame_contact_thumb = ev.thumb_frame;

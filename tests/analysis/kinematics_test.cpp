@@ -85,6 +85,24 @@ TEST(LedEvents, ALedLitFromTheFirstFrameIsAContactBeforeTheVideo) {
   EXPECT_FALSE(later.index_before_video);
   EXPECT_EQ(*later.index_frame, 1);
   EXPECT_EQ(later.first_finger, "index");
+  // The only finger that touches, touching before the video: not known to be first either.
+  const auto alone = CalcLedEvents(Leds(60, 0, 100, 30));
+  EXPECT_TRUE(alone.index_before_video);
+  EXPECT_EQ(alone.first_finger, "");
+  // A table whose rows start at frame 1 of a video that starts at frame 0 (another tracker's): a
+  // contact lit at frame 1 was seen happen, given the recording's first frame.
+  LedTable from1 = Leds(60, 1, 2, 30);
+  for (std::size_t i = 0; i < 3; ++i) {
+    from1.frame.erase(from1.frame.begin());
+    from1.t_s.erase(from1.t_s.begin());
+    from1.led.erase(from1.led.begin());
+    from1.on.erase(from1.on.begin());
+  }
+  EXPECT_TRUE(CalcLedEvents(from1).index_before_video);  // its own first frame, 1
+  const auto seen = CalcLedEvents(from1, 0, 0);
+  EXPECT_FALSE(seen.index_before_video);
+  EXPECT_EQ(*seen.index_frame, 1);
+  EXPECT_EQ(seen.first_finger, "index");
 }
 
 TEST(Displacement, PhasesClosedForm) {

@@ -48,7 +48,7 @@ double CalcMmPerPx(const CameraSpec& camera, const MarkerSeries& s, const std::s
 /// frame is a contact that began before the video: its instant is unknown (censored), so no
 /// frame or time is given for it and `*_before_video` says so; the first finger is then the
 /// censored one only if the other finger's LED lights more than `simultaneity_frames` later,
-/// and "" when both are censored.
+/// else "". `first_frame`: the recording's first frame (default: the LED table's first).
 struct LedEvents {
   std::optional<int> index_frame, thumb_frame, liftoff_frame;
   std::optional<double> index_s, thumb_s, liftoff_s;
@@ -56,7 +56,8 @@ struct LedEvents {
   /// index | thumb | both ("both": within `simultaneity_frames` frames, 0 = the same frame) | "".
   std::string first_finger;
 };
-LedEvents CalcLedEvents(const LedTable& leds, int simultaneity_frames = 0);
+LedEvents CalcLedEvents(const LedTable& leds, int simultaneity_frames = 0,
+                        std::optional<int> first_frame = std::nullopt);
 
 /// Object displacement (Fig. 5.3–5.5). Reference = each marker's mean position over the
 /// `pre_frames` frames before the first contact (frame 0 when contact is at frame 0). With
