@@ -3,6 +3,7 @@
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -56,11 +57,36 @@ class Timer {
 namespace {
 
 const char* const kStageNames[] = {"human analysis", "identification", "tuning", "positioning", "grasp"};
+const char* const kDemoTitle = "graspkit demo: human data to a tuned, positioned grasp";
 // What each stage writes into --out (the folders whole): a stopped demo removes those of the stage
 // that failed and of the stages after it, so an earlier run's gains.yaml or grasp/ never stands
 // beside this run's page.
 const std::vector<std::vector<const char*>> kStageOutputs = {
     {"analysis"}, {"finger_model.yaml", "identify"}, {"gains.yaml"}, {"positioning"}, {"grasp"}};
+
+// A name a demo writes into --out: its page, a stage's output, or a temporary of one of them that
+// a SIGKILL left (`gains.yaml.tmp.<pid>`, `.graspkit-probe.<pid>`).
+bool IsDemoOutputName(const std::string& name) {
+  auto digits_after = [&](const std::string& head) {
+    return name.size() > head.size() && name.compare(0, head.size(), head) == 0 &&
+           std::all_of(name.begin() + static_cast<std::ptrdiff_t>(head.size()), name.end(),
+                       [](unsigned char c) { return std::isdigit(c); });
+  };
+  std::vector<std::string> names = {"index.html"};
+  for (const auto& stage : kStageOutputs)
+    for (const char* n : stage) names.emplace_back(n);
+  for (const auto& n : names)
+    if (name == n || digits_after(n + ".tmp.")) return true;
+  return digits_after(".graspkit-probe.");
+}
+
+// Whether `page` is a demo's index.html (finished, stopped, or still "not finished").
+bool IsDemoPage(const fs::path& page) {
+  std::error_code ec;
+  if (!fs::is_regular_file(page, ec) || fs::file_size(page, ec) > (std::uintmax_t{1} << 24)) return false;
+  return ReadFile(page).find(std::string("<title>") + HtmlEscape(kDemoTitle) + "</title>") !=
+         std::string::npos;
+}
 
 // The five stages, each appending its line to res.stages and its section to the page.
 void RunStages(const DemoOptions& o, const fs::path& study, const fs::path& gripper, HtmlPage& page,
@@ -225,32 +251,45 @@ DemoResult RunDemo(const DemoOptions& o) {
   for (const auto& p : {study / "study.yaml", gripper / "chirp.csv"})
     if (!fs::exists(p))
       throw InputError(p.string(), "shipped sample data not found (give --data DATASETS_DIR)");
-  // --out is a demo's folder (new, empty, or an earlier demo's): the demo removes an earlier run's
-  // outputs by name, whole folders included, and must never take a user's `analysis/` with them.
+  // --out is a demo's folder: new, empty, or an earlier demo's, known by its page (a demo writes
+  // it first, see below) and by holding nothing but demo outputs. The demo then removes those by
+  // name, folders whole, and so must never take a user's `analysis/` or gains.yaml with them.
+  const fs::path page_path = o.out / "index.html";
   {
     std::error_code ec;
-    if (fs::is_directory(o.out, ec))
+    if (fs::is_directory(o.out, ec) && !fs::is_empty(o.out, ec)) {
       for (const auto& e : fs::directory_iterator(o.out, ec)) {
         const std::string name = e.path().filename().string();
-        bool ours = name == "index.html";
-        for (const auto& stage : kStageOutputs)
-          for (const char* n : stage) ours = ours || name == n;
-        if (!ours)
+        if (!IsDemoOutputName(name))
           throw InputError(
               o.out.string(), 0, "out",
               "holds '" + name +
                   "', which a demo does not write: give a new or empty folder, or an earlier demo's");
       }
+      if (!IsDemoPage(page_path))
+        throw InputError(
+            o.out.string(), 0, "out",
+            "holds no demo page (index.html written by grasp demo): give a new or empty folder, or "
+            "an earlier demo's");
+    }
   }
   CreateOutputFolder(o.out, "out");
-  res.page = o.out / "index.html";
+  res.page = page_path;
   std::error_code ec;
-  // An earlier demo's page and outputs go first, so that a run stopped by a signal leaves no page
-  // linking figures it has not redrawn, nor an earlier gains.yaml or grasp/ beside this run's.
-  fs::remove(res.page, ec);
-  for (const auto& stage : kStageOutputs)
-    for (const char* name : stage) fs::remove_all(o.out / name, ec);
-  HtmlPage page("graspkit demo: human data to a tuned, positioned grasp");
+  // An earlier demo's outputs (and temporaries a SIGKILL left) go first, and the page says the
+  // run is under way until it is replaced: a run stopped by a signal leaves no page linking
+  // figures it has not redrawn, nor an earlier gains.yaml or grasp/ beside this run's.
+  std::vector<fs::path> earlier;
+  for (const auto& e : fs::directory_iterator(o.out, ec))
+    if (e.path().filename() != "index.html") earlier.push_back(e.path());
+  for (const auto& p : earlier) fs::remove_all(p, ec);
+  {
+    HtmlPage running(kDemoTitle);
+    running.Paragraph(
+        "This demo run has not finished: it is running, or it was stopped before its page was written.");
+    running.Write(page_path);
+  }
+  HtmlPage page(kDemoTitle);
   page.KeyValues({{"data", data.string()}, {"toolkit", ToolkitId()}});
   try {
     RunStages(o, study, gripper, page, res);

@@ -465,7 +465,9 @@ TEST(GraspDemoGolden, AStageThatFailsLeavesAPageSayingWhere) {
            fs::copy_options::recursive);
   std::ofstream(data / "gripper" / "prbs.csv", std::ios::trunc) << "t_s,u_V,x_mm,f_N\n0,1,0,0\n";
   fs::create_directories(out);
-  std::ofstream(out / "index.html") << "an earlier demo's page\n";
+  std::ofstream(out / "index.html")
+      << "<title>graspkit demo: human data to a tuned, positioned grasp</title>\n"
+         "an earlier demo's page\n";
   // An earlier demo's outputs of the failing stage and after it (they stood beside the new page).
   std::ofstream(out / "finger_model.yaml") << "an earlier model\n";
   std::ofstream(out / "gains.yaml") << "earlier gains\n";
@@ -499,13 +501,44 @@ TEST(GraspDemoGolden, AFolderHoldingOtherFilesIsRefusedUntouched) {
   std::ofstream(out / "analysis" / "mine.txt") << "a user's own analysis\n";
   std::ofstream(out / "thesis.tex") << "\\documentclass{book}\n";
   int rc = -1;
-  const std::string said = graspkit::test::RunGrasp("demo --out " + out.string(), &rc);
+  std::string said = graspkit::test::RunGrasp("demo --out " + out.string(), &rc);
   EXPECT_EQ(rc, 3) << said;
   EXPECT_NE(said.find(out.string() + ": out: holds 'thesis.tex', which a demo does not write"),
             std::string::npos)
       << said;
   EXPECT_EQ(Slurp(out / "analysis" / "mine.txt"), "a user's own analysis\n");
   EXPECT_FALSE(fs::exists(out / "index.html"));
+  // Only demo names, but no demo page: a user's own analysis/ and gains.yaml, refused untouched.
+  fs::remove(out / "thesis.tex");
+  std::ofstream(out / "gains.yaml") << "my gains\n";
+  said = graspkit::test::RunGrasp("demo --out " + out.string(), &rc);
+  EXPECT_EQ(rc, 3) << said;
+  EXPECT_NE(said.find(out.string() + ": out: holds no demo page"), std::string::npos) << said;
+  EXPECT_EQ(Slurp(out / "analysis" / "mine.txt"), "a user's own analysis\n");
+  EXPECT_EQ(Slurp(out / "gains.yaml"), "my gains\n");
+  fs::remove_all(out);
+}
+
+// An earlier demo's folder is taken with what a SIGKILL may leave in it (a temporary of its own
+// files), which goes; the page says the run is under way until the demo finishes.
+TEST(GraspDemoGolden, AnEarlierDemosFolderIsTakenWithItsLeftovers) {
+  const fs::path out = Temp("demo_leftovers");
+  fs::create_directories(out / "grasp");
+  std::ofstream(out / "index.html")
+      << "<title>graspkit demo: human data to a tuned, positioned grasp</title>\n";
+  std::ofstream(out / "gains.yaml.tmp.4242") << "half";
+  std::ofstream(out / ".graspkit-probe.4242") << "";
+  std::ofstream(out / "grasp" / "old.csv") << "an earlier run's\n";
+#ifdef GRASPKIT_SANITIZED
+  ASSERT_EQ(RunGrasp("demo --budget 21 --scenarios 2 --out " + out.string()), 0);
+#else
+  ASSERT_EQ(RunGrasp("demo --out " + out.string()), 0);
+#endif
+  EXPECT_FALSE(fs::exists(out / "gains.yaml.tmp.4242"));
+  EXPECT_FALSE(fs::exists(out / ".graspkit-probe.4242"));
+  EXPECT_FALSE(fs::exists(out / "grasp" / "old.csv"));
+  EXPECT_TRUE(fs::exists(out / "gains.yaml"));
+  EXPECT_NE(Slurp(out / "index.html").find("5. Grasp simulation"), std::string::npos);
   fs::remove_all(out);
 }
 }  // namespace
