@@ -84,6 +84,11 @@ ScenarioScore Score(const SimResult& r, const Scenario& s, const Gains& g, const
     // Worse than any run that completes (the most a completed one collects is 5: no contact ×2,
     // no second contact, no grip, tipped), so the optimizer never trades a grasp that works
     // badly for gains the simulator cannot run; it counted 1, below a grasp that did not grip.
+    // Not more: a completed run's graded slide term can exceed it (a first finger at 6× the
+    // sliding limit), but a failure priced above everything makes the tuner flee a scenario no
+    // gains can run into gains that touch nothing. Measured with plain + a 1e-200 g feather
+    // (tune_test's set) and a 1e4 cost per failure: tuned to violations 8 (no contact in either),
+    // where 6 tunes plain and reports feather as out of the simulator's reach.
     violate(std::string("simulation ") + SimStatusName(r.status));
     sc.violations = kFailedRunViolations;
     return sc;
