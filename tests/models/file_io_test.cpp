@@ -92,7 +92,10 @@ TEST(OutputPaths, AFileInTheWayIsNamedAndNothingIsCreated) {
   // A write below a file says which path could not get its folder (it was a std::filesystem error).
   EXPECT_EQ(Refusal([&] { WriteFileAtomic(dir / "afile" / "t.csv", "y"); }),
             d + "/afile/t.csv: cannot create its folder " + d + "/afile: Not a directory");
-  EXPECT_TRUE(fs::is_empty(dir / "made" / "here"));  // the write probe leaves nothing behind
+  EXPECT_TRUE(fs::is_empty(dir / "made" / "here"));
+  // The write probe (in the nearest existing folder) leaves nothing behind.
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().rfind(".graspkit-probe", 0), std::string::npos) << e.path();
   fs::remove_all(dir);
 }
 
