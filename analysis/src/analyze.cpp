@@ -246,6 +246,12 @@ void CheckResultsFolder(const std::filesystem::path& out_dir, const std::filesys
 std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const std::filesystem::path& out_dir) {
   CheckResultsFolder(out_dir, r.study_dir);
   std::vector<std::filesystem::path> written;
+  {
+    // The tables are replaced: an earlier page, describing the earlier tables, must not stand
+    // beside the new ones should the run stop before its report (the report rewrites it).
+    std::error_code ec;
+    std::filesystem::remove(out_dir / "index.html", ec);
+  }
 
   // trials.csv: FORMATS.md column order; a condition key that collides with a fixed column is
   // written as condition_<key>.

@@ -128,6 +128,7 @@ VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& tria
   // finger_motion trials hold the object throughout). Its instant is unknown: it was reported as
   // a contact at 0 s, and both lit as first finger "both".
   const bool censored = ev.index_before_video || ev.thumb_before_video;
+  r.contact_before_video = censored;
   if (ev.index_before_video && ev.thumb_before_video)
     r.notes.push_back(
         "index_object and thumb_object LEDs lit from the video's first frame: both contacts began before the "

@@ -72,6 +72,9 @@ std::vector<ReportFigure> WriteMarkerTrajectoryFigures(const analysis::StudySpec
   // video instants; only the example trials are tracked again.
   const analysis::VideoTrialResult v = analysis::AnalyzeTrialVideo(spec, trial);
   if (v.status != "ok" || v.mm_per_px <= 0 || (!v.frame_contact_index && !v.frame_contact_thumb)) return {};
+  // A contact before the video: no frame shows the object at rest, and frames before the contact
+  // seen are not "before contact" (they were drawn as such): no trajectory figure.
+  if (v.contact_before_video) return {};
   const int f1 = std::min(v.frame_contact_index.value_or(1 << 30), v.frame_contact_thumb.value_or(1 << 30));
   const int f2 = v.frame_contact_index && v.frame_contact_thumb ? std::max(*v.frame_contact_index, *v.frame_contact_thumb) : f1;
   const int fu = v.frame_liftoff.value_or(1 << 30);

@@ -9,6 +9,8 @@
 #include <filesystem>
 
 #include "graspkit/analysis/analyze.hpp"
+#include "graspkit/analysis/study_io.hpp"
+#include "graspkit/analysis/video_trial.hpp"
 
 namespace fs = std::filesystem;
 using namespace graspkit::analysis;
@@ -41,4 +43,9 @@ TEST(FingerMotionShipped, RatioAndThetaRangesMatchTruth) {
     }
   }
   EXPECT_EQ(measured, 10);
+  // The video analysis says so too (the report then draws no trajectory with a "before contact").
+  const Study st = LoadStudy(study);
+  const VideoTrialResult v = AnalyzeTrialVideo(st.spec, st.trials.front());
+  EXPECT_TRUE(v.contact_before_video);
+  EXPECT_FALSE(v.frame_contact_index || v.frame_contact_thumb);
 }

@@ -11,6 +11,7 @@
 #include "graspkit/analysis/analyze.hpp"
 #include "graspkit/analysis/results.hpp"
 #include "graspkit/datasets/study_generator.hpp"
+#include "graspkit/models/file_io.hpp"
 #include "graspkit/models/yaml_io.hpp"
 
 namespace graspkit::analysis {
@@ -43,7 +44,12 @@ TEST(ForceGeneratedStudy, MeetsIssueAccuracyAgainstGeneratorTruth) {
   AnalyzeOptions o;
   o.progress = 0;
   const StudyResult r = AnalyzeStudy(g.out, o);
+  fs::create_directories(dir / "out");
+  WriteFileAtomic(dir / "out" / "index.html", "an earlier run's page");
+  WriteFileAtomic(dir / "out" / "run.yaml", "format: grasp-run/1\n");
   WriteStudyTables(r, dir / "out");
+  // The earlier page described the earlier tables: it goes with them (the report writes a new one).
+  EXPECT_FALSE(fs::exists(dir / "out" / "index.html"));
   ASSERT_EQ(r.trials.size(), 40u);
   std::vector<double> ei, et;
   int first = 0, pattern = 0, force_n = 0, force_ok = 0, lift = 0;

@@ -101,6 +101,7 @@ void CheckDisplacementTrial(const VideoTrialResult& r) {
   EXPECT_EQ(*r.frame_contact_index, kIndexOn);
   EXPECT_EQ(*r.frame_contact_thumb, kThumbOn);
   EXPECT_EQ(*r.frame_liftoff, kLift);
+  EXPECT_FALSE(r.contact_before_video);
   EXPECT_NEAR(*r.t_contact_thumb_video_s, kThumbOn / 30.0, 1e-3);
   const double first = std::hypot(2.0, 1.0) * 0.45, lift = std::hypot(1.5, -0.5) * 0.45,
                total = std::hypot(3.5, 0.5) * 0.45;

@@ -38,6 +38,7 @@ struct VideoTrialResult {
   std::string first_finger_video;
   std::optional<double> t_contact_index_video_s, t_contact_thumb_video_s, t_liftoff_video_s;
   std::optional<int> frame_contact_index, frame_contact_thumb, frame_liftoff;
+  bool contact_before_video = false;  ///< a contact LED lit in the first frame (LedEvents)
   // Object displacement (displacement and contact_force studies).
   std::optional<double> disp_first_mm, disp_lift_mm, disp_total_mm;
   // Finger motion (finger_motion studies).
