@@ -318,13 +318,10 @@ std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const 
   // one (as patterns.csv and first_force.csv: FORMATS.md names the file for every analysis).
   bool any_disp = false;
   for (const auto& t : r.trials) any_disp = any_disp || t.disp_first_mm || t.disp_lift_mm || t.disp_total_mm;
-  if (!any_disp) {
-    written.push_back(out_dir / "displacement.csv");
-    WriteDisplacementCsv(written.back(), Study{}, {});
-  } else {
-    Study st;
+  Study st;  // no trials when none has a displacement: the header only
+  std::vector<VideoTrialResult> v;
+  if (any_disp) {
     st.spec.object.mass_g = r.object_mass_g;
-    std::vector<VideoTrialResult> v;
     for (const auto& t : r.trials) {
       TrialSpec ts;
       ts.id = t.trial;
@@ -340,9 +337,9 @@ std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const 
       x.disp_total_mm = t.disp_total_mm;
       v.push_back(std::move(x));
     }
-    written.push_back(out_dir / "displacement.csv");
-    WriteDisplacementCsv(written.back(), st, v);
   }
+  written.push_back(out_dir / "displacement.csv");
+  WriteDisplacementCsv(written.back(), st, v);
 
   // run.yaml: what these results are of, for `grasp report` and `grasp merge`.
   YAML::Emitter y;

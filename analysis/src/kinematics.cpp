@@ -101,9 +101,9 @@ LedEvents CalcLedEvents(const LedTable& leds, int simultaneity_frames, std::opti
   };
   // The recording's first frame: given (the video's), else the LED table's first. An LED whose
   // rows start later (another tracker's table) was not seen lit "before the video".
-  int start = first_frame.value_or(std::numeric_limits<int>::max());
-  if (!first_frame)
-    for (int f : leds.frame) start = std::min(start, f);
+  const int start = first_frame          ? *first_frame
+                    : leds.frame.empty() ? 0
+                                         : *std::min_element(leds.frame.begin(), leds.frame.end());
   auto lit_at_start = [&](const std::string& name) {
     const auto it = by.find(name);
     return it != by.end() && !it->second.empty() && it->second.front().first <= start &&
@@ -116,19 +116,18 @@ LedEvents CalcLedEvents(const LedTable& leds, int simultaneity_frames, std::opti
   if (!e.thumb_before_video) e.thumb_frame = thumb_on;
   if (e.index_frame) e.index_s = time[*e.index_frame];
   if (e.thumb_frame) e.thumb_s = time[*e.thumb_frame];
+  // A finger that touched before the video is not known to be first, nor to touch with the other,
+  // unless the other lights later than the window (both censored light together: "").
   if (index_on && thumb_on) {
     const int d = *index_on - *thumb_on;
-    if (e.index_before_video && e.thumb_before_video)
-      e.first_finger = "";  // both touched before the video: which first is not known
-    else if (std::abs(d) <= simultaneity_frames)
-      e.first_finger =
-          e.index_before_video || e.thumb_before_video ? "" : "both";  // censored: could be either
-    else
+    if (std::abs(d) > simultaneity_frames)
       e.first_finger = d < 0 ? "index" : "thumb";
-  } else if (index_on) {
-    e.first_finger = e.index_before_video ? "" : "index";  // touched before the video: not known first
-  } else if (thumb_on) {
-    e.first_finger = e.thumb_before_video ? "" : "thumb";
+    else if (!e.index_before_video && !e.thumb_before_video)
+      e.first_finger = "both";
+  } else if (index_on && !e.index_before_video) {
+    e.first_finger = "index";
+  } else if (thumb_on && !e.thumb_before_video) {
+    e.first_finger = "thumb";
   }
   if (const auto it = by.find("object_table"); it != by.end() && (index_on || thumb_on)) {
     const int after = std::max(index_on.value_or(-1), thumb_on.value_or(-1));

@@ -193,11 +193,9 @@ fs::path ResolveInside(const fs::path& folder, const std::string& name, const st
 }
 
 namespace {
-// What stops `folder` from being an output folder, "" if nothing; `it` names the folder itself in
-// the message ("it" for the folder the user gave, its path for the folder of a file they gave).
-// Whether a file can be created in an existing folder, tried for real: access(W_OK) answers yes to
-// root everywhere (/proc, a read-only bind mount seen through a writable one), and a whole tune or
-// analyze ran before the write failed. errno says why not.
+// Whether a file can be created in an existing folder, tried for real (in place of access(W_OK),
+// which answers yes to root everywhere: /proc, a read-only bind mount seen through a writable one;
+// a whole tune or analyze ran before the write failed). errno says why not.
 bool CanCreateFileIn(const fs::path& folder) {
   const fs::path probe = folder / (".graspkit-probe." + std::to_string(::getpid()));
   const TempFileGuard guard(probe);
@@ -208,13 +206,15 @@ bool CanCreateFileIn(const fs::path& folder) {
   return true;
 }
 
+// What stops `folder` from being an output folder, "" if nothing; `it` names the folder itself in
+// the message ("it" for the folder the user gave, its path for the folder of a file they gave).
 std::string OutputFolderProblem(const fs::path& folder, const std::string& it) {
   std::error_code ec;
   const auto status = fs::status(folder, ec);
   if (fs::exists(status)) {
     if (!fs::is_directory(status))
       return it.empty() ? "exists and is not a folder" : it + " is a file, not a folder";
-    if (::access(folder.c_str(), W_OK | X_OK) != 0 || !CanCreateFileIn(folder))
+    if (!CanCreateFileIn(folder))
       return "cannot write into " + (it.empty() ? std::string("it") : it) + " (" + std::strerror(errno) + ")";
     return "";
   }
@@ -225,7 +225,7 @@ std::string OutputFolderProblem(const fs::path& folder, const std::string& it) {
   if (above.empty()) above = ".";
   if (!fs::exists(above, ec)) return "";  // nothing above exists: CreateOutputFolder says why
   if (!fs::is_directory(above, ec)) return above.string() + " is a file, not a folder";
-  if (::access(above.c_str(), W_OK | X_OK) != 0 || !CanCreateFileIn(above))
+  if (!CanCreateFileIn(above))
     return "cannot write into " + above.string() + " (" + std::strerror(errno) + ")";
   return "";
 }

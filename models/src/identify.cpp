@@ -790,18 +790,17 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
     const Eigen::MatrixXd P = Dp * B.transpose();
     const Eigen::MatrixXd Jt = Jd.leftCols(nfree) - Jd.rightCols(ncols - nfree) * P;
     Eigen::MatrixXd S = Eigen::MatrixXd::Zero(nfree, nfree);
+    const int lags = static_cast<int>(std::lround(options.hac_lag_s / su.dt));
     std::size_t row = 0;
     for (std::size_t l = 0; l < logs.size(); ++l) {
       const std::size_t n = logs[l].size();
       const int per = logs[l].has_force() ? 2 : 1;
-      Eigen::MatrixXd g(static_cast<Eigen::Index>(n), nfree);  // one score per sample
+      Eigen::MatrixXd g = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), nfree);  // one score per sample
       for (std::size_t k = 0; k < n; ++k) {
-        g.row(static_cast<Eigen::Index>(k)).setZero();
         for (int c = 0; c < per; ++c, ++row)
           g.row(static_cast<Eigen::Index>(k)) += resid[row] * Jt.row(static_cast<Eigen::Index>(row));
       }
       row += kZ;  // the continuity rows (zero: no next segment)
-      const int lags = static_cast<int>(std::lround(options.hac_lag_s / su.dt));
       S += g.transpose() * g;
       for (int lag = 1; lag <= lags && static_cast<std::size_t>(lag) < n; ++lag) {
         const double w = 1.0 - static_cast<double>(lag) / (lags + 1);

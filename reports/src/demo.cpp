@@ -58,9 +58,8 @@ namespace {
 
 const char* const kStageNames[] = {"human analysis", "identification", "tuning", "positioning", "grasp"};
 const char* const kDemoTitle = "graspkit demo: human data to a tuned, positioned grasp";
-// What each stage writes into --out (the folders whole): a stopped demo removes those of the stage
-// that failed and of the stages after it, so an earlier run's gains.yaml or grasp/ never stands
-// beside this run's page.
+// What each stage writes into --out (the folders whole). An earlier demo's go before the first
+// stage (RunDemo); a stage that fails has its own partial outputs removed with it.
 const std::vector<std::vector<const char*>> kStageOutputs = {
     {"analysis"}, {"finger_model.yaml", "identify"}, {"gains.yaml"}, {"positioning"}, {"grasp"}};
 
