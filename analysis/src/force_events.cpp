@@ -175,7 +175,8 @@ FingerContact DetectContact(std::span<const double> t, Channel& ch, double rate_
   // on a copy filtered at 4× the cut-off (the detection filter merges an impact with the grip
   // rise that follows it): walking from detection, the first slope maximum that is 3 σ above the
   // slope's noise (measured on the baseline window — filtered neighbours are correlated) and is
-  // then followed by a drop of max(20 % of it, 3 σ). The window ends two samples past it.
+  // then followed by a drop of max(20 % of it, 3 σ) (see below for spikes). The window ends two
+  // samples past it.
   const std::size_t limit = std::min(t.size(), *j + 1 + static_cast<std::size_t>(std::ceil(0.3 * rate_hz)));
   const std::span<const double> ys = ch.sharp;
   auto slope = [&](std::size_t i) { return ys[std::min(i + 1, t.size() - 1)] - ys[i - 1]; };
@@ -192,7 +193,19 @@ FingerContact DetectContact(std::span<const double> t, Channel& ch, double rate_
       best = sk;
       peak = k;
     } else if (best > tol && sk < best - std::max(0.2 * best, tol)) {
-      break;
+      // Unless it was a spike riding on the rise: the force fell back after the slope maximum and
+      // within 3 samples climbs steeper than it (a one-sample outlier disturbs the centred slopes
+      // two samples either side). A real rise's end (an impact settling, a hold before the grip)
+      // does not climb steeper at once. Without this, raw fda rec11/rec12 ended their fit at the
+      // spike and put τ 4–8 ms before the rise, where their registered copies (which differ only
+      // in the baseline window, so in `tol`) put it.
+      bool falls = false;
+      for (std::size_t m = peak + 1; m <= std::min(k + 1, t.size() - 1); ++m)
+        falls = falls || ys[m] < ys[m - 1];
+      bool resumes = false;
+      for (std::size_t m = k + 1; falls && m < std::min(limit, k + 4) && !resumes; ++m)
+        resumes = slope(m) > best;
+      if (!resumes) break;
     }
   }
   // End of the contact transient (for the pattern rule): the slope has fallen to half its peak.

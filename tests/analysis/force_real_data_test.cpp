@@ -68,9 +68,10 @@ void CheckStudy(const std::string& name) {
 // The registered records are the raw ones moved by a whole number of samples, less a constant
 // background (found here by matching: the residual is ~3e-4 N, the 12-bit quantum). The same
 // waveform must get the same onset whichever copy is read, up to what the differing leading
-// baseline changes in the noise estimate. Measured when written: 18 of 20 agree within 0.4 ms;
-// rec11 (4.2 ms) and rec12 (7.8 ms) have a flat stretch 1–3 σ above the background before the
-// rise, where the 1 σ band exit that bounds the fit moves with the baseline estimate.
+// baseline changes in the noise estimate. Measured: all 20 agree within 0.32 ms (median 0.00).
+// Before the fit window's end stepped over spikes on the rise (force_events.cpp), 18 did; raw
+// rec11 and rec12 were 4.3 and 7.8 ms early: their rise starts with a one-sample spike that ended
+// the window or not depending on the slope-noise estimate of the (differing) baseline window.
 TEST(ForceRealData, RawAndRegisteredCopiesGetTheSameOnsets) {
   const fs::path real = fs::path(GRASPKIT_SOURCE_DIR) / ".." / "shared" / "real";
   if (!fs::exists(real / "fda-pinch") || !fs::exists(real / "fda-pinch-registered"))
@@ -111,10 +112,10 @@ TEST(ForceRealData, RawAndRegisteredCopiesGetTheSameOnsets) {
     const double t_raw = *raw.trials[k].t_contact_index_s - la.t_s.front();
     const double t_reg = *reg.trials[k].t_contact_index_s - lb.t_s.front() + best_lag / lb.rate_hz;
     diffs_ms.push_back(1e3 * std::abs(t_raw - t_reg));
-    EXPECT_LT(diffs_ms.back(), 10.0);
+    EXPECT_LT(diffs_ms.back(), 0.6);
   }
   std::sort(diffs_ms.begin(), diffs_ms.end());
-  EXPECT_LT(diffs_ms[17], 0.5) << "fewer than 18 of 20 agree within 0.5 ms";
+  EXPECT_LT(diffs_ms[10], 0.05) << "the median disagreement is not ~0";
 }
 
 TEST(ForceRealData, FdaPinchRaw) { CheckStudy("fda-pinch"); }
