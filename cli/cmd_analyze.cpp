@@ -69,6 +69,13 @@ void setup_analyze(CLI::App& app) {
   sub->add_option("--band-k", f.band_k, "Noise band for back-tracking, in sigma (below --onset-k)")
       ->capture_default_str()
       ->check(AtLeast(0));
+  sub->add_option("--onset-powers", f.onset_powers,
+                  "Rise exponents p tried in the onset fit x = b + beta (t - tau)^p, best fit wins (1 to 4, "
+                  "comma-separated; 0.75,1.5,2 for slow squeezes)")
+      ->delimiter(',')
+      ->expected(1, 4)
+      ->capture_default_str()
+      ->check(Within(0.5, 4.0));
   sub->add_option("--min-duration-s", f.min_duration_s, "A contact must stay above threshold this long")
       ->capture_default_str()
       ->check(AtLeast(0));

@@ -121,5 +121,56 @@ TEST(ForceRealData, RawAndRegisteredCopiesGetTheSameOnsets) {
 TEST(ForceRealData, FdaPinchRaw) { CheckStudy("fda-pinch"); }
 TEST(ForceRealData, FdaPinchRegistered) { CheckStudy("fda-pinch-registered"); }
 
+// Onsets against marks made by eye, blind (the marker saw only the raw records, plotted ±40 ms
+// around the rise with a 2 ms grid, never this tool's output), rec01…rec20 in ms. Their own
+// confidence: high for rec02/05/10/16/17 (±1 ms), low for rec03/04/09/12 (two plausible
+// readings 5–11 ms apart: leaving the background, or the kink into the steep rise).
+// Measured, default exponents {0.75, 1.5}: median |error| 3.2 ms, mean +2.9 ms, worst 9.1 ms
+// (slow convex rises put late; 4.0 ms median before the fit window stepped over spikes on the
+// rise). With 2 added (--onset-powers 0.75,1.5,2, the README's advice for slow squeezes): 1.4 ms,
+// +0.6 ms, worst 5.7 ms (rec09, a ramping shelf before the steep rise).
+struct MarkScore {
+  double median_ms, mean_ms, worst_ms;
+};
+MarkScore ScoreAgainstMarks(const std::vector<double>& powers) {
+  const fs::path dir = fs::path(GRASPKIT_SOURCE_DIR) / ".." / "shared" / "real" / "fda-pinch";
+  const double by_eye_ms[20] = {28,  97, 33, 101, 51, 34, 62, 79, 91, 44,
+                                101, 47, 71, 54,  45, 42, 90, 30, 54, 80};
+  AnalyzeOptions o;
+  o.progress = 0;
+  o.force.onset_powers = powers;
+  const StudyResult r = AnalyzeStudy(dir, o);
+  EXPECT_EQ(r.trials.size(), 20u);
+  std::vector<double> abs_ms;
+  double sum_ms = 0;
+  for (std::size_t k = 0; k < std::min<std::size_t>(20, r.trials.size()); ++k) {
+    SCOPED_TRACE(r.trials[k].trial);
+    EXPECT_EQ(r.trials[k].trial, "rec" + std::string(k < 9 ? "0" : "") + std::to_string(k + 1));
+    if (!r.trials[k].t_contact_index_s) {
+      ADD_FAILURE() << "no onset";
+      continue;
+    }
+    const double e = 1e3 * *r.trials[k].t_contact_index_s - by_eye_ms[k];
+    abs_ms.push_back(std::abs(e));
+    sum_ms += e;
+  }
+  if (abs_ms.empty()) return {1e9, 1e9, 1e9};
+  return {Median(abs_ms), sum_ms / static_cast<double>(abs_ms.size()),
+          *std::max_element(abs_ms.begin(), abs_ms.end())};
+}
+
+TEST(ForceRealData, RawOnsetsLieWhereAPersonPutsThem) {
+  if (!fs::exists(fs::path(GRASPKIT_SOURCE_DIR) / ".." / "shared" / "real" / "fda-pinch"))
+    GTEST_SKIP() << "no ../shared/real/fda-pinch";
+  const MarkScore d = ScoreAgainstMarks({0.75, 1.5});
+  EXPECT_LT(d.median_ms, 3.5);
+  EXPECT_LT(d.worst_ms, 10.0);
+  EXPECT_LT(std::abs(d.mean_ms), 3.5);
+  const MarkScore s = ScoreAgainstMarks({0.75, 1.5, 2.0});
+  EXPECT_LT(s.median_ms, 2.0);
+  EXPECT_LT(s.worst_ms, 7.0);
+  EXPECT_LT(std::abs(s.mean_ms), 1.5) << "onsets biased against the marks";
+}
+
 }  // namespace
 }  // namespace graspkit::analysis

@@ -77,8 +77,13 @@ struct ForceAnalysisOptions {
   /// Candidate exponents of the rise after an onset, x = b + β (t − τ)^p, the best fit wins.
   /// 0.75: an impact — the pad's Hunt–Crossley force k δ^1.5 while the fingertip decelerates
   /// rises faster than linearly at first (the generator's contacts and most real taps); 1.5: a
-  /// soft pad pressed at a steady speed (F ∝ δ^1.5 ∝ (t − τ)^1.5). Both at once as a free
-  /// polynomial would trade that prior for variance.
+  /// soft pad pressed at a steady speed (F ∝ δ^1.5 ∝ (t − τ)^1.5). Several at once as a free
+  /// polynomial would trade that prior for variance. Adding 2 (a squeeze that speeds up; `grasp
+  /// analyze --onset-powers 0.75,1.5,2`) suits slow convex rises: on the 20 real fda pinch
+  /// records the median |error| against blind by-eye marks falls from 3.2 to 1.4 ms (worst 9.1 →
+  /// 5.7 ms), but on the human-model trials (ForceEvents tests) the p95 error grows from 9.8 to
+  /// 14 ms and the first finger is right in 97.0 % instead of 99.5 %: a drifting or noisy
+  /// baseline plus an impact is also fitted well by a late-curving parabola that starts early.
   std::vector<double> onset_powers{0.75, 1.5};
   /// Exponents of the load-cell sum's approach to zero before lift-off (mirror-image hinge).
   std::vector<double> liftoff_powers{1.0, 2.0};

@@ -1,0 +1,97 @@
+// `grasp analyze` options: out-of-range values are usage errors naming the option, and the onset
+// fit's exponents reach the analysis.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "run_grasp.hpp"
+#include "usage_errors.hpp"
+
+namespace {
+
+using graspkit::test::RunGrasp;
+using graspkit::test::Slurp;
+
+std::string ShippedStudy() {
+  std::string s = "'";
+  s.append(GRASPKIT_SOURCE_DIR).append("/datasets/contact_force'");
+  return s;
+}
+
+TEST(AnalyzeCli, OptionValuesOutOfRangeAreUsageErrorsNamingTheOption) {
+  const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_analyze_options";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string study = ShippedStudy();
+  std::string before = "analyze ";
+  before.append(study).append(" --no-video --no-report");
+  graspkit::test::ExpectUsageErrors(
+      before,
+      {
+          {"--onset-k 0", "--onset-k: Value 0 is not above 0"},
+          {"--onset-powers 0.2", "--onset-powers: Value 0.2 not in [0.5, 4]"},
+          {"--onset-powers 0.75,x", "--onset-powers: Value x is not a number"},
+          {"--onset-powers nan", "--onset-powers: Value nan is not a finite number"},
+          {"--onset-powers 1,1.5,2,3,4", "--onset-powers: At Most 4 required but received 5"},
+      },
+      "--out out", dir.string());
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  std::filesystem::remove_all(dir);
+}
+
+// Column `name` of trials.csv, row by row (no quoted cells in these columns).
+std::vector<std::string> Column(const std::string& csv, const std::string& name) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::istringstream h(line);
+  for (std::string cell; std::getline(h, cell, ',');) header.push_back(cell);
+  std::size_t col = header.size();
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) col = i;
+  std::vector<std::string> values;
+  while (std::getline(in, line)) {
+    std::istringstream r(line);
+    std::string cell;
+    for (std::size_t i = 0; i <= col && std::getline(r, cell, ','); ++i) {
+    }
+    values.push_back(cell);
+  }
+  return values;
+}
+
+// The shipped contacts pick exponent 0.75 or 1.5 (never 2: the same onsets with it), so giving
+// the defaults changes nothing and giving 3 alone moves every onset.
+TEST(AnalyzeCli, OnsetPowersReachTheOnsetFit) {
+  const auto dir = std::filesystem::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_analyze_powers";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string study = ShippedStudy();
+  int rc = -1;
+  for (const auto& [args, out] :
+       std::vector<std::pair<std::string, std::string>>{{"", "plain"},
+                                                        {"--onset-powers 0.75,1.5", "given"},
+                                                        {"--onset-powers 0.75,1.5,2", "two"},
+                                                        {"--onset-powers 3", "three"}}) {
+    std::string cmd = "analyze ";
+    cmd.append(study).append(" --no-video --no-report --jobs 2 ").append(args).append(" --out ").append(out);
+    const std::string said = RunGrasp(cmd, &rc, dir.string());
+    ASSERT_EQ(rc, 0) << args << ": " << said;
+  }
+  const auto plain = Column(Slurp(dir / "plain" / "trials.csv"), "t_contact_index_s");
+  ASSERT_EQ(plain.size(), 40u);
+  EXPECT_EQ(Column(Slurp(dir / "given" / "trials.csv"), "t_contact_index_s"), plain);
+  EXPECT_EQ(Column(Slurp(dir / "two" / "trials.csv"), "t_contact_index_s"), plain);
+  const auto three = Column(Slurp(dir / "three" / "trials.csv"), "t_contact_index_s");
+  ASSERT_EQ(three.size(), 40u);
+  int moved = 0;
+  for (std::size_t i = 0; i < 40; ++i) moved += std::abs(std::stod(three[i]) - std::stod(plain[i])) > 1e-4;
+  EXPECT_GE(moved, 30) << "--onset-powers 3 moved only " << moved << " of 40 index onsets";
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
