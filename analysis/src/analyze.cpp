@@ -46,6 +46,10 @@ TrialResult AnalyzeTrial(const StudySpec& study, const TrialSpec& trial, const A
   r.trial = trial.id;
   r.subject = trial.subject;
   r.condition = trial.condition;
+  if (!trial.load_error.empty()) {
+    r.status = OneLine(trial.load_error);
+    return r;
+  }
   try {
     if (trial.forces_csv) {
       if (!study.forces) throw InputError((study.folder / "study.yaml").string(), 0, "forces", "missing; needed to read forces.csv");

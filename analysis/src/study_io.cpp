@@ -528,7 +528,17 @@ Study LoadStudy(const fs::path& study) {
   Problems pr(true);
   Study s;
   s.spec = ParseStudyYaml(folder / "study.yaml", pr).spec;
-  for (const auto& d : TrialFolders(folder)) s.trials.push_back(ParseTrial(d, pr));
+  for (const auto& d : TrialFolders(folder)) {
+    try {
+      s.trials.push_back(ParseTrial(d, pr));
+    } catch (const std::exception& e) {  // one bad trial.yaml does not stop the batch
+      TrialSpec bad;
+      bad.folder = d;
+      bad.id = d.filename().string();
+      bad.load_error = e.what();
+      s.trials.push_back(std::move(bad));
+    }
+  }
   return s;
 }
 

@@ -243,6 +243,13 @@ std::vector<TrackedTrial> TrackStudy(const fs::path& folder, const fs::path& out
   if (with_video > 0) RequireVideoSupport();  // once, before the batch
   Progress bar("track", with_video, progress ? -1 : 0);
   for (const auto& t : study.trials) {
+    if (!t.load_error.empty()) {  // its trial.yaml could not be read: whether it has a video is unknown
+      TrackedTrial bad;
+      bad.trial = t.id;
+      bad.status = t.load_error;
+      res.push_back(bad);
+      continue;
+    }
     if (!t.video) continue;
     try {
       auto r = WriteTrack(TrackVideo(*t.video, study.spec, o), out / t.id, t.id);

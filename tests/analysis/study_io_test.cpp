@@ -241,12 +241,23 @@ TEST(ValidateStudy, EveryBadStudyProblemIsOneLineNamingFileLineAndField) {
       if (p.find(c.expected) != std::string::npos) found = true;
     }
     EXPECT_TRUE(found) << "no line contains: " << c.expected << "\nfirst: " << problems[0];
-    // LoadStudy throws the first of them (data-file problems show only when the data is read).
+    // LoadStudy throws the first study.yaml problem; a trial.yaml problem is carried by its trial
+    // (load_error), which then fails alone (data-file problems show only when the data is read).
     const std::string n = c.name;
     if (n != "many_problems" && n != "forces_missing_column" && n != "no_trials" && n != "no_data" &&
         n != "forces_without_section" && n != "markers_unknown_name" && n != "leds_missing_name" &&
         n != "short_record") {
-      EXPECT_THROW(LoadStudy(dir), InputError) << n;
+      try {
+        const Study s = LoadStudy(dir);
+        int carried = 0;
+        for (const auto& t : s.trials)
+          carried += !t.load_error.empty() &&
+                     std::find(problems.begin(), problems.end(), t.load_error) != problems.end();
+        EXPECT_GE(carried, 1) << n << ": loaded, and no trial carries one of the problems";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::find(problems.begin(), problems.end(), std::string(e.what())), problems.end())
+            << n << ": threw what validate did not say: " << e.what();
+      }
     }
   }
 }
@@ -343,12 +354,12 @@ TEST(ReadTrial, ADataFileThatCannotBeReadIsAProblemNotAnAbsentFile) {
         (d / "t4" / "video.avi").string() + ": is a folder, not a data file",
         (d / "t5" / "trial.yaml").string() + ": file not found or not a regular file"})
     EXPECT_NE(all.find(want + "\n"), std::string::npos) << want << " not in:\n" << all;
-  try {
-    LoadStudy(d);
-    FAIL() << "a folder named forces.csv accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), (d / "t1" / "forces.csv").string() + ": is a folder, not a data file");
-  }
+  // Loading, each trial carries its own problem (and the analysis fails it alone).
+  const Study s = LoadStudy(d);
+  ASSERT_EQ(s.trials.size(), 5u);
+  EXPECT_EQ(s.trials[0].load_error, (d / "t1" / "forces.csv").string() + ": is a folder, not a data file");
+  EXPECT_EQ(s.trials[4].load_error,
+            (d / "t5" / "trial.yaml").string() + ": file not found or not a regular file");
   fs::remove_all(d);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@ namespace {
 
 using graspkit::test::RunGrasp;
 using graspkit::test::Slurp;
+namespace fs = std::filesystem;
 
 std::string ShippedStudy() {
   std::string s = "'";
@@ -92,6 +94,54 @@ TEST(AnalyzeCli, OnsetPowersReachTheOnsetFit) {
   for (std::size_t i = 0; i < 40; ++i) moved += std::abs(std::stod(three[i]) - std::stod(plain[i])) > 1e-4;
   EXPECT_GE(moved, 30) << "--onset-powers 3 moved only " << moved << " of 40 index onsets";
   std::filesystem::remove_all(dir);
+}
+
+// Copies trials of a shipped study (with its study.yaml) into `to`.
+void CopyTrials(const std::string& study, const std::vector<std::string>& trials, const fs::path& to) {
+  const fs::path from = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / study;
+  fs::create_directories(to);
+  fs::copy_file(from / "study.yaml", to / "study.yaml");
+  for (const auto& t : trials) fs::copy(from / t, to / t, fs::copy_options::recursive);
+}
+
+// A trial whose trial.yaml (or a file it names) cannot be read fails alone, with its one-line
+// error as its status; the batch goes on and exits 1. Such a trial stopped `analyze` and `track`
+// with exit 3 and no tables at all.
+TEST(AnalyzeCli, ABadTrialYamlFailsItsTrialNotTheBatch) {
+  const auto dir = fs::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_analyze_bad_trial";
+  fs::remove_all(dir);
+  CopyTrials("contact_force", {"S1-01", "S1-02", "S2-01"}, dir / "cf");
+  { std::ofstream(dir / "cf" / "S1-01" / "trial.yaml", std::ios::app) << "subject: S9\n"; }
+  fs::remove(dir / "cf" / "S2-01" / "forces.csv");
+  fs::create_directory(dir / "cf" / "S2-01" / "forces.csv");
+  int rc = -1;
+  const std::string said = RunGrasp("analyze cf --no-report --out r", &rc, dir.string());
+  EXPECT_EQ(rc, 1) << said;
+  EXPECT_NE(said.find("grasp: trial S1-01: cf/S1-01/trial.yaml:4:1: subject: duplicate key (also line 2)\n"),
+            std::string::npos)
+      << said;
+  EXPECT_NE(said.find("grasp: trial S2-01: cf/S2-01/forces.csv: is a folder, not a data file\n"),
+            std::string::npos)
+      << said;
+  EXPECT_NE(said.find("3 trials of cf: 1 ok, 2 failed"), std::string::npos) << said;
+  const std::string trials = Slurp(dir / "r" / "trials.csv");
+  EXPECT_NE(trials.find("\nS1-01,,,cf/S1-01/trial.yaml:4:1: subject: duplicate key (also line 2),"),
+            std::string::npos)
+      << trials;
+  EXPECT_NE(trials.find("\nS1-02,S1,index,ok,"), std::string::npos) << trials;
+
+  CopyTrials("displacement", {"S1-01", "S1-02"}, dir / "d");
+  { std::ofstream(dir / "d" / "S1-01" / "trial.yaml") << "format: grasp-trial/2\n"; }
+  const std::string tracked = RunGrasp("track d --out t", &rc, dir.string());
+  EXPECT_EQ(rc, 1) << tracked;
+  EXPECT_NE(tracked.find("grasp: trial S1-01: d/S1-01/trial.yaml:1: format: expected grasp-trial/1, got "
+                         "'grasp-trial/2'"),
+            std::string::npos)
+      << tracked;
+  EXPECT_NE(tracked.find("tracked 1 of 2 videos"), std::string::npos) << tracked;
+  EXPECT_TRUE(fs::exists(dir / "t" / "S1-02" / "markers.csv"));
+  EXPECT_FALSE(fs::exists(dir / "t" / "S1-01"));
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -80,6 +80,9 @@ struct TrialSpec {
   std::vector<std::pair<std::string, std::string>> condition;  ///< in file order
   std::optional<std::filesystem::path> forces_csv, video, markers_csv, leds_csv;
   double video_offset_s = 0.0;  ///< time of video frame 0 on the force clock
+  /// Set by LoadStudy when trial.yaml or the files it names cannot be read (the one-line error):
+  /// the trial fails with it and the batch goes on past it.
+  std::string load_error;
 };
 
 struct Study {
