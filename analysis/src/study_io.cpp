@@ -357,6 +357,9 @@ TrialSpec ParseTrial(const fs::path& dir, Problems& pr, bool* names_files = null
       y.RequireMap(c, "condition");
       for (const auto& kv : c) {
         const std::string key = y.Printable(kv.first, "condition");
+        // It names a trials.csv column (a nameless one is refused by `report` and `merge`).
+        if (key.find_first_not_of(" \t") == std::string::npos)
+          y.Fail(kv.first, "condition", "a condition key must not be empty (it names a trials.csv column)");
         if (!kv.second.IsScalar())
           y.Fail(kv.second, "condition." + key, "expected a single value (text, number or true/false)");
         t.condition.emplace_back(key, y.Printable(kv.second, "condition." + key));

@@ -121,10 +121,28 @@ std::string FormatNumber(double v) {
   return std::string(buf, r.ptr);
 }
 
+namespace {
+
+// A cell as CSV text: quoted (quotes doubled) only when it holds a comma, quote or line break.
+std::string CsvCell(std::string_view s) {
+  if (s.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(s);
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += '"';
+    q += c;
+  }
+  q += '"';
+  return q;
+}
+
+}  // namespace
+
 CsvWriter::CsvWriter(std::vector<std::string> header) : ncols_(header.size()) {
+  // Header cells too: a condition key "a,b" (trial.yaml) made a trials.csv of one column more
+  // in the header than in its rows.
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (i) out_ += ',';
-    out_ += header[i];
+    out_ += CsvCell(header[i]);
   }
   out_ += '\n';
 }
@@ -154,17 +172,7 @@ CsvWriter& CsvWriter::Add(long long v) {
 }
 
 CsvWriter& CsvWriter::Add(std::string_view s) {
-  if (s.find_first_of(",\"\n\r") == std::string_view::npos) {
-    Cell(s);
-  } else {
-    std::string q = "\"";
-    for (char c : s) {
-      if (c == '"') q += '"';
-      q += c;
-    }
-    q += '"';
-    Cell(q);
-  }
+  Cell(CsvCell(s));
   return *this;
 }
 

@@ -382,6 +382,10 @@ TEST(ReadTrial, ControlCharactersInTextsAreRefused) {
             ":2: subject: control character (code 10) in the text; expected one printable line");
   EXPECT_EQ(error_of("condition: {speed: \"fast\\t\"}\n"),
             ":2: condition.speed: control character (code 9) in the text; expected one printable line");
+  // A condition key names a trials.csv column: none may be empty (commas and quotes are quoted).
+  EXPECT_EQ(error_of("condition: {\"\": 1}\n"),
+            ":2: condition: a condition key must not be empty (it names a trials.csv column)");
+  EXPECT_EQ(error_of("condition: {\"a,b\": 1, \"q\\\"x\": 2}\n"), "(read)");
   EXPECT_EQ(error_of("subject: \"S1,x\\\"y\"\n"), "(read)");
   EXPECT_EQ(ReadTrial(d / "t1").subject, "S1,x\"y");
   // A video offset beyond a day is no offset of one session's clocks (1e300 was taken).

@@ -144,4 +144,30 @@ TEST(AnalyzeCli, ABadTrialYamlFailsItsTrialNotTheBatch) {
   fs::remove_all(dir);
 }
 
+// Condition keys with a comma or a quote make quoted trials.csv header cells that `report` reads
+// back (the header was written unquoted: one column more than in its rows, and the run's own
+// report refused its trials.csv with exit 3).
+TEST(AnalyzeCli, ConditionKeysWithCommasAndQuotesRoundTrip) {
+  const auto dir = fs::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_analyze_keys";
+  fs::remove_all(dir);
+  CopyTrials("contact_force", {"S1-01", "S1-02"}, dir / "cf");
+  for (const char* t : {"S1-01", "S1-02"}) {
+    std::string yaml = Slurp(dir / "cf" / t / "trial.yaml");
+    const auto at = yaml.find("condition:");
+    ASSERT_NE(at, std::string::npos);
+    yaml = yaml.substr(0, at) + "condition: {\"a,b\": x, \"q\\\"x\": 2}\n" +
+           yaml.substr(yaml.find('\n', at) + 1);
+    std::ofstream(dir / "cf" / t / "trial.yaml") << yaml;
+  }
+  int rc = -1;
+  std::string said = RunGrasp("analyze cf --group-by a,b --out r", &rc, dir.string());
+  ASSERT_EQ(rc, 0) << said;
+  const std::string trials = Slurp(dir / "r" / "trials.csv");
+  EXPECT_EQ(trials.rfind("trial,subject,\"a,b\",\"q\"\"x\",status,", 0), 0u) << trials.substr(0, 120);
+  EXPECT_EQ(Slurp(dir / "r" / "first_finger_counts.csv").rfind("subject,\"a,b\",", 0), 0u);
+  said = RunGrasp("report r", &rc, dir.string());
+  EXPECT_EQ(rc, 0) << said;
+  fs::remove_all(dir);
+}
+
 }  // namespace

@@ -27,6 +27,10 @@ TEST(CsvWriter, QuotesOnlyWhenNeeded) {
   w.Row().Add(1).Add("x,y").Add(0.25);
   w.Row().Add("say \"hi\"").Empty().Add(2.0);
   EXPECT_EQ(w.str(), "a,b,c\n1,\"x,y\",0.25\n\"say \"\"hi\"\"\",,2\n");
+  // Header cells alike (condition keys from trial.yaml name trials.csv columns).
+  CsvWriter h({"trial", "a,b", "q\"x"});
+  h.Row().Add("t").Add(1).Add(2);
+  EXPECT_EQ(h.str(), "trial,\"a,b\",\"q\"\"x\"\nt,1,2\n");
 }
 
 TEST(WriteFileAtomic, LeavesNoTemporaryAndReplaces) {
