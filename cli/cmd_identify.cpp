@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <glog/logging.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -78,9 +79,17 @@ void setup_identify(CLI::App& app) {
     std::printf("%-16s %14s %12s %9s\n", "parameter", "value", "std", "rel std");
     for (const auto& e : r.estimates)
       if (e.fitted) std::printf("%-16s %14.6g %12.3g %8.3f%%\n", e.name.c_str(), e.value, e.std, 100 * e.std / e.value);
-    std::printf("fit: x %.2f %%, f %.2f %% over %zu samples (s^2 = %.3f)\n", r.x_percent, r.f_percent, r.samples, r.s2);
+    // A log without f_N has no force fit: "f -" rather than "f nan %".
+    auto pct = [](double v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.2f %%", v);
+      return std::isnan(v) ? std::string("-") : std::string(b);
+    };
+    std::printf("fit: x %.2f %%, f %s over %zu samples (s^2 = %.3f)\n", r.x_percent, pct(r.f_percent).c_str(),
+                r.samples, r.s2);
     if (!r.validation.empty())
-      std::printf("validation: x %.2f %%, f %.2f %%\n", r.validation_x_percent, r.validation_f_percent);
+      std::printf("validation: x %.2f %%, f %s\n", r.validation_x_percent,
+                  pct(r.validation_f_percent).c_str());
     std::printf("wrote %s\n", run.out.string().c_str());
   });
 }

@@ -51,6 +51,13 @@ GripperLog ParseGripperLog(std::string_view text, const std::string& name) {
     if (header.empty()) {
       for (std::size_t c = 0; c < cells.size(); ++c) {
         const std::string h(Trim(cells[c]));
+        // A repeated name was taken twice, the later column winning: `t_s,u_V,x_mm,x_mm` fitted
+        // the force as the position.
+        const auto seen = std::find(header.begin(), header.end(), h);
+        if (!h.empty() && seen != header.end())
+          throw InputError(name, line_no, h,
+                           "duplicate column (also column " + std::to_string(seen - header.begin() + 1) + ")",
+                           cell_col[c]);
         header.push_back(h);
         const int ci = static_cast<int>(c);
         if (h == "t_s") col_t = ci;

@@ -12,6 +12,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <numeric>
@@ -422,7 +423,7 @@ FingerModelFile IdentifyResult::ToModelFile() const {
     if (!fitted) m.fixed.push_back(n);
   }
   m.fit["x_percent"] = x_percent;
-  m.fit["f_percent"] = f_percent;
+  if (!std::isnan(f_percent)) m.fit["f_percent"] = f_percent;  // no f_N column: no force fit
   m.fit["samples"] = static_cast<double>(samples);
   m.fit["s2"] = s2;
   if (!std::isnan(validation_x_percent)) m.fit["validation_x_percent"] = validation_x_percent;
@@ -919,6 +920,17 @@ IdentifyResult RunIdentify(const IdentifyRun& run) {
     prior_file = LoadFingerModel(run.prior_model);
     opt.prior = prior_file.params;
   }
+  // One recording given twice (as two fit logs, or to fit and to validate) counted its samples
+  // twice: the std fell by √2, or the validation scored the fit on its own data.
+  std::vector<std::filesystem::path> all = run.logs;
+  all.insert(all.end(), run.validate.begin(), run.validate.end());
+  for (std::size_t i = 0; i < all.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      std::error_code ec;
+      if (std::filesystem::equivalent(all[i], all[j], ec))
+        throw InputError(all[i].string(), 0, i < run.logs.size() ? "logs" : "--validate",
+                         "is the log " + all[j].string() + " again; give each recording once");
+    }
   std::vector<GripperLog> logs, val;
   for (const auto& p : run.logs) logs.push_back(ReadGripperLog(p));
   for (const auto& p : run.validate) val.push_back(ReadGripperLog(p));

@@ -21,6 +21,39 @@ fs::path Tmp() {
   fs::create_directories(d);
   return d;
 }
+// One recording given twice counted its samples twice (std smaller by √2), or validated the fit
+// on its own data; a log without f_N printed "f nan %" and wrote `f_percent: .nan`.
+TEST(GraspIdentify, ALogGivenTwiceIsRefusedAndNoForceMeansNoForceFit) {
+  const fs::path d = Tmp();
+  int rc = -1;
+  std::string out =
+      RunIdentifyCli(kData + "chirp.csv " + kData + "chirp.csv --out " + (d / "m.yaml").string(), &rc);
+  EXPECT_EQ(rc, 3) << out;
+  EXPECT_NE(out.find("chirp.csv: logs: is the log " + kData + "chirp.csv again; give each recording once"),
+            std::string::npos)
+      << out;
+  out = RunIdentifyCli(kData + "chirp.csv --validate " + kData + "chirp.csv --out " + (d / "m.yaml").string(),
+                       &rc);
+  EXPECT_EQ(rc, 3) << out;
+  EXPECT_NE(out.find("chirp.csv: --validate: is the log "), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(d / "m.yaml"));
+  // Positions only: the x fit, no force fit.
+  {
+    std::ifstream in(kData + "chirp.csv");
+    std::ofstream o(d / "x_only.csv");
+    for (std::string line; std::getline(in, line);) o << line.substr(0, line.rfind(',')) << "\n";
+  }
+  out = RunIdentifyCli((d / "x_only.csv").string() + " --out " + (d / "m.yaml").string(), &rc);
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("fit: x 99."), std::string::npos) << out;
+  EXPECT_NE(out.find(" %, f - over 2500 samples"), std::string::npos) << out;
+  std::ifstream m(d / "m.yaml");
+  const std::string model((std::istreambuf_iterator<char>(m)), {});
+  EXPECT_EQ(model.find("f_percent"), std::string::npos) << model;
+  EXPECT_EQ(model.find(".nan"), std::string::npos) << model;
+  fs::remove_all(d);
+}
+
 }  // namespace
 
 TEST(GraspIdentify, FitsShippedLogsWritesModelAndPlots) {

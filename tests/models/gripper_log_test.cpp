@@ -112,3 +112,11 @@ TEST(GripperLog, RefusesMagnitudesNoGripperReaches) {
   const InputError e = Catch([&] { ParseGripperLog(s, "a.csv"); });
   EXPECT_EQ(std::string(e.what()), "a.csv:7:10: u_V: |value| above 1000 V: 1e+300");
 }
+
+// A repeated column name: the later column was taken (`t_s,u_V,x_mm,x_mm` fitted the force as x).
+TEST(GripperLog, RefusesADuplicateColumn) {
+  const InputError e = Catch([] { ParseGripperLog(Log(60, "t_s,u_V,x_mm,x_mm"), "a.csv"); });
+  EXPECT_EQ(e.line(), 1u);
+  EXPECT_EQ(e.field(), "x_mm");
+  EXPECT_STREQ(e.what(), "a.csv:1:14: x_mm: duplicate column (also column 3)");
+}
