@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -723,7 +725,8 @@ bool StudyGeneratorOptions::Validate(std::string* why) const {
 namespace {
 // Writes the study into o.out (created; an existing generated study there is overwritten in
 // place, trial by trial).
-GenerateStudyResult GenerateInto(const StudyGeneratorOptions& o, std::chrono::steady_clock::time_point t0) {
+GenerateStudyResult GenerateInto(const StudyGeneratorOptions& o, std::chrono::steady_clock::time_point t0,
+                                 const DeferredStop& stop) {
   CreateOutputFolder(o.out, "out");
   // Trials run in parallel; OpenCV's own thread pool inside blur/colour conversion only adds
   // waiting on a loaded machine. Restored on exit.
@@ -761,6 +764,7 @@ GenerateStudyResult GenerateInto(const StudyGeneratorOptions& o, std::chrono::st
   std::unique_ptr<tbb::global_control> limit;
   if (o.threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
   tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
+    if (stop.requested()) return;  // the trials under way finish; no new one starts
     const Job& job = jobs[j];
     const fs::path dir = o.out / job.id;
     fs::create_directories(dir);
@@ -781,23 +785,83 @@ GenerateStudyResult GenerateInto(const StudyGeneratorOptions& o, std::chrono::st
 }
 }  // namespace
 
+namespace {
+
+// `<target>.generating.<pid>` folders of runs that ended without cleaning up (SIGKILL, a crash):
+// generated content only, never a user's, removed once their process is gone.
+void RemoveStaleGeneratingFolders(const fs::path& target) {
+  const std::string prefix = target.filename().string() + ".generating.";
+  std::error_code ec;
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string pid_text = name.substr(prefix.size());
+    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos ||
+        pid_text.size() > 9)
+      continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
+    if (pid == ::getpid() || !(::kill(pid, 0) == -1 && errno == ESRCH)) continue;
+    std::error_code rm;
+    fs::remove_all(it->path(), rm);
+  }
+}
+
+// Removes what a run wrote into `folder`: the folder if the run created it, else its entries.
+void RemoveRunOutput(const fs::path& folder, bool created) {
+  std::error_code ec;
+  if (created) {
+    fs::remove_all(folder, ec);
+    return;
+  }
+  std::vector<fs::path> entries;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+    entries.push_back(it->path());
+  for (const auto& e : entries) fs::remove_all(e, ec);
+}
+
+}  // namespace
+
 GenerateStudyResult GenerateStudy(const StudyGeneratorOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   std::string why;
   if (!o.Validate(&why)) throw InputError("grasp generate", why);
   CheckOutputFolder(o.out, "out");
-  if (!fs::exists(o.out) || fs::is_empty(o.out)) return GenerateInto(o, t0);
+  fs::path target = o.out.lexically_normal();
+  if (!target.has_filename()) target = target.parent_path();
+  RemoveStaleGeneratingFolders(target);
+  // A stop (Ctrl-C, kill) lets the trials under way finish, removes the unfinished study and ends
+  // the run by its signal: a stopped run left a partial study (16 of 100 trials, which `validate`
+  // and `analyze` took for a whole one) or a `.generating.<pid>` folder beside it.
+  DeferredStop stop;
+  if (!fs::exists(o.out) || fs::is_empty(o.out)) {
+    const bool created = !fs::exists(o.out);
+    GenerateStudyResult r;
+    try {
+      r = GenerateInto(o, t0, stop);
+    } catch (...) {  // nothing half-written
+      RemoveRunOutput(o.out, created);
+      throw;
+    }
+    if (stop.requested()) {
+      RemoveRunOutput(o.out, created);
+      stop.Die();
+    }
+    return r;
+  }
   if (!fs::exists(o.out / "study.yaml") ||
       ReadFile(o.out / "study.yaml").find("generated_by:") == std::string::npos)
     throw InputError(
         o.out.string(),
         "out: folder exists, is not empty and is not a generated study (refusing to write into it)");
-  if (!o.only_trials.empty()) return GenerateInto(o, t0);  // a subset goes into the study in place
+  if (!o.only_trials.empty()) {  // a subset goes into the study in place, each trial whole
+    GenerateStudyResult r = GenerateInto(o, t0, stop);
+    if (stop.requested()) stop.Die();
+    return r;
+  }
   // Regenerating a whole study replaces it: the new one is written beside it and swapped in at
   // the end, so no trial of the old run is left behind (a smaller run kept the old trial folders
   // next to the new ones, with other truths) and a failure leaves the old study as it was.
-  fs::path target = o.out.lexically_normal();
-  if (!target.has_filename()) target = target.parent_path();
   const std::string tag = "." + std::to_string(::getpid());
   StudyGeneratorOptions fresh = o;
   fresh.out = target.parent_path() / (target.filename().string() + ".generating" + tag);
@@ -810,7 +874,12 @@ GenerateStudyResult GenerateStudy(const StudyGeneratorOptions& o) {
     }
   } cleanup{fresh.out};
   fs::remove_all(fresh.out);
-  GenerateStudyResult result = GenerateInto(fresh, t0);
+  GenerateStudyResult result = GenerateInto(fresh, t0, stop);
+  if (stop.requested()) {  // the old study stays as it was
+    std::error_code ec;
+    fs::remove_all(fresh.out, ec);
+    stop.Die();
+  }
   std::error_code ec;
   fs::rename(target, old, ec);
   if (ec) throw InputError(target.string(), 0, "out", "cannot move the old study aside: " + ec.message());

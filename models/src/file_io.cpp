@@ -11,6 +11,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -80,6 +81,34 @@ void RemoveTemporariesOnSignal() {
   sa.sa_handler = UnlinkTemporariesAndDie;
   sigemptyset(&sa.sa_mask);
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &sa, nullptr);
+}
+
+namespace {
+std::atomic<int> g_stop_signal{0};
+constexpr int kStopSignals[3] = {SIGINT, SIGTERM, SIGHUP};
+extern "C" void RecordStop(int sig) { g_stop_signal.store(sig); }
+}  // namespace
+
+DeferredStop::DeferredStop() {
+  g_stop_signal.store(0);
+  struct sigaction sa {};
+  sa.sa_handler = RecordStop;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  for (int i = 0; i < 3; ++i) ::sigaction(kStopSignals[i], &sa, &old_[i]);
+}
+
+DeferredStop::~DeferredStop() {
+  for (int i = 0; i < 3; ++i) ::sigaction(kStopSignals[i], &old_[i], nullptr);
+}
+
+bool DeferredStop::requested() const { return g_stop_signal.load() != 0; }
+
+void DeferredStop::Die() {
+  const int sig = g_stop_signal.load();
+  for (int i = 0; i < 3; ++i) ::sigaction(kStopSignals[i], &old_[i], nullptr);
+  ::raise(sig != 0 ? sig : SIGTERM);
+  std::_Exit(128 + (sig != 0 ? sig : SIGTERM));  // a handler that returned (none of ours does)
 }
 
 void WriteFileAtomic(const fs::path& path, std::string_view content) {

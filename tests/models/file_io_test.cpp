@@ -201,3 +201,50 @@ TEST(TempFileGuard, ASignalRemovesTheGuardedTemporaryAndEndsTheProcess) {
   }
   fs::remove_all(dir);
 }
+
+// Under a DeferredStop a signal only sets the flag: the process goes on (here: writes a file to
+// show it did), then Die() ends it by that signal through the earlier handlers (the guarded
+// temporary goes). Once the DeferredStop is gone, a signal acts at once again.
+TEST(DeferredStop, ASignalIsRecordedAndDieEndsByIt) {
+  const fs::path dir = fs::temp_directory_path() / ("graspkit_deferred_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path guarded = dir / "study.tmp.1", noticed = dir / "noticed";
+  for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
+    fs::remove(noticed);
+    WriteFileAtomic(guarded, "x");
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      RemoveTemporariesOnSignal();
+      const TempFileGuard g(guarded);
+      DeferredStop stop;
+      if (stop.requested()) ::_exit(3);
+      ::raise(sig);
+      if (!stop.requested()) ::_exit(4);
+      WriteFileAtomic(noticed, "went on");
+      stop.Die();
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status)) << sig << " exit " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    EXPECT_EQ(WTERMSIG(status), sig);
+    EXPECT_TRUE(fs::exists(noticed)) << sig;
+    EXPECT_FALSE(fs::exists(guarded)) << sig;
+  }
+  fs::remove(noticed);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    RemoveTemporariesOnSignal();
+    { const DeferredStop stop; }
+    ::raise(SIGTERM);
+    WriteFileAtomic(noticed, "went on");
+    ::_exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+  EXPECT_FALSE(fs::exists(noticed));
+  fs::remove_all(dir);
+}

@@ -1,6 +1,8 @@
 #pragma once
 // Small, shared file utilities: atomic writes (temp file + rename, so nothing is ever
 // half-written), bounded reads, and a CSV writer with round-trip-exact numbers.
+#include <signal.h>
+
 #include <cstddef>
 #include <filesystem>
 #include <initializer_list>
@@ -39,6 +41,26 @@ class TempFileGuard {
 /// Installs the handlers of SIGINT, SIGTERM and SIGHUP that unlink the guarded temporaries and
 /// then end the process by the same signal (its default action). `grasp` calls it first thing.
 void RemoveTemporariesOnSignal();
+
+/// While it lives, SIGINT, SIGTERM and SIGHUP only record that a stop was asked for, so a long
+/// job writing a folder of files can finish the files it is on, remove the unfinished folder and
+/// then end by that signal (Die) — a folder tree cannot be removed from a signal handler. The
+/// earlier handlers come back when it goes. One at a time (not nested).
+class DeferredStop {
+ public:
+  DeferredStop();
+  ~DeferredStop();
+  DeferredStop(const DeferredStop&) = delete;
+  DeferredStop& operator=(const DeferredStop&) = delete;
+  /// A stop was asked for (async-signal-safe flag; any thread may poll it).
+  bool requested() const;
+  /// Puts the earlier handlers back and raises the signal that asked for the stop (with
+  /// RemoveTemporariesOnSignal's handlers: temporaries unlinked, the process ends by the signal).
+  [[noreturn]] void Die();
+
+ private:
+  struct sigaction old_[3];
+};
 
 /// Checks, before any work and without creating anything, that `folder` can be an output folder:
 /// it is a folder or does not exist yet, and the nearest existing folder above it is a folder we
