@@ -217,7 +217,7 @@ SimulateRun RunSimulate(const SimulateRequest& req) {
   if (req.sweep.empty()) entries.push_back({scenario.name, scenario, gains, {}});
   else entries = LoadSweep(req.sweep, scenario, gains);
 
-  CheckOutputFolder(req.out, "out");  // before the simulations, not after them
+  CheckOutputFolder(req.out, "--out");  // before the simulations, not after them
   {
     std::vector<std::string> names = {"metrics.csv"};
     if (req.sweep.empty()) {
@@ -225,14 +225,14 @@ SimulateRun RunSimulate(const SimulateRequest& req) {
     } else {
       for (const auto& e : entries) names.push_back(e.name + "/");
       for (const auto& e : entries) {
-        CheckOutputNames(req.out / e.name, {"timeseries.csv", "events.csv"}, "out");
+        CheckOutputNames(req.out / e.name, {"timeseries.csv", "events.csv"}, "--out");
       }
     }
-    CheckOutputNames(req.out, names, "out");
+    CheckOutputNames(req.out, names, "--out");
   }
   SimulateRun run;
   run.results = RunSweep(model, entries, req.options, req.jobs, !req.sweep.empty());
-  CreateOutputFolder(req.out, "out");
+  CreateOutputFolder(req.out, "--out");
   // The folder holds this run's results only: an earlier run's time series go first, at the top
   // and in each sweep entry's folder (a sweep entry that now fails kept its earlier timeseries.csv;
   // a single run after a sweep kept the sweep's folders). Only our files go; a folder left empty too.

@@ -9,7 +9,7 @@
 namespace graspkit::control {
 
 TuneRun RunTune(const TuneRequest& rq) {
-  CheckOutputFile(rq.out, "out");  // before the tuning, not after it
+  CheckOutputFile(rq.out, "--out");  // before the tuning, not after it
   TuneRun run;
   models::FingerModelFile model_file;
   if (!rq.model.empty()) model_file = models::LoadFingerModel(rq.model);

@@ -217,7 +217,7 @@ void CheckGripperFolder(const std::filesystem::path& out) {
 
 std::vector<std::filesystem::path> GenerateGripperLogs(const GripperLogOptions& options) {
   if (options.out.empty()) throw std::invalid_argument("gripper logs: no output folder");
-  CheckOutputFolder(options.out, "out");
+  CheckOutputFolder(options.out, "--out");
   CheckGripperFolder(options.out);
   if (!(options.noise_scale >= 0) || !std::isfinite(options.noise_scale))
     throw std::invalid_argument("gripper logs: noise_scale must be >= 0");

@@ -711,7 +711,7 @@ bool StudyGeneratorOptions::Validate(std::string* why) const {
                 experiment + "'");
   if (subjects < 0 || subjects > 99) return fail("subjects: expected 1..99 (0 = the thesis design)");
   if (trials < 0 || trials > 999) return fail("trials: expected 1..999 per subject (0 = one per condition cell)");
-  if (out.empty()) return fail("out: an output folder is required");
+  if (out.empty()) return fail("--out: an output folder is required");
   if (!(fps >= 5 && fps <= 240)) return fail("fps: expected 5..240");
   if (!(noise_scale >= 0 && noise_scale <= 20)) return fail("noise_scale: expected 0..20");
   if (!IsOneOf(VideoCodecNames(), codec))
@@ -727,7 +727,7 @@ namespace {
 // place, trial by trial).
 GenerateStudyResult GenerateInto(const StudyGeneratorOptions& o, std::chrono::steady_clock::time_point t0,
                                  const DeferredStop& stop) {
-  CreateOutputFolder(o.out, "out");
+  CreateOutputFolder(o.out, "--out");
   // Trials run in parallel; OpenCV's own thread pool inside blur/colour conversion only adds
   // waiting on a loaded machine. Restored on exit.
   struct CvThreads {
@@ -826,7 +826,7 @@ GenerateStudyResult GenerateStudy(const StudyGeneratorOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   std::string why;
   if (!o.Validate(&why)) throw InputError("grasp generate", why);
-  CheckOutputFolder(o.out, "out");
+  CheckOutputFolder(o.out, "--out");
   fs::path target = o.out.lexically_normal();
   if (!target.has_filename()) target = target.parent_path();
   RemoveStaleGeneratingFolders(target);
@@ -853,7 +853,7 @@ GenerateStudyResult GenerateStudy(const StudyGeneratorOptions& o) {
       ReadFile(o.out / "study.yaml").find("generated_by:") == std::string::npos)
     throw InputError(
         o.out.string(),
-        "out: folder exists, is not empty and is not a generated study (refusing to write into it)");
+        "--out: folder exists, is not empty and is not a generated study (refusing to write into it)");
   if (!o.only_trials.empty()) {  // a subset goes into the study in place, each trial whole
     GenerateStudyResult r = GenerateInto(o, t0, stop);
     if (stop.requested()) stop.Die();
@@ -882,12 +882,12 @@ GenerateStudyResult GenerateStudy(const StudyGeneratorOptions& o) {
   }
   std::error_code ec;
   fs::rename(target, old, ec);
-  if (ec) throw InputError(target.string(), 0, "out", "cannot move the old study aside: " + ec.message());
+  if (ec) throw InputError(target.string(), 0, "--out", "cannot move the old study aside: " + ec.message());
   fs::rename(fresh.out, target, ec);
   if (ec) {
     std::error_code back;
     fs::rename(old, target, back);
-    throw InputError(target.string(), 0, "out", "cannot move the new study into place: " + ec.message());
+    throw InputError(target.string(), 0, "--out", "cannot move the new study into place: " + ec.message());
   }
   cleanup.path = old;  // the old study goes; the new one is in place
   result.folder = o.out;

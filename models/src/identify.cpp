@@ -912,7 +912,7 @@ IdentifyResult IdentifyFinger(const std::vector<GripperLog>& logs, const Identif
 IdentifyResult RunIdentify(const IdentifyRun& run) {
   if (run.logs.empty()) throw InputError("identify", "no log given");
   if (run.out.empty()) throw InputError("identify", "--out is required");
-  CheckOutputFile(run.out, "out");  // before the fit, not after it
+  CheckOutputFile(run.out, "--out");  // before the fit, not after it
   if (!run.plot_dir.empty()) CheckOutputFolder(run.plot_dir, "plot");
   IdentifyOptions opt = run.options;
   FingerModelFile prior_file;

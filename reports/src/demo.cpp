@@ -261,18 +261,18 @@ DemoResult RunDemo(const DemoOptions& o) {
         const std::string name = e.path().filename().string();
         if (!IsDemoOutputName(name))
           throw InputError(
-              o.out.string(), 0, "out",
+              o.out.string(), 0, "--out",
               "holds '" + name +
                   "', which a demo does not write: give a new or empty folder, or an earlier demo's");
       }
       if (!IsDemoPage(page_path))
         throw InputError(
-            o.out.string(), 0, "out",
+            o.out.string(), 0, "--out",
             "holds no demo page (index.html written by grasp demo): give a new or empty folder, or "
             "an earlier demo's");
     }
   }
-  CreateOutputFolder(o.out, "out");
+  CreateOutputFolder(o.out, "--out");
   res.page = page_path;
   std::error_code ec;
   // An earlier demo's outputs (and temporaries a SIGKILL left) go first, and the page says the

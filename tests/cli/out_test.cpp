@@ -88,7 +88,8 @@ TEST(OutCli, AFolderWhereAnOutputFileGoesIsRefusedBeforeAnyWork) {
             "grasp: r/index.html: --out: is a folder, not a file: the command writes its file there; move it "
             "away"},
            {"simulate --no-figures --out r", "r/metrics.csv",
-            "grasp: r/metrics.csv: out: is a folder, not a file: the command writes its file there; move it "
+            "grasp: r/metrics.csv: --out: is a folder, not a file: the command writes its file there; move "
+            "it "
             "away"},
            {"report r", "r/index.html",
             "grasp: r/index.html: RESULTS_DIR: is a folder, not a file: the command writes its file there; "

@@ -503,7 +503,7 @@ TEST(GraspDemoGolden, AFolderHoldingOtherFilesIsRefusedUntouched) {
   int rc = -1;
   std::string said = graspkit::test::RunGrasp("demo --out " + out.string(), &rc);
   EXPECT_EQ(rc, 3) << said;
-  EXPECT_NE(said.find(out.string() + ": out: holds 'thesis.tex', which a demo does not write"),
+  EXPECT_NE(said.find(out.string() + ": --out: holds 'thesis.tex', which a demo does not write"),
             std::string::npos)
       << said;
   EXPECT_EQ(Slurp(out / "analysis" / "mine.txt"), "a user's own analysis\n");
@@ -513,7 +513,7 @@ TEST(GraspDemoGolden, AFolderHoldingOtherFilesIsRefusedUntouched) {
   std::ofstream(out / "gains.yaml") << "my gains\n";
   said = graspkit::test::RunGrasp("demo --out " + out.string(), &rc);
   EXPECT_EQ(rc, 3) << said;
-  EXPECT_NE(said.find(out.string() + ": out: holds no demo page"), std::string::npos) << said;
+  EXPECT_NE(said.find(out.string() + ": --out: holds no demo page"), std::string::npos) << said;
   EXPECT_EQ(Slurp(out / "analysis" / "mine.txt"), "a user's own analysis\n");
   EXPECT_EQ(Slurp(out / "gains.yaml"), "my gains\n");
   fs::remove_all(out);

@@ -432,7 +432,7 @@ void WriteMoveTrace(const std::filesystem::path& path, const PositioningResult& 
 }
 
 PositionJobResult RunPositionJob(const PositionJob& job) {
-  if (job.out.empty()) throw InputError("position", 0, "out", "an output folder is required");
+  if (job.out.empty()) throw InputError("position", 0, "--out", "an output folder is required");
   if (!job.space.empty() && !IsOneOf(PositionSpaceNames(), job.space))
     throw InputError(
         "position", 0, "space",
@@ -469,7 +469,7 @@ PositionJobResult RunPositionJob(const PositionJob& job) {
     CheckIbvsFits(task, job.target.empty() ? DefaultTarget(task) : ParseTargetKind(job.target),
                   job.target.empty());
   }
-  CheckOutputFolder(job.out, "out");  // before the runs, not after them
+  CheckOutputFolder(job.out, "--out");  // before the runs, not after them
   PositionJobResult out;
   if (!job.experiment.empty()) {
     const auto& all = Experiments();
