@@ -9,6 +9,8 @@
 #include "graspkit/analysis/human_targets.hpp"
 #include "graspkit/control/tune_run.hpp"
 #include "graspkit/models/file_io.hpp"
+#include "graspkit/models/yaml_io.hpp"
+#include "graspkit/world/servo/tasks.hpp"
 
 namespace graspkit::cli {
 namespace {
@@ -56,6 +58,11 @@ void setup_tune(CLI::App& app) {
     CheckOutputFile(r->out, "--out");
     // `--out` = the --model it read replaced the finger model with gains.
     CheckOutputApartFromInputs(r->out, {r->model, r->human, r->scenarios, r->start_gains}, "--out");
+    // The starting file's positioning section is carried into the output as it stands: checked
+    // here, before the tuning, by the module that reads it (an invalid one was copied, exit 0,
+    // and `position` then refused the tuned file).
+    if (!r->start_gains.empty() && LoadYamlFile(r->start_gains)["positioning"])
+      world::LoadPositioningSettings(r->start_gains);
     control::TuneRequest rq = *r;
     if (!rq.human.empty())
       rq.human_hold_N = analysis::ReadHumanFirstContactForceN(rq.human, &rq.human_source);

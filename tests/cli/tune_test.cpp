@@ -101,6 +101,17 @@ TEST(TuneCli, RefusesASetItCannotDraw) {
   EXPECT_EQ(rc, 3) << said;
   EXPECT_NE(said.find("scenarios.yaml:5: object.mass_g: must be finite and > 0, got -1\n"), std::string::npos)
       << said;
+  // A starting file whose positioning section `position` would refuse is refused before the
+  // tuning (it was copied into the tuned gains.yaml, exit 0).
+  const auto dir = std::filesystem::temp_directory_path() / "graspkit_cli_tune_badpos";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "start.yaml")
+      << "format: grasp-gains/1\npositioning:\n  servo: {switch_cost_fraction: 7}\n";
+  said = graspkit::test::RunGrasp("tune --gains start.yaml --budget 21 --out tuned.yaml", &rc, dir.string());
+  EXPECT_EQ(rc, 3) << said;
+  EXPECT_EQ(said, "grasp: start.yaml:3: positioning.servo.switch_cost_fraction: must be in (0, 1)\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "tuned.yaml"));
+  std::filesystem::remove_all(dir);
 }
 
 // Options that could not be used were taken without a word: --count and --max-offset with

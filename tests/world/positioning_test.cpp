@@ -362,6 +362,21 @@ TEST(Settings, GainsSectionIsReadWithFileAndLineInErrors) {
   ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  centering_gain: .nan\n"), "centering_gain");
   ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  simplex: B\n"),
                        "positioning.simplex: expected a mapping");
+  // Taken in silence before: a misspelt key (the default ran), 0 where the range says otherwise
+  // (read as "absent"), and a servo value the run refused later with exit 1 and no file.
+  ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  max_movez: 3\n"),
+                       "positioning.max_movez: unknown setting (expected centering_gain, max_moves, "
+                       "handoff_tolerance_mm, simplex or servo)");
+  ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  simplex: {method: S, reflexion: 1}\n"),
+                       "positioning.simplex.reflexion: unknown setting");
+  ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  max_moves: 0\n"),
+                       "positioning.max_moves: must be >= 1");
+  ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  centering_gain: 0\n"),
+                       "positioning.centering_gain: must be in (0, 1.5]");
+  ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  servo: {switch_cost_fraction: 7}\n"),
+                       "positioning.servo.switch_cost_fraction: must be in (0, 1)");
+  ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  servo: {gain: 2}\n"),
+                       "positioning.servo.gain: must be in (0, 1.5]");
 }
 
 // An API caller's unknown name says which option and lists the names (the messages began with

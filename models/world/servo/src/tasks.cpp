@@ -364,18 +364,38 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
   if (!pos.IsMap())
     throw InputError(file, static_cast<std::size_t>(pos.Mark().line + 1), "positioning",
                      "expected a mapping");
+  // A misspelt key was ignored in silence (`max_movez: 3` ran with the default), as `simulate`
+  // and `tune` refuse it.
+  const auto refuse_unknown = [&](const YAML::Node& section, const std::string& path,
+                                  const std::vector<std::string>& known) {
+    for (const auto& kv : section) {
+      const std::string key = kv.first.as<std::string>();
+      if (std::find(known.begin(), known.end(), key) == known.end())
+        throw InputError(file, static_cast<std::size_t>(kv.first.Mark().line + 1), path + "." + key,
+                         "unknown setting (expected " + JoinNames(known, ", ", " or ") + ")");
+    }
+  };
+  refuse_unknown(pos, "positioning",
+                 {"centering_gain", "max_moves", "handoff_tolerance_mm", "simplex", "servo"});
   st.centering_gain = GetOr<double>(pos, "centering_gain", file, 0.0);
   st.max_moves = GetOr<int>(pos, "max_moves", file, 0);
   st.handoff_tolerance_mm = GetOr<double>(pos, "handoff_tolerance_mm", file, 0.0);
-  if (!(st.centering_gain >= 0 && st.centering_gain <= 1.5))  // NaN too (`.nan` was taken)
+  // Absent means the task's default; given, it must be a value the loop can use (0 was taken as
+  // absent, against the messages' own ranges).
+  if (pos["centering_gain"] && !(st.centering_gain > 0 && st.centering_gain <= 1.5))  // NaN too
     throw InputError(file, static_cast<std::size_t>(pos["centering_gain"].Mark().line + 1), "positioning.centering_gain", "must be in (0, 1.5]");
-  if (st.max_moves < 0) throw InputError(file, static_cast<std::size_t>(pos["max_moves"].Mark().line + 1), "positioning.max_moves", "must be >= 1");
+  if (pos["max_moves"] && st.max_moves < 1)
+    throw InputError(file, static_cast<std::size_t>(pos["max_moves"].Mark().line + 1),
+                     "positioning.max_moves", "must be >= 1");
   if (st.handoff_tolerance_mm < 0)
     throw InputError(file, static_cast<std::size_t>(pos["handoff_tolerance_mm"].Mark().line + 1), "positioning.handoff_tolerance_mm", "must be >= 0");
   if (const YAML::Node sx = pos["simplex"]; sx && !sx.IsMap())  // `simplex: B` was ignored in silence
     throw InputError(file, static_cast<std::size_t>(sx.Mark().line + 1), "positioning.simplex",
                      "expected a mapping {method, reflection, …}");
   if (const YAML::Node sx = pos["simplex"]; sx && sx.IsMap()) {
+    refuse_unknown(sx, "positioning.simplex",
+                   {"method", "initial_step_rad", "tolerance_fraction", "max_restarts", "restart_fraction",
+                    "reflection", "expansion", "contraction", "shrink"});
     if (sx["method"]) st.method = Get<std::string>(sx, "method", file);
     st.initial_step_rad = GetOr<double>(sx, "initial_step_rad", file, 0.0);
     st.tolerance_fraction = GetOr<double>(sx, "tolerance_fraction", file, -1.0);
@@ -447,6 +467,12 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
           const double v = read(so.*r.field);
           if (!std::isfinite(v) || (r.exclusive ? v <= r.lower : v < r.lower))
             throw InputError(file, line, field, std::string("must be ") + (r.exclusive ? "> 0" : ">= 0"));
+          // The upper bounds of control::PositionerOptions::Validate, here at the value's line
+          // (the run failed later with exit 1, naming no file).
+          if (key == "probe_rad" && !(v < 0.5)) throw InputError(file, line, field, "must be in (0, 0.5)");
+          if (key == "gain" && !(v <= 1.5)) throw InputError(file, line, field, "must be in (0, 1.5]");
+          if (key == "switch_cost_fraction" && !(v > 0 && v < 1))
+            throw InputError(file, line, field, "must be in (0, 1)");
           so.*r.field = v;
           known = true;
         }
