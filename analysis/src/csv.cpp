@@ -6,12 +6,13 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
-#include <memory>
-#include <cmath>
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
+#include <memory>
 #include <stdexcept>
 #include <system_error>
 
@@ -51,6 +52,7 @@ struct Plan {
   int opt = -1;  // index into options.columns, -1 = skipped
   CsvKind kind = CsvKind::kText;
   CsvOrder order = CsvOrder::kAny;
+  double max_abs = std::numeric_limits<double>::infinity();
   std::vector<double>* numbers = nullptr;
   std::vector<std::string>* texts = nullptr;
 };
@@ -230,6 +232,10 @@ void Parser::ReadNumberCell(std::size_t c, const Plan& plan) {
   if (after < end_ && !IsDelimiter(*after))
     Fail(start, Name(c), (plan.kind == CsvKind::kInteger ? "expected an integer, got '" : "expected a number, got '") + Snippet(start) + "'");
   if (!std::isfinite(v)) Fail(start, Name(c), "NaN and infinity are not allowed; expected a finite number");
+  if (!(std::fabs(v) <= plan.max_abs))
+    Fail(start, Name(c),
+         "|value| above " + FormatNumber(plan.max_abs) + ", no recording holds that: '" + Snippet(start) +
+             "'");
   std::vector<double>& col = *plan.numbers;
   if (plan.order != CsvOrder::kAny && !col.empty()) {
     const double prev = col.back();
@@ -307,6 +313,7 @@ void Parser::Start(std::size_t total_bytes, bool at_eof) {
     pl.opt = static_cast<int>(k);
     pl.kind = want.kind;
     pl.order = want.order;
+    pl.max_abs = want.max_abs;
     pl.numbers = &t.numbers[k];
     pl.texts = &t.texts[k];
     t.present[k] = true;

@@ -152,8 +152,14 @@ ChannelSpec ParseChannel(const Yaml& y, const YAML::Node& n, const std::string& 
     c.raw_volts = true;
     c.scale_N_per_V = y.Number(y.Required(n, "scale_N_per_V", field + ".scale_N_per_V", "the calibration in N/V"),
                                field + ".scale_N_per_V");
-    if (c.scale_N_per_V == 0) y.Fail(n["scale_N_per_V"], field + ".scale_N_per_V", "expected a non-zero scale");
+    // 1e308 N/V overflowed to inf and was blamed on the recording ("channel saturated … inf N").
+    if (c.scale_N_per_V == 0 || !(std::abs(c.scale_N_per_V) <= 1e6))
+      y.Fail(n["scale_N_per_V"], field + ".scale_N_per_V",
+             "expected a non-zero scale of at most 1e6 N/V in size, got " + FormatNumber(c.scale_N_per_V));
     if (n["offset_V"]) c.offset_V = y.Number(n["offset_V"], field + ".offset_V");
+    if (!(std::abs(c.offset_V) <= 1e6))
+      y.Fail(n["offset_V"], field + ".offset_V",
+             "expected at most 1e6 V in size, got " + FormatNumber(c.offset_V));
   } else {
     y.Fail(n, field, "expected a column name or {column: NAME, scale_N_per_V: S, offset_V: O}");
   }
@@ -627,7 +633,9 @@ ForceLog ReadForceLog(const ForcesSpec& f, const fs::path& csv) {
   for (const ChannelSpec* c : channels) {
     std::size_t k = 0;
     while (k < o.columns.size() && o.columns[k].name != c->column) ++k;
-    if (k == o.columns.size()) o.columns.push_back({c->column, CsvKind::kNumber, CsvOrder::kAny, true});
+    // 1e6 N (or V before calibration): beyond any gauge or amplifier; a corrupt 1e308 became an
+    // inf first-contact SD.
+    if (k == o.columns.size()) o.columns.push_back({c->column, CsvKind::kNumber, CsvOrder::kAny, true, 1e6});
     slot.push_back(k);
   }
   o.min_rows = 2;
@@ -647,7 +655,14 @@ ForceLog ReadForceLog(const ForcesSpec& f, const fs::path& csv) {
     if (last_user[slot[ch]] == ch) v = std::move(t.numbers[slot[ch]]);
     else v = t.numbers[slot[ch]];
     if (c.raw_volts)
-      for (double& x : v) x = (x - c.offset_V) * c.scale_N_per_V;
+      for (std::size_t r = 0; r < v.size(); ++r) {
+        v[r] = (v[r] - c.offset_V) * c.scale_N_per_V;
+        if (!(std::abs(v[r]) <= 1e6))  // the calibration's fault, not the recording's
+          throw InputError(csv.string(), CsvTable::LineOfRow(r), c.column,
+                           "calibrated to " + FormatNumber(v[r]) + " N (scale_N_per_V " +
+                               FormatNumber(c.scale_N_per_V) + ", offset_V " + FormatNumber(c.offset_V) +
+                               " in study.yaml); beyond any gauge");
+      }
     return v;
   };
   ForceLog log;
@@ -692,8 +707,9 @@ MarkerTable ReadMarkers(const fs::path& csv, std::optional<double> fps) {
   o.columns = {{"frame", CsvKind::kInteger, CsvOrder::kNonDecreasing, true},
                {"t_s", CsvKind::kNumber, CsvOrder::kNonDecreasing, true},
                {"marker", CsvKind::kText, CsvOrder::kAny, true},
-               {"x_px", CsvKind::kNumber, CsvOrder::kAny, true},
-               {"y_px", CsvKind::kNumber, CsvOrder::kAny, true},
+               // 1e6 px: no camera's image; 1e300 gave an inf displacement.
+               {"x_px", CsvKind::kNumber, CsvOrder::kAny, true, 1e6},
+               {"y_px", CsvKind::kNumber, CsvOrder::kAny, true, 1e6},
                {"quality", CsvKind::kNumber, CsvOrder::kAny, true}};
   o.min_rows = 0;
   CsvTable t = ReadCsv(csv, o);

@@ -56,6 +56,10 @@ const BadCase kCases[] = {
     {"csv/inf.csv", "inf.csv:4:10: thumb_N: NaN and infinity are not allowed"},
     {"csv/infinity_quoted.csv", "infinity_quoted.csv:4:6: index_N: NaN and infinity are not allowed"},
     {"csv/out_of_range.csv", "out_of_range.csv:4:6: index_N: number out of range: '1e400'"},
+    // Finite but beyond any gauge or image (it made an inf SD / displacement further on).
+    {"csv/huge_force.csv",
+     "huge_force.csv:4:6: index_N: |value| above 1e+06, no recording holds that: '1e308'"},
+    {"markers/huge_px.csv", "huge_px.csv:3:13: x_px: |value| above 1e+06, no recording holds that: '1e300'"},
     {"csv/trailing_garbage.csv", "trailing_garbage.csv:4:6: index_N: expected a number, got '1.5x'"},
     {"csv/leading_space.csv", "leading_space.csv:4:6: index_N: expected a number, got ' 1.5'"},
     {"csv/leading_plus.csv", "leading_plus.csv:4:6: index_N: expected a number, got '+1.5'"},

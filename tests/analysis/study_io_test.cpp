@@ -192,6 +192,12 @@ const BadStudy kStudies[] = {
     {"rate_not_number", "study.yaml:5: forces.rate_hz: expected a finite number, got 'fast'", 1},
     {"raw_channel_no_scale",
      "study.yaml:6: forces.columns.thumb.scale_N_per_V: missing; expected the calibration in N/V", 1},
+    // 1e308 N/V overflowed to inf and was reported as a saturated channel, blaming the recording.
+    {"raw_channel_huge_scale",
+     "study.yaml:6: forces.columns.thumb.scale_N_per_V: expected a non-zero scale of at most 1e6 N/V in "
+     "size, got "
+     "1e+308",
+     1},
     {"lowpass_above_nyquist",
      "study.yaml:7: forces.lowpass_hz: expected a cut-off below the Nyquist frequency rate_hz/2 = 50 Hz", 1},
     {"no_trials", ": trials: no trial folders (sub-folders holding a trial.yaml)", 1},

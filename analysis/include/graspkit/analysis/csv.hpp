@@ -16,6 +16,7 @@
 // because blank lines inside the data and multi-line cells are refused.
 #include <cstddef>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -40,6 +41,9 @@ struct CsvColumn {
   CsvKind kind = CsvKind::kNumber;
   CsvOrder order = CsvOrder::kAny;
   bool required = true;  ///< a missing optional column leaves its vector empty and present=false
+  /// A number cell with |value| above this is refused at its line and column (a corrupt cell of
+  /// 1e308 passed as finite and made inf further on).
+  double max_abs = std::numeric_limits<double>::infinity();
 };
 
 struct CsvOptions {
