@@ -187,6 +187,25 @@ ForcesSpec ParseForces(const Yaml& y, const YAML::Node& n, Problems& pr) {
     for (const ChannelSpec* c : {&f.index, &f.thumb})
       if (c->column == f.time_column)
         y.Fail(cols, "forces.columns", "the time column '" + f.time_column + "' cannot also be a force channel");
+    // index and thumb may share one pinch channel; a load cell is its own column (one listed
+    // twice was summed twice, and a finger's column as a load cell made its force the object's).
+    const YAML::Node table = cols["table"];
+    for (std::size_t i = 0; i < f.table.size(); ++i) {
+      const std::string& col = f.table[i].column;
+      const YAML::Node at = table.IsSequence() && i < table.size() ? table[i] : table;
+      const std::string field =
+          table.IsSequence() ? "forces.columns.table[" + std::to_string(i) + "]" : "forces.columns.table";
+      if (col == f.time_column || col == f.index.column || col == f.thumb.column)
+        y.Fail(at, field,
+               "'" + col + "' is already the " +
+                   (col == f.time_column    ? "time"
+                    : col == f.index.column ? "index"
+                                            : "thumb") +
+                   " column; a load cell needs a column of its own");
+      for (std::size_t j = 0; j < i; ++j)
+        if (f.table[j].column == col)
+          y.Fail(at, field, "'" + col + "' is listed twice (also table[" + std::to_string(j) + "])");
+    }
   });
   pr.Try([&] { if (n["lowpass_hz"]) f.lowpass_hz = y.Positive(n["lowpass_hz"], "forces.lowpass_hz"); });
   pr.Try([&] {
@@ -537,7 +556,11 @@ Study LoadStudy(const fs::path& study) {
   Problems pr(true);
   Study s;
   s.spec = ParseStudyYaml(folder / "study.yaml", pr).spec;
-  for (const auto& d : TrialFolders(folder)) {
+  const auto dirs = TrialFolders(folder);
+  // As `validate` says it (analyze wrote empty tables and exited 0).
+  if (dirs.empty())
+    throw InputError(folder.string(), 0, "trials", "no trial folders (sub-folders holding a trial.yaml)");
+  for (const auto& d : dirs) {
     try {
       s.trials.push_back(ParseTrial(d, pr));
     } catch (const std::exception& e) {  // one bad trial.yaml does not stop the batch

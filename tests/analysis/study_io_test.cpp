@@ -192,6 +192,14 @@ const BadStudy kStudies[] = {
     {"rate_not_number", "study.yaml:5: forces.rate_hz: expected a finite number, got 'fast'", 1},
     {"raw_channel_no_scale",
      "study.yaml:6: forces.columns.thumb.scale_N_per_V: missing; expected the calibration in N/V", 1},
+    // A load cell listed twice was summed twice; a finger's column as a load cell made its force
+    // the object's weight.
+    {"table_twice", "study.yaml:6: forces.columns.table[1]: 'load1_N' is listed twice (also table[0])", 1},
+    {"table_is_finger",
+     "study.yaml:12: forces.columns.table[1]: 'thumb_N' is already the thumb column; a load cell needs a "
+     "column of "
+     "its own",
+     1},
     // 1e308 N/V overflowed to inf and was reported as a saturated channel, blaming the recording.
     {"raw_channel_huge_scale",
      "study.yaml:6: forces.columns.thumb.scale_N_per_V: expected a non-zero scale of at most 1e6 N/V in "
@@ -250,7 +258,7 @@ TEST(ValidateStudy, EveryBadStudyProblemIsOneLineNamingFileLineAndField) {
     // LoadStudy throws the first study.yaml problem; a trial.yaml problem is carried by its trial
     // (load_error), which then fails alone (data-file problems show only when the data is read).
     const std::string n = c.name;
-    if (n != "many_problems" && n != "forces_missing_column" && n != "no_trials" && n != "no_data" &&
+    if (n != "many_problems" && n != "forces_missing_column" && n != "no_data" &&
         n != "forces_without_section" && n != "markers_unknown_name" && n != "leds_missing_name" &&
         n != "short_record") {
       try {

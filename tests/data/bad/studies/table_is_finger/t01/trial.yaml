@@ -1,0 +1,2 @@
+format: grasp-trial/1
+subject: S1
