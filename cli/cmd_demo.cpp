@@ -27,7 +27,11 @@ void setup_demo(CLI::App& app) {
     CheckOutputFolder(o->out, "--out");
     const reports::DemoResult r = reports::RunDemo(*o);
     for (const auto& s : r.stages) std::cout << s.name << ": " << s.summary << " (" << s.seconds << " s)\n";
+    // As `analyze` reports them (a --data study with a bad trial ended 0, silent on stderr).
+    for (const auto& [trial, status] : r.failed_trials)
+      std::cerr << "grasp: trial " << trial << ": " << status << "\n";
     std::cout << "demo finished in " << r.seconds << " s; open " << r.page.string() << "\n";
+    if (!r.failed_trials.empty()) SetExitCode(kExitTrialsFailed);
   });
 }
 

@@ -99,6 +99,8 @@ void RunStages(const DemoOptions& o, const fs::path& study, const fs::path& grip
   const fs::path adir = o.out / "analysis";
   analysis::WriteStudyTables(human, adir);
   const ReportSummary rs = WriteAnalysisReport(human, adir);
+  for (const auto& t : human.trials)
+    if (!t.ok()) res.failed_trials.emplace_back(t.trial, t.status);
   const double hold = analysis::HumanFirstContactForceN(human);
   res.stages.push_back({"human analysis", std::to_string(human.trials.size() - human.failed()) + "/" +
                                               std::to_string(human.trials.size()) + " trials ok; first-contact force " +

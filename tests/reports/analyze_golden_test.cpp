@@ -492,6 +492,28 @@ TEST(GraspDemoGolden, AStageThatFailsLeavesAPageSayingWhere) {
   for (const auto& d : {data, out}) fs::remove_all(d);
 }
 
+// A human trial that fails is reported as `analyze` reports it — on stderr, exit 1 — while the
+// demo goes on without it (it ended 0 with nothing on stderr, the "39/40" on stdout alone).
+TEST(GraspDemoGolden, AFailedHumanTrialIsReportedAndTheDemoGoesOn) {
+  const fs::path data = Temp("demo_bad_trial_data"), out = Temp("demo_bad_trial");
+  fs::create_directories(data);
+  for (const char* d : {"contact_force", "gripper"})
+    fs::copy(fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / d, data / d, fs::copy_options::recursive);
+  std::ofstream(data / "contact_force" / "S2-03" / "forces.csv", std::ios::trunc) << "t_s,index_N\n0,1\n";
+  int rc = -1;
+  const std::string said =
+      graspkit::test::RunGrasp("demo --data " + data.string() + " --out " + out.string(), &rc);
+  EXPECT_EQ(rc, 1) << said;
+  EXPECT_NE(
+      said.find("grasp: trial S2-03: " + (data / "contact_force" / "S2-03" / "forces.csv").string() + ":1: "),
+      std::string::npos)
+      << said;
+  EXPECT_NE(said.find("human analysis: 39/40 trials ok"), std::string::npos) << said;
+  EXPECT_NE(said.find("demo finished"), std::string::npos) << said;
+  EXPECT_TRUE(fs::exists(out / "grasp" / "metrics.csv"));
+  for (const auto& d : {data, out}) fs::remove_all(d);
+}
+
 // The demo removes an earlier demo's outputs by name, folders whole (so a run stopped by a signal
 // leaves none of them beside its own): an --out folder holding anything else is refused before any
 // stage, and nothing in it is touched.

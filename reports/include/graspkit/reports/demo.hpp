@@ -9,6 +9,7 @@
 //   6. index.html with every stage's tables and figures
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace graspkit::reports {
@@ -31,6 +32,8 @@ struct DemoStage {
 
 struct DemoResult {
   std::vector<DemoStage> stages;
+  /// Trials of the human study that failed (id, status): the demo goes on without them.
+  std::vector<std::pair<std::string, std::string>> failed_trials;
   std::filesystem::path page;
   double seconds = 0;
 };
