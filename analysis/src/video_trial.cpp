@@ -9,6 +9,7 @@
 #include "graspkit/analysis/video_io.hpp"
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
+#include "graspkit/models/names.hpp"
 #include "graspkit/models/progress.hpp"
 
 namespace graspkit::analysis {
@@ -152,6 +153,26 @@ VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& tria
     }
     r.disp_lift_mm = d.lift_mm;
     r.gaps_used |= d.used_interpolated;
+    // What applies but could not be measured is said (the columns were left empty in silence when
+    // the object markers were missing where they are read).
+    const std::string names = JoinNames(objects, ", ", " and ");
+    if (!censored && d.markers_used == 0)
+      r.notes.push_back("object displacement not measured: no object marker (" + names + ") seen in the " +
+                        std::to_string(o.pre_contact_frames) + " frames before the first contact (frame " +
+                        std::to_string(first) + ")");
+    else {
+      if (!censored && second && !d.first_mm)
+        r.notes.push_back("disp_first_mm not measured: no object marker (" + names +
+                          ") seen at the second contact (frame " + std::to_string(*second) + ")");
+      if (ev.liftoff_frame && !d.lift_mm && !d.total_mm)
+        r.notes.push_back("disp_lift_mm and disp_total_mm not measured: no object marker (" + names +
+                          ") seen at lift-off (frames " + std::to_string(*ev.liftoff_frame - 1) + "-" +
+                          std::to_string(*ev.liftoff_frame) + ")");
+    }
+  } else if (!objects.empty() && !censored) {
+    r.notes.push_back(
+        "no contact LED (index_object, thumb_object) lit in the video: no contact instant from it and "
+        "no object displacement");
   }
   if (!targets.index.empty() || !targets.thumb.empty()) {
     if (targets.index.size() != 4 || targets.thumb.size() != 3)

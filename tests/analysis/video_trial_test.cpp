@@ -413,3 +413,78 @@ TEST(GraspTrack, StudyToMarkersAndLedsAndBadTrialSkipped) {
 
 }  // namespace
 }  // namespace graspkit::analysis
+
+namespace graspkit::analysis {
+namespace {
+
+// A markers-only trial (markers.csv + leds.csv, no video) of the displacement scene above, with
+// object markers missing in frames [gap_from, gap_to] and the contact LEDs lit or not.
+fs::path MarkersOnlyStudy(const std::string& name, int gap_from, int gap_to, bool contacts) {
+  const fs::path d = TempDir(name);
+  WriteText(d / "study.yaml", kStudyYaml);
+  WriteText(d / "t01" / "trial.yaml", "format: grasp-trial/1\nsubject: S1\n");
+  std::string m = "frame,t_s,marker,x_px,y_px,quality\n", l = "frame,t_s,led,on\n";
+  static const double ox[5] = {-60, 0, 0, 30, 60}, oy[5] = {0, -40, 40, 0, 10};
+  for (int k = 0; k < kFrames; ++k) {
+    const std::string t = FormatNumber(k / 30.0);
+    const cv::Point2d s = ObjectShift(k);
+    if (k < gap_from || k > gap_to)
+      for (int i = 0; i < 5; ++i)
+        m += std::to_string(k) + "," + t + ",o" + std::to_string(i + 1) + "," +
+             FormatNumber(320 + ox[i] + s.x) + "," + FormatNumber(240 + oy[i] + s.y) + ",1\n";
+    l += std::to_string(k) + "," + t + ",object_table," + (k < kLift ? "1" : "0") + "\n";
+    l += std::to_string(k) + "," + t + ",index_object," + (contacts && k >= kIndexOn ? "1" : "0") + "\n";
+    l += std::to_string(k) + "," + t + ",thumb_object," + (contacts && k >= kThumbOn ? "1" : "0") + "\n";
+  }
+  WriteText(d / "t01" / "markers.csv", m);
+  WriteText(d / "t01" / "leds.csv", l);
+  return d;
+}
+
+// What applies but could not be measured is said in the notes (the displacement columns were left
+// empty with no word when the object markers were missing where they are read, or when no
+// contact LED ever lit).
+TEST(AnalyzeTrialVideo, DisplacementThatCannotBeMeasuredIsSaid) {
+  auto notes_of = [](const fs::path& d) {
+    const Study st = LoadStudy(d);
+    const VideoTrialResult r = AnalyzeTrialVideo(st.spec, st.trials.front());
+    EXPECT_EQ(r.status, "ok");
+    std::string all;
+    for (const auto& n : r.notes) all += n + "\n";
+    fs::remove_all(d);
+    return std::make_pair(r, all);
+  };
+  {
+    const auto [r, notes] = notes_of(MarkersOnlyStudy("mo_whole", 1000, -1, true));
+    EXPECT_TRUE(r.disp_first_mm && r.disp_lift_mm && r.disp_total_mm);
+    EXPECT_EQ(notes, "");
+  }
+  {
+    const auto [r, notes] = notes_of(MarkersOnlyStudy("mo_rest", 5, 40, true));  // no rest frames
+    EXPECT_FALSE(r.disp_first_mm || r.disp_lift_mm || r.disp_total_mm);
+    EXPECT_EQ(notes,
+              "object displacement not measured: no object marker (o1, o2, o3, o4 and o5) seen in the 5 "
+              "frames before "
+              "the first contact (frame 20)\n");
+  }
+  {
+    const auto [r, notes] = notes_of(MarkersOnlyStudy("mo_lift", 30, 59, true));  // gone before lift-off
+    EXPECT_TRUE(r.disp_first_mm);
+    EXPECT_FALSE(r.disp_lift_mm || r.disp_total_mm);
+    EXPECT_EQ(notes,
+              "disp_lift_mm and disp_total_mm not measured: no object marker (o1, o2, o3, o4 and o5) seen at "
+              "lift-off "
+              "(frames 44-45)\n");
+  }
+  {
+    const auto [r, notes] = notes_of(MarkersOnlyStudy("mo_dark", 1000, -1, false));
+    EXPECT_FALSE(r.disp_first_mm || r.disp_total_mm);
+    EXPECT_EQ(notes,
+              "no contact LED (index_object, thumb_object) lit in the video: no contact instant from it and "
+              "no object "
+              "displacement\n");
+  }
+}
+
+}  // namespace
+}  // namespace graspkit::analysis
