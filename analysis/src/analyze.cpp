@@ -487,6 +487,11 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs, bool all
       out.toolkit = toolkit;
       out.name = Get<std::string>(run, "name", run_yaml.string());
       out.experiment = Get<std::string>(run, "experiment", run_yaml.string());
+      if (out.experiment != "displacement" && out.experiment != "contact_force" &&
+          out.experiment != "finger_motion")
+        throw InputError(
+            run_yaml.string(), LineOfPath(run, "experiment"), "experiment",
+            "expected displacement, contact_force or finger_motion, got '" + out.experiment + "'");
       // Written with FormatNumber: "" for an unknown mass.
       const std::string mass = Get<std::string>(run, "object_mass_g", run_yaml.string());
       out.object_mass_g = std::numeric_limits<double>::quiet_NaN();
@@ -506,6 +511,15 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs, bool all
     } else if (!toolkit.empty() && !out.toolkit.empty() && toolkit != out.toolkit) {
       throw InputError(run_yaml.string(), 0, "toolkit",
                        "shard analysed by '" + toolkit + "', the first shard by '" + out.toolkit + "'");
+    } else {
+      // Shards grouped differently are not one run (the first shard's grouping was used in silence).
+      std::vector<std::string> g;
+      if (const YAML::Node n = run["group_by"])
+        for (const auto& v : n) g.push_back(v.as<std::string>());
+      if (g != out.group_by)
+        throw InputError(
+            run_yaml.string(), LineOfPath(run, "group_by"), "group_by",
+            "shard grouped by [" + JoinNames(g) + "], the first shard by [" + JoinNames(out.group_by) + "]");
     }
     const std::string shard = GetOr<std::string>(run, "shard", run_yaml.string(), "0/1");
     const auto in = ParseShard(shard);
@@ -530,7 +544,10 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs, bool all
   std::sort(out.trials.begin(), out.trials.end(), [](const TrialResult& a, const TrialResult& b) { return a.trial < b.trial; });
   for (std::size_t i = 1; i < out.trials.size(); ++i)
     if (out.trials[i].trial == out.trials[i - 1].trial)
-      throw InputError((dirs.front() / "trials.csv").string(), 0, "trial", "trial '" + out.trials[i].trial + "' is in two shards");
+      throw InputError(
+          (dirs.size() == 1 ? dirs.front() / "trials.csv" : std::filesystem::path("grasp merge")).string(), 0,
+          "trial",
+          "trial '" + out.trials[i].trial + "' is " + (dirs.size() == 1 ? "listed twice" : "in two shards"));
   if (static_cast<int>(seen_shards.size()) == out.shard_count) {
     out.shard_index = 0;  // the whole run
     out.shard_count = 1;

@@ -30,6 +30,9 @@ double ReadHumanFirstContactForceN(const std::filesystem::path& results_dir, std
     // newton (thesis: 0.16 N), so a value outside (0, 20] N is a broken table, not a target (1e300
     // became the threshold; a negative one the thesis's 0.16 N with a note blaming the folder).
     const double mean = t.numbers[2][r], count = t.numbers[3][r];
+    if (t.texts[1][r] != "index" && t.texts[1][r] != "thumb")  // as `grasp analyze` writes it
+      throw InputError(path.string(), CsvTable::LineOfRow(r), "finger",
+                       "expected index or thumb, got '" + t.texts[1][r] + "'");
     if (!(mean > 0 && mean <= 20))
       throw InputError(path.string(), CsvTable::LineOfRow(r), "mean_N",
                        "must be in (0, 20] N for a first-contact force, got " + FormatNumber(mean));

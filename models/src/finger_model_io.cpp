@@ -56,11 +56,21 @@ FingerModelFile LoadFingerModel(const std::filesystem::path& path) {
     double* dst = FingerParamByName(m.params, name);
     const auto line = static_cast<std::size_t>(kv.first.Mark().line + 1);
     if (!dst) throw InputError(file, line, "parameters." + name, "unknown parameter");
+    // Get's type error names the bare key ("value: expected a number"): said with its path.
+    const auto with_path = [&](auto read, const std::string& field) {
+      try {
+        return read();
+      } catch (const InputError& e) {
+        throw InputError(file, e.line(), field, e.message());
+      }
+    };
     if (kv.second.IsScalar()) {
-      *dst = Get<double>(params, name, file);
+      *dst = with_path([&] { return Get<double>(params, name, file); }, "parameters." + name);
     } else {
-      *dst = Get<double>(kv.second, "value", file);
-      const double sd = GetOr<double>(kv.second, "std", file, 0.0);
+      *dst =
+          with_path([&] { return Get<double>(kv.second, "value", file); }, "parameters." + name + ".value");
+      const double sd = with_path([&] { return GetOr<double>(kv.second, "std", file, 0.0); },
+                                  "parameters." + name + ".std");
       if (!(std::isfinite(sd) && sd >= 0))  // a std of .nan or -1 passed, then printed as an uncertainty
         throw InputError(file, static_cast<std::size_t>(kv.second["std"].Mark().line + 1),
                          "parameters." + name + ".std", "expected a finite number >= 0");

@@ -37,6 +37,9 @@ GripperLog ParseGripperLog(std::string_view text, const std::string& name) {
     pos = end + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (const auto cr = line.find('\r');
+        cr != std::string_view::npos)  // old-Mac line ends: rows run together
+      throw InputError(name, line_no, "", "carriage return not followed by a line feed", cr + 1);
     if (Trim(line).empty()) continue;
     cells.clear();
     cell_col.clear();
@@ -132,7 +135,9 @@ GripperLog ParseGripperLog(std::string_view text, const std::string& name) {
 }
 
 GripperLog ReadGripperLog(const std::filesystem::path& path) {
-  return ParseGripperLog(ReadFile(path), path.string());
+  // 512 MiB, as the study CSV reader: ~10 M samples, far beyond any bench log (a 600 MB file was
+  // read whole into memory before its first line was checked).
+  return ParseGripperLog(ReadFile(path, std::size_t{512} << 20), path.string());
 }
 
 }  // namespace graspkit::models

@@ -153,6 +153,11 @@ TEST(TuneCli, OptionsItCannotUseAreRefused) {
     EXPECT_EQ(rc, 3) << said;
     EXPECT_EQ(said, "grasp: " + (human / "first_force.csv").string() + line);
   }
+  std::ofstream(human / "first_force.csv") << "subject,finger,mean_N,sd_N,n\nS1,pinky,0.1,0.01,3\n";
+  said = graspkit::test::RunGrasp("tune --human " + human.string() + " --out " + out.string(), &rc);
+  EXPECT_EQ(rc, 3) << said;
+  EXPECT_EQ(said, "grasp: " + (human / "first_force.csv").string() +
+                      ":2: finger: expected index or thumb, got 'pinky'\n");
   EXPECT_FALSE(std::filesystem::exists(out));
   std::filesystem::remove_all(out.parent_path());
 }

@@ -61,6 +61,10 @@ TEST(FingerModelIo, OutOfRangeValueNamesItsLineAndValue) {
   EXPECT_EQ(error_of(head + "  L_H: .inf\n"), ":4: parameters.L_H: must be finite and > 0, got .inf");
   EXPECT_EQ(error_of(head + "pad: {material: gel, n: 0}\n"), ":4: pad.n: must be finite and > 0, got 0");
   EXPECT_EQ(error_of(head), "(accepted)");
+  // A type error names the whole path (it said ":4: value: expected a number").
+  EXPECT_EQ(error_of(head + "  k_f_N_per_m: {value: abc}\n"),
+            ":4: parameters.k_f_N_per_m.value: expected a number");
+  EXPECT_EQ(error_of(head + "  L_H: abc\n"), ":4: parameters.L_H: expected a number");
   // A pad that is no mapping was read as none (the built-in pad kept, in silence).
   EXPECT_EQ(error_of(head + "pad: [1, 2]\n"),
             ":4: pad: expected a mapping {material, k_N_per_m_n, n, alpha_s_per_m}");

@@ -120,3 +120,12 @@ TEST(GripperLog, RefusesADuplicateColumn) {
   EXPECT_EQ(e.field(), "x_mm");
   EXPECT_STREQ(e.what(), "a.csv:1:14: x_mm: duplicate column (also column 3)");
 }
+
+// A lone CR (old-Mac line ends) ran two rows together into one line's cells.
+TEST(GripperLog, RefusesALoneCarriageReturn) {
+  std::string s = Log(60);
+  s[s.find('\n', s.find('\n') + 1)] = '\r';  // the end of line 2
+  const InputError e = Catch([&] { ParseGripperLog(s, "a.csv"); });
+  EXPECT_EQ(e.line(), 2u);
+  EXPECT_THAT(e.what(), HasSubstr("carriage return not followed by a line feed"));
+}

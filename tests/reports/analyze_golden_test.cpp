@@ -345,7 +345,10 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
               ": experiment: shard of a displacement analysis, the first shard of a contact_force one\n"},
              {"format: grasp-results/1", "format: grasp-results/9",
               ":1: format: expected grasp-results/1, got "
-              "'grasp-results/9'\n"}}) {
+              "'grasp-results/9'\n"},
+             // Shards grouped differently (the first shard's grouping was used in silence).
+             {"group_by: []", "group_by: [speed]",
+              ":6: group_by: shard grouped by [speed], the first shard by []\n"}}) {
       std::string text = run0;
       ASSERT_NE(text.find(from), std::string::npos) << text;
       text.replace(text.find(from), from.size(), to);
@@ -357,6 +360,14 @@ TEST(GraspMergeGolden, TwoShardsEqualTheUnshardedRunByteForByte) {
       EXPECT_NE(said.find(line), std::string::npos) << said;
       EXPECT_FALSE(fs::exists(mixed / "trials.csv"));
     }
+    // An experiment no analysis writes is refused where the results are read (it was accepted).
+    std::string text = run0;
+    text.replace(text.find("experiment: contact_force"), 25, "experiment: foo");
+    std::ofstream(s1 / "run.yaml") << text;
+    const std::string said = graspkit::test::RunGrasp("report " + s1.string(), &rc);
+    EXPECT_EQ(rc, 3) << said;
+    EXPECT_EQ(said, "grasp: " + (s1 / "run.yaml").string() +
+                        ":4: experiment: expected displacement, contact_force or finger_motion, got 'foo'\n");
   }
   EXPECT_EQ(RunGrasp("analyze " + study.string() + " --shard x --out " + Temp("bad2").string()), 2);
   for (const auto& d : {all, s0, s1, merged, Temp("mixed")}) fs::remove_all(d);
