@@ -441,6 +441,10 @@ StudyResult ReadTrialsCsv(const std::filesystem::path& trials_csv) {
     x.video_gaps_used = text("video_gaps_used", r) == "1";
     std::optional<double> n;
     num("first_force_samples", r, n);
+    // The pooling weight of first_force.csv and Fig. 5.10: a count (-12 and 1.5 were taken).
+    if (n && !(*n >= 0 && *n == std::floor(*n) && *n < 1e12))
+      throw InputError(file, CsvTable::LineOfRow(r), "first_force_samples",
+                       "expected a whole number of samples >= 0, got " + FormatNumber(*n));
     x.first_force_samples = n ? static_cast<std::size_t>(*n) : 0;
     const std::string notes = text("notes", r);
     for (std::size_t a = 0; a < notes.size();) {

@@ -107,6 +107,13 @@ Scenario ScenarioFromYaml(const YAML::Node& doc, const std::string& file, const 
       doc["sensors"], "sensors",
       {"gauge_lowpass_hz", "gauge_noise_N", "vision_rate_hz", "vision_latency_s", "vision_noise_mm"}, file);
   Read(doc, "", "name", file, s.name);
+  // It is printed on stdout and written into metrics.csv: one printable line (a newline in it
+  // broke the stdout summary; `--sweep` names are stricter still, they name folders).
+  for (unsigned char c : s.name)
+    if (c < 0x20 || c == 0x7f)
+      throw InputError(
+          file, LineOfPath(doc, "name"), "name",
+          "control character (code " + std::to_string(c) + ") in the name; expected one printable line");
   const YAML::Node o = doc["object"];
   Read(o, "object", "width_mm", file, s.width_mm);
   Read(o, "object", "mass_g", file, s.mass_g);

@@ -12,6 +12,7 @@
 #include "graspkit/analysis/analyze.hpp"
 #include "graspkit/analysis/results.hpp"
 #include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
 #include "graspkit/models/names.hpp"
 #include "graspkit/models/version.hpp"
 #include "graspkit/models/yaml_io.hpp"
@@ -89,6 +90,11 @@ void CheckTrials(const Trials& tr, const fs::path& file) {
       if (!std::isfinite(Num(v)))
         throw InputError(file.string(), line, tr.t.header[c],
                          "expected a finite number or an empty cell, got '" + v + "'");
+      // The pooling weight of Fig. 5.10 (as analysis::ReadTrialsCsv checks it): a count.
+      if (tr.t.header[c] == "first_force_samples" &&
+          !(Num(v) >= 0 && Num(v) == std::floor(Num(v)) && Num(v) < 1e12))
+        throw InputError(file.string(), line, "first_force_samples",
+                         "expected a whole number of samples >= 0, got " + FormatNumber(Num(v)));
     }
   }
 }

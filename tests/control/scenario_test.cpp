@@ -81,6 +81,9 @@ TEST(Scenario, OutOfRangeNamesTheValuesLine) {
   EXPECT_EQ(
       error_of("inf.yaml", "format: grasp-scenario/1\nname: odd\nobject:\n  width_mm: 40\n  mass_g: .inf\n"),
       ":5: object.mass_g: must be finite and > 0, got .inf");
+  // The name is printed and tabled: one printable line.
+  EXPECT_EQ(error_of("nl.yaml", "format: grasp-scenario/1\nname: \"a\\nb\"\n"),
+            ":2: name: control character (code 10) in the name; expected one printable line");
   EXPECT_EQ(error_of("off.yaml", "format: grasp-scenario/1\n# comment\nobject: {offset_mm: 12}\n"),
             ":3: object.offset_mm: finger 2 starts touching or inside the object (d2_mm - offset_mm = -2 mm, "
             "must be > 0)");

@@ -136,6 +136,37 @@ TEST(StudyReport, RefusesFolderWithoutTrials) {
   fs::remove_all(dir);
 }
 
+// first_force_samples is the pooling weight of first_force.csv and Fig. 5.10: a count (-12 and
+// 1.5 were taken).
+TEST(StudyReport, RefusesAFirstForceSampleCountThatIsNoCount) {
+  for (const auto& [bad, said] : std::vector<std::pair<std::string, std::string>>{
+           {"-12", ":2: first_force_samples: expected a whole number of samples >= 0, got -12"},
+           {"1.5", ":2: first_force_samples: expected a whole number of samples >= 0, got 1.5"}}) {
+    const fs::path dir = MakeResults();
+    const std::string text = ReadFile(dir / "trials.csv");
+    std::string out;
+    std::size_t line = 0;
+    for (std::size_t a = 0; a < text.size();) {
+      const std::size_t b = text.find('\n', a);
+      out.append(text, a, b - a)
+          .append(line == 0   ? ",first_force_samples"
+                  : line == 1 ? "," + bad
+                              : ",3")
+          .append("\n");
+      a = b + 1;
+      ++line;
+    }
+    WriteFileAtomic(dir / "trials.csv", out);
+    try {
+      WriteStudyReport(dir);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), (dir / "trials.csv").string() + said);
+    }
+    fs::remove_all(dir);
+  }
+}
+
 // Results from another tool are checked as analysis::ReadTrialsCsv checks ours: a label outside
 // its classes drew figures of a 'pinky' finger and a pattern 'IV', and `nan` reached the page;
 // each is refused at its line, before any figure.
