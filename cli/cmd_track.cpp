@@ -63,17 +63,21 @@ void setup_track(CLI::App& app) {
     if (!whole_study) CheckOutputApartFromInputs(out, {in}, "--out");  // beside the video: into its trial
     if (whole_study) {
       const auto res = analysis::TrackStudy(in, out, opt->track);
-      int bad = 0;
+      int bad = 0, unreadable = 0;
       for (const auto& t : res) {
         if (t.status == "ok")
           std::cout << t.trial << ": ok: " << t.frames << " frames, " << t.marker_rows << " marker rows\n";
         else {
           std::cerr << "grasp: trial " << t.trial << ": " << t.status << "\n";  // as analyze says it
           ++bad;
+          unreadable += t.unreadable ? 1 : 0;
         }
       }
-      std::cout << in.string() << ": tracked " << (res.size() - bad) << " of " << res.size() << " videos into "
-                << out.string() << "\n";
+      std::cout << in.string() << ": tracked " << (res.size() - bad) << " of " << (res.size() - unreadable)
+                << " videos into " << out.string();
+      if (unreadable > 0)
+        std::cout << " (" << unreadable << " trial" << (unreadable > 1 ? "s" : "") << " unreadable)";
+      std::cout << "\n";
       if (bad) SetExitCode(kExitTrialsFailed);
       return;
     }

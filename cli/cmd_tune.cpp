@@ -61,8 +61,10 @@ void setup_tune(CLI::App& app) {
     // The starting file's positioning section is carried into the output as it stands: checked
     // here, before the tuning, by the module that reads it (an invalid one was copied, exit 0,
     // and `position` then refused the tuned file).
-    if (!r->start_gains.empty() && LoadYamlFile(r->start_gains)["positioning"])
-      world::LoadPositioningSettings(r->start_gains);
+    if (!r->start_gains.empty()) {
+      const YAML::Node start = LoadYamlFile(r->start_gains);
+      if (start.IsMap() && start["positioning"]) world::LoadPositioningSettings(r->start_gains);
+    }
     control::TuneRequest rq = *r;
     if (!rq.human.empty())
       rq.human_hold_N = analysis::ReadHumanFirstContactForceN(rq.human, &rq.human_source);

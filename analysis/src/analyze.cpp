@@ -134,6 +134,15 @@ StudyResult AnalyzeStudy(const std::filesystem::path& study_path, const AnalyzeO
                              " (its trials have " +
                              (keys.empty() ? std::string("none") : JoinNames(keys, ", ", " and ")) + ")");
   }
+  // Condition keys and the grouping come from the whole study, before sharding: every shard then
+  // has the unsharded run's trials.csv columns and group_by (a shard whose trials lacked a key
+  // grouped by less, and `merge` refused it as another run).
+  std::vector<std::string> condition_keys, group_by;
+  for (const auto& t : study.trials)
+    for (const auto& [k, v] : t.condition)
+      if (!IsOneOf(condition_keys, k)) condition_keys.push_back(k);
+  for (const auto& k : options.group_by)
+    if (IsOneOf(condition_keys, k)) group_by.push_back(k);
   if (options.shard_count > 1) {
     std::vector<TrialSpec> mine;
     for (std::size_t i = 0; i < study.trials.size(); ++i)
@@ -158,13 +167,8 @@ StudyResult AnalyzeStudy(const std::filesystem::path& study_path, const AnalyzeO
   out.object_mass_g = study.spec.object.mass_g;
   out.shard_index = options.shard_index;
   out.shard_count = options.shard_count;
-  for (const auto& t : study.trials)
-    for (const auto& [k, v] : t.condition)
-      if (std::find(out.condition_keys.begin(), out.condition_keys.end(), k) == out.condition_keys.end())
-        out.condition_keys.push_back(k);
-  for (const auto& k : options.group_by)
-    if (std::find(out.condition_keys.begin(), out.condition_keys.end(), k) != out.condition_keys.end())
-      out.group_by.push_back(k);
+  out.condition_keys = std::move(condition_keys);
+  out.group_by = std::move(group_by);
 
   out.trials.resize(study.trials.size());
   Progress progress("analyze", study.trials.size(), options.progress);
@@ -543,15 +547,19 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs, bool all
     seen_shards.push_back(in->first);
     for (const auto& key : part.condition_keys)
       if (std::find(out.condition_keys.begin(), out.condition_keys.end(), key) == out.condition_keys.end()) out.condition_keys.push_back(key);
+    {
+      std::vector<std::string> ids;
+      for (const auto& t : part.trials) ids.push_back(t.trial);
+      std::sort(ids.begin(), ids.end());
+      if (const auto d = std::adjacent_find(ids.begin(), ids.end()); d != ids.end())
+        throw InputError((dirs[k] / "trials.csv").string(), 0, "trial", "trial '" + *d + "' is listed twice");
+    }
     for (auto& t : part.trials) out.trials.push_back(std::move(t));
   }
   std::sort(out.trials.begin(), out.trials.end(), [](const TrialResult& a, const TrialResult& b) { return a.trial < b.trial; });
   for (std::size_t i = 1; i < out.trials.size(); ++i)
     if (out.trials[i].trial == out.trials[i - 1].trial)
-      throw InputError(
-          (dirs.size() == 1 ? dirs.front() / "trials.csv" : std::filesystem::path("grasp merge")).string(), 0,
-          "trial",
-          "trial '" + out.trials[i].trial + "' is " + (dirs.size() == 1 ? "listed twice" : "in two shards"));
+      throw InputError("grasp merge", 0, "trial", "trial '" + out.trials[i].trial + "' is in two shards");
   if (static_cast<int>(seen_shards.size()) == out.shard_count) {
     out.shard_index = 0;  // the whole run
     out.shard_count = 1;

@@ -162,7 +162,8 @@ VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& tria
                         std::to_string(first) + ")");
     else {
       if (!censored && second && !d.first_mm)
-        r.notes.push_back("disp_first_mm not measured: no object marker (" + names +
+        r.notes.push_back(std::string(ev.liftoff_frame ? "disp_first_mm and disp_lift_mm" : "disp_first_mm") +
+                          " not measured: no object marker (" + names +
                           ") seen at the second contact (frame " + std::to_string(*second) + ")");
       if (ev.liftoff_frame && !d.lift_mm && !d.total_mm)
         r.notes.push_back("disp_lift_mm and disp_total_mm not measured: no object marker (" + names +
@@ -171,8 +172,11 @@ VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& tria
     }
   } else if (!objects.empty() && !censored) {
     r.notes.push_back(
-        "no contact LED (index_object, thumb_object) lit in the video: no contact instant from it and "
-        "no object displacement");
+        r.track.leds.frame.empty()
+            ? "no LED states (no leds.csv beside markers.csv): no contact instants from the camera and no "
+              "object displacement"
+            : "no contact LED (index_object, thumb_object) ever lit: no contact instants from the camera "
+              "and no object displacement");
   }
   if (!targets.index.empty() || !targets.thumb.empty()) {
     if (targets.index.size() != 4 || targets.thumb.size() != 3)
@@ -268,6 +272,7 @@ std::vector<TrackedTrial> TrackStudy(const fs::path& folder, const fs::path& out
       TrackedTrial bad;
       bad.trial = t.id;
       bad.status = t.load_error;
+      bad.unreadable = true;
       res.push_back(bad);
       continue;
     }

@@ -80,7 +80,13 @@ void RemoveTemporariesOnSignal() {
   struct sigaction sa {};
   sa.sa_handler = UnlinkTemporariesAndDie;
   sigemptyset(&sa.sa_mask);
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &sa, nullptr);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    // A signal the caller ignores stays ignored (`nohup`, a background job's SIGINT): the run
+    // goes on as it did, rather than stopping on a hang-up nobody meant for it.
+    struct sigaction old {};
+    if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    ::sigaction(sig, &sa, nullptr);
+  }
 }
 
 namespace {
@@ -95,17 +101,23 @@ DeferredStop::DeferredStop() {
   sa.sa_handler = RecordStop;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESTART;
-  for (int i = 0; i < 3; ++i) ::sigaction(kStopSignals[i], &sa, &old_[i]);
+  for (int i = 0; i < 3; ++i) {
+    ::sigaction(kStopSignals[i], nullptr, &old_[i]);
+    if (old_[i].sa_handler != SIG_IGN) ::sigaction(kStopSignals[i], &sa, nullptr);  // ignored stays ignored
+  }
 }
 
 DeferredStop::~DeferredStop() {
   for (int i = 0; i < 3; ++i) ::sigaction(kStopSignals[i], &old_[i], nullptr);
+  // A stop asked for after the job's last look at requested() (its final renames) is not lost:
+  // the process ends by it now, through the earlier handlers.
+  if (const int sig = g_stop_signal.exchange(0); sig != 0) ::raise(sig);
 }
 
 bool DeferredStop::requested() const { return g_stop_signal.load() != 0; }
 
 void DeferredStop::Die() {
-  const int sig = g_stop_signal.load();
+  const int sig = g_stop_signal.exchange(0);
   for (int i = 0; i < 3; ++i) ::sigaction(kStopSignals[i], &old_[i], nullptr);
   ::raise(sig != 0 ? sig : SIGTERM);
   std::_Exit(128 + (sig != 0 ? sig : SIGTERM));  // a handler that returned (none of ours does)

@@ -477,10 +477,20 @@ TEST(AnalyzeTrialVideo, DisplacementThatCannotBeMeasuredIsSaid) {
               "(frames 44-45)\n");
   }
   {
+    const auto [r, notes] =
+        notes_of(MarkersOnlyStudy("mo_second", 24, 29, true));  // around the second contact
+    EXPECT_TRUE(r.disp_total_mm);
+    EXPECT_FALSE(r.disp_first_mm || r.disp_lift_mm);
+    EXPECT_EQ(
+        notes,
+        "disp_first_mm and disp_lift_mm not measured: no object marker (o1, o2, o3, o4 and o5) seen at the "
+        "second contact (frame 26)\n");
+  }
+  {
     const auto [r, notes] = notes_of(MarkersOnlyStudy("mo_dark", 1000, -1, false));
     EXPECT_FALSE(r.disp_first_mm || r.disp_total_mm);
     EXPECT_EQ(notes,
-              "no contact LED (index_object, thumb_object) lit in the video: no contact instant from it and "
+              "no contact LED (index_object, thumb_object) ever lit: no contact instants from the camera and "
               "no object "
               "displacement\n");
   }

@@ -138,7 +138,7 @@ TEST(AnalyzeCli, ABadTrialYamlFailsItsTrialNotTheBatch) {
                          "'grasp-trial/2'"),
             std::string::npos)
       << tracked;
-  EXPECT_NE(tracked.find("tracked 1 of 2 videos"), std::string::npos) << tracked;
+  EXPECT_NE(tracked.find("tracked 1 of 1 videos into t (1 trial unreadable)"), std::string::npos) << tracked;
   EXPECT_TRUE(fs::exists(dir / "t" / "S1-02" / "markers.csv"));
   EXPECT_FALSE(fs::exists(dir / "t" / "S1-01"));
   fs::remove_all(dir);
@@ -167,6 +167,34 @@ TEST(AnalyzeCli, ConditionKeysWithCommasAndQuotesRoundTrip) {
   EXPECT_EQ(Slurp(dir / "r" / "first_finger_counts.csv").rfind("subject,\"a,b\",", 0), 0u);
   said = RunGrasp("report r", &rc, dir.string());
   EXPECT_EQ(rc, 0) << said;
+  fs::remove_all(dir);
+}
+
+// Shards of one run carry the whole study's condition columns and grouping: a shard whose trials
+// lacked a key recorded `group_by: []`, and `merge` refused it as another run's.
+TEST(AnalyzeCli, ShardsOfAStudyWithAnUnevenKeyMerge) {
+  const auto dir = fs::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_analyze_uneven_key";
+  fs::remove_all(dir);
+  CopyTrials("contact_force", {"S1-01", "S1-02", "S1-03", "S1-04"}, dir / "cf");
+  {
+    std::string yaml = Slurp(dir / "cf" / "S1-01" / "trial.yaml");
+    const auto at = yaml.find("condition: {");
+    ASSERT_NE(at, std::string::npos) << yaml;
+    yaml.insert(at + 12, "speed: slow, ");
+    std::ofstream(dir / "cf" / "S1-01" / "trial.yaml") << yaml;
+  }
+  int rc = -1;
+  for (const char* args : {"--out all", "--shard 0/2 --out s0", "--shard 1/2 --out s1"}) {
+    std::string cmd = "analyze cf --no-video --no-report ";
+    cmd.append(args);
+    ASSERT_EQ((RunGrasp(cmd, &rc, dir.string()), rc), 0) << args;
+  }
+  EXPECT_NE(Slurp(dir / "s1" / "run.yaml").find("group_by: [speed]"), std::string::npos)
+      << Slurp(dir / "s1" / "run.yaml");
+  const std::string said = RunGrasp("merge s0 s1 --no-report --out merged", &rc, dir.string());
+  ASSERT_EQ(rc, 0) << said;
+  for (const char* f : {"trials.csv", "first_finger_counts.csv", "patterns.csv", "first_force.csv"})
+    EXPECT_EQ(Slurp(dir / "merged" / f), Slurp(dir / "all" / f)) << f;
   fs::remove_all(dir);
 }
 

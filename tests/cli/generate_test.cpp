@@ -33,6 +33,7 @@ int GenerateAndSignal(const fs::path& cwd, const std::vector<std::string>& args,
     std::vector<std::string> copy = args;
     for (auto& a : copy) argv.push_back(a.data());
     argv.push_back(nullptr);
+    for (int s : {SIGTERM, SIGINT, SIGHUP}) ::signal(s, SIG_DFL);  // ctest may run us with SIGINT ignored
     const int null = ::open("/dev/null", O_WRONLY);
     ::dup2(null, 1);
     ::dup2(null, 2);

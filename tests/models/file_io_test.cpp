@@ -183,6 +183,7 @@ TEST(TempFileGuard, ASignalRemovesTheGuardedTemporaryAndEndsTheProcess) {
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
+      for (int s : {SIGTERM, SIGINT, SIGHUP}) ::signal(s, SIG_DFL);  // as an interactive run has them
       RemoveTemporariesOnSignal();
       { const TempFileGuard done(released); }  // released: no longer the handler's
       const TempFileGuard g(guarded);
@@ -216,6 +217,7 @@ TEST(DeferredStop, ASignalIsRecordedAndDieEndsByIt) {
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
+      for (int s : {SIGTERM, SIGINT, SIGHUP}) ::signal(s, SIG_DFL);  // as an interactive run has them
       RemoveTemporariesOnSignal();
       const TempFileGuard g(guarded);
       DeferredStop stop;
@@ -236,6 +238,7 @@ TEST(DeferredStop, ASignalIsRecordedAndDieEndsByIt) {
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
+    for (int s : {SIGTERM, SIGINT, SIGHUP}) ::signal(s, SIG_DFL);
     RemoveTemporariesOnSignal();
     { const DeferredStop stop; }
     ::raise(SIGTERM);
@@ -246,5 +249,18 @@ TEST(DeferredStop, ASignalIsRecordedAndDieEndsByIt) {
   ASSERT_EQ(::waitpid(child, &status, 0), child);
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
   EXPECT_FALSE(fs::exists(noticed));
+  // A signal the caller ignores (`nohup`: SIGHUP) stays ignored by both: the run goes on.
+  const pid_t ignoring = ::fork();
+  ASSERT_GE(ignoring, 0);
+  if (ignoring == 0) {
+    ::signal(SIGHUP, SIG_IGN);
+    RemoveTemporariesOnSignal();
+    ::raise(SIGHUP);
+    DeferredStop stop;
+    ::raise(SIGHUP);
+    ::_exit(stop.requested() ? 5 : 0);
+  }
+  ASSERT_EQ(::waitpid(ignoring, &status, 0), ignoring);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
   fs::remove_all(dir);
 }

@@ -377,6 +377,16 @@ TEST(Settings, GainsSectionIsReadWithFileAndLineInErrors) {
                        "positioning.servo.switch_cost_fraction: must be in (0, 1)");
   ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  servo: {gain: 2}\n"),
                        "positioning.servo.gain: must be in (0, 1.5]");
+  for (const auto& [text, said] : std::vector<std::pair<std::string, std::string>>{
+           {"  simplex: {initial_step_rad: 0}\n", "positioning.simplex.initial_step_rad: must be in (0, 1)"},
+           {"  simplex: {initial_step_rad: 5}\n", "positioning.simplex.initial_step_rad: must be in (0, 1)"},
+           {"  simplex: {tolerance_fraction: -1}\n",
+            "positioning.simplex.tolerance_fraction: must be finite and >= 0"},
+           {"  simplex: {max_restarts: -3}\n", "positioning.simplex.max_restarts: must be >= 0"},
+           {"  simplex: {restart_fraction: -1}\n",
+            "positioning.simplex.restart_fraction: must be finite and >= 0"},
+           {"  handoff_tolerance_mm: 0\n", "positioning.handoff_tolerance_mm: must be finite and > 0"}})
+    ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", text), said);
 }
 
 // An API caller's unknown name says which option and lists the names (the messages began with

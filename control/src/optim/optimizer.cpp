@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "driver.hpp"
@@ -75,6 +76,14 @@ std::pair<std::string, std::string> SimplexCoefficients::Problem() const {
     return {"contraction", "β must be in (0, 1) (eq. 3.7; the thesis's 3.14 swaps γ and β)"};
   if (!(shrink > 0 && shrink < 1)) return {"shrink", "δ must be in (0, 1)"};
   return {};
+}
+
+double SimplexCoefficients::Value(const std::string& name) const {
+  if (name == "reflection") return reflection;
+  if (name == "expansion") return expansion;
+  if (name == "contraction") return contraction;
+  if (name == "shrink") return shrink;
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 SimplexCoefficients GaoHanCoefficients(int n) {

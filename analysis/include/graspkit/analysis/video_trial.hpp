@@ -91,6 +91,7 @@ struct TrackedTrial {
   std::string status = "ok";
   int frames = 0, marker_rows = 0;
   double fps = 0;
+  bool unreadable = false;  ///< its trial.yaml could not be read: whether it has a video is unknown
 };
 std::vector<TrackedTrial> TrackStudy(const std::filesystem::path& study_folder, const std::filesystem::path& out,
                                      const TrackOptions& options = {}, bool progress = true);

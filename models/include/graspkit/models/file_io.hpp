@@ -45,7 +45,8 @@ void RemoveTemporariesOnSignal();
 /// While it lives, SIGINT, SIGTERM and SIGHUP only record that a stop was asked for, so a long
 /// job writing a folder of files can finish the files it is on, remove the unfinished folder and
 /// then end by that signal (Die) — a folder tree cannot be removed from a signal handler. The
-/// earlier handlers come back when it goes. One at a time (not nested).
+/// earlier handlers come back when it goes, and a stop recorded but not acted on is raised then.
+/// A signal already ignored stays ignored. One at a time (not nested).
 class DeferredStop {
  public:
   DeferredStop();

@@ -387,8 +387,10 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
   if (pos["max_moves"] && st.max_moves < 1)
     throw InputError(file, static_cast<std::size_t>(pos["max_moves"].Mark().line + 1),
                      "positioning.max_moves", "must be >= 1");
-  if (st.handoff_tolerance_mm < 0)
-    throw InputError(file, static_cast<std::size_t>(pos["handoff_tolerance_mm"].Mark().line + 1), "positioning.handoff_tolerance_mm", "must be >= 0");
+  // As gains.yaml's own reader (control::GainsFromYaml) bounds it.
+  if (pos["handoff_tolerance_mm"] && !(st.handoff_tolerance_mm > 0 && std::isfinite(st.handoff_tolerance_mm)))
+    throw InputError(file, static_cast<std::size_t>(pos["handoff_tolerance_mm"].Mark().line + 1),
+                     "positioning.handoff_tolerance_mm", "must be finite and > 0");
   if (const YAML::Node sx = pos["simplex"]; sx && !sx.IsMap())  // `simplex: B` was ignored in silence
     throw InputError(file, static_cast<std::size_t>(sx.Mark().line + 1), "positioning.simplex",
                      "expected a mapping {method, reflection, …}");
@@ -401,6 +403,21 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
     st.tolerance_fraction = GetOr<double>(sx, "tolerance_fraction", file, -1.0);
     st.max_restarts = GetOr<int>(sx, "max_restarts", file, -1);
     st.optimizer.restart.cost_fraction = GetOr<double>(sx, "restart_fraction", file, st.optimizer.restart.cost_fraction);
+    // Given, each must be usable (0 or -1 read as "absent"; 5 rad failed every run with exit 1):
+    // the ranges of control::PositionerOptions::Validate, at the value's line.
+    const auto line_of = [&](const char* key) { return static_cast<std::size_t>(sx[key].Mark().line + 1); };
+    if (sx["initial_step_rad"] && !(st.initial_step_rad > 0 && st.initial_step_rad < 1))
+      throw InputError(file, line_of("initial_step_rad"), "positioning.simplex.initial_step_rad",
+                       "must be in (0, 1)");
+    if (sx["tolerance_fraction"] && !(st.tolerance_fraction >= 0 && std::isfinite(st.tolerance_fraction)))
+      throw InputError(file, line_of("tolerance_fraction"), "positioning.simplex.tolerance_fraction",
+                       "must be finite and >= 0");
+    if (sx["max_restarts"] && st.max_restarts < 0)
+      throw InputError(file, line_of("max_restarts"), "positioning.simplex.max_restarts", "must be >= 0");
+    if (sx["restart_fraction"] &&
+        !(st.optimizer.restart.cost_fraction >= 0 && std::isfinite(st.optimizer.restart.cost_fraction)))
+      throw InputError(file, line_of("restart_fraction"), "positioning.simplex.restart_fraction",
+                       "must be finite and >= 0");
     auto& k = st.optimizer.simplex.coefficients;
     k.reflection = GetOr<double>(sx, "reflection", file, k.reflection);
     k.expansion = GetOr<double>(sx, "expansion", file, k.expansion);
@@ -410,12 +427,7 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
     if (const auto [name, why] = k.Problem(); !name.empty())
       throw InputError(
           file, LineOfPath(root, "positioning.simplex." + name, LineOfPath(root, "positioning.simplex")),
-          "positioning.simplex." + name,
-          why + ", got " +
-              FormatNumber(name == "reflection"    ? k.reflection
-                           : name == "expansion"   ? k.expansion
-                           : name == "contraction" ? k.contraction
-                                                   : k.shrink));
+          "positioning.simplex." + name, why + ", got " + FormatNumber(k.Value(name)));
     try {
       control::ParseStrategy(st.method);
     } catch (const InputError&) {

@@ -113,6 +113,9 @@ struct SimplexCoefficients {
   double shrink = 0.5;       ///< δ, shrink of every vertex toward the best, in (0, 1)
   /// The first coefficient outside its range, as {name ("reflection", …), reason}; {"", ""} if none.
   std::pair<std::string, std::string> Problem() const;
+  /// The coefficient of that name ("reflection", "expansion", "contraction", "shrink"), for
+  /// quoting it beside Problem()'s reason; NaN for another name.
+  double Value(const std::string& name) const;
 };
 
 /// Gao & Han (2012), "Implementing the Nelder–Mead simplex algorithm with adaptive parameters":
