@@ -122,18 +122,6 @@ StudyResult AnalyzeStudy(const std::filesystem::path& study_path, const AnalyzeO
   const std::filesystem::path study_dir = StudyFolderOf(study_path);  // the folder, or its study.yaml
   options.Validate();
   Study study = LoadStudy(study_dir);
-  if (options.group_by_given) {  // a misspelt key was dropped and the table grouped by subject only
-    std::vector<std::string> keys;
-    for (const auto& t : study.trials)
-      for (const auto& [k, v] : t.condition)
-        if (!IsOneOf(keys, k)) keys.push_back(k);
-    for (const auto& k : options.group_by)
-      if (!IsOneOf(keys, k))
-        throw InputError("--group-by", 0, "",
-                         "'" + k + "' is not a condition key of " + study_dir.string() +
-                             " (its trials have " +
-                             (keys.empty() ? std::string("none") : JoinNames(keys, ", ", " and ")) + ")");
-  }
   // Condition keys and the grouping come from the whole study, before sharding: every shard then
   // has the unsharded run's trials.csv columns and group_by (a shard whose trials lacked a key
   // grouped by less, and `merge` refused it as another run).
@@ -141,8 +129,16 @@ StudyResult AnalyzeStudy(const std::filesystem::path& study_path, const AnalyzeO
   for (const auto& t : study.trials)
     for (const auto& [k, v] : t.condition)
       if (!IsOneOf(condition_keys, k)) condition_keys.push_back(k);
-  for (const auto& k : options.group_by)
-    if (IsOneOf(condition_keys, k)) group_by.push_back(k);
+  for (const auto& k : options.group_by) {
+    if (IsOneOf(condition_keys, k))
+      group_by.push_back(k);
+    else if (options.group_by_given)  // a misspelt key was dropped and the table grouped by subject only
+      throw InputError(
+          "--group-by", 0, "",
+          "'" + k + "' is not a condition key of " + study_dir.string() + " (its trials have " +
+              (condition_keys.empty() ? std::string("none") : JoinNames(condition_keys, ", ", " and ")) +
+              ")");
+  }
   if (options.shard_count > 1) {
     std::vector<TrialSpec> mine;
     for (std::size_t i = 0; i < study.trials.size(); ++i)
@@ -495,11 +491,10 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs, bool all
       out.toolkit = toolkit;
       out.name = Get<std::string>(run, "name", run_yaml.string());
       out.experiment = Get<std::string>(run, "experiment", run_yaml.string());
-      if (out.experiment != "displacement" && out.experiment != "contact_force" &&
-          out.experiment != "finger_motion")
+      if (!IsOneOf(StudyExperimentNames(), out.experiment))
         throw InputError(
             run_yaml.string(), LineOfPath(run, "experiment"), "experiment",
-            "expected displacement, contact_force or finger_motion, got '" + out.experiment + "'");
+            "expected " + JoinNames(StudyExperimentNames(), ", ", " or ") + ", got '" + out.experiment + "'");
       // Written with FormatNumber: "" for an unknown mass.
       const std::string mass = Get<std::string>(run, "object_mass_g", run_yaml.string());
       out.object_mass_g = std::numeric_limits<double>::quiet_NaN();

@@ -24,6 +24,12 @@ const NameList& StudyExperimentNames() {
   return names;
 }
 
+namespace {
+// The largest force (N, or V before calibration) a forces.csv cell may hold: beyond any gauge or
+// amplifier; a corrupt 1e308 passed as finite and became an inf first-contact SD.
+constexpr double kMaxAbsForce = 1e6;
+}  // namespace
+
 const NameList& PolarityNames() {
   static const NameList names = {"bright", "dark", "auto"};
   return names;
@@ -656,9 +662,8 @@ ForceLog ReadForceLog(const ForcesSpec& f, const fs::path& csv) {
   for (const ChannelSpec* c : channels) {
     std::size_t k = 0;
     while (k < o.columns.size() && o.columns[k].name != c->column) ++k;
-    // 1e6 N (or V before calibration): beyond any gauge or amplifier; a corrupt 1e308 became an
-    // inf first-contact SD.
-    if (k == o.columns.size()) o.columns.push_back({c->column, CsvKind::kNumber, CsvOrder::kAny, true, 1e6});
+    if (k == o.columns.size())
+      o.columns.push_back({c->column, CsvKind::kNumber, CsvOrder::kAny, true, kMaxAbsForce});
     slot.push_back(k);
   }
   o.min_rows = 2;
@@ -680,7 +685,7 @@ ForceLog ReadForceLog(const ForcesSpec& f, const fs::path& csv) {
     if (c.raw_volts)
       for (std::size_t r = 0; r < v.size(); ++r) {
         v[r] = (v[r] - c.offset_V) * c.scale_N_per_V;
-        if (!(std::abs(v[r]) <= 1e6))  // the calibration's fault, not the recording's
+        if (!(std::abs(v[r]) <= kMaxAbsForce))  // the calibration's fault, not the recording's
           throw InputError(csv.string(), CsvTable::LineOfRow(r), c.column,
                            "calibrated to " + FormatNumber(v[r]) + " N (scale_N_per_V " +
                                FormatNumber(c.scale_N_per_V) + ", offset_V " + FormatNumber(c.offset_V) +

@@ -37,18 +37,7 @@ inline void RequireMap(const YAML::Node& section, const std::string& name, const
   if (section && !section.IsMap()) throw InputError(file, LineOf(section), name, "expected a mapping");
 }
 
-/// Throws, naming the key and its line, if `section` (absent is fine) has a key not in `known`: a
-/// misspelt `mas_g:` or `kpp:` was read as "not given" and the default used without a word.
-inline void RejectUnknownKeys(const YAML::Node& section, const std::string& section_name,
-                              const NameList& known, const std::string& file) {
-  if (!section || !section.IsMap()) return;
-  for (const auto& kv : section) {
-    const std::string key = kv.first.as<std::string>("");
-    if (!IsOneOf(known, key))
-      throw InputError(file, LineOf(kv.first), section_name.empty() ? key : section_name + "." + key,
-                       "unknown key (expected one of " + JoinNames(known, ", ", " or ") + ")");
-  }
-}
+using graspkit::RejectUnknownKeys;  // models/yaml_io.hpp (shared with the positioning reader)
 
 /// Deep overlay: keys of `over` replace or (for mappings) merge into a copy of `base`.
 inline YAML::Node Overlay(const YAML::Node& base, const YAML::Node& over) {

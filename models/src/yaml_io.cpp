@@ -1,5 +1,7 @@
 #include "graspkit/models/yaml_io.hpp"
 
+#include "graspkit/models/names.hpp"
+
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
@@ -11,6 +13,7 @@
 
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
+#include "graspkit/models/names.hpp"
 
 namespace graspkit {
 namespace {
@@ -254,6 +257,19 @@ std::size_t DeepestLine(const std::vector<Step>& chain, std::size_t fallback) {
   return fallback;
 }
 }  // namespace
+
+void RejectUnknownKeys(const YAML::Node& section, const std::string& section_name,
+                       const std::vector<std::string>& known, const std::string& file) {
+  if (!section || !section.IsMap()) return;
+  for (const auto& kv : section) {
+    const std::string key = kv.first.as<std::string>("");
+    if (!IsOneOf(known, key))
+      throw InputError(file,
+                       kv.first.Mark().line >= 0 ? static_cast<std::size_t>(kv.first.Mark().line + 1) : 0,
+                       section_name.empty() ? key : section_name + "." + key,
+                       "unknown key (expected one of " + JoinNames(known, ", ", " or ") + ")");
+  }
+}
 
 std::size_t LineOfPath(const YAML::Node& root, const std::string& path, std::size_t fallback) {
   return DeepestLine(Walk(root, path), fallback);

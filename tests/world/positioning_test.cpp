@@ -365,10 +365,10 @@ TEST(Settings, GainsSectionIsReadWithFileAndLineInErrors) {
   // Taken in silence before: a misspelt key (the default ran), 0 where the range says otherwise
   // (read as "absent"), and a servo value the run refused later with exit 1 and no file.
   ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  max_movez: 3\n"),
-                       "positioning.max_movez: unknown setting (expected centering_gain, max_moves, "
+                       "positioning.max_movez: unknown key (expected one of centering_gain, max_moves, "
                        "handoff_tolerance_mm, simplex or servo)");
   ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  simplex: {method: S, reflexion: 1}\n"),
-                       "positioning.simplex.reflexion: unknown setting");
+                       "positioning.simplex.reflexion: unknown key (expected one of method,");
   ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  max_moves: 0\n"),
                        "positioning.max_moves: must be >= 1");
   ExpectRefusedAtLine3(GainsFile("gains_bad.yaml", "  centering_gain: 0\n"),

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -36,6 +37,12 @@ T GetOr(const YAML::Node& node, const std::string& key, const std::string& file,
 /// deepest ancestor's key when the file leaves it at its default (the document's first line when
 /// no section of it is present); `fallback` when no line is known (nodes built in memory have none).
 std::size_t LineOfPath(const YAML::Node& root, const std::string& path, std::size_t fallback = 0);
+
+/// Throws, naming the key and its line, if `section` (absent is fine) has a key not in `known`: a
+/// misspelt `mas_g:` or `kpp:` was read as "not given" and the default used without a word.
+/// The field is "section_name.key" (the key alone for an empty section_name).
+void RejectUnknownKeys(const YAML::Node& section, const std::string& section_name,
+                       const std::vector<std::string>& known, const std::string& file);
 
 /// The error for a value that parsed but fails a range check: file, the line from LineOfPath, the
 /// path as the field. A message starting "must" gets the value as written appended, so

@@ -366,17 +366,8 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
                      "expected a mapping");
   // A misspelt key was ignored in silence (`max_movez: 3` ran with the default), as `simulate`
   // and `tune` refuse it.
-  const auto refuse_unknown = [&](const YAML::Node& section, const std::string& path,
-                                  const std::vector<std::string>& known) {
-    for (const auto& kv : section) {
-      const std::string key = kv.first.as<std::string>();
-      if (std::find(known.begin(), known.end(), key) == known.end())
-        throw InputError(file, static_cast<std::size_t>(kv.first.Mark().line + 1), path + "." + key,
-                         "unknown setting (expected " + JoinNames(known, ", ", " or ") + ")");
-    }
-  };
-  refuse_unknown(pos, "positioning",
-                 {"centering_gain", "max_moves", "handoff_tolerance_mm", "simplex", "servo"});
+  RejectUnknownKeys(pos, "positioning",
+                    {"centering_gain", "max_moves", "handoff_tolerance_mm", "simplex", "servo"}, file);
   st.centering_gain = GetOr<double>(pos, "centering_gain", file, 0.0);
   st.max_moves = GetOr<int>(pos, "max_moves", file, 0);
   st.handoff_tolerance_mm = GetOr<double>(pos, "handoff_tolerance_mm", file, 0.0);
@@ -395,9 +386,10 @@ PositioningSettings LoadPositioningSettings(const std::string& file) {
     throw InputError(file, static_cast<std::size_t>(sx.Mark().line + 1), "positioning.simplex",
                      "expected a mapping {method, reflection, …}");
   if (const YAML::Node sx = pos["simplex"]; sx && sx.IsMap()) {
-    refuse_unknown(sx, "positioning.simplex",
-                   {"method", "initial_step_rad", "tolerance_fraction", "max_restarts", "restart_fraction",
-                    "reflection", "expansion", "contraction", "shrink"});
+    RejectUnknownKeys(sx, "positioning.simplex",
+                      {"method", "initial_step_rad", "tolerance_fraction", "max_restarts", "restart_fraction",
+                       "reflection", "expansion", "contraction", "shrink"},
+                      file);
     if (sx["method"]) st.method = Get<std::string>(sx, "method", file);
     st.initial_step_rad = GetOr<double>(sx, "initial_step_rad", file, 0.0);
     st.tolerance_fraction = GetOr<double>(sx, "tolerance_fraction", file, -1.0);
