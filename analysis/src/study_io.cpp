@@ -488,26 +488,10 @@ std::vector<fs::path> TrialFolders(const fs::path& folder) {
   return dirs;
 }
 
-// FFmpeg only (video_io.hpp), and by a seek to the last frame, not a full decode.
-// Returns the frame size.
+// Every frame decoded under the rule track and analyze apply (ReadEveryFrame), so a video
+// validate passes is one they read. Returns the frame size.
 cv::Size CheckVideo(const fs::path& p) {
-  const auto cap = OpenVideo(p.string());
-  if (!cap) throw InputError(p.string(), 0, "", "cannot be opened as a video (OpenCV/FFmpeg)");
-  cv::Mat frame;
-  if (!cap->Read(frame) || frame.empty())
-    throw InputError(p.string(), 1, "frame", "video has no readable frame");
-  const cv::Size size = frame.size();
-  // The last frame the container declares, by a seek (no full decode): a file cut short passed
-  // validate and then failed `grasp analyze` ("truncated: decoding stopped after 33 of 53").
-  const double declared = cap->DeclaredFrames();
-  if (declared >= 2 && declared < 1e7) {
-    const int last = static_cast<int>(declared) - 1;
-    if (!cap->Seek(last) || !cap->Read(frame) || frame.empty())
-      throw InputError(p.string(), 0, "frames",
-                       "truncated: frame " + std::to_string(last + 1) + " of the " +
-                           std::to_string(last + 1) + " the container declares cannot be read");
-  }
-  return size;
+  return ReadEveryFrame(p, TrackOptions{}.max_frames, [](const cv::Mat&, int, double) {}).size;
 }
 
 std::string StudyYamlOf(const StudySpec& s) { return (s.folder / "study.yaml").string(); }

@@ -18,12 +18,6 @@
 namespace graspkit::analysis {
 namespace {
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 // Grey level of a BGR pixel with OpenCV's own fixed-point BT.601 weights, so LED levels read from a
 // colour frame equal those of cv::cvtColor(BGR2GRAY).
 inline int GrayOf(const cv::Mat& m, int y, int x) {
@@ -845,47 +839,15 @@ VideoTrack TrackVideo(const std::filesystem::path& video, const TrackTargets& ta
   std::error_code ec;
   if (!std::filesystem::is_regular_file(video, ec)) throw InputError(source, "video file not found");
   if (!(targets.fps > 0)) throw InputError(targets.source, 0, "camera.fps", "must be > 0");
-  std::unique_ptr<VideoReader> cap;
-  try {
-    cap = OpenVideo(video.string());
-  } catch (const cv::Exception& e) {
-    throw InputError(source, std::string("cannot open the video: ") + e.what());
-  }
-  if (!cap) throw InputError(source, "cannot open the video (unreadable, or not a format FFmpeg decodes)");
-  const double declared = cap->DeclaredFrames();
-  if (declared > double(options.max_frames))
-    throw InputError(source, 0, "frames",
-                     "the container declares " + Num(declared) + " frames, over the limit of " +
-                         std::to_string(options.max_frames));
   MarkerTracker tracker(targets, options, source);
   std::vector<double> times_k, times_c;
-  cv::Mat frame;
-  int n = 0;
-  for (;;) {
-    bool ok = false;
-    try {
-      ok = cap->Read(frame);
-    } catch (const cv::Exception& e) {
-      throw InputError(source, static_cast<std::size_t>(n), "frames", std::string("decoding failed: ") + e.what());
-    }
-    if (!ok || frame.empty()) break;
-    if (n >= options.max_frames)
-      throw InputError(source, static_cast<std::size_t>(n), "frames",
-                       "more than " + std::to_string(options.max_frames) + " frames");
-    if (frame.type() != CV_8UC3 && frame.type() != CV_8UC1)
-      throw InputError(source, static_cast<std::size_t>(n), "frames", "unsupported pixel format");
-    times_k.push_back(n / targets.fps);
-    times_c.push_back(cap->Seconds());
-    tracker.Push(frame, n, times_k.back());
-    ++n;
-  }
-  if (n == 0) throw InputError(source, 0, "frames", "the video has no frames (or none could be decoded)");
-  // A container that declares more frames than could be decoded was cut short (an index survives
-  // in AVI; MKV/MP4 estimate from the duration, so allow one frame of rounding).
-  if (declared > 0 && n + 1 < static_cast<int>(std::lround(declared)))
-    throw InputError(source, static_cast<std::size_t>(n), "frames",
-                     "truncated: decoding stopped after " + std::to_string(n) + " of the " + Num(declared) +
-                         " frames the container declares");
+  const DecodedVideo decoded =
+      ReadEveryFrame(video, options.max_frames, [&](const cv::Mat& frame, int k, double container_s) {
+        times_k.push_back(k / targets.fps);
+        times_c.push_back(container_s);
+        tracker.Push(frame, k, times_k.back());
+      });
+  const int n = decoded.frames;
   bool container_ok = options.use_container_timestamps && n > 1;
   for (int k = 1; container_ok && k < n; ++k)
     if (!(times_c[k] > times_c[k - 1])) container_ok = false;
@@ -893,8 +855,8 @@ VideoTrack TrackVideo(const std::filesystem::path& video, const TrackTargets& ta
   auto v = Finish(tracker, targets, options, source, n, times);
   v.container_timestamps = container_ok;
   v.fps = container_ok && n > 1 ? (n - 1) / (times_c[n - 1] - times_c[0]) : targets.fps;
-  v.width = frame.empty() ? cap->DeclaredSize().width : frame.cols;
-  v.height = frame.empty() ? cap->DeclaredSize().height : frame.rows;
+  v.width = decoded.size.width;
+  v.height = decoded.size.height;
   return v;
 }
 

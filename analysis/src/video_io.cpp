@@ -2,11 +2,16 @@
 
 #include <dlfcn.h>
 
+#include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "graspkit/models/error.hpp"
 
 namespace graspkit::analysis {
 namespace {
@@ -66,6 +71,70 @@ std::unique_ptr<VideoReader> OpenVideo(const std::string& path) { return Backend
 std::unique_ptr<VideoWriter> CreateVideo(const std::string& path, const std::string& fourcc, double fps,
                                          cv::Size size) {
   return Backend().Create(path, fourcc, fps, size);
+}
+
+namespace {
+
+std::string Count(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+bool IsAvi(const std::filesystem::path& p) {
+  std::string ext = p.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".avi";
+}
+
+}  // namespace
+
+DecodedVideo ReadEveryFrame(
+    const std::filesystem::path& path, std::int64_t max_frames,
+    const std::function<void(const cv::Mat& frame, int index, double container_s)>& on_frame) {
+  const std::string source = path.string();
+  std::unique_ptr<VideoReader> cap;
+  try {
+    cap = OpenVideo(source);
+  } catch (const cv::Exception& e) {
+    throw InputError(source, std::string("cannot be opened as a video: ") + e.what());
+  }
+  if (!cap)
+    throw InputError(source, "cannot be opened as a video (unreadable, or not a format FFmpeg decodes)");
+  DecodedVideo v;
+  v.declared = cap->DeclaredFrames();
+  if (v.declared > double(max_frames))
+    throw InputError(source, 0, "frames",
+                     "the container declares " + Count(v.declared) + " frames, over the limit of " +
+                         std::to_string(max_frames));
+  cv::Mat frame;
+  for (;;) {
+    bool ok = false;
+    try {
+      ok = cap->Read(frame);
+    } catch (const cv::Exception& e) {
+      throw InputError(source, static_cast<std::size_t>(v.frames), "frames",
+                       std::string("decoding failed: ") + e.what());
+    }
+    if (!ok || frame.empty()) break;
+    if (v.frames >= max_frames)
+      throw InputError(source, static_cast<std::size_t>(v.frames), "frames",
+                       "more than " + std::to_string(max_frames) + " frames");
+    if (frame.type() != CV_8UC3 && frame.type() != CV_8UC1)
+      throw InputError(source, static_cast<std::size_t>(v.frames), "frames", "unsupported pixel format");
+    v.size = frame.size();
+    on_frame(frame, v.frames, cap->Seconds());
+    ++v.frames;
+  }
+  if (v.frames == 0)
+    throw InputError(source, 0, "frames", "the video has no frames (or none could be decoded)");
+  const long declared = v.declared > 0 ? std::lround(v.declared) : 0;
+  const long allowed_short = IsAvi(path) ? 0 : 1;
+  if (v.frames + allowed_short < declared)
+    throw InputError(source, static_cast<std::size_t>(v.frames), "frames",
+                     "truncated or damaged: " + std::to_string(v.frames) + " of the " + Count(v.declared) +
+                         " frames the container declares could be decoded");
+  return v;
 }
 
 }  // namespace graspkit::analysis

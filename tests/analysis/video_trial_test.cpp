@@ -302,8 +302,8 @@ TEST(TrackVideo, BadFilesGiveOneLineErrors) {
 }
 
 // A video cut short passed `grasp validate` (one frame decoded) and failed `grasp analyze`;
-// validate now seeks the last declared frame. And FFmpeg's own log line ("[mjpeg @ 0x…] overread
-// 8") no longer comes before grasp's one line.
+// validate now decodes every frame under track's rule (ReadEveryFrame). And FFmpeg's own log line ("[mjpeg @
+// 0x…] overread 8") no longer comes before grasp's one line.
 TEST(GraspTrack, ATruncatedVideoIsOneLineInValidateAndTrack) {
   // A shipped trial (53 frames) cut at 60 %: there FFmpeg logs "overread 8" as it stops.
   const fs::path d = TempDir("cut"), shipped = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "displacement";
@@ -320,7 +320,8 @@ TEST(GraspTrack, ATruncatedVideoIsOneLineInValidateAndTrack) {
   const auto problems = ValidateStudy(d);
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0], (d / "t01" / "video.avi").string() +
-                             ": frames: truncated: frame 53 of the 53 the container declares cannot be read");
+                             ":33: frames: truncated or damaged: 33 of the 53 frames the container declares "
+                             "could be decoded");
   const fs::path out = d.parent_path() / (d.filename().string() + "_out"), log = out.string() + ".err";
   // Both streams: the trial's line and the summary, nothing else (OPENCV_FFMPEG_LOGLEVEL=16 in the
   // environment brings FFmpeg's line back, which is how this was seen to fail without the fix).
@@ -335,6 +336,56 @@ TEST(GraspTrack, ATruncatedVideoIsOneLineInValidateAndTrack) {
   fs::remove_all(d);
   fs::remove_all(out);
   fs::remove(log);
+}
+
+// One decoder rule for validate and track. Validate sought the last declared frame and track
+// decoded all, allowing one frame short: 2000 bytes of garbage in an AVI made the demuxer
+// skip one chunk, track read 52 of 53 frames "ok" with every later frame one index (33 ms) early,
+// and validate said the opposite of track elsewhere (decoding stopped at frame 39 of 53 while the
+// seek to the last frame worked). Both now decode every frame and give the same line.
+TEST(GraspTrack, ValidateAndTrackAgreeOnADamagedVideo) {
+  const fs::path shipped = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "displacement";
+  struct Case {
+    std::size_t offset;
+    std::string line;  // the problem after the file name; empty: the video is read whole
+  };
+  // The offsets are in the shipped S1-01/video.avi (165,114 bytes, 53 MJPEG frames of ~3.1 kB).
+  const std::vector<Case> cases = {
+      {16000,
+       ":52: frames: truncated or damaged: 52 of the 53 frames the container declares could be decoded"},
+      {120000,
+       ":39: frames: truncated or damaged: 39 of the 53 frames the container declares could be decoded"},
+      {24000, ""},  // inside JPEG data only: the frames decode, damaged, and are counted
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.offset);
+    const fs::path d = TempDir("damaged");
+    fs::copy_file(shipped / "study.yaml", d / "study.yaml");
+    fs::copy(shipped / "S1-01", d / "t01");
+    const fs::path video = d / "t01" / "video.avi";
+    {
+      std::fstream f(video, std::ios::binary | std::ios::in | std::ios::out);
+      f.seekp(static_cast<std::streamoff>(c.offset));
+      const std::string garbage(2000, '\xAB');
+      f.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+    }
+    const auto problems = ValidateStudy(d);
+    std::string tracked;
+    try {
+      TrackVideo(video, LoadStudy(d).spec);
+    } catch (const InputError& e) {
+      tracked = e.what();
+    }
+    if (c.line.empty()) {
+      EXPECT_TRUE(problems.empty()) << problems[0];
+      EXPECT_EQ(tracked, "");
+    } else {
+      ASSERT_EQ(problems.size(), 1u);
+      EXPECT_EQ(problems[0], video.string() + c.line);
+      EXPECT_EQ(tracked, problems[0]);
+    }
+    fs::remove_all(d);
+  }
 }
 
 // An LED spot outside the video's frames is a validate problem at its study.yaml line, once

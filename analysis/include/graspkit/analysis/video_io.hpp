@@ -12,6 +12,9 @@
 // FFmpeg only (DEPENDENCIES.md: OpenCV here is built with it): letting OpenCV probe every backend
 // (GStreamer, image sequences, FireWire cameras) on a file that is not a video is slow, noisy on
 // stderr and leaks inside libusb.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -64,6 +67,29 @@ std::unique_ptr<VideoReader> OpenVideo(const std::string& path);
 /// write it. Throws std::runtime_error as OpenVideo does.
 std::unique_ptr<VideoWriter> CreateVideo(const std::string& path, const std::string& fourcc, double fps,
                                          cv::Size size);
+
+/// What ReadEveryFrame decoded.
+struct DecodedVideo {
+  int frames = 0;       ///< frames decoded
+  double declared = 0;  ///< the frame count the container declares (<= 0 when unknown)
+  cv::Size size;        ///< the last decoded frame's size
+};
+
+/// Decodes every frame of `path`, calling `on_frame(frame, index, container_seconds)` for each,
+/// and applies the one rule that `grasp validate` and `grasp track` / `analyze` share, so that
+/// they cannot disagree on a damaged file (validate's seek to the last frame passed files whose
+/// decoding stopped half-way, and refused others that track read "ok" with a frame lost). The
+/// rule, each a one-line InputError naming the file, the frame and the field `frames`:
+/// - the file cannot be opened, or the container declares more than `max_frames` frames;
+/// - a frame fails to decode (the decoder throws), is not 8-bit grey or colour, or is past
+///   `max_frames`; no frame decodes;
+/// - fewer frames decode than the container declares. An AVI's count comes from its header and
+///   is exact, so one frame short is refused (a damaged chunk is skipped by the demuxer and every
+///   later frame then comes one index early); MKV/MP4 estimate the count from the duration, so
+///   one frame of rounding is allowed there.
+DecodedVideo ReadEveryFrame(
+    const std::filesystem::path& path, std::int64_t max_frames,
+    const std::function<void(const cv::Mat& frame, int index, double container_s)>& on_frame);
 
 }  // namespace graspkit::analysis
 
