@@ -118,6 +118,45 @@ TrialResult AnalyzeTrial(const StudySpec& study, const TrialSpec& trial, const A
   return r;
 }
 
+std::vector<std::pair<std::string, std::string>> AnalysisSettings(const AnalyzeOptions& options) {
+  const ForceAnalysisOptions& f = options.force;
+  auto list = [](const std::vector<double>& v) {
+    std::string s;
+    for (double x : v) {
+      if (!s.empty()) s += ',';
+      s += FormatNumber(x);
+    }
+    return s;
+  };
+  const VideoAnalysisOptions& v = options.video;
+  return {
+      {"lowpass_hz", f.lowpass_hz ? FormatNumber(*f.lowpass_hz) : "study.yaml"},
+      {"lowpass_order", f.lowpass_order ? std::to_string(*f.lowpass_order) : "study.yaml"},
+      {"baseline_s", FormatNumber(f.baseline_s)},
+      {"baseline_min_samples", std::to_string(f.baseline_min_samples)},
+      {"onset_k", FormatNumber(f.onset_k)},
+      {"band_k", FormatNumber(f.band_k)},
+      {"onset_powers", list(f.onset_powers)},
+      {"drift_window_s", FormatNumber(f.drift_window_s)},
+      {"drift_override_k", FormatNumber(f.drift_override_k)},
+      {"confirm_k", FormatNumber(f.confirm_k)},
+      {"confirm_s", FormatNumber(f.confirm_s)},
+      {"min_duration_s", FormatNumber(f.min_duration_s)},
+      {"simultaneity_window_s", FormatNumber(f.simultaneity_window_s)},
+      {"pattern_ii_max_lag_s", FormatNumber(f.pattern_ii_max_lag_s)},
+      {"pattern_settle_fraction", FormatNumber(f.pattern_settle_fraction)},
+      {"pattern_rise_k", FormatNumber(f.pattern_rise_k)},
+      {"pattern_min_slope_N_per_s", FormatNumber(f.pattern_min_slope_N_per_s)},
+      {"liftoff_k", FormatNumber(f.liftoff_k)},
+      {"liftoff_powers", list(f.liftoff_powers)},
+      {"video", options.use_video ? "true" : "false"},
+      {"max_gap_frames", std::to_string(v.max_gap_frames)},
+      {"pre_contact_frames", std::to_string(v.pre_contact_frames)},
+      {"simultaneity_frames", std::to_string(v.simultaneity_frames)},
+      {"container_timestamps", v.track.use_container_timestamps ? "true" : "false"},
+  };
+}
+
 StudyResult AnalyzeStudy(const std::filesystem::path& study_path, const AnalyzeOptions& options) {
   const std::filesystem::path study_dir = StudyFolderOf(study_path);  // the folder, or its study.yaml
   options.Validate();
@@ -165,6 +204,7 @@ StudyResult AnalyzeStudy(const std::filesystem::path& study_path, const AnalyzeO
   out.shard_count = options.shard_count;
   out.condition_keys = std::move(condition_keys);
   out.group_by = std::move(group_by);
+  out.options = AnalysisSettings(options);
 
   out.trials.resize(study.trials.size());
   Progress progress("analyze", study.trials.size(), options.progress);
@@ -359,6 +399,12 @@ std::vector<std::filesystem::path> WriteStudyTables(const StudyResult& r, const 
   y << YAML::Key << "group_by" << YAML::Value << YAML::Flow << r.group_by;
   y << YAML::Key << "shard" << YAML::Value << (std::to_string(r.shard_index) + "/" + std::to_string(r.shard_count));
   if (!r.toolkit.empty()) y << YAML::Key << "toolkit" << YAML::Value << r.toolkit;
+  if (!r.options.empty()) {
+    // Read back as text (RunOptions), so `0.75,1.5` and `true` need no quotes.
+    y << YAML::Key << "options" << YAML::Value << YAML::BeginMap;
+    for (const auto& [key, value] : r.options) y << YAML::Key << key << YAML::Value << value;
+    y << YAML::EndMap;
+  }
   y << YAML::EndMap;
   written.push_back(out_dir / "run.yaml");
   WriteYamlAtomic(written.back(), y);
@@ -470,6 +516,61 @@ std::optional<std::pair<int, int>> ParseShard(std::string_view s) {
   return std::pair{i, n};
 }
 
+namespace {
+
+// run.yaml's `options:` map in file order; empty when there is none (an older run.yaml).
+std::vector<std::pair<std::string, std::string>> RunOptions(const YAML::Node& run, const std::string& file) {
+  std::vector<std::pair<std::string, std::string>> v;
+  const YAML::Node o = run["options"];
+  if (!o) return v;
+  if (!o.IsMap())
+    throw InputError(file, LineOfPath(run, "options"), "options", "expected a mapping of setting: value");
+  for (const auto& kv : o) {
+    const std::string key = kv.first.as<std::string>();
+    if (!kv.second.IsScalar())
+      throw InputError(file, LineOfPath(run, "options." + key), "options." + key, "expected a value");
+    v.emplace_back(key, kv.second.as<std::string>());
+  }
+  return v;
+}
+
+std::vector<std::pair<std::string, std::string>> SortedSettings(
+    std::vector<std::pair<std::string, std::string>> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+// The first setting in which a shard's options differ from the first shard's: its key ("" when
+// the whole map is missing on one side) and what differs, in words.
+std::pair<std::string, std::string> OptionsDifference(
+    const std::vector<std::pair<std::string, std::string>>& shard,
+    const std::vector<std::pair<std::string, std::string>>& first) {
+  if (shard.empty())
+    return {"", "shard records no analysis options (an older run.yaml), the first shard does"};
+  if (first.empty()) return {"", "shard records analysis options, the first shard none (an older run.yaml)"};
+  auto find = [](const std::vector<std::pair<std::string, std::string>>& v,
+                 const std::string& key) -> const std::string* {
+    for (const auto& [k, value] : v)
+      if (k == key) return &value;
+    return nullptr;
+  };
+  for (const auto& [key, value] : shard) {
+    const std::string* theirs = find(first, key);
+    if (!theirs)
+      return {key,
+              "shard analysed with " + key + " " + value + ", a setting the first shard does not record"};
+    if (*theirs != value)
+      return {key, "shard analysed with " + key + " " + value + ", the first shard with " + *theirs};
+  }
+  for (const auto& [key, value] : first)
+    if (!find(shard, key))
+      return {"", "the first shard analysed with " + key + " " + value +
+                      ", a setting this shard does not record"};
+  return {"", "shard's analysis options differ from the first shard's"};  // a key given twice
+}
+
+}  // namespace
+
 StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs, bool allow_partial) {
   if (dirs.empty()) throw InputError("grasp merge", "no shard folders given");
   StudyResult out;
@@ -486,7 +587,9 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs, bool all
     // Shards analysed by different builds are not one result (older run.yaml files name none).
     const std::string toolkit = GetOr<std::string>(run, "toolkit", run_yaml.string(), "");
     StudyResult part = ReadTrialsCsv(dirs[k] / "trials.csv");
+    const auto options = RunOptions(run, run_yaml.string());
     if (k == 0) {
+      out.options = options;
       out.study_dir = study;
       out.toolkit = toolkit;
       out.name = Get<std::string>(run, "name", run_yaml.string());
@@ -514,6 +617,11 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs, bool all
     } else if (!toolkit.empty() && !out.toolkit.empty() && toolkit != out.toolkit) {
       throw InputError(run_yaml.string(), 0, "toolkit",
                        "shard analysed by '" + toolkit + "', the first shard by '" + out.toolkit + "'");
+    } else if (SortedSettings(options) != SortedSettings(out.options)) {
+      // Shards analysed with other settings (`--onset-k 4` on one) are not one run.
+      const auto [key, what] = OptionsDifference(options, out.options);
+      const std::string field = key.empty() ? "options" : "options." + key;
+      throw InputError(run_yaml.string(), LineOfPath(run, field, LineOfPath(run, "options")), field, what);
     } else {
       // Shards grouped differently are not one run (the first shard's grouping was used in silence).
       std::vector<std::string> g;

@@ -2,6 +2,7 @@
 // fit's exponents reach the analysis.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -195,6 +196,62 @@ TEST(AnalyzeCli, ShardsOfAStudyWithAnUnevenKeyMerge) {
   ASSERT_EQ(rc, 0) << said;
   for (const char* f : {"trials.csv", "first_finger_counts.csv", "patterns.csv", "first_force.csv"})
     EXPECT_EQ(Slurp(dir / "merged" / f), Slurp(dir / "all" / f)) << f;
+  fs::remove_all(dir);
+}
+
+// run.yaml records the settings the trials were analysed with (`options:`), the report shows
+// them, and merge refuses shards analysed with different settings: `--onset-k 4` on one shard was
+// merged in silence with the other's default 5.
+TEST(AnalyzeCli, RunYamlRecordsTheSettingsAndMergeRefusesShardsMadeDifferently) {
+  const auto dir = fs::path(GRASPKIT_BINARY_DIR) / "test_out" / "cli_analyze_settings";
+  fs::remove_all(dir);
+  CopyTrials("contact_force", {"S1-01", "S1-02", "S1-03", "S1-04"}, dir / "cf");
+  int rc = -1;
+  for (const char* args :
+       {"--shard 0/2 --out s0", "--shard 1/2 --onset-k 4 --onset-powers 0.75,1.5,2 --out s1",
+        "--shard 1/2 --out s1same"}) {
+    std::string cmd = "analyze cf --no-video --no-report ";
+    cmd.append(args);
+    ASSERT_EQ((RunGrasp(cmd, &rc, dir.string()), rc), 0) << args;
+  }
+  const std::string s0 = Slurp(dir / "s0" / "run.yaml"), s1 = Slurp(dir / "s1" / "run.yaml");
+  for (const char* line :
+       {"\noptions:\n", "\n  lowpass_hz: study.yaml\n", "\n  onset_k: 5\n", "\n  onset_powers: 0.75,1.5\n",
+        "\n  video: false\n", "\n  min_duration_s: 0.02\n"})
+    EXPECT_NE(s0.find(line), std::string::npos) << line << " in\n" << s0;
+  for (const char* line : {"\n  onset_k: 4\n", "\n  onset_powers: 0.75,1.5,2\n"})
+    EXPECT_NE(s1.find(line), std::string::npos) << line << " in\n" << s1;
+  // The refusal names the shard's run.yaml line of the setting that differs.
+  const auto at = s1.find("\n  onset_k: 4\n");
+  ASSERT_NE(at, std::string::npos);
+  const auto line = std::count(s1.begin(), s1.begin() + static_cast<std::ptrdiff_t>(at) + 1, '\n') + 1;
+  std::string said = RunGrasp("merge s0 s1 --no-report --out merged", &rc, dir.string());
+  EXPECT_EQ(rc, 3);
+  std::string want = "grasp: s1/run.yaml:";
+  want.append(std::to_string(line))
+      .append(": options.onset_k: shard analysed with onset_k 4, the first shard with 5\n");
+  EXPECT_EQ(said, want);
+  EXPECT_FALSE(fs::exists(dir / "merged"));
+  // Shards analysed alike merge; the merged run.yaml and report carry the settings.
+  said = RunGrasp("merge s0 s1same --out merged", &rc, dir.string());
+  ASSERT_EQ(rc, 0) << said;
+  const std::string merged = Slurp(dir / "merged" / "run.yaml");
+  EXPECT_NE(merged.find("\n  onset_k: 5\n"), std::string::npos) << merged;
+  const std::string html = Slurp(dir / "merged" / "index.html");
+  EXPECT_NE(html.find("Analysis settings"), std::string::npos);
+  EXPECT_NE(html.find("onset_powers"), std::string::npos);
+  // A shard from an older run.yaml (no options:) is not taken for one analysed alike.
+  {
+    std::string old = Slurp(dir / "s1same" / "run.yaml");
+    old.erase(old.find("options:"));
+    std::ofstream(dir / "s1same" / "run.yaml", std::ios::trunc) << old;
+  }
+  said = RunGrasp("merge s0 s1same --no-report --out merged2", &rc, dir.string());
+  EXPECT_EQ(rc, 3);
+  EXPECT_NE(said.find("s1same/run.yaml"), std::string::npos) << said;
+  EXPECT_NE(said.find("options: shard records no analysis options (an older run.yaml), the first shard does"),
+            std::string::npos)
+      << said;
   fs::remove_all(dir);
 }
 

@@ -35,6 +35,14 @@ struct AnalyzeOptions {
   void Validate() const;
 };
 
+/// The settings that decide the results, as run.yaml's `options:` records them: the force-event
+/// detector (ForceAnalysisOptions; lowpass_hz / lowpass_order read "study.yaml" when study.yaml's
+/// value was used), whether videos were read, and the video analysis's own settings. Keys are
+/// the options' names (a CLI flag's name with '_' for '-'), values as the CLI takes them (lists
+/// comma-separated), so a results folder says how to make it again and `grasp merge` can refuse
+/// shards made differently.
+std::vector<std::pair<std::string, std::string>> AnalysisSettings(const AnalyzeOptions& options);
+
 /// Analyses one trial; never throws for the trial's own data (the error becomes `status`).
 TrialResult AnalyzeTrial(const StudySpec& study, const TrialSpec& trial, const AnalyzeOptions& options);
 

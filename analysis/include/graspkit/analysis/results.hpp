@@ -47,6 +47,9 @@ struct StudyResult {
   std::vector<TrialResult> trials;          ///< sorted by trial id
   int shard_index = 0, shard_count = 1;     ///< which part of the study these trials are
   std::string toolkit;                      ///< ToolkitId() of the build that analysed them
+  /// The analysis settings the trials were analysed with (AnalysisSettings), as run.yaml's
+  /// `options:` records them; empty for results read from an older run.yaml that has none.
+  std::vector<std::pair<std::string, std::string>> options;
   std::size_t failed() const;
 };
 
