@@ -307,7 +307,8 @@ void Parser::Start(std::size_t total_bytes, bool at_eof) {
       if (!want.required) continue;
       std::string have;
       for (const auto& h : header_) have += (have.empty() ? "" : ", ") + h;
-      throw InputError(file_, 1, want.name, "missing column; the header has: " + have);
+      throw InputError(file_, 1, want.name,
+                       "missing column; the header has: " + have + SeparatorHint(header_));
     }
     Plan& pl = plan_[static_cast<std::size_t>(it - header_.begin())];
     pl.opt = static_cast<int>(k);

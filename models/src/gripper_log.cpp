@@ -71,7 +71,8 @@ GripperLog ParseGripperLog(std::string_view text, const std::string& name) {
       const char* missing = col_t < 0 ? "t_s" : col_u < 0 ? "u_V" : col_x < 0 ? "x_mm" : nullptr;
       if (missing)
         throw InputError(name, line_no, missing,
-                         std::string("missing column (a gripper log needs t_s,u_V,x_mm[,f_N])"), 1);
+                         "missing column (a gripper log needs t_s,u_V,x_mm[,f_N])" + SeparatorHint(header),
+                         1);
       continue;
     }
     if (cells.size() != header.size())

@@ -65,6 +65,14 @@ const BadCase kCases[] = {
     {"csv/leading_plus.csv", "leading_plus.csv:4:6: index_N: expected a number, got '+1.5'"},
     {"csv/empty_cell.csv", "empty_cell.csv:4:6: index_N: empty cell; expected a number"},
     {"csv/missing_column.csv", "missing_column.csv:1: thumb_N: missing column; the header has: t_s, index_N"},
+    // Another separator (a decimal-comma spreadsheet writes ';'): the header reads as one cell.
+    {"csv/semicolon_separated.csv",
+     "semicolon_separated.csv:1: t_s: missing column; the header has: t_s;index_N;thumb_N (one cell: the "
+     "file "
+     "seems separated by ';'; graspkit reads comma-separated values with '.' decimals)"},
+    {"csv/tab_separated.csv",
+     "tab_separated.csv:1: t_s: missing column; the header has: t_s\\tindex_N\\tthumb_N (one cell: the file "
+     "seems separated by tabs; graspkit reads comma-separated values with '.' decimals)"},
     {"csv/duplicate_column.csv", "duplicate_column.csv:1:21: index_N: duplicate column (also column 2)"},
     {"csv/duplicate_quoted_column.csv",
      "duplicate_quoted_column.csv:1:23: thumb_N: duplicate column (also column 2)"},

@@ -44,6 +44,16 @@ TEST(GripperLog, MissingVoltageColumn) {
   EXPECT_THAT(e.what(), HasSubstr("a.csv:1:1: u_V: missing column"));
 }
 
+// A log separated by ';' (a decimal-comma spreadsheet's export) says so, not only "missing column".
+TEST(GripperLog, SemicolonSeparatedLogSaysSo) {
+  const InputError e = Catch([] { ParseGripperLog("t_s;u_V;x_mm\n0;1,0;0,5\n0,001;1,0;0,5\n", "a.csv"); });
+  EXPECT_EQ(e.field(), "t_s");
+  EXPECT_EQ(
+      std::string(e.what()),
+      "a.csv:1:1: t_s: missing column (a gripper log needs t_s,u_V,x_mm[,f_N]) (one cell: the file seems "
+      "separated by ';'; graspkit reads comma-separated values with '.' decimals)");
+}
+
 TEST(GripperLog, ConstantTimeNamesLine) {
   std::string s = Log(60);
   const std::string bad = "0.001000,1.0,0.5,0.0\n";  // repeats the time of the row above
