@@ -526,9 +526,16 @@ std::vector<std::pair<std::string, std::string>> RunOptions(const YAML::Node& ru
   if (!o.IsMap())
     throw InputError(file, LineOfPath(run, "options"), "options", "expected a mapping of setting: value");
   for (const auto& kv : o) {
+    if (!kv.first.IsScalar())
+      throw InputError(
+          file, static_cast<std::size_t>(kv.first.Mark().line + 1), "options",
+          "expected a setting name, got a " + std::string(kv.first.IsSequence() ? "sequence" : "mapping"));
     const std::string key = kv.first.as<std::string>();
     if (!kv.second.IsScalar())
-      throw InputError(file, LineOfPath(run, "options." + key), "options." + key, "expected a value");
+      throw InputError(file, LineOfPath(run, "options." + key), "options." + key,
+                       "expected one value, got " + std::string(kv.second.IsSequence() ? "a sequence"
+                                                                : kv.second.IsMap()    ? "a mapping"
+                                                                                       : "nothing"));
     v.emplace_back(key, kv.second.as<std::string>());
   }
   return v;
@@ -545,26 +552,33 @@ std::vector<std::pair<std::string, std::string>> SortedSettings(
 std::pair<std::string, std::string> OptionsDifference(
     const std::vector<std::pair<std::string, std::string>>& shard,
     const std::vector<std::pair<std::string, std::string>>& first) {
+  const char* older = "written by an older graspkit?";
   if (shard.empty())
-    return {"", "shard records no analysis options (an older run.yaml), the first shard does"};
-  if (first.empty()) return {"", "shard records analysis options, the first shard none (an older run.yaml)"};
+    return {"", std::string("shard records no analysis options (") + older + "), the first shard does"};
+  if (first.empty())
+    return {"", std::string("shard records analysis options, the first shard none (") + older + ")"};
   auto find = [](const std::vector<std::pair<std::string, std::string>>& v,
                  const std::string& key) -> const std::string* {
     for (const auto& [k, value] : v)
       if (k == key) return &value;
     return nullptr;
   };
+  auto setting = [](const std::string& key, const std::string& value) {
+    std::string s = key;
+    s.append(" '").append(value).append("'");
+    return s;
+  };
   for (const auto& [key, value] : shard) {
     const std::string* theirs = find(first, key);
     if (!theirs)
       return {key,
-              "shard analysed with " + key + " " + value + ", a setting the first shard does not record"};
+              "shard analysed with " + setting(key, value) + ", a setting the first shard does not record"};
     if (*theirs != value)
-      return {key, "shard analysed with " + key + " " + value + ", the first shard with " + *theirs};
+      return {key, "shard analysed with " + setting(key, value) + ", the first shard with '" + *theirs + "'"};
   }
   for (const auto& [key, value] : first)
     if (!find(shard, key))
-      return {"", "the first shard analysed with " + key + " " + value +
+      return {"", "the first shard analysed with " + setting(key, value) +
                       ", a setting this shard does not record"};
   return {"", "shard's analysis options differ from the first shard's"};  // a key given twice
 }

@@ -855,6 +855,16 @@ VideoTrack TrackVideo(const std::filesystem::path& video, const TrackTargets& ta
   auto v = Finish(tracker, targets, options, source, n, times);
   v.container_timestamps = container_ok;
   v.fps = container_ok && n > 1 ? (n - 1) / (times_c[n - 1] - times_c[0]) : targets.fps;
+  if (container_ok && n > 2) {
+    std::vector<double> steps(static_cast<std::size_t>(n - 1));
+    for (int k = 1; k < n; ++k) steps[static_cast<std::size_t>(k - 1)] = times_c[k] - times_c[k - 1];
+    std::vector<double> sorted = steps;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                     sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    for (double step : steps)
+      if (step > 1.5 * median) v.skipped_frames += static_cast<int>(std::lround(step / median)) - 1;
+  }
   v.width = decoded.size.width;
   v.height = decoded.size.height;
   return v;

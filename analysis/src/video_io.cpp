@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -45,9 +47,9 @@ VideoBackend& LoadBackend() {
       continue;
     }
     using Entry = VideoBackend* (*)();
-    auto entry = reinterpret_cast<Entry>(dlsym(handle, "graspkit_video_backend_v1"));
+    auto entry = reinterpret_cast<Entry>(dlsym(handle, "graspkit_video_backend_v2"));
     if (entry == nullptr) {
-      why += (why.empty() ? "" : "; ") + path + ": no graspkit_video_backend_v1";
+      why += (why.empty() ? "" : "; ") + path + ": no graspkit_video_backend_v2";
       continue;
     }
     return *entry();
@@ -81,10 +83,13 @@ std::string Count(double v) {
   return b;
 }
 
+// Whether the file is an AVI, by its first bytes ("RIFF" size "AVI "), not its name: a one-short
+// AVI renamed .mkv took MKV's allowance, and an MKV renamed .avi was held to AVI's count.
 bool IsAvi(const std::filesystem::path& p) {
-  std::string ext = p.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".avi";
+  std::ifstream in(p, std::ios::binary);
+  char head[12] = {};
+  if (!in.read(head, sizeof head)) return false;
+  return std::memcmp(head, "RIFF", 4) == 0 && std::memcmp(head + 8, "AVI ", 4) == 0;
 }
 
 }  // namespace
@@ -130,8 +135,9 @@ DecodedVideo ReadEveryFrame(
     throw InputError(source, 0, "frames", "the video has no frames (or none could be decoded)");
   const long declared = v.declared > 0 ? std::lround(v.declared) : 0;
   const long allowed_short = IsAvi(path) ? 0 : 1;
+  // No frame number: a chunk skipped mid-file and a file cut short look alike from here.
   if (v.frames + allowed_short < declared)
-    throw InputError(source, static_cast<std::size_t>(v.frames), "frames",
+    throw InputError(source, 0, "frames",
                      "truncated or damaged: " + std::to_string(v.frames) + " of the " + Count(v.declared) +
                          " frames the container declares could be decoded");
   return v;

@@ -80,6 +80,12 @@ VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& tria
   if (trial.video) {
     r.track = TrackVideo(*trial.video, targets, o.track);
     r.tracked = true;
+    if (r.track.skipped_frames > 0)
+      r.notes.push_back(
+          trial.video->filename().string() + ": the container's timestamps skip " +
+          std::to_string(r.track.skipped_frames) +
+          " frame(s) (dropped by the camera, or lost in a damaged part of the file); times follow "
+          "the timestamps, frame numbers count decoded frames");
   } else if (trial.markers_csv) {
     r.track.markers = ReadMarkers(*trial.markers_csv, cam.fps);
     if (trial.leds_csv) r.track.leds = ReadLeds(*trial.leds_csv, cam.fps);

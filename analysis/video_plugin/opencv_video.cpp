@@ -21,11 +21,6 @@ class CaptureReader final : public VideoReader {
   bool Read(cv::Mat& frame) override { return cap_.read(frame); }
   double DeclaredFrames() const override { return cap_.get(cv::CAP_PROP_FRAME_COUNT); }
   double Seconds() const override { return cap_.get(cv::CAP_PROP_POS_MSEC) / 1000.0; }
-  cv::Size DeclaredSize() const override {
-    return {static_cast<int>(cap_.get(cv::CAP_PROP_FRAME_WIDTH)),
-            static_cast<int>(cap_.get(cv::CAP_PROP_FRAME_HEIGHT))};
-  }
-  bool Seek(int index) override { return cap_.set(cv::CAP_PROP_POS_FRAMES, index); }
 
  private:
   cv::VideoCapture cap_;
@@ -63,7 +58,7 @@ class FfmpegBackend final : public VideoBackend {
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) VideoBackend* graspkit_video_backend_v1() {
+extern "C" __attribute__((visibility("default"))) VideoBackend* graspkit_video_backend_v2() {
   static FfmpegBackend backend;
   return &backend;
 }

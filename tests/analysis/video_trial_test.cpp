@@ -320,7 +320,7 @@ TEST(GraspTrack, ATruncatedVideoIsOneLineInValidateAndTrack) {
   const auto problems = ValidateStudy(d);
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0], (d / "t01" / "video.avi").string() +
-                             ":33: frames: truncated or damaged: 33 of the 53 frames the container declares "
+                             ": frames: truncated or damaged: 33 of the 53 frames the container declares "
                              "could be decoded");
   const fs::path out = d.parent_path() / (d.filename().string() + "_out"), log = out.string() + ".err";
   // Both streams: the trial's line and the summary, nothing else (OPENCV_FFMPEG_LOGLEVEL=16 in the
@@ -351,10 +351,8 @@ TEST(GraspTrack, ValidateAndTrackAgreeOnADamagedVideo) {
   };
   // The offsets are in the shipped S1-01/video.avi (165,114 bytes, 53 MJPEG frames of ~3.1 kB).
   const std::vector<Case> cases = {
-      {16000,
-       ":52: frames: truncated or damaged: 52 of the 53 frames the container declares could be decoded"},
-      {120000,
-       ":39: frames: truncated or damaged: 39 of the 53 frames the container declares could be decoded"},
+      {16000, ": frames: truncated or damaged: 52 of the 53 frames the container declares could be decoded"},
+      {120000, ": frames: truncated or damaged: 39 of the 53 frames the container declares could be decoded"},
       {24000, ""},  // inside JPEG data only: the frames decode, damaged, and are counted
   };
   for (const Case& c : cases) {
@@ -383,9 +381,62 @@ TEST(GraspTrack, ValidateAndTrackAgreeOnADamagedVideo) {
       ASSERT_EQ(problems.size(), 1u);
       EXPECT_EQ(problems[0], video.string() + c.line);
       EXPECT_EQ(tracked, problems[0]);
+      // The container is told by its first bytes, not its name: the same AVI named video.mkv
+      // took MKV's one-frame allowance and was tracked "ok".
+      fs::rename(video, d / "t01" / "video.mkv");
+      const auto renamed = ValidateStudy(d);
+      ASSERT_EQ(renamed.size(), 1u);
+      EXPECT_EQ(renamed[0], (d / "t01" / "video.mkv").string() + c.line);
     }
     fs::remove_all(d);
   }
+}
+
+// In MKV every frame carries its own timestamp: a frame lost in a damaged part of the file (or
+// dropped by the camera) shows as a step of two frame periods. The count is an estimate there, so
+// one frame short passes; the trial says how many frames the timestamps skip.
+TEST(GraspTrack, AFrameLostInAnMkvIsCountedFromItsTimestamps) {
+  const fs::path shipped = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "displacement";
+  const fs::path d = TempDir("mkv_lost");
+  fs::copy_file(shipped / "study.yaml", d / "study.yaml");
+  fs::create_directories(d / "t01");
+  fs::copy_file(shipped / "S1-01" / "trial.yaml", d / "t01" / "trial.yaml");
+  // The shipped AVI's 53 frames, as MJPEG in MKV.
+  const fs::path video = d / "t01" / "video.mkv";
+  {
+    cv::VideoCapture in((shipped / "S1-01" / "video.avi").string(), cv::CAP_FFMPEG);
+    cv::Mat frame;
+    ASSERT_TRUE(in.read(frame));
+    cv::VideoWriter out(video.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30,
+                        frame.size(), true);
+    ASSERT_TRUE(out.isOpened());
+    do out.write(frame);
+    while (in.read(frame));
+  }
+  const VideoTrack whole = TrackVideo(video, LoadStudy(d).spec);
+  EXPECT_EQ(whole.frames, 53);
+  EXPECT_EQ(whole.skipped_frames, 0);
+  {
+    std::fstream f(video, std::ios::binary | std::ios::in | std::ios::out);
+    f.seekp(17000);
+    const std::string garbage(2000, '\xAB');
+    f.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+  }
+  EXPECT_TRUE(ValidateStudy(d).empty());
+  const Study st = LoadStudy(d);
+  const VideoTrack lost = TrackVideo(video, st.spec);
+  EXPECT_EQ(lost.frames, 52);
+  EXPECT_TRUE(lost.container_timestamps);
+  EXPECT_EQ(lost.skipped_frames, 1);
+  // The times after the loss stay on the camera's clock: the last frame is still at 52 / 30 s.
+  EXPECT_NEAR(lost.markers.t_s.back(), whole.markers.t_s.back(), 0.002);
+  const VideoTrialResult r = AnalyzeTrialVideo(st.spec, st.trials[0]);
+  EXPECT_NE(
+      std::find(r.notes.begin(), r.notes.end(),
+                "video.mkv: the container's timestamps skip 1 frame(s) (dropped by the camera, or lost in a "
+                "damaged part of the file); times follow the timestamps, frame numbers count decoded frames"),
+      r.notes.end());
+  fs::remove_all(d);
 }
 
 // An LED spot outside the video's frames is a validate problem at its study.yaml line, once

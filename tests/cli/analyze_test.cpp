@@ -229,7 +229,7 @@ TEST(AnalyzeCli, RunYamlRecordsTheSettingsAndMergeRefusesShardsMadeDifferently) 
   EXPECT_EQ(rc, 3);
   std::string want = "grasp: s1/run.yaml:";
   want.append(std::to_string(line))
-      .append(": options.onset_k: shard analysed with onset_k 4, the first shard with 5\n");
+      .append(": options.onset_k: shard analysed with onset_k '4', the first shard with '5'\n");
   EXPECT_EQ(said, want);
   EXPECT_FALSE(fs::exists(dir / "merged"));
   // Shards analysed alike merge; the merged run.yaml and report carry the settings.
@@ -249,9 +249,22 @@ TEST(AnalyzeCli, RunYamlRecordsTheSettingsAndMergeRefusesShardsMadeDifferently) 
   said = RunGrasp("merge s0 s1same --no-report --out merged2", &rc, dir.string());
   EXPECT_EQ(rc, 3);
   EXPECT_NE(said.find("s1same/run.yaml"), std::string::npos) << said;
-  EXPECT_NE(said.find("options: shard records no analysis options (an older run.yaml), the first shard does"),
-            std::string::npos)
+  EXPECT_NE(
+      said.find(
+          "options: shard records no analysis options (written by an older graspkit?), the first shard does"),
+      std::string::npos)
       << said;
+  // A setting that is not one value is refused at its line, not with yaml-cpp's "bad conversion".
+  for (const auto& [text, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"options:\n  onset_k: [4, 5]\n", ":10: options.onset_k: expected one value, got a sequence"},
+           {"options:\n  ? [a, b]\n  : 1\n", ":10: options: expected a setting name, got a sequence"}}) {
+    std::string old = Slurp(dir / "s1same" / "run.yaml");
+    std::ofstream(dir / "s1same" / "run.yaml", std::ios::trunc) << old << text;
+    said = RunGrasp("merge s0 s1same --no-report --out merged3", &rc, dir.string());
+    EXPECT_EQ(rc, 3);
+    EXPECT_EQ(said, "grasp: s1same/run.yaml" + expected + "\n");
+    std::ofstream(dir / "s1same" / "run.yaml", std::ios::trunc) << old;
+  }
   fs::remove_all(dir);
 }
 

@@ -189,6 +189,10 @@ struct VideoTrack {
   int frames = 0;
   double fps = 0;                    ///< the camera spec's (k / fps timing) or the container's
   bool container_timestamps = false; ///< true when t_s came from the container
+  /// Frame periods missing between decoded frames by the container's timestamps (a step above
+  /// 1.5 × the median step counts round(step / median) − 1): frames the camera dropped, or that a
+  /// damaged part of the file lost. Times follow the timestamps; frame numbers count decoded frames.
+  int skipped_frames = 0;
   bool bright = true;                ///< polarity used
   int init_frame = 0;                ///< frame where identities were assigned
   std::map<std::string, double> led_thresholds;

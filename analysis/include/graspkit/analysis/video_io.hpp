@@ -33,10 +33,6 @@ class VideoReader {
   virtual double DeclaredFrames() const = 0;
   /// The container's timestamp of the frame last read, in seconds (CAP_PROP_POS_MSEC / 1000).
   virtual double Seconds() const = 0;
-  /// The frame size the container declares.
-  virtual cv::Size DeclaredSize() const = 0;
-  /// Seeks so that the next Read returns frame `index` (0-based); false when it cannot.
-  virtual bool Seek(int index) = 0;
 };
 
 /// A video being written (cv::VideoWriter with CAP_FFMPEG, colour frames).
@@ -83,15 +79,20 @@ struct DecodedVideo {
 /// - the file cannot be opened, or the container declares more than `max_frames` frames;
 /// - a frame fails to decode (the decoder throws), is not 8-bit grey or colour, or is past
 ///   `max_frames`; no frame decodes;
-/// - fewer frames decode than the container declares. An AVI's count comes from its header and
-///   is exact, so one frame short is refused (a damaged chunk is skipped by the demuxer and every
-///   later frame then comes one index early); MKV/MP4 estimate the count from the duration, so
-///   one frame of rounding is allowed there.
+/// - fewer frames decode than the container declares. An AVI's count (told by the file's first
+///   bytes, not its name) comes from its header and is exact, so one frame short is refused: the
+///   demuxer skips a damaged chunk and every later frame comes one index and 1/fps early, as the
+///   AVI timestamps count packets. Other containers are allowed one frame short: MKV estimates
+///   the count from the duration (MP4's count is exact, but damaged MP4s were not tried, so it
+///   keeps the allowance it had). Their timestamps are
+///   per frame, so a frame lost there shows as a timestamp gap (VideoTrack::skipped_frames).
 DecodedVideo ReadEveryFrame(
     const std::filesystem::path& path, std::int64_t max_frames,
     const std::function<void(const cv::Mat& frame, int index, double container_s)>& on_frame);
 
 }  // namespace graspkit::analysis
 
-/// The symbol the plugin exports; its type is checked at load (the plugin is built with graspkit).
-extern "C" graspkit::analysis::VideoBackend* graspkit_video_backend_v1();
+/// The symbol the plugin exports (the plugin is built with graspkit). Its version goes up when
+/// VideoReader / VideoBackend change (v2: Seek and DeclaredSize gone), so a stale plugin found by
+/// GRASPKIT_VIDEO_PLUGIN fails to load with a message instead of calling the wrong slots.
+extern "C" graspkit::analysis::VideoBackend* graspkit_video_backend_v2();
