@@ -18,6 +18,14 @@ namespace graspkit::cli {
 namespace {
 namespace fs = std::filesystem;
 
+// " (1 skipped by the timestamps)" when the container's timestamps skip frames (TrackedTrial).
+std::string Skipped(const analysis::TrackedTrial& t) {
+  if (t.skipped_frames == 0) return "";
+  std::string s = " (";
+  s.append(std::to_string(t.skipped_frames)).append(" skipped by the container's timestamps)");
+  return s;
+}
+
 struct TrackCliOptions {
   std::string input, out, study;
   analysis::TrackOptions track;
@@ -66,7 +74,8 @@ void setup_track(CLI::App& app) {
       int bad = 0, unreadable = 0;
       for (const auto& t : res) {
         if (t.status == "ok")
-          std::cout << t.trial << ": ok: " << t.frames << " frames, " << t.marker_rows << " marker rows\n";
+          std::cout << t.trial << ": ok: " << t.frames << " frames" << Skipped(t) << ", " << t.marker_rows
+                    << " marker rows\n";
         else {
           std::cerr << "grasp: trial " << t.trial << ": " << t.status << "\n";  // as analyze says it
           ++bad;
@@ -87,8 +96,9 @@ void setup_track(CLI::App& app) {
     if (fs::is_directory(sy, ec)) sy /= "study.yaml";
     const auto spec = analysis::ReadStudyYaml(sy);
     const auto t = analysis::TrackOneVideo(in, spec, out, opt->track);
-    std::cout << in.string() << ": ok: " << t.frames << " frames, " << t.marker_rows << " marker rows → "
-              << (out / "markers.csv").string() << ", " << (out / "leds.csv").string() << "\n";
+    std::cout << in.string() << ": ok: " << t.frames << " frames" << Skipped(t) << ", " << t.marker_rows
+              << " marker rows → " << (out / "markers.csv").string() << ", " << (out / "leds.csv").string()
+              << "\n";
   });
 }
 

@@ -251,6 +251,7 @@ TrackedTrial WriteTrack(const VideoTrack& v, const fs::path& out, const std::str
   t.frames = v.frames;
   t.fps = v.fps;
   t.marker_rows = static_cast<int>(v.markers.frame.size());
+  t.skipped_frames = v.skipped_frames;
   return t;
 }
 }  // namespace

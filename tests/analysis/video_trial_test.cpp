@@ -436,6 +436,13 @@ TEST(GraspTrack, AFrameLostInAnMkvIsCountedFromItsTimestamps) {
                 "video.mkv: the container's timestamps skip 1 frame(s) (dropped by the camera, or lost in a "
                 "damaged part of the file); times follow the timestamps, frame numbers count decoded frames"),
       r.notes.end());
+  const fs::path out = d.parent_path() / (d.filename().string() + "_tracked");
+  const auto tracked = TrackStudy(d, out, {}, false);
+  ASSERT_EQ(tracked.size(), 1u);
+  EXPECT_EQ(tracked[0].status, "ok");
+  EXPECT_EQ(tracked[0].frames, 52);
+  EXPECT_EQ(tracked[0].skipped_frames, 1);  // `grasp track` prints "52 frames (1 skipped …)"
+  fs::remove_all(out);
   fs::remove_all(d);
 }
 

@@ -90,6 +90,7 @@ struct TrackedTrial {
   std::string trial;
   std::string status = "ok";
   int frames = 0, marker_rows = 0;
+  int skipped_frames = 0;  ///< VideoTrack::skipped_frames
   double fps = 0;
   bool unreadable = false;  ///< its trial.yaml could not be read: whether it has a video is unknown
 };
