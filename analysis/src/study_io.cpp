@@ -1,9 +1,12 @@
 #include "graspkit/analysis/study_io.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <system_error>
@@ -575,61 +578,79 @@ StudyValidation ValidateStudyFolder(const fs::path& study_path) {
     return v;
   }
   const StudyLoad study = ParseStudyYaml(folder / "study.yaml", pr);
-  std::set<std::string> led_said;  // LED spots found outside a video's frames
   const auto dirs = TrialFolders(folder);
   if (dirs.empty())
     pr.Add(InputError(folder.string(), 0, "trials", "no trial folders (sub-folders holding a trial.yaml)"));
-  for (const auto& d : dirs) {
+  // Each trial is checked on its own (in parallel: validate decodes every video frame, which is
+  // most of its time), its problems kept apart and then listed in trial order, as one pass did.
+  struct TrialCheck {
+    std::vector<std::string> problems;
+    bool force_log = false, marker_file = false, led_file = false;
+    std::optional<fs::path> video;  // decoded whole
+    cv::Size frame_size;
+  };
+  std::vector<TrialCheck> checks(dirs.size());
+  tbb::parallel_for(std::size_t{0}, dirs.size(), [&](std::size_t i) {
+    const fs::path& d = dirs[i];
+    TrialCheck& c = checks[i];
+    Problems tp(false);
     bool names_files = false;
-    const TrialSpec t = ParseTrial(d, pr, &names_files);
-    ++v.trials;
+    const TrialSpec t = ParseTrial(d, tp, &names_files);
     // (when trial.yaml names files, a wrong name was already reported above)
     if (!t.forces_csv && !t.video && !t.markers_csv && !names_files)
-      pr.Add(InputError((d / "trial.yaml").string(), 0, "files",
+      tp.Add(InputError((d / "trial.yaml").string(), 0, "files",
                         "trial has no data: expected forces.csv, video.* or markers.csv in " + d.string()));
     if (t.forces_csv) {
       if (study.forces_valid) {
-        if (pr.Try([&] { CheckRecordLength(ReadForceLog(study.spec, t), *study.spec.forces, {}); }))
-          ++v.force_logs;
+        c.force_log = tp.Try([&] { CheckRecordLength(ReadForceLog(study.spec, t), *study.spec.forces, {}); });
       } else if (study.yaml_ok && !study.forces_declared) {
-        pr.Add(InputError(StudyYamlOf(study.spec), 0, "forces",
-                          "missing; expected a forces: section (rate_hz, columns) to read " + t.forces_csv->string()));
+        tp.Add(InputError(
+            StudyYamlOf(study.spec), 0, "forces",
+            "missing; expected a forces: section (rate_hz, columns) to read " + t.forces_csv->string()));
       }
     }
     std::optional<MarkerTable> markers;
     std::optional<LedTable> leds;
     std::optional<double> fps;
     if (study.yaml_ok && study.spec.camera) fps = study.spec.camera->fps;
-    if (t.markers_csv && pr.Try([&] { markers = ReadMarkers(*t.markers_csv, fps); })) ++v.marker_files;
-    if (t.leds_csv && pr.Try([&] { leds = ReadLeds(*t.leds_csv, fps); })) ++v.led_files;
+    if (t.markers_csv) c.marker_file = tp.Try([&] { markers = ReadMarkers(*t.markers_csv, fps); });
+    if (t.leds_csv) c.led_file = tp.Try([&] { leds = ReadLeds(*t.leds_csv, fps); });
     // Without a video the analysis reads markers.csv / leds.csv: their names must match study.yaml,
     // each file's apart (a markers.csv problem hid the leds.csv one, and a bad leds.csv this one).
     if ((markers || leds) && !t.video && study.yaml_ok && study.spec.camera) {
       std::optional<TrackTargets> targets;
-      pr.Try([&] {
+      tp.Try([&] {
         targets = TrackTargets::FromSpecs(*study.spec.camera, study.spec.object, StudyYamlOf(study.spec));
       });
       if (targets && markers)
-        pr.Try([&] { CheckTrackNames(*targets, &*markers, t.markers_csv->string(), nullptr, ""); });
+        tp.Try([&] { CheckTrackNames(*targets, &*markers, t.markers_csv->string(), nullptr, ""); });
       if (targets && leds)
-        pr.Try([&] { CheckTrackNames(*targets, nullptr, "", &*leds, t.leds_csv->string()); });
+        tp.Try([&] { CheckTrackNames(*targets, nullptr, "", &*leds, t.leds_csv->string()); });
     }
-    cv::Size frame_size;
-    if (t.video && pr.Try([&] { frame_size = CheckVideo(*t.video); })) {
-      ++v.videos;
-      // LED spots against the frames (the tracker's own check): one outside the image passed
-      // validate and failed every trial of `analyze` and `track`. Said once per LED.
-      if (study.yaml_ok && study.spec.camera)
-        for (const auto& [name, spot] : study.spec.camera->leds) {
-          if (led_said.count(name)) continue;
-          const std::string problem = LedSpotProblem(spot, frame_size.width, frame_size.height);
-          if (problem.empty()) continue;
-          led_said.insert(name);
-          const std::string yaml = StudyYamlOf(study.spec);
-          pr.Add(InputError(yaml, LineOfPath(LoadYamlFile(yaml), "camera.leds." + name),
-                            "camera.leds." + name, problem + " of " + t.video->string()));
-        }
-    }
+    if (t.video && tp.Try([&] { c.frame_size = CheckVideo(*t.video); })) c.video = t.video;
+    c.problems = std::move(tp.list());
+  });
+  std::set<std::string> led_said;  // LED spots found outside a video's frames
+  for (TrialCheck& c : checks) {
+    ++v.trials;
+    for (auto& problem : c.problems) pr.list().push_back(std::move(problem));
+    v.force_logs += c.force_log ? 1 : 0;
+    v.marker_files += c.marker_file ? 1 : 0;
+    v.led_files += c.led_file ? 1 : 0;
+    if (!c.video) continue;
+    ++v.videos;
+    // LED spots against the frames (the tracker's own check): one outside the image passed
+    // validate and failed every trial of `analyze` and `track`. Said once per LED.
+    if (study.yaml_ok && study.spec.camera)
+      for (const auto& [name, spot] : study.spec.camera->leds) {
+        if (led_said.count(name)) continue;
+        const std::string problem = LedSpotProblem(spot, c.frame_size.width, c.frame_size.height);
+        if (problem.empty()) continue;
+        led_said.insert(name);
+        const std::string yaml = StudyYamlOf(study.spec);
+        pr.Add(InputError(yaml, LineOfPath(LoadYamlFile(yaml), "camera.leds." + name), "camera.leds." + name,
+                          problem + " of " + c.video->string()));
+      }
   }
   v.problems = std::move(pr.list());
   return v;
