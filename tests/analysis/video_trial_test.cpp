@@ -392,6 +392,47 @@ TEST(GraspTrack, ValidateAndTrackAgreeOnADamagedVideo) {
   }
 }
 
+// Cameras and phones write MP4 (H.264 or MPEG-4 part 2), not the generator's MJPEG AVI. The
+// shipped S1-01 re-encoded into each reads as the AVI does: same contact frames, displacement
+// within 0.05 mm (lossy re-encoding moves marker centroids by hundredths of a pixel).
+TEST(GraspTrack, AnMp4ReadsAsTheAvi) {
+  const fs::path shipped = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "displacement";
+  const Study ref_study = LoadStudy(shipped);
+  const auto ref_trial = std::find_if(ref_study.trials.begin(), ref_study.trials.end(),
+                                      [](const TrialSpec& t) { return t.id == "S1-01"; });
+  ASSERT_NE(ref_trial, ref_study.trials.end());
+  const VideoTrialResult ref = AnalyzeTrialVideo(ref_study.spec, *ref_trial);
+  ASSERT_TRUE(ref.disp_first_mm && ref.disp_lift_mm && ref.frame_contact_index);
+  for (const char* fourcc : {"avc1", "mp4v"}) {
+    SCOPED_TRACE(fourcc);
+    const fs::path d = TempDir("mp4");
+    fs::copy_file(shipped / "study.yaml", d / "study.yaml");
+    fs::create_directories(d / "t01");
+    fs::copy_file(shipped / "S1-01" / "trial.yaml", d / "t01" / "trial.yaml");
+    {
+      cv::VideoCapture in((shipped / "S1-01" / "video.avi").string(), cv::CAP_FFMPEG);
+      cv::Mat frame;
+      ASSERT_TRUE(in.read(frame));
+      cv::VideoWriter out((d / "t01" / "video.mp4").string(), cv::CAP_FFMPEG,
+                          cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]), 30,
+                          frame.size(), true);
+      ASSERT_TRUE(out.isOpened());
+      do out.write(frame);
+      while (in.read(frame));
+    }
+    EXPECT_TRUE(ValidateStudy(d).empty());
+    const Study st = LoadStudy(d);
+    const VideoTrialResult r = AnalyzeTrialVideo(st.spec, st.trials[0]);
+    EXPECT_EQ(r.frames, ref.frames);
+    EXPECT_EQ(r.frame_contact_index, ref.frame_contact_index);
+    EXPECT_EQ(r.frame_contact_thumb, ref.frame_contact_thumb);
+    ASSERT_TRUE(r.disp_first_mm && r.disp_lift_mm);
+    EXPECT_NEAR(*r.disp_first_mm, *ref.disp_first_mm, 0.05);
+    EXPECT_NEAR(*r.disp_lift_mm, *ref.disp_lift_mm, 0.05);
+    fs::remove_all(d);
+  }
+}
+
 // In MKV every frame carries its own timestamp: a frame lost in a damaged part of the file (or
 // dropped by the camera) shows as a step of two frame periods. The count is an estimate there, so
 // one frame short passes; the trial says how many frames the timestamps skip.
