@@ -18,7 +18,7 @@ namespace graspkit::cli {
 namespace {
 namespace fs = std::filesystem;
 
-// " (1 skipped by the timestamps)" when the container's timestamps skip frames (TrackedTrial).
+// " (1 skipped by the container's timestamps)" when the container's timestamps skip frames (TrackedTrial).
 std::string Skipped(const analysis::TrackedTrial& t) {
   if (t.skipped_frames == 0) return "";
   std::string s = " (";

@@ -855,15 +855,16 @@ VideoTrack TrackVideo(const std::filesystem::path& video, const TrackTargets& ta
   auto v = Finish(tracker, targets, options, source, n, times);
   v.container_timestamps = container_ok;
   v.fps = container_ok && n > 1 ? (n - 1) / (times_c[n - 1] - times_c[0]) : targets.fps;
-  if (container_ok && n > 2) {
-    std::vector<double> steps(static_cast<std::size_t>(n - 1));
-    for (int k = 1; k < n; ++k) steps[static_cast<std::size_t>(k - 1)] = times_c[k] - times_c[k - 1];
-    std::vector<double> sorted = steps;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
-                     sorted.end());
-    const double median = sorted[sorted.size() / 2];
-    for (double step : steps)
-      if (step > 1.5 * median) v.skipped_frames += static_cast<int>(std::lround(step / median)) - 1;
+  // With the container's times, frames carry the camera's numbers: a frame the timestamps show
+  // missing (dropped by the camera, or lost in a damaged part of the file) leaves its number
+  // free, so `frame` and `t_s` agree (markers.csv's k / fps rule) and the gap is a missing sample.
+  if (container_ok && !decoded.camera_frame.empty() && decoded.skipped > 0) {
+    const auto& number = decoded.camera_frame;
+    for (int& f : v.markers.frame) f = number[static_cast<std::size_t>(f)];
+    for (int& f : v.leds.frame) f = number[static_cast<std::size_t>(f)];
+    v.init_frame = number[static_cast<std::size_t>(v.init_frame)];
+    v.frames = number.back() + 1;
+    v.skipped_frames = decoded.skipped;
   }
   v.width = decoded.size.width;
   v.height = decoded.size.height;

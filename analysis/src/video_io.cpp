@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -94,6 +95,49 @@ bool IsAvi(const std::filesystem::path& p) {
 
 }  // namespace
 
+std::vector<int> CameraFrameNumbers(const std::vector<double>& t) {
+  const std::size_t n = t.size();
+  if (n < 3) return {};
+  std::vector<double> steps(n - 1);
+  for (std::size_t k = 1; k < n; ++k) {
+    steps[k - 1] = t[k] - t[k - 1];
+    if (!(steps[k - 1] > 0)) return {};
+  }
+  std::vector<double> sorted = steps;
+  const auto mid = sorted.begin() + static_cast<std::ptrdiff_t>((sorted.size() - 1) / 2);  // the lower median
+  std::nth_element(sorted.begin(), mid, sorted.end());
+  const double median = *mid;
+  double sum = 0;
+  int used = 0;
+  for (const double step : steps)
+    if (step >= 0.5 * median && step <= 1.5 * median) {
+      sum += step;
+      ++used;
+    }
+  const double period = sum / used;  // the median step itself is always among them
+  std::vector<double> x(n);
+  std::vector<int> number(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    x[k] = (t[k] - t[0]) / period;
+    if (!(x[k] < 1e9)) return {};  // a gap beyond any camera numbering
+    number[k] = static_cast<int>(std::lround(x[k]));
+  }
+  // Strictly increasing: where a frame rounds onto its predecessor's number, the nearer of the
+  // two keeps it and the other moves by one (the earlier down when there is room, else the later
+  // up). Frame 0 keeps 0.
+  for (std::size_t k = 1; k < n; ++k) {
+    if (number[k] > number[k - 1]) continue;
+    const bool room_below = k >= 2 && number[k] - 1 > number[k - 2];
+    const double cost_down = std::abs(x[k - 1] - (number[k] - 1)) + std::abs(x[k] - number[k]);
+    const double cost_up = std::abs(x[k - 1] - number[k - 1]) + std::abs(x[k] - (number[k - 1] + 1));
+    if (room_below && cost_down < cost_up)
+      number[k - 1] = number[k] - 1;
+    else
+      number[k] = number[k - 1] + 1;
+  }
+  return number;
+}
+
 DecodedVideo ReadEveryFrame(
     const std::filesystem::path& path, std::int64_t max_frames,
     const std::function<void(const cv::Mat& frame, int index, double container_s)>& on_frame) {
@@ -113,6 +157,7 @@ DecodedVideo ReadEveryFrame(
                      "the container declares " + Count(v.declared) + " frames, over the limit of " +
                          std::to_string(max_frames));
   cv::Mat frame;
+  std::vector<double> times;  // the container's, per decoded frame
   for (;;) {
     bool ok = false;
     try {
@@ -128,15 +173,21 @@ DecodedVideo ReadEveryFrame(
     if (frame.type() != CV_8UC3 && frame.type() != CV_8UC1)
       throw InputError(source, static_cast<std::size_t>(v.frames), "frames", "unsupported pixel format");
     v.size = frame.size();
-    on_frame(frame, v.frames, cap->Seconds());
+    times.push_back(cap->Seconds());
+    on_frame(frame, v.frames, times.back());
     ++v.frames;
   }
   if (v.frames == 0)
     throw InputError(source, 0, "frames", "the video has no frames (or none could be decoded)");
   const long declared = v.declared > 0 ? std::lround(v.declared) : 0;
-  const long allowed_short = IsAvi(path) ? 0 : 1;
+  const bool avi = IsAvi(path);
+  if (!avi) {  // AVI timestamps count packets: they never show a frame missing
+    v.camera_frame = CameraFrameNumbers(times);
+    if (!v.camera_frame.empty()) v.skipped = v.camera_frame.back() - (v.frames - 1);
+  }
+  const long allowed_short = avi ? 0 : 1;
   // No frame number: a chunk skipped mid-file and a file cut short look alike from here.
-  if (v.frames + allowed_short < declared)
+  if (v.frames + v.skipped + allowed_short < declared)
     throw InputError(source, 0, "frames",
                      "truncated or damaged: " + std::to_string(v.frames) + " of the " + Count(v.declared) +
                          " frames the container declares could be decoded");

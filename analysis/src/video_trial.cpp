@@ -84,8 +84,8 @@ VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& tria
       r.notes.push_back(
           trial.video->filename().string() + ": the container's timestamps skip " +
           std::to_string(r.track.skipped_frames) +
-          " frame(s) (dropped by the camera, or lost in a damaged part of the file); times follow "
-          "the timestamps, frame numbers count decoded frames");
+          " frame(s) (dropped by the camera, or lost in a damaged part of the file); the other frames "
+          "keep the camera's numbers and times, the missing ones are gaps");
   } else if (trial.markers_csv) {
     r.track.markers = ReadMarkers(*trial.markers_csv, cam.fps);
     if (trial.leds_csv) r.track.leds = ReadLeds(*trial.leds_csv, cam.fps);
@@ -248,7 +248,7 @@ TrackedTrial WriteTrack(const VideoTrack& v, const fs::path& out, const std::str
   WriteLeds(out / "leds.csv", v.leds);
   TrackedTrial t;
   t.trial = id;
-  t.frames = v.frames;
+  t.frames = v.frames - v.skipped_frames;  // decoded
   t.fps = v.fps;
   t.marker_rows = static_cast<int>(v.markers.frame.size());
   t.skipped_frames = v.skipped_frames;

@@ -157,10 +157,12 @@ void WriteFileAtomic(const fs::path& path, std::string_view content) {
 
 std::string SeparatorHint(const std::vector<std::string>& header) {
   if (header.size() != 1) return "";
-  for (const char sep : {';', '\t', '|'})
+  for (const char sep : {';', '\t', '|', ' '})
     if (header[0].find(sep) != std::string::npos)
       return std::string(" (one cell: the file seems separated by ") +
-             (sep == '\t' ? std::string("tabs") : std::string("'") + sep + "'") +
+             (sep == '\t'  ? std::string("tabs")
+              : sep == ' ' ? std::string("spaces")
+                           : std::string("'") + sep + "'") +
              "; graspkit reads comma-separated values with '.' decimals)";
   return "";
 }

@@ -73,6 +73,9 @@ const BadCase kCases[] = {
     {"csv/tab_separated.csv",
      "tab_separated.csv:1: t_s: missing column; the header has: t_s\\tindex_N\\tthumb_N (one cell: the file "
      "seems separated by tabs; graspkit reads comma-separated values with '.' decimals)"},
+    {"csv/space_separated.csv",
+     "space_separated.csv:1: t_s: missing column; the header has: t_s index_N thumb_N (one cell: the file "
+     "seems separated by spaces; graspkit reads comma-separated values with '.' decimals)"},
     {"csv/duplicate_column.csv", "duplicate_column.csv:1:21: index_N: duplicate column (also column 2)"},
     {"csv/duplicate_quoted_column.csv",
      "duplicate_quoted_column.csv:1:23: thumb_N: duplicate column (also column 2)"},

@@ -6,15 +6,18 @@
 
 #include <unistd.h>
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <tuple>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "graspkit/analysis/study_io.hpp"
+#include "graspkit/analysis/video_io.hpp"
 #include "graspkit/models/error.hpp"
 #include "graspkit/models/file_io.hpp"
 #include "synth_frames.hpp"
@@ -433,6 +436,38 @@ TEST(GraspTrack, AnMp4ReadsAsTheAvi) {
   }
 }
 
+// Camera frame numbers from container timestamps, against hand-made timelines (30 fps, rounded
+// to 1 ms as MKV stores them).
+TEST(CameraFrameNumbers, GapsCountJitterDoesNot) {
+  auto timeline = [](const std::vector<int>& numbers, double late_s = 0, int late_frame = -1) {
+    std::vector<double> t;
+    for (int k : numbers) t.push_back(std::round((k / 30.0 + (k == late_frame ? late_s : 0)) * 1000) / 1000);
+    return t;
+  };
+  std::vector<int> all(53);
+  for (int k = 0; k < 53; ++k) all[static_cast<std::size_t>(k)] = k;
+  EXPECT_EQ(CameraFrameNumbers(timeline(all)), all);
+  // One frame 20 ms (0.6 period) late: the next makes up for it, nothing is skipped.
+  EXPECT_EQ(CameraFrameNumbers(timeline(all, 0.020, 7)), all);
+  EXPECT_EQ(CameraFrameNumbers(timeline(all, -0.020, 7)), all);
+  // Frames 5, 20 and 21 missing: the others keep their numbers.
+  std::vector<int> gaps;
+  for (int k : all)
+    if (k != 5 && k != 20 && k != 21) gaps.push_back(k);
+  EXPECT_EQ(CameraFrameNumbers(timeline(gaps)), gaps);
+  // A one-hour gap after frame 10: the number after it is 108 011 within 0.1 %.
+  std::vector<double> hour = timeline(all);
+  for (std::size_t k = 11; k < hour.size(); ++k) hour[k] += 3600;
+  const auto far = CameraFrameNumbers(hour);
+  ASSERT_EQ(far.size(), 53u);
+  EXPECT_NEAR(far[11], 108011, 108.0);
+  EXPECT_EQ(far[10], 10);
+  // Nothing to tell from: under 3 frames, a repeated or a decreasing time.
+  EXPECT_TRUE(CameraFrameNumbers({0.0, 0.033}).empty());
+  EXPECT_TRUE(CameraFrameNumbers({0.0, 0.033, 0.033, 0.1}).empty());
+  EXPECT_TRUE(CameraFrameNumbers({0.0, 0.067, 0.033}).empty());
+}
+
 // In MKV every frame carries its own timestamp: a frame lost in a damaged part of the file (or
 // dropped by the camera) shows as a step of two frame periods. The count is an estimate there, so
 // one frame short passes; the trial says how many frames the timestamps skip.
@@ -466,16 +501,27 @@ TEST(GraspTrack, AFrameLostInAnMkvIsCountedFromItsTimestamps) {
   EXPECT_TRUE(ValidateStudy(d).empty());
   const Study st = LoadStudy(d);
   const VideoTrack lost = TrackVideo(video, st.spec);
-  EXPECT_EQ(lost.frames, 52);
+  EXPECT_EQ(lost.frames, 53);  // camera frames: 52 decoded and the one missing
   EXPECT_TRUE(lost.container_timestamps);
   EXPECT_EQ(lost.skipped_frames, 1);
-  // The times after the loss stay on the camera's clock: the last frame is still at 52 / 30 s.
+  // Frames keep the camera's numbers and times: the last is still frame 52 at 52 / 30 s, every
+  // row's t_s is its frame / fps within MKV's 1 ms rounding, and one frame number has no rows.
+  EXPECT_EQ(lost.markers.frame.back(), 52);
   EXPECT_NEAR(lost.markers.t_s.back(), whole.markers.t_s.back(), 0.002);
+  std::set<int> numbers;
+  for (std::size_t i = 0; i < lost.markers.frame.size(); ++i) {
+    EXPECT_NEAR(lost.markers.t_s[i], lost.markers.frame[i] / 30.0, 0.001) << i;
+    numbers.insert(lost.markers.frame[i]);
+  }
+  EXPECT_EQ(numbers.size(), 52u);
+  for (std::size_t i = 0; i < lost.leds.frame.size(); ++i)
+    EXPECT_NEAR(lost.leds.t_s[i], lost.leds.frame[i] / 30.0, 0.001) << i;
   const VideoTrialResult r = AnalyzeTrialVideo(st.spec, st.trials[0]);
   EXPECT_NE(
       std::find(r.notes.begin(), r.notes.end(),
                 "video.mkv: the container's timestamps skip 1 frame(s) (dropped by the camera, or lost in a "
-                "damaged part of the file); times follow the timestamps, frame numbers count decoded frames"),
+                "damaged part of the file); the other frames keep the camera's numbers and times, the "
+                "missing ones are gaps"),
       r.notes.end());
   const fs::path out = d.parent_path() / (d.filename().string() + "_tracked");
   const auto tracked = TrackStudy(d, out, {}, false);

@@ -186,12 +186,12 @@ double OtsuThreshold(std::vector<double> values, double* low_mean = nullptr, dou
 struct VideoTrack {
   MarkerTable markers;
   LedTable leds;
-  int frames = 0;
+  int frames = 0;                    ///< camera frames spanned (decoded + skipped_frames)
   double fps = 0;                    ///< the camera spec's (k / fps timing) or the container's
   bool container_timestamps = false; ///< true when t_s came from the container
-  /// Frame periods missing between decoded frames by the container's timestamps (a step above
-  /// 1.5 × the median step counts round(step / median) − 1): frames the camera dropped, or that a
-  /// damaged part of the file lost. Times follow the timestamps; frame numbers count decoded frames.
+  /// Frames the container's timestamps show missing (CameraFrameNumbers): dropped by the camera,
+  /// or lost in a damaged part of the file. Then `frames` counts camera frames (decoded + these)
+  /// and the tables' `frame` is the camera's number; 0 with frame times (k / fps).
   int skipped_frames = 0;
   bool bright = true;                ///< polarity used
   int init_frame = 0;                ///< frame where identities were assigned

@@ -17,6 +17,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -69,7 +70,20 @@ struct DecodedVideo {
   int frames = 0;       ///< frames decoded
   double declared = 0;  ///< the frame count the container declares (<= 0 when unknown)
   cv::Size size;        ///< the last decoded frame's size
+  /// The camera's frame number of each decoded frame, from the container's timestamps
+  /// (CameraFrameNumbers); empty for AVI (its timestamps count packets) and when the timestamps
+  /// cannot tell (not strictly increasing, fewer than 3 frames).
+  std::vector<int> camera_frame;
+  /// Frames the timestamps show missing: camera_frame.back() − (frames − 1), else 0.
+  int skipped = 0;
 };
+
+/// The camera frame number of each frame from its timestamp: the frame period is the mean of the
+/// steps within 0.5–1.5 × the median step (ms-rounded MKV steps of 33 and 34 ms give 33.3 ms; a
+/// gap is left out), and frame k gets round((t_k − t_0) / period), strictly increasing (of two
+/// frames that would share a number the nearer keeps it), so a late frame that the next one makes
+/// up for skips nothing. Empty when `t_s` is not strictly increasing or has fewer than 3 frames.
+std::vector<int> CameraFrameNumbers(const std::vector<double>& t_s);
 
 /// Decodes every frame of `path`, calling `on_frame(frame, index, container_seconds)` for each,
 /// and applies the one rule that `grasp validate` and `grasp track` / `analyze` share, so that
@@ -79,8 +93,9 @@ struct DecodedVideo {
 /// - the file cannot be opened, or the container declares more than `max_frames` frames;
 /// - a frame fails to decode (the decoder throws), is not 8-bit grey or colour, or is past
 ///   `max_frames`; no frame decodes;
-/// - fewer frames decode than the container declares. An AVI's count (told by the file's first
-///   bytes, not its name) comes from its header and is exact, so one frame short is refused: the
+/// - fewer frames decode than the container declares (outside AVI counting the frames the
+///   timestamps show missing, which MKV's estimate from the duration counts too). An AVI's count (told by the
+///   file's first bytes, not its name) comes from its header and is exact, so one frame short is refused: the
 ///   demuxer skips a damaged chunk and every later frame comes one index and 1/fps early, as the
 ///   AVI timestamps count packets. Other containers are allowed one frame short: MKV estimates
 ///   the count from the duration (MP4's count is exact, but damaged MP4s were not tried, so it

@@ -106,7 +106,7 @@ bool HoldsOnlyFiles(const std::filesystem::path& folder, const std::vector<std::
 /// Shortest decimal text that parses back to exactly `v` (std::to_chars); "" for NaN.
 std::string FormatNumber(double v);
 
-/// For a "missing column" message: when a CSV header read as one cell holds a ';', a tab or a '|',
+/// For a "missing column" message: when a CSV header read as one cell holds a ';', a tab, a '|' or a space,
 /// the file is separated by that (a spreadsheet in a decimal-comma locale writes ';'), and this
 /// returns " (one cell: the file seems separated by ';'; …)" to append; else "".
 std::string SeparatorHint(const std::vector<std::string>& header);
