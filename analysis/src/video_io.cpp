@@ -184,6 +184,16 @@ DecodedVideo ReadEveryFrame(
   if (!avi) {  // AVI timestamps count packets: they never show a frame missing
     v.camera_frame = CameraFrameNumbers(times);
     if (!v.camera_frame.empty()) v.skipped = v.camera_frame.back() - (v.frames - 1);
+    // A jump of hours would number the frames into the millions (each a gap to hold and fill).
+    if (!v.camera_frame.empty() && v.camera_frame.back() >= max_frames) {
+      std::size_t at = 1;
+      for (std::size_t k = 1; k < times.size(); ++k)
+        if (times[k] - times[k - 1] > times[at] - times[at - 1]) at = k;
+      throw InputError(source, at, "frames",
+                       "the container's timestamps jump by " + Count(times[at] - times[at - 1]) +
+                           " s before frame " + std::to_string(at) + ", past " + std::to_string(max_frames) +
+                           " camera frames");
+    }
   }
   const long allowed_short = avi ? 0 : 1;
   // No frame number: a chunk skipped mid-file and a file cut short look alike from here.
