@@ -493,8 +493,8 @@ std::vector<fs::path> TrialFolders(const fs::path& folder) {
 
 // Every frame decoded under the rule track and analyze apply (ReadEveryFrame), so a video
 // validate passes is one they read. Returns the frame size.
-cv::Size CheckVideo(const fs::path& p) {
-  return ReadEveryFrame(p, TrackOptions{}.max_frames, [](const cv::Mat&, int, double) {}).size;
+cv::Size CheckVideo(const fs::path& p, double fps) {
+  return ReadEveryFrame(p, TrackOptions{}.max_frames, fps, [](const cv::Mat&, int, double) {}).size;
 }
 
 std::string StudyYamlOf(const StudySpec& s) { return (s.folder / "study.yaml").string(); }
@@ -627,7 +627,7 @@ StudyValidation ValidateStudyFolder(const fs::path& study_path) {
       if (targets && leds)
         tp.Try([&] { CheckTrackNames(*targets, nullptr, "", &*leds, t.leds_csv->string()); });
     }
-    if (t.video && tp.Try([&] { c.frame_size = CheckVideo(*t.video); })) c.video = t.video;
+    if (t.video && tp.Try([&] { c.frame_size = CheckVideo(*t.video, fps.value_or(0)); })) c.video = t.video;
     c.problems = std::move(tp.list());
   });
   std::set<std::string> led_said;  // LED spots found outside a video's frames
@@ -735,6 +735,17 @@ void CheckFrameTime(const fs::path& csv, std::size_t row, double frame, double t
 
 }  // namespace
 
+namespace {
+// The most frames a trial may hold, a video's limit (TrackOptions::max_frames): the analysis holds
+// every frame number up to the last (frame 1e8 passed and the analysis ran out of memory).
+constexpr std::int64_t kMaxFrames = TrackOptions{}.max_frames;
+InputError FrameOutOfRange(const fs::path& csv, std::size_t row) {
+  return InputError(csv.string(), CsvTable::LineOfRow(row), "frame",
+                    "expected a frame number from 0 to " + std::to_string(kMaxFrames - 1) +
+                        " (a trial holds at most " + std::to_string(kMaxFrames) + " frames)");
+}
+}  // namespace
+
 MarkerTable ReadMarkers(const fs::path& csv, std::optional<double> fps) {
   CsvOptions o;
   o.columns = {{"frame", CsvKind::kInteger, CsvOrder::kNonDecreasing, true},
@@ -751,8 +762,7 @@ MarkerTable ReadMarkers(const fs::path& csv, std::optional<double> fps) {
   std::size_t group = 0;  // first row of the current frame
   for (std::size_t r = 0; r < t.rows; ++r) {
     const double f = t.numbers[0][r];
-    if (f < 0 || f > 2147483647.0)
-      throw InputError(csv.string(), CsvTable::LineOfRow(r), "frame", "expected a frame number from 0 to 2^31-1");
+    if (f < 0 || f >= static_cast<double>(kMaxFrames)) throw FrameOutOfRange(csv, r);
     CheckFrameTime(csv, r, f, t.numbers[1][r], fps);
     if (r > 0 && f != t.numbers[0][r - 1]) group = r;
     else if (r > 0 && t.numbers[1][r] != t.numbers[1][r - 1])
@@ -784,8 +794,7 @@ LedTable ReadLeds(const fs::path& csv, std::optional<double> fps) {
   std::size_t group = 0;
   for (std::size_t r = 0; r < t.rows; ++r) {
     const double f = t.numbers[0][r];
-    if (f < 0 || f > 2147483647.0)
-      throw InputError(csv.string(), CsvTable::LineOfRow(r), "frame", "expected a frame number from 0 to 2^31-1");
+    if (f < 0 || f >= static_cast<double>(kMaxFrames)) throw FrameOutOfRange(csv, r);
     CheckFrameTime(csv, r, f, t.numbers[1][r], fps);
     if (t.numbers[3][r] != 0 && t.numbers[3][r] != 1)
       throw InputError(csv.string(), CsvTable::LineOfRow(r), "on", "expected 0 or 1, got " + FormatNumber(t.numbers[3][r]));

@@ -841,12 +841,12 @@ VideoTrack TrackVideo(const std::filesystem::path& video, const TrackTargets& ta
   if (!(targets.fps > 0)) throw InputError(targets.source, 0, "camera.fps", "must be > 0");
   MarkerTracker tracker(targets, options, source);
   std::vector<double> times_k, times_c;
-  const DecodedVideo decoded =
-      ReadEveryFrame(video, options.max_frames, [&](const cv::Mat& frame, int k, double container_s) {
-        times_k.push_back(k / targets.fps);
-        times_c.push_back(container_s);
-        tracker.Push(frame, k, times_k.back());
-      });
+  const DecodedVideo decoded = ReadEveryFrame(video, options.max_frames, targets.fps,
+                                              [&](const cv::Mat& frame, int k, double container_s) {
+                                                times_k.push_back(k / targets.fps);
+                                                times_c.push_back(container_s);
+                                                tracker.Push(frame, k, times_k.back());
+                                              });
   const int n = decoded.frames;
   bool container_ok = options.use_container_timestamps && n > 1;
   for (int k = 1; container_ok && k < n; ++k)
@@ -854,7 +854,8 @@ VideoTrack TrackVideo(const std::filesystem::path& video, const TrackTargets& ta
   const auto& times = container_ok ? times_c : times_k;
   auto v = Finish(tracker, targets, options, source, n, times);
   v.container_timestamps = container_ok;
-  v.fps = container_ok && n > 1 ? (n - 1) / (times_c[n - 1] - times_c[0]) : targets.fps;
+  const int spanned = container_ok && !decoded.camera_frame.empty() ? decoded.camera_frame.back() + 1 : n;
+  v.fps = container_ok && n > 1 ? (spanned - 1) / (times_c[n - 1] - times_c[0]) : targets.fps;
   // With the container's times, frames carry the camera's numbers: a frame the timestamps show
   // missing (dropped by the camera, or lost in a damaged part of the file) leaves its number
   // free, so `frame` and `t_s` agree (markers.csv's k / fps rule) and the gap is a missing sample.

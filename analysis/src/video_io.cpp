@@ -95,7 +95,7 @@ bool IsAvi(const std::filesystem::path& p) {
 
 }  // namespace
 
-std::vector<int> CameraFrameNumbers(const std::vector<double>& t) {
+std::vector<int> CameraFrameNumbers(const std::vector<double>& t, double fps) {
   const std::size_t n = t.size();
   if (n < 3) return {};
   std::vector<double> steps(n - 1);
@@ -103,24 +103,29 @@ std::vector<int> CameraFrameNumbers(const std::vector<double>& t) {
     steps[k - 1] = t[k] - t[k - 1];
     if (!(steps[k - 1] > 0)) return {};
   }
-  std::vector<double> sorted = steps;
-  const auto mid = sorted.begin() + static_cast<std::ptrdiff_t>((sorted.size() - 1) / 2);  // the lower median
-  std::nth_element(sorted.begin(), mid, sorted.end());
-  const double median = *mid;
+  double nominal = fps > 0 ? 1.0 / fps : 0;
+  if (!(nominal > 0)) {
+    std::vector<double> sorted = steps;
+    const auto mid =
+        sorted.begin() + static_cast<std::ptrdiff_t>((sorted.size() - 1) / 2);  // the lower median
+    std::nth_element(sorted.begin(), mid, sorted.end());
+    nominal = *mid;
+  }
   double sum = 0;
   int used = 0;
   for (const double step : steps)
-    if (step >= 0.5 * median && step <= 1.5 * median) {
+    if (step >= 0.5 * nominal && step <= 1.5 * nominal) {
       sum += step;
       ++used;
     }
-  const double period = sum / used;  // the median step itself is always among them
+  if (used == 0) return {};  // no step near the camera's period: the timestamps cannot tell
+  const double period = sum / used;
   std::vector<double> x(n);
   std::vector<int> number(n);
   for (std::size_t k = 0; k < n; ++k) {
     x[k] = (t[k] - t[0]) / period;
-    if (!(x[k] < 1e9)) return {};  // a gap beyond any camera numbering
-    number[k] = static_cast<int>(std::lround(x[k]));
+    // A gap beyond any camera numbering saturates (ReadEveryFrame refuses it past max_frames).
+    number[k] = x[k] < 1e9 ? static_cast<int>(std::lround(x[k])) : 1'000'000'000;
   }
   // Strictly increasing: where a frame rounds onto its predecessor's number, the nearer of the
   // two keeps it and the other moves by one (the earlier down when there is room, else the later
@@ -139,7 +144,7 @@ std::vector<int> CameraFrameNumbers(const std::vector<double>& t) {
 }
 
 DecodedVideo ReadEveryFrame(
-    const std::filesystem::path& path, std::int64_t max_frames,
+    const std::filesystem::path& path, std::int64_t max_frames, double fps,
     const std::function<void(const cv::Mat& frame, int index, double container_s)>& on_frame) {
   const std::string source = path.string();
   std::unique_ptr<VideoReader> cap;
@@ -182,7 +187,7 @@ DecodedVideo ReadEveryFrame(
   const long declared = v.declared > 0 ? std::lround(v.declared) : 0;
   const bool avi = IsAvi(path);
   if (!avi) {  // AVI timestamps count packets: they never show a frame missing
-    v.camera_frame = CameraFrameNumbers(times);
+    v.camera_frame = CameraFrameNumbers(times, fps);
     if (!v.camera_frame.empty()) v.skipped = v.camera_frame.back() - (v.frames - 1);
     // A jump of hours would number the frames into the millions (each a gap to hold and fill).
     if (!v.camera_frame.empty() && v.camera_frame.back() >= max_frames) {

@@ -80,6 +80,13 @@ VideoTrialResult AnalyzeTrialVideo(const StudySpec& study, const TrialSpec& tria
   if (trial.video) {
     r.track = TrackVideo(*trial.video, targets, o.track);
     r.tracked = true;
+    // The container's rate against study.yaml's: the times follow the container, while a
+    // markers.csv of them is read by camera.fps (frame k at k / fps).
+    if (r.track.container_timestamps && std::abs(r.track.fps - cam.fps) > 0.1 * cam.fps)
+      r.notes.push_back(trial.video->filename().string() + ": the container's frame rate " +
+                        FormatNumber(std::round(r.track.fps * 100) / 100) +
+                        " fps is more than 10 % from camera.fps " + FormatNumber(cam.fps) +
+                        " in study.yaml; times follow the container");
     if (r.track.skipped_frames > 0)
       r.notes.push_back(
           trial.video->filename().string() + ": the container's timestamps skip " +

@@ -98,12 +98,16 @@ const BadCase kCases[] = {
      "frame_decreasing.csv:4:1: frame: must not decrease: 0 follows 1 on line 3"},
     {"markers/frame_not_integer.csv", "frame_not_integer.csv:3:1: frame: expected an integer, got '1.5'"},
     {"markers/frame_negative.csv", "frame_negative.csv:2: frame: expected a frame number from 0"},
+    // Frame 1e8 passed, and the analysis, holding every frame up to it, ran out of memory.
+    {"markers/frame_huge.csv",
+     "frame_huge.csv:3: frame: expected a frame number from 0 to 199999 (a trial holds at most 200000 "
+     "frames)"},
     {"markers/frame_time_differs.csv",
      "frame_time_differs.csv:3: t_s: rows of one frame must have the same t_s"},
     {"markers/missing_quality.csv", "missing_quality.csv:1: quality: missing column"},
     // One corrupt frame number sized every marker's series by it (15 GB, no end in sight).
     {"markers/frame_far_from_time.csv",
-     "frame_far_from_time.csv:4: frame: frame 2000000000 is at 6.66667e+07 s by camera.fps 30, but its t_s "
+     "frame_far_from_time.csv:4: frame: frame 100000 is at 3333.33 s by camera.fps 30, but its t_s "
      "is 0.0667 s"},
     {"leds/frame_far_from_time.csv",
      "frame_far_from_time.csv:3: frame: frame 300 is at 10 s by camera.fps 30"},

@@ -462,10 +462,51 @@ TEST(CameraFrameNumbers, GapsCountJitterDoesNot) {
   ASSERT_EQ(far.size(), 53u);
   EXPECT_NEAR(far[11], 108011, 108.0);
   EXPECT_EQ(far[10], 10);
+  // With the nominal rate (camera.fps): a 29.97 fps camera declared as 30 counts no drops over
+  // 3000 frames, and steps alternating 25 / 42 ms (mean 33.5) none either.
+  std::vector<double> ntsc(3000), alternating(53);
+  for (std::size_t k = 0; k < ntsc.size(); ++k) ntsc[k] = std::round(k / 29.97 * 1000) / 1000;
+  const auto ntsc_numbers = CameraFrameNumbers(ntsc, 30);
+  ASSERT_EQ(ntsc_numbers.size(), 3000u);
+  EXPECT_EQ(ntsc_numbers.back(), 2999);
+  for (std::size_t k = 1; k < alternating.size(); ++k)
+    alternating[k] = alternating[k - 1] + (k % 2 ? 0.025 : 0.042);
+  EXPECT_EQ(CameraFrameNumbers(alternating, 30), all);
+  // No step near the nominal period: the timestamps cannot tell.
+  EXPECT_TRUE(CameraFrameNumbers(timeline(all), 300).empty());
   // Nothing to tell from: under 3 frames, a repeated or a decreasing time.
   EXPECT_TRUE(CameraFrameNumbers({0.0, 0.033}).empty());
   EXPECT_TRUE(CameraFrameNumbers({0.0, 0.033, 0.033, 0.1}).empty());
   EXPECT_TRUE(CameraFrameNumbers({0.0, 0.067, 0.033}).empty());
+}
+
+// A video whose container rate is not study.yaml's camera.fps: the times follow the container and
+// the trial says so (a markers.csv of them would be read by camera.fps).
+TEST(GraspTrack, AContainerRateUnlikeCameraFpsIsNoted) {
+  const fs::path shipped = fs::path(GRASPKIT_SOURCE_DIR) / "datasets" / "displacement";
+  const fs::path d = TempDir("rate");
+  fs::copy_file(shipped / "study.yaml", d / "study.yaml");  // camera.fps 30
+  fs::create_directories(d / "t01");
+  fs::copy_file(shipped / "S1-01" / "trial.yaml", d / "t01" / "trial.yaml");
+  {
+    cv::VideoCapture in((shipped / "S1-01" / "video.avi").string(), cv::CAP_FFMPEG);
+    cv::Mat frame;
+    ASSERT_TRUE(in.read(frame));
+    cv::VideoWriter out((d / "t01" / "video.mkv").string(), cv::CAP_FFMPEG,
+                        cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 20, frame.size(), true);
+    ASSERT_TRUE(out.isOpened());
+    do out.write(frame);
+    while (in.read(frame));
+  }
+  const Study st = LoadStudy(d);
+  const VideoTrialResult r = AnalyzeTrialVideo(st.spec, st.trials[0]);
+  EXPECT_NEAR(r.fps, 20, 0.05);
+  EXPECT_NE(std::find(r.notes.begin(), r.notes.end(),
+                      "video.mkv: the container's frame rate 20 fps is more than 10 % from camera.fps 30 in "
+                      "study.yaml; times follow the container"),
+            r.notes.end())
+      << (r.notes.empty() ? "" : r.notes[0]);
+  fs::remove_all(d);
 }
 
 // In MKV every frame carries its own timestamp: a frame lost in a damaged part of the file (or

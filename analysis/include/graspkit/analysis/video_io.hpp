@@ -78,12 +78,15 @@ struct DecodedVideo {
   int skipped = 0;
 };
 
-/// The camera frame number of each frame from its timestamp: the frame period is the mean of the
-/// steps within 0.5–1.5 × the median step (ms-rounded MKV steps of 33 and 34 ms give 33.3 ms; a
-/// gap is left out), and frame k gets round((t_k − t_0) / period), strictly increasing (of two
-/// frames that would share a number the nearer keeps it), so a late frame that the next one makes
-/// up for skips nothing. Empty when `t_s` is not strictly increasing or has fewer than 3 frames.
-std::vector<int> CameraFrameNumbers(const std::vector<double>& t_s);
+/// The camera frame number of each frame from its timestamp. The frame period is the mean of the
+/// steps within 0.5–1.5 × the nominal period 1 / `fps` (study.yaml's camera.fps; with `fps` <= 0
+/// the median step): gaps are left out, and the mean follows the camera's true rate (29.97 fps
+/// under a declared 30 counts no drops; ms-rounded MKV steps of 33 and 34 ms give 33.3 ms). Frame
+/// k gets round((t_k − t_0) / period), strictly increasing (of two frames that would share a
+/// number the nearer keeps it), so a late frame that the next one makes up for skips nothing.
+/// Empty when `t_s` is not strictly increasing, has fewer than 3 frames, or no step is near the
+/// nominal period.
+std::vector<int> CameraFrameNumbers(const std::vector<double>& t_s, double fps = 0);
 
 /// Decodes every frame of `path`, calling `on_frame(frame, index, container_seconds)` for each,
 /// and applies the one rule that `grasp validate` and `grasp track` / `analyze` share, so that
@@ -101,8 +104,9 @@ std::vector<int> CameraFrameNumbers(const std::vector<double>& t_s);
 ///   the count from the duration (MP4's count is exact, but damaged MP4s were not tried, so it
 ///   keeps the allowance it had). Their timestamps are
 ///   per frame, so a frame lost there shows as a timestamp gap (VideoTrack::skipped_frames).
+/// `fps` (camera.fps, 0 = unknown) is CameraFrameNumbers's nominal rate.
 DecodedVideo ReadEveryFrame(
-    const std::filesystem::path& path, std::int64_t max_frames,
+    const std::filesystem::path& path, std::int64_t max_frames, double fps,
     const std::function<void(const cv::Mat& frame, int index, double container_s)>& on_frame);
 
 }  // namespace graspkit::analysis
