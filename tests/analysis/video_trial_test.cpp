@@ -395,6 +395,21 @@ TEST(GraspTrack, ValidateAndTrackAgreeOnADamagedVideo) {
   }
 }
 
+// The shipped displacement S1-01 video's 53 frames, encoded anew with `fourcc` at `fps` into `to`
+// (the container by its extension). False when FFmpeg cannot read or write them.
+bool ReencodeShippedTrial(const fs::path& to, const char* fourcc, double fps) {
+  cv::VideoCapture in(GRASPKIT_SOURCE_DIR "/datasets/displacement/S1-01/video.avi", cv::CAP_FFMPEG);
+  cv::Mat frame;
+  if (!in.read(frame)) return false;
+  cv::VideoWriter out(to.string(), cv::CAP_FFMPEG,
+                      cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]), fps, frame.size(),
+                      true);
+  if (!out.isOpened()) return false;
+  do out.write(frame);
+  while (in.read(frame));
+  return true;
+}
+
 // Cameras and phones write MP4 (H.264 or MPEG-4 part 2), not the generator's MJPEG AVI. The
 // shipped S1-01 re-encoded into each reads as the AVI does: same contact frames, displacement
 // within 0.05 mm (lossy re-encoding moves marker centroids by hundredths of a pixel).
@@ -412,17 +427,7 @@ TEST(GraspTrack, AnMp4ReadsAsTheAvi) {
     fs::copy_file(shipped / "study.yaml", d / "study.yaml");
     fs::create_directories(d / "t01");
     fs::copy_file(shipped / "S1-01" / "trial.yaml", d / "t01" / "trial.yaml");
-    {
-      cv::VideoCapture in((shipped / "S1-01" / "video.avi").string(), cv::CAP_FFMPEG);
-      cv::Mat frame;
-      ASSERT_TRUE(in.read(frame));
-      cv::VideoWriter out((d / "t01" / "video.mp4").string(), cv::CAP_FFMPEG,
-                          cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]), 30,
-                          frame.size(), true);
-      ASSERT_TRUE(out.isOpened());
-      do out.write(frame);
-      while (in.read(frame));
-    }
+    ASSERT_TRUE(ReencodeShippedTrial(d / "t01" / "video.mp4", fourcc, 30));
     EXPECT_TRUE(ValidateStudy(d).empty());
     const Study st = LoadStudy(d);
     const VideoTrialResult r = AnalyzeTrialVideo(st.spec, st.trials[0]);
@@ -488,16 +493,7 @@ TEST(GraspTrack, AContainerRateUnlikeCameraFpsIsNoted) {
   fs::copy_file(shipped / "study.yaml", d / "study.yaml");  // camera.fps 30
   fs::create_directories(d / "t01");
   fs::copy_file(shipped / "S1-01" / "trial.yaml", d / "t01" / "trial.yaml");
-  {
-    cv::VideoCapture in((shipped / "S1-01" / "video.avi").string(), cv::CAP_FFMPEG);
-    cv::Mat frame;
-    ASSERT_TRUE(in.read(frame));
-    cv::VideoWriter out((d / "t01" / "video.mkv").string(), cv::CAP_FFMPEG,
-                        cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 20, frame.size(), true);
-    ASSERT_TRUE(out.isOpened());
-    do out.write(frame);
-    while (in.read(frame));
-  }
+  ASSERT_TRUE(ReencodeShippedTrial(d / "t01" / "video.mkv", "MJPG", 20));
   const Study st = LoadStudy(d);
   const VideoTrialResult r = AnalyzeTrialVideo(st.spec, st.trials[0]);
   EXPECT_NEAR(r.fps, 20, 0.05);
@@ -520,16 +516,7 @@ TEST(GraspTrack, AFrameLostInAnMkvIsCountedFromItsTimestamps) {
   fs::copy_file(shipped / "S1-01" / "trial.yaml", d / "t01" / "trial.yaml");
   // The shipped AVI's 53 frames, as MJPEG in MKV.
   const fs::path video = d / "t01" / "video.mkv";
-  {
-    cv::VideoCapture in((shipped / "S1-01" / "video.avi").string(), cv::CAP_FFMPEG);
-    cv::Mat frame;
-    ASSERT_TRUE(in.read(frame));
-    cv::VideoWriter out(video.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30,
-                        frame.size(), true);
-    ASSERT_TRUE(out.isOpened());
-    do out.write(frame);
-    while (in.read(frame));
-  }
+  ASSERT_TRUE(ReencodeShippedTrial(video, "MJPG", 30));
   const VideoTrack whole = TrackVideo(video, LoadStudy(d).spec);
   EXPECT_EQ(whole.frames, 53);
   EXPECT_EQ(whole.skipped_frames, 0);
