@@ -8,6 +8,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <map>
 #include <system_error>
 
 #include "graspkit/analysis/csv.hpp"
@@ -541,49 +542,41 @@ std::vector<std::pair<std::string, std::string>> RunOptions(const YAML::Node& ru
   return v;
 }
 
-std::vector<std::pair<std::string, std::string>> SortedSettings(
-    std::vector<std::pair<std::string, std::string>> v) {
-  std::sort(v.begin(), v.end());
-  return v;
-}
-
-// The first setting in which a shard's options differ from the first shard's: its key ("" when
-// the whole map is missing on one side) and what differs, in words.
-std::pair<std::string, std::string> OptionsDifference(
-    const std::vector<std::pair<std::string, std::string>>& shard,
-    const std::vector<std::pair<std::string, std::string>>& first) {
+// Where a shard's options differ from the first shard's: the key ("" when one side has none, or
+// the first shard has a key the shard lacks) and what differs, in words; nothing when alike (in
+// any order: both are maps, and a key given twice is refused when run.yaml is read).
+std::optional<std::pair<std::string, std::string>> OptionsDifference(
+    const std::vector<std::pair<std::string, std::string>>& shard_options,
+    const std::vector<std::pair<std::string, std::string>>& first_options) {
+  const std::map<std::string, std::string> shard(shard_options.begin(), shard_options.end()),
+      first(first_options.begin(), first_options.end());
+  if (shard == first) return std::nullopt;
   const char* older = "written by an older graspkit?";
   if (shard.empty())
-    return {"", std::string("shard records no analysis options (") + older + "), the first shard does"};
+    return std::pair{"",
+                     std::string("shard records no analysis options (") + older + "), the first shard does"};
   if (first.empty())
-    return {"", std::string("shard records analysis options, the first shard none (") + older + ")"};
-  auto find = [](const std::vector<std::pair<std::string, std::string>>& v,
-                 const std::string& key) -> const std::string* {
-    for (const auto& [k, value] : v)
-      if (k == key) return &value;
-    return nullptr;
-  };
-  auto setting = [](const std::string& key, const std::string& value) {
-    std::string s = key;
-    s.append(" '").append(value).append("'");
-    return s;
-  };
+    return std::pair{"", std::string("shard records analysis options, the first shard none (") + older + ")"};
   for (const auto& [key, value] : shard) {
-    const std::string* theirs = find(first, key);
-    if (!theirs)
-      return {key,
-              "shard analysed with " + setting(key, value) + ", a setting the first shard does not record"};
-    if (*theirs != value)
-      return {key, "shard analysed with " + setting(key, value) + ", the first shard with '" + *theirs + "'"};
+    const auto theirs = first.find(key);
+    if (theirs == first.end())
+      return std::pair{
+          key, "shard analysed with " + key + " '" + value + "', a setting the first shard does not record"};
+    if (theirs->second != value)
+      return std::pair{key, "shard analysed with " + key + " '" + value + "', the first shard with '" +
+                                theirs->second + "'"};
   }
-  for (const auto& [key, value] : first)
-    if (!find(shard, key))
-      return {"", "the first shard analysed with " + setting(key, value) +
-                      ", a setting this shard does not record"};
-  return {"", "shard's analysis options differ from the first shard's"};  // a key given twice
+  const auto& [key, value] =
+      *std::find_if(first.begin(), first.end(), [&](const auto& kv) { return !shard.count(kv.first); });
+  return std::pair{std::string(), "the first shard analysed with " + key + " '" + value +
+                                      "', a setting this shard does not record"};
 }
 
 }  // namespace
+
+std::vector<std::pair<std::string, std::string>> ReadRunOptions(const std::filesystem::path& run_yaml) {
+  return RunOptions(LoadYamlFile(run_yaml), run_yaml.string());
+}
 
 StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs, bool allow_partial) {
   if (dirs.empty()) throw InputError("grasp merge", "no shard folders given");
@@ -631,9 +624,9 @@ StudyResult MergeShards(const std::vector<std::filesystem::path>& dirs, bool all
     } else if (!toolkit.empty() && !out.toolkit.empty() && toolkit != out.toolkit) {
       throw InputError(run_yaml.string(), 0, "toolkit",
                        "shard analysed by '" + toolkit + "', the first shard by '" + out.toolkit + "'");
-    } else if (SortedSettings(options) != SortedSettings(out.options)) {
+    } else if (const auto difference = OptionsDifference(options, out.options)) {
       // Shards analysed with other settings (`--onset-k 4` on one) are not one run.
-      const auto [key, what] = OptionsDifference(options, out.options);
+      const auto& [key, what] = *difference;
       const std::string field = key.empty() ? "options" : "options." + key;
       throw InputError(run_yaml.string(), LineOfPath(run, field, LineOfPath(run, "options")), field, what);
     } else {

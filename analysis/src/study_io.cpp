@@ -31,6 +31,9 @@ namespace {
 // The largest force (N, or V before calibration) a forces.csv cell may hold: beyond any gauge or
 // amplifier; a corrupt 1e308 passed as finite and became an inf first-contact SD.
 constexpr double kMaxAbsForce = 1e6;
+// The most frames a trial may hold, a video's limit (TrackOptions::max_frames): the analysis holds
+// every frame number up to the last (frame 1e8 in a markers.csv passed and ran it out of memory).
+constexpr std::int64_t kMaxFrames = TrackOptions{}.max_frames;
 }  // namespace
 
 const NameList& PolarityNames() {
@@ -494,7 +497,7 @@ std::vector<fs::path> TrialFolders(const fs::path& folder) {
 // Every frame decoded under the rule track and analyze apply (ReadEveryFrame), so a video
 // validate passes is one they read. Returns the frame size.
 cv::Size CheckVideo(const fs::path& p, double fps) {
-  return ReadEveryFrame(p, TrackOptions{}.max_frames, fps, [](const cv::Mat&, int, double) {}).size;
+  return ReadEveryFrame(p, kMaxFrames, fps, [](const cv::Mat&, int) {}).size;
 }
 
 std::string StudyYamlOf(const StudySpec& s) { return (s.folder / "study.yaml").string(); }
@@ -736,9 +739,6 @@ void CheckFrameTime(const fs::path& csv, std::size_t row, double frame, double t
 }  // namespace
 
 namespace {
-// The most frames a trial may hold, a video's limit (TrackOptions::max_frames): the analysis holds
-// every frame number up to the last (frame 1e8 passed and the analysis ran out of memory).
-constexpr std::int64_t kMaxFrames = TrackOptions{}.max_frames;
 InputError FrameOutOfRange(const fs::path& csv, std::size_t row) {
   return InputError(csv.string(), CsvTable::LineOfRow(row), "frame",
                     "expected a frame number from 0 to " + std::to_string(kMaxFrames - 1) +

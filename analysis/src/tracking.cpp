@@ -840,13 +840,13 @@ VideoTrack TrackVideo(const std::filesystem::path& video, const TrackTargets& ta
   if (!std::filesystem::is_regular_file(video, ec)) throw InputError(source, "video file not found");
   if (!(targets.fps > 0)) throw InputError(targets.source, 0, "camera.fps", "must be > 0");
   MarkerTracker tracker(targets, options, source);
-  std::vector<double> times_k, times_c;
-  const DecodedVideo decoded = ReadEveryFrame(video, options.max_frames, targets.fps,
-                                              [&](const cv::Mat& frame, int k, double container_s) {
-                                                times_k.push_back(k / targets.fps);
-                                                times_c.push_back(container_s);
-                                                tracker.Push(frame, k, times_k.back());
-                                              });
+  std::vector<double> times_k;
+  const DecodedVideo decoded =
+      ReadEveryFrame(video, options.max_frames, targets.fps, [&](const cv::Mat& frame, int k) {
+        times_k.push_back(k / targets.fps);
+        tracker.Push(frame, k, times_k.back());
+      });
+  const std::vector<double>& times_c = decoded.container_s;
   const int n = decoded.frames;
   bool container_ok = options.use_container_timestamps && n > 1;
   for (int k = 1; container_ok && k < n; ++k)

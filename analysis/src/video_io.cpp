@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +14,7 @@
 #include <vector>
 
 #include "graspkit/models/error.hpp"
+#include "graspkit/models/file_io.hpp"
 
 namespace graspkit::analysis {
 namespace {
@@ -78,12 +78,6 @@ std::unique_ptr<VideoWriter> CreateVideo(const std::string& path, const std::str
 
 namespace {
 
-std::string Count(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
-}
-
 // Whether the file is an AVI, by its first bytes ("RIFF" size "AVI "), not its name: a one-short
 // AVI renamed .mkv took MKV's allowance, and an MKV renamed .avi was held to AVI's count.
 bool IsAvi(const std::filesystem::path& p) {
@@ -143,9 +137,8 @@ std::vector<int> CameraFrameNumbers(const std::vector<double>& t, double fps) {
   return number;
 }
 
-DecodedVideo ReadEveryFrame(
-    const std::filesystem::path& path, std::int64_t max_frames, double fps,
-    const std::function<void(const cv::Mat& frame, int index, double container_s)>& on_frame) {
+DecodedVideo ReadEveryFrame(const std::filesystem::path& path, std::int64_t max_frames, double fps,
+                            const std::function<void(const cv::Mat& frame, int index)>& on_frame) {
   const std::string source = path.string();
   std::unique_ptr<VideoReader> cap;
   try {
@@ -159,10 +152,10 @@ DecodedVideo ReadEveryFrame(
   v.declared = cap->DeclaredFrames();
   if (v.declared > double(max_frames))
     throw InputError(source, 0, "frames",
-                     "the container declares " + Count(v.declared) + " frames, over the limit of " +
+                     "the container declares " + FormatNumber(v.declared) + " frames, over the limit of " +
                          std::to_string(max_frames));
   cv::Mat frame;
-  std::vector<double> times;  // the container's, per decoded frame
+  std::vector<double>& times = v.container_s;
   for (;;) {
     bool ok = false;
     try {
@@ -179,7 +172,7 @@ DecodedVideo ReadEveryFrame(
       throw InputError(source, static_cast<std::size_t>(v.frames), "frames", "unsupported pixel format");
     v.size = frame.size();
     times.push_back(cap->Seconds());
-    on_frame(frame, v.frames, times.back());
+    on_frame(frame, v.frames);
     ++v.frames;
   }
   if (v.frames == 0)
@@ -195,7 +188,7 @@ DecodedVideo ReadEveryFrame(
       for (std::size_t k = 1; k < times.size(); ++k)
         if (times[k] - times[k - 1] > times[at] - times[at - 1]) at = k;
       throw InputError(source, at, "frames",
-                       "the container's timestamps jump by " + Count(times[at] - times[at - 1]) +
+                       "the container's timestamps jump by " + FormatNumber(times[at] - times[at - 1]) +
                            " s before frame " + std::to_string(at) + ", past " + std::to_string(max_frames) +
                            " camera frames");
     }
@@ -204,8 +197,8 @@ DecodedVideo ReadEveryFrame(
   // No frame number: a chunk skipped mid-file and a file cut short look alike from here.
   if (v.frames + v.skipped + allowed_short < declared)
     throw InputError(source, 0, "frames",
-                     "truncated or damaged: " + std::to_string(v.frames) + " of the " + Count(v.declared) +
-                         " frames the container declares could be decoded");
+                     "truncated or damaged: " + std::to_string(v.frames) + " of the " +
+                         FormatNumber(v.declared) + " frames the container declares could be decoded");
   return v;
 }
 

@@ -471,15 +471,11 @@ ReportSummary WriteStudyReport(const fs::path& results_dir, const ReportExtras& 
   std::vector<std::pair<std::string, std::string>> inputs = extras.inputs;
   inputs.emplace_back("results folder", results_dir.string());
   inputs.emplace_back("trials", std::to_string(tr.t.rows.size()));
-  std::vector<std::pair<std::string, std::string>> settings;  // run.yaml's options:, in file order
+  std::vector<std::pair<std::string, std::string>> settings;  // run.yaml's options: (ReadRunOptions)
   if (const fs::path run_yaml = results_dir / "run.yaml"; fs::exists(run_yaml)) {
-    const YAML::Node run = LoadYamlFile(run_yaml);
-    const std::string by = GetOr<std::string>(run, "toolkit", run_yaml.string(), "");
+    const std::string by = GetOr<std::string>(LoadYamlFile(run_yaml), "toolkit", run_yaml.string(), "");
     if (!by.empty()) inputs.emplace_back("analysed by", by);
-    if (const YAML::Node o = run["options"]; o && o.IsMap())
-      for (const auto& kv : o)
-        if (kv.second.IsScalar())
-          settings.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>());
+    settings = analysis::ReadRunOptions(run_yaml);
   }
   inputs.emplace_back("toolkit", ToolkitId());
   page.Heading("Inputs").KeyValues(inputs);

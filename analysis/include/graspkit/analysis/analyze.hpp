@@ -43,6 +43,10 @@ struct AnalyzeOptions {
 /// shards made differently.
 std::vector<std::pair<std::string, std::string>> AnalysisSettings(const AnalyzeOptions& options);
 
+/// A results folder's run.yaml `options:` in file order (empty when it has none: written by an
+/// older graspkit). Throws InputError at the line of a setting that is not one name: one value.
+std::vector<std::pair<std::string, std::string>> ReadRunOptions(const std::filesystem::path& run_yaml);
+
 /// Analyses one trial; never throws for the trial's own data (the error becomes `status`).
 TrialResult AnalyzeTrial(const StudySpec& study, const TrialSpec& trial, const AnalyzeOptions& options);
 

@@ -70,6 +70,7 @@ struct DecodedVideo {
   int frames = 0;       ///< frames decoded
   double declared = 0;  ///< the frame count the container declares (<= 0 when unknown)
   cv::Size size;        ///< the last decoded frame's size
+  std::vector<double> container_s;  ///< the container's timestamp of each decoded frame
   /// The camera's frame number of each decoded frame, from the container's timestamps
   /// (CameraFrameNumbers); empty for AVI (its timestamps count packets) and when the timestamps
   /// cannot tell (not strictly increasing, fewer than 3 frames).
@@ -88,10 +89,10 @@ struct DecodedVideo {
 /// nominal period.
 std::vector<int> CameraFrameNumbers(const std::vector<double>& t_s, double fps = 0);
 
-/// Decodes every frame of `path`, calling `on_frame(frame, index, container_seconds)` for each,
-/// and applies the one rule that `grasp validate` and `grasp track` / `analyze` share, so that
-/// they cannot disagree on a damaged file (validate's seek to the last frame passed files whose
-/// decoding stopped half-way, and refused others that track read "ok" with a frame lost). The
+/// Decodes every frame of `path`, calling `on_frame(frame, index)` for each (their container times
+/// are in DecodedVideo::container_s), and applies the one rule that `grasp validate` and `grasp track` /
+/// `analyze` share, so that they cannot disagree on a damaged file (validate's seek to the last frame passed
+/// files whose decoding stopped half-way, and refused others that track read "ok" with a frame lost). The
 /// rule, each a one-line InputError naming the file, the frame and the field `frames`:
 /// - the file cannot be opened, or the container declares more than `max_frames` frames;
 /// - a frame fails to decode (the decoder throws), is not 8-bit grey or colour, or is past
@@ -105,9 +106,8 @@ std::vector<int> CameraFrameNumbers(const std::vector<double>& t_s, double fps =
 ///   keeps the allowance it had). Their timestamps are
 ///   per frame, so a frame lost there shows as a timestamp gap (VideoTrack::skipped_frames).
 /// `fps` (camera.fps, 0 = unknown) is CameraFrameNumbers's nominal rate.
-DecodedVideo ReadEveryFrame(
-    const std::filesystem::path& path, std::int64_t max_frames, double fps,
-    const std::function<void(const cv::Mat& frame, int index, double container_s)>& on_frame);
+DecodedVideo ReadEveryFrame(const std::filesystem::path& path, std::int64_t max_frames, double fps,
+                            const std::function<void(const cv::Mat& frame, int index)>& on_frame);
 
 }  // namespace graspkit::analysis
 
